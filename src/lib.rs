@@ -1,0 +1,14 @@
+//! isoverify: cross-verification of the vibration analysis of passively isolated avionics
+//! against Nastran.
+//!
+//! Data flows one way: [`model`] → [`solve`] → `nastran` (decks, results) → `compare` → `report`.
+//! The `isoverify` binary is a thin command-line layer over [`cli`].
+
+pub mod cli;
+pub mod error;
+pub mod model;
+pub mod nastran;
+pub mod report;
+pub mod solve;
+
+pub use error::{Error, Result};

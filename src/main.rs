@@ -1,0 +1,66 @@
+//! `isoverify`: the command line over the library. Argument parsing only; each command's
+//! arguments and work live in `isoverify::cli::<command>`.
+
+use clap::{Parser, Subcommand};
+use isoverify::cli::{self, EXIT_ERROR, Outcome};
+use std::io::Write;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "isoverify", version, about = "Cross-verify the vibration analysis of isolated avionics against Nastran")]
+struct Args {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Natural frequencies and mass-normalised mode shapes of the model
+    Modes(cli::modes::Args),
+    /// Random response (PSD, RMS) to the model's base excitations
+    Random(cli::random::Args),
+    /// Write Nastran input decks of the model
+    Deck(cli::deck::Args),
+    /// Read a solver's f06 or punch output
+    Parse(cli::parse::Args),
+    /// Compare FE results with the native solution against tolerances
+    Compare(cli::compare::Args),
+    /// Write the verification report (plots, HTML, Markdown)
+    Report(cli::report::Args),
+    /// Write decks, run a solver, compare and report
+    Verify(cli::verify::Args),
+    /// Re-solve a stored case natively and compare with its stored FE results
+    Check(cli::check::Args),
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let result = match &args.command {
+        Command::Modes(a) => cli::modes::run(a),
+        Command::Random(a) => cli::random::run(a),
+        Command::Deck(a) => cli::deck::run(a),
+        Command::Parse(a) => cli::parse::run(a),
+        Command::Compare(a) => cli::compare::run(a),
+        Command::Report(a) => cli::report::run(a),
+        Command::Verify(a) => cli::verify::run(a),
+        Command::Check(a) => cli::check::run(a),
+    };
+    match result {
+        Ok(outcome) => finish(outcome),
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(EXIT_ERROR)
+        }
+    }
+}
+
+fn finish(outcome: Outcome) -> ExitCode {
+    for w in &outcome.warnings {
+        eprintln!("warning: {w}");
+    }
+    let mut out = std::io::stdout().lock();
+    // A closed pipe (`| head`) is not an error worth a panic.
+    let _ = out.write_all(outcome.stdout.as_bytes());
+    let _ = out.flush();
+    ExitCode::from(outcome.exit)
+}

@@ -1,0 +1,219 @@
+//! The model file as written by the user: every table refuses unknown keys, so a misspelt key is
+//! an error naming the key rather than a silently ignored setting. Conversion into the validated
+//! [`crate::model::Model`] happens in `model/mod.rs`.
+
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFile {
+    pub title: String,
+    pub units: UnitsFile,
+    pub body: BodyFile,
+    #[serde(default)]
+    pub damping: Option<DampingFile>,
+    #[serde(default)]
+    pub isolator: Vec<IsolatorFile>,
+    /// CSV file with further isolators, relative to the model file.
+    #[serde(default)]
+    pub isolators: Option<String>,
+    #[serde(default)]
+    pub point: Vec<PointFile>,
+    #[serde(default)]
+    pub excitation: Vec<ExcitationFile>,
+    #[serde(default)]
+    pub frequencies: Option<OneOrMany<FrequenciesFile>>,
+    #[serde(default)]
+    pub random: Option<RandomFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitsFile {
+    pub length: String,
+    pub mass: String,
+    pub time: String,
+    #[serde(default)]
+    pub gravity: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyFile {
+    pub mass: f64,
+    pub cg: CgFile,
+    #[serde(default)]
+    pub inertia: Option<InertiaFile>,
+    #[serde(default)]
+    pub shape: Option<ShapeFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum CgFile {
+    At([f64; 3]),
+    Named(String),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InertiaFile {
+    pub xx: f64,
+    pub yy: f64,
+    pub zz: f64,
+    #[serde(default)]
+    pub xy: f64,
+    #[serde(default)]
+    pub xz: f64,
+    #[serde(default)]
+    pub yz: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShapeFile {
+    pub kind: String,
+    #[serde(default)]
+    pub dimensions: Vec<f64>,
+    #[serde(default)]
+    pub origin: Option<[f64; 3]>,
+    /// Axis of an axisymmetric shape or of a pyramid's height: "x", "y" or "z" (default).
+    #[serde(default)]
+    pub axis: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DampingFile {
+    #[serde(default)]
+    pub modal_ratio: Option<OneOrMany<f64>>,
+    #[serde(default)]
+    pub rayleigh: Option<RayleighFile>,
+    #[serde(default)]
+    pub structural: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RayleighFile {
+    pub alpha: f64,
+    pub beta: f64,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(untagged)]
+pub enum OneOrMany<T> {
+    One(T),
+    Many(Vec<T>),
+}
+
+impl<T> OneOrMany<T> {
+    pub fn into_vec(self) -> Vec<T> {
+        match self {
+            OneOrMany::One(v) => vec![v],
+            OneOrMany::Many(v) => v,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IsolatorFile {
+    pub name: String,
+    pub position: [f64; 3],
+    pub axial: [f64; 3],
+    #[serde(default)]
+    pub radial: Option<[f64; 3]>,
+    pub stiffness: StiffnessFile,
+    #[serde(default)]
+    pub damping: Option<DamperFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StiffnessFile {
+    #[serde(default)]
+    pub axial: Option<f64>,
+    #[serde(default)]
+    pub radial: Option<f64>,
+    #[serde(default)]
+    pub p: Option<f64>,
+    #[serde(default)]
+    pub q: Option<f64>,
+    #[serde(default)]
+    pub r: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DamperFile {
+    pub p: f64,
+    pub q: f64,
+    pub r: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointFile {
+    pub name: String,
+    pub position: [f64; 3],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExcitationFile {
+    pub name: String,
+    pub direction: [f64; 3],
+    pub asd: AsdFile,
+    #[serde(default)]
+    pub duration_s: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AsdFile {
+    /// "g2/Hz" (default) or "accel2/Hz": (length/time²)²/Hz in the model's units.
+    #[serde(default)]
+    pub unit: Option<String>,
+    #[serde(default)]
+    pub points: Option<Vec<[f64; 2]>>,
+    #[serde(default)]
+    pub csv: Option<String>,
+    #[serde(default)]
+    pub profile: Option<String>,
+    /// What to do outside the table: "error" (default), "hold" (constant end level) or "slope"
+    /// (continue the end segment's log-log slope).
+    #[serde(default)]
+    pub extrapolate: Option<String>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct FrequenciesFile {
+    #[serde(default)]
+    pub spacing: Option<String>,
+    #[serde(default)]
+    pub start: Option<f64>,
+    #[serde(default)]
+    pub stop: Option<f64>,
+    #[serde(default)]
+    pub step: Option<f64>,
+    #[serde(default)]
+    pub points: Option<u32>,
+    #[serde(default)]
+    pub list: Option<Vec<f64>>,
+    /// Modal spacing: fractional half-width of the cluster around each mode (FREQ4 FSPD).
+    #[serde(default)]
+    pub spread: Option<f64>,
+    /// Modal spacing: points in each cluster (FREQ4 NFM).
+    #[serde(default)]
+    pub points_per_mode: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RandomFile {
+    /// "trapezoid" (default, Nastran's and the paper's rule) or "loglog" (PARAM,RMSINT,LOGLOG).
+    #[serde(default)]
+    pub rms_rule: Option<String>,
+}

@@ -1,0 +1,1 @@
+//! Everything Nastran: writing decks per dialect, reading f06 and punch output, running a solver.

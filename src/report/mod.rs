@@ -1,0 +1,3 @@
+//! Rendering results for people: console tables now, the verification report later.
+
+pub mod console;

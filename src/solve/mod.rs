@@ -1,0 +1,7 @@
+//! The native solution: matrices, normal modes and random response.
+
+pub mod matrices;
+pub mod modal;
+
+pub use matrices::{isolator_damping_matrix, mass_matrix, rigid_transfer, skew, stiffness_matrix};
+pub use modal::{Mode, Modes, solve_modes};
