@@ -7,7 +7,11 @@ use std::io::Write;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "isoverify", version, about = "Cross-verify the vibration analysis of isolated avionics against Nastran")]
+#[command(
+    name = "isoverify",
+    version,
+    about = "Cross-verify the vibration analysis of isolated avionics against Nastran"
+)]
 struct Args {
     #[command(subcommand)]
     command: Command,

@@ -11,5 +11,7 @@ pub struct Args {
 }
 
 pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported("`isoverify check` is not built yet".into()))
+    Err(Error::Unsupported(
+        "`isoverify check` is not built yet".into(),
+    ))
 }

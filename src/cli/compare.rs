@@ -23,5 +23,7 @@ pub struct Args {
 }
 
 pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported("`isoverify compare` is not built yet".into()))
+    Err(Error::Unsupported(
+        "`isoverify compare` is not built yet".into(),
+    ))
 }

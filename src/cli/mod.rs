@@ -40,7 +40,8 @@ impl Outcome {
 /// Pretty JSON with a trailing newline; serde_json writes floats in the shortest form that reads
 /// back to the same double, so the text is byte-identical for identical inputs.
 pub fn to_json<T: Serialize>(value: &T) -> String {
-    let mut s = serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    let mut s =
+        serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     s.push('\n');
     s
 }
@@ -60,4 +61,3 @@ pub fn summary(model: &Model) -> ModelSummary<'_> {
         sha256: &model.source.sha256,
     }
 }
-

@@ -26,5 +26,7 @@ pub struct Args {
 }
 
 pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported("`isoverify verify` is not built yet".into()))
+    Err(Error::Unsupported(
+        "`isoverify verify` is not built yet".into(),
+    ))
 }

@@ -5,7 +5,13 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 /// MIL-STD-810G jet aircraft, all other material (paper Table 1), in g²/Hz.
-pub const MIL_STD_810G_JET: [[f64; 2]; 5] = [[15.0, 0.04], [89.0, 0.04], [300.0, 0.2], [1000.0, 0.2], [2000.0, 0.05]];
+pub const MIL_STD_810G_JET: [[f64; 2]; 5] = [
+    [15.0, 0.04],
+    [89.0, 0.04],
+    [300.0, 0.2],
+    [1000.0, 0.2],
+    [2000.0, 0.05],
+];
 
 /// Named profiles a model may ask for with `profile = "…"`.
 pub const PROFILES: [(&str, &[[f64; 2]]); 1] = [("MIL-STD-810G-jet", &MIL_STD_810G_JET)];
@@ -72,7 +78,9 @@ impl Asd {
             }
         } else {
             // Last segment whose start is ≤ f.
-            p.partition_point(|q| q[0] <= f).saturating_sub(1).min(p.len() - 2)
+            p.partition_point(|q| q[0] <= f)
+                .saturating_sub(1)
+                .min(p.len() - 2)
         };
         let ([f0, y0], [f1, y1]) = (p[segment], p[segment + 1]);
         if f == f0 {
@@ -125,13 +133,23 @@ impl FrequencySpec {
                 let n = ((stop - start) / step * (1.0 + 1e-12)).floor() as usize;
                 (0..=n).map(|i| start + i as f64 * step).collect()
             }
-            FrequencySpec::Log { start, stop, points } => {
+            FrequencySpec::Log {
+                start,
+                stop,
+                points,
+            } => {
                 if points == 1 {
                     return vec![start];
                 }
                 let ratio = (stop / start).ln() / (points - 1) as f64;
                 (0..points)
-                    .map(|i| if i + 1 == points { stop } else { start * (ratio * i as f64).exp() })
+                    .map(|i| {
+                        if i + 1 == points {
+                            stop
+                        } else {
+                            start * (ratio * i as f64).exp()
+                        }
+                    })
                     .collect()
             }
             FrequencySpec::Modal {
@@ -144,7 +162,11 @@ impl FrequencySpec {
                 for &fr in natural_hz.iter().filter(|f| (start..=stop).contains(*f)) {
                     let n = points_per_mode.max(1);
                     for i in 0..n {
-                        let t = if n == 1 { 0.0 } else { -1.0 + 2.0 * i as f64 / (n - 1) as f64 };
+                        let t = if n == 1 {
+                            0.0
+                        } else {
+                            -1.0 + 2.0 * i as f64 / (n - 1) as f64
+                        };
                         let f = fr * (1.0 + spread * t);
                         if (start..=stop).contains(&f) {
                             out.push(f);
@@ -160,7 +182,10 @@ impl FrequencySpec {
 
 /// The sorted union of several pieces, with values closer than 1e-9 relative merged.
 pub fn frequency_grid(specs: &[FrequencySpec], natural_hz: &[f64]) -> Vec<f64> {
-    let mut all: Vec<f64> = specs.iter().flat_map(|s| s.frequencies(natural_hz)).collect();
+    let mut all: Vec<f64> = specs
+        .iter()
+        .flat_map(|s| s.frequencies(natural_hz))
+        .collect();
     all.sort_by(f64::total_cmp);
     all.dedup_by(|b, a| (*b - *a).abs() <= 1e-9 * a.abs());
     all
@@ -213,19 +238,40 @@ mod tests {
 
     #[test]
     fn linear_grid_is_exact_at_its_ends() {
-        let g = FrequencySpec::Linear { start: 10.0, stop: 2000.0, step: 1.0 }.frequencies(&[]);
+        let g = FrequencySpec::Linear {
+            start: 10.0,
+            stop: 2000.0,
+            step: 1.0,
+        }
+        .frequencies(&[]);
         assert_eq!(g.len(), 1991);
         assert_eq!(g[g.len() - 1], 2000.0);
-        let g = FrequencySpec::Linear { start: 0.5, stop: 1.0, step: 0.1 }.frequencies(&[]);
+        let g = FrequencySpec::Linear {
+            start: 0.5,
+            stop: 1.0,
+            step: 0.1,
+        }
+        .frequencies(&[]);
         assert_eq!(g.len(), 6);
     }
 
     #[test]
     fn union_sorts_and_merges() {
         let specs = [
-            FrequencySpec::List { values: vec![15.0, 5.0] },
-            FrequencySpec::Linear { start: 1.0, stop: 20.0, step: 1.0 },
-            FrequencySpec::Modal { start: 1.0, stop: 20.0, spread: 0.05, points_per_mode: 3 },
+            FrequencySpec::List {
+                values: vec![15.0, 5.0],
+            },
+            FrequencySpec::Linear {
+                start: 1.0,
+                stop: 20.0,
+                step: 1.0,
+            },
+            FrequencySpec::Modal {
+                start: 1.0,
+                stop: 20.0,
+                spread: 0.05,
+                points_per_mode: 3,
+            },
         ];
         let g = frequency_grid(&specs, &[10.0, 30.0]);
         assert_eq!(g.len(), 20 + 2);

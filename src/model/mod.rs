@@ -8,7 +8,8 @@ mod shape;
 mod units;
 
 pub use excitation::{
-    Asd, AsdUnit, Excitation, Extrapolation, FrequencySpec, MIL_STD_810G_JET, PROFILES, frequency_grid,
+    Asd, AsdUnit, Excitation, Extrapolation, FrequencySpec, MIL_STD_810G_JET, PROFILES,
+    frequency_grid,
 };
 pub use shape::{Shape, ShapeKind};
 pub use units::{Length, Mass, Units};
@@ -124,7 +125,10 @@ pub struct Source {
 
 /// sha256 of bytes as lower-case hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 impl Model {
@@ -139,25 +143,39 @@ impl Model {
     /// Parses and validates model text; `path` names the file in messages and anchors relative
     /// paths (CSV files).
     pub fn from_toml(text: &str, path: &Path, sha256: String) -> Result<Model> {
-        let raw: ModelFile = toml::from_str(text).map_err(|e| toml_error(path, &e))?;
+        let raw: ModelFile = toml::from_str(text).map_err(|e| toml_error(path, text, &e))?;
         Builder { file: path }.build(raw, sha256)
     }
 
     /// Names of all response points: "cg" first, then the named points.
     pub fn response_point_names(&self) -> Vec<&str> {
-        std::iter::once("cg").chain(self.points.iter().map(|p| p.name.as_str())).collect()
+        std::iter::once("cg")
+            .chain(self.points.iter().map(|p| p.name.as_str()))
+            .collect()
     }
 }
 
-fn toml_error(path: &Path, e: &toml::de::Error) -> Error {
-    // toml's message already names the line, the column and the key; keep it whole.
+fn toml_error(path: &Path, text: &str, e: &toml::de::Error) -> Error {
+    // toml's message names the line, the column and the key but not the table the key sits in;
+    // add the nearest table header above the error.
     let message = e.to_string();
-    let key = match (e.span(), message.lines().next()) {
-        (Some(_), Some(first)) if first.starts_with("TOML parse error at") => {
+    let mut key = match message.lines().next() {
+        Some(first) if first.starts_with("TOML parse error at") => {
             first.trim_start_matches("TOML parse error at ").to_string()
         }
         _ => "(syntax)".to_string(),
     };
+    if let Some(span) = e.span() {
+        let before = text.get(..span.start).unwrap_or(text);
+        if let Some(header) = before
+            .lines()
+            .rev()
+            .map(str::trim)
+            .find(|l| l.starts_with('['))
+        {
+            key = format!("{key} (in {header})");
+        }
+    }
     let body: Vec<&str> = message.lines().skip(1).collect();
     Error::model(path, key, body.join("\n").trim().to_string())
 }
@@ -229,7 +247,10 @@ impl Builder<'_> {
             isolators.extend(self.isolators_csv(csv)?);
         }
         if isolators.is_empty() {
-            return Err(self.err("isolator", "expected at least one [[isolator]] (or `isolators = \"file.csv\"`)"));
+            return Err(self.err(
+                "isolator",
+                "expected at least one [[isolator]] (or `isolators = \"file.csv\"`)",
+            ));
         }
         unique_names(isolators.iter().map(|i| i.name.as_str()))
             .map_err(|n| self.err("isolator.name", format!("duplicate isolator name \"{n}\"")))?;
@@ -240,21 +261,35 @@ impl Builder<'_> {
                 position: self.vector(&format!("point.{}.position", p.name), p.position)?,
             });
         }
-        unique_names(std::iter::once("cg").chain(points.iter().map(|p| p.name.as_str())))
-            .map_err(|n| self.err("point.name", format!("duplicate point name \"{n}\" (\"cg\" is reserved)")))?;
+        unique_names(std::iter::once("cg").chain(points.iter().map(|p| p.name.as_str()))).map_err(
+            |n| {
+                self.err(
+                    "point.name",
+                    format!("duplicate point name \"{n}\" (\"cg\" is reserved)"),
+                )
+            },
+        )?;
         let mut excitations = Vec::new();
         for e in &raw.excitation {
             excitations.push(self.excitation(e, &units)?);
         }
-        unique_names(excitations.iter().map(|e| e.name.as_str()))
-            .map_err(|n| self.err("excitation.name", format!("duplicate excitation name \"{n}\"")))?;
+        unique_names(excitations.iter().map(|e| e.name.as_str())).map_err(|n| {
+            self.err(
+                "excitation.name",
+                format!("duplicate excitation name \"{n}\""),
+            )
+        })?;
         let frequencies = match raw.frequencies {
             None => Vec::new(),
             Some(f) => {
                 let pieces = f.into_vec();
                 let mut specs = Vec::new();
                 for (i, piece) in pieces.iter().enumerate() {
-                    let key = if pieces.len() == 1 { "frequencies".to_string() } else { format!("frequencies[{i}]") };
+                    let key = if pieces.len() == 1 {
+                        "frequencies".to_string()
+                    } else {
+                        format!("frequencies[{i}]")
+                    };
                     specs.push(self.frequencies(&key, piece)?);
                 }
                 specs
@@ -265,7 +300,10 @@ impl Builder<'_> {
             None | Some("trapezoid") => RmsRule::Trapezoid,
             Some("loglog") => RmsRule::Loglog,
             Some(other) => {
-                return Err(self.err("random.rms_rule", format!("expected \"trapezoid\" or \"loglog\", found \"{other}\"")));
+                return Err(self.err(
+                    "random.rms_rule",
+                    format!("expected \"trapezoid\" or \"loglog\", found \"{other}\""),
+                ));
             }
         };
         Ok(Model {
@@ -286,22 +324,41 @@ impl Builder<'_> {
     }
 
     fn name(&self, key: &str, name: &str) -> Result<String> {
-        let ok = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c));
+        let ok = !name.is_empty()
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c));
         if ok {
             Ok(name.to_string())
         } else {
-            Err(self.err(key, format!("expected a name of letters, digits, '-', '_' or '.', found \"{name}\"")))
+            Err(self.err(
+                key,
+                format!("expected a name of letters, digits, '-', '_' or '.', found \"{name}\""),
+            ))
         }
     }
 
     fn units(&self, u: &UnitsFile) -> Result<Units> {
-        let length = Length::parse(&u.length)
-            .ok_or_else(|| self.err("units.length", format!("expected \"mm\", \"m\" or \"in\", found \"{}\"", u.length)))?;
+        let length = Length::parse(&u.length).ok_or_else(|| {
+            self.err(
+                "units.length",
+                format!("expected \"mm\", \"m\" or \"in\", found \"{}\"", u.length),
+            )
+        })?;
         let mass = Mass::parse(&u.mass).ok_or_else(|| {
-            self.err("units.mass", format!("expected \"Mg\", \"kg\" or \"lbf-s2/in\", found \"{}\"", u.mass))
+            self.err(
+                "units.mass",
+                format!(
+                    "expected \"Mg\", \"kg\" or \"lbf-s2/in\", found \"{}\"",
+                    u.mass
+                ),
+            )
         })?;
         if u.time != "s" {
-            return Err(self.err("units.time", format!("expected \"s\", found \"{}\"", u.time)));
+            return Err(self.err(
+                "units.time",
+                format!("expected \"s\", found \"{}\"", u.time),
+            ));
         }
         let gravity = match u.gravity {
             Some(g) => self.positive("units.gravity", g)?,
@@ -328,12 +385,19 @@ impl Builder<'_> {
                 return Err(self.err("body.cg", "cg = \"centroid\" needs a `shape`"));
             }
             (CgFile::Named(n), _) => {
-                return Err(self.err("body.cg", format!("expected [x, y, z] or \"centroid\", found \"{n}\"")));
+                return Err(self.err(
+                    "body.cg",
+                    format!("expected [x, y, z] or \"centroid\", found \"{n}\""),
+                ));
             }
         };
         let inertia = match (&b.inertia, &shape) {
-            (Some(_), Some(_)) => return Err(self.err("body.inertia", "give either `inertia` or `shape`, not both")),
-            (None, None) => return Err(self.err("body.inertia", "missing: give `inertia` or `shape`")),
+            (Some(_), Some(_)) => {
+                return Err(self.err("body.inertia", "give either `inertia` or `shape`, not both"));
+            }
+            (None, None) => {
+                return Err(self.err("body.inertia", "missing: give `inertia` or `shape`"));
+            }
             (Some(i), None) => Inertia {
                 xx: self.finite("body.inertia.xx", i.xx)?,
                 yy: self.finite("body.inertia.yy", i.yy)?,
@@ -354,7 +418,11 @@ impl Builder<'_> {
                 }
             }
         };
-        let key = if shape.is_some() { "body.shape" } else { "body.inertia" };
+        let key = if shape.is_some() {
+            "body.shape"
+        } else {
+            "body.inertia"
+        };
         self.check_inertia(key, &inertia)?;
         Ok(Body {
             mass,
@@ -396,13 +464,21 @@ impl Builder<'_> {
     fn shape(&self, s: &ShapeFile) -> Result<Shape> {
         let kind = ShapeKind::parse(&s.kind).ok_or_else(|| {
             let names: Vec<&str> = ShapeKind::ALL.iter().map(|(n, _, _)| *n).collect();
-            self.err("body.shape.kind", format!("expected one of {}, found \"{}\"", names.join(", "), s.kind))
+            self.err(
+                "body.shape.kind",
+                format!("expected one of {}, found \"{}\"", names.join(", "), s.kind),
+            )
         })?;
         let axis = match s.axis.as_deref() {
             None | Some("z") => 2,
             Some("x") => 0,
             Some("y") => 1,
-            Some(other) => return Err(self.err("body.shape.axis", format!("expected \"x\", \"y\" or \"z\", found \"{other}\""))),
+            Some(other) => {
+                return Err(self.err(
+                    "body.shape.axis",
+                    format!("expected \"x\", \"y\" or \"z\", found \"{other}\""),
+                ));
+            }
         };
         let origin = self.vector("body.shape.origin", s.origin.unwrap_or([0.0; 3]))?;
         let shape = Shape {
@@ -411,24 +487,34 @@ impl Builder<'_> {
             origin,
             axis,
         };
-        shape.check_dimensions().map_err(|m| self.err("body.shape.dimensions", m))?;
+        shape
+            .check_dimensions()
+            .map_err(|m| self.err("body.shape.dimensions", m))?;
         Ok(shape)
     }
 
     fn damping(&self, d: Option<&DampingFile>) -> Result<Damping> {
-        let Some(d) = d else { return Ok(Damping::default()) };
+        let Some(d) = d else {
+            return Ok(Damping::default());
+        };
         let modal_ratio = match &d.modal_ratio {
             None => None,
             Some(z) => {
                 let z = z.clone().into_vec();
                 if z.is_empty() {
-                    return Err(self.err("damping.modal_ratio", "expected a ratio or a non-empty list of ratios"));
+                    return Err(self.err(
+                        "damping.modal_ratio",
+                        "expected a ratio or a non-empty list of ratios",
+                    ));
                 }
                 for (i, v) in z.iter().enumerate() {
                     let key = format!("damping.modal_ratio[{i}]");
                     let v = self.non_negative(&key, *v)?;
                     if v >= 1.0 {
-                        return Err(self.err(key, format!("expected a ratio of critical damping < 1, found {v}")));
+                        return Err(self.err(
+                            key,
+                            format!("expected a ratio of critical damping < 1, found {v}"),
+                        ));
                     }
                 }
                 Some(z)
@@ -467,7 +553,15 @@ impl Builder<'_> {
             }
         };
         let damping = iso.damping.as_ref().map(|d| [d.p, d.q, d.r]);
-        self.isolator_from_parts(&name, &key, iso.position, iso.axial, iso.radial, stiffness, damping)
+        self.isolator_from_parts(
+            &name,
+            &key,
+            iso.position,
+            iso.axial,
+            iso.radial,
+            stiffness,
+            damping,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -531,30 +625,57 @@ impl Builder<'_> {
         let mut reader = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
             .from_path(&path)
-            .map_err(|e| Error::model(self.file, "isolators", format!("cannot read {}: {e}", path.display())))?;
-        let headers = reader.headers().map_err(|e| csv_err(1, e.to_string()))?.clone();
+            .map_err(|e| {
+                Error::model(
+                    self.file,
+                    "isolators",
+                    format!("cannot read {}: {e}", path.display()),
+                )
+            })?;
+        let headers = reader
+            .headers()
+            .map_err(|e| csv_err(1, e.to_string()))?
+            .clone();
         let required = ["name", "x", "y", "z", "px", "py", "pz", "kp", "kq", "kr"];
         let known = [&required[..], &["qx", "qy", "qz", "cp", "cq", "cr"]].concat();
         for h in headers.iter() {
             if !known.contains(&h) {
-                return Err(csv_err(1, format!("unknown column \"{h}\"; expected {}", known.join(","))));
+                return Err(csv_err(
+                    1,
+                    format!("unknown column \"{h}\"; expected {}", known.join(",")),
+                ));
             }
         }
         for r in required {
             if !headers.iter().any(|h| h == r) {
-                return Err(csv_err(1, format!("missing column \"{r}\"; expected {}", known.join(","))));
+                return Err(csv_err(
+                    1,
+                    format!("missing column \"{r}\"; expected {}", known.join(",")),
+                ));
             }
         }
         let mut out = Vec::new();
         for record in reader.records() {
-            let record = record.map_err(|e| csv_err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
+            let record =
+                record.map_err(|e| csv_err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
             let line = record.position().map_or(0, |p| p.line());
             let field = |col: &str| -> Option<&str> {
-                headers.iter().position(|h| h == col).and_then(|i| record.get(i)).filter(|s| !s.is_empty())
+                headers
+                    .iter()
+                    .position(|h| h == col)
+                    .and_then(|i| record.get(i))
+                    .filter(|s| !s.is_empty())
             };
             let number = |col: &str| -> Result<Option<f64>> {
                 field(col)
-                    .map(|s| s.parse::<f64>().map_err(|_| csv_err(line, format!("column {col}: expected a number, found \"{s}\""))))
+                    .map(|s| {
+                        s.parse::<f64>().map_err(|_| {
+                            csv_err(
+                                line,
+                                format!("column {col}: expected a number, found \"{s}\""),
+                            )
+                        })
+                    })
                     .transpose()
             };
             let need = |col: &str| -> Result<f64> {
@@ -565,10 +686,14 @@ impl Builder<'_> {
                 match v {
                     [Some(a), Some(b), Some(c)] => Ok(Some([a, b, c])),
                     [None, None, None] => Ok(None),
-                    _ => Err(csv_err(line, format!("columns {}: give all three or none", cols.join(",")))),
+                    _ => Err(csv_err(
+                        line,
+                        format!("columns {}: give all three or none", cols.join(",")),
+                    )),
                 }
             };
-            let name = field("name").ok_or_else(|| csv_err(line, "column name: missing value".into()))?;
+            let name =
+                field("name").ok_or_else(|| csv_err(line, "column name: missing value".into()))?;
             let name = self.name(&format!("{} line {line}: name", path.display()), name)?;
             let key = |k: &str| format!("isolator.{name}.{k} ({} line {line})", path.display());
             out.push(self.isolator_from_parts(
@@ -592,7 +717,10 @@ impl Builder<'_> {
             None | Some("g2/Hz") => (AsdUnit::GSquaredPerHz, units.gravity * units.gravity),
             Some("accel2/Hz") => (AsdUnit::ModelUnits, 1.0),
             Some(other) => {
-                return Err(self.err(key("asd.unit"), format!("expected \"g2/Hz\" or \"accel2/Hz\", found \"{other}\"")));
+                return Err(self.err(
+                    key("asd.unit"),
+                    format!("expected \"g2/Hz\" or \"accel2/Hz\", found \"{other}\""),
+                ));
             }
         };
         let points = match (&e.asd.points, &e.asd.csv, &e.asd.profile) {
@@ -604,12 +732,23 @@ impl Builder<'_> {
                 .map(|(_, p)| p.to_vec())
                 .ok_or_else(|| {
                     let names: Vec<&str> = PROFILES.iter().map(|(n, _)| *n).collect();
-                    self.err(key("asd.profile"), format!("expected one of {}, found \"{profile}\"", names.join(", ")))
+                    self.err(
+                        key("asd.profile"),
+                        format!("expected one of {}, found \"{profile}\"", names.join(", ")),
+                    )
                 })?,
-            _ => return Err(self.err(key("asd"), "expected exactly one of `points`, `csv` or `profile`")),
+            _ => {
+                return Err(self.err(
+                    key("asd"),
+                    "expected exactly one of `points`, `csv` or `profile`",
+                ));
+            }
         };
         if points.is_empty() {
-            return Err(self.err(key("asd.points"), "expected at least one [frequency, level] pair"));
+            return Err(self.err(
+                key("asd.points"),
+                "expected at least one [frequency, level] pair",
+            ));
         }
         for (i, [f, y]) in points.iter().enumerate() {
             self.positive(&key(&format!("asd.points[{i}] frequency")), *f)?;
@@ -636,7 +775,10 @@ impl Builder<'_> {
                 ));
             }
         };
-        let duration_s = e.duration_s.map(|d| self.positive(&key("duration_s"), d)).transpose()?;
+        let duration_s = e
+            .duration_s
+            .map(|d| self.positive(&key("duration_s"), d))
+            .transpose()?;
         Ok(Excitation {
             name,
             direction,
@@ -692,7 +834,12 @@ impl Builder<'_> {
             "modal" => &["start", "stop", "spread", "points_per_mode"],
             "list" => &["list"],
             other => {
-                return Err(self.err(k("spacing"), format!("expected \"linear\", \"log\", \"modal\" or \"list\", found \"{other}\"")));
+                return Err(self.err(
+                    k("spacing"),
+                    format!(
+                        "expected \"linear\", \"log\", \"modal\" or \"list\", found \"{other}\""
+                    ),
+                ));
             }
         };
         let given = [
@@ -706,17 +853,28 @@ impl Builder<'_> {
         ];
         for (name, present) in given {
             if present && !allowed.contains(&name) {
-                return Err(self.err(k(name), format!("not used by spacing \"{spacing}\" (it takes {})", allowed.join(", "))));
+                return Err(self.err(
+                    k(name),
+                    format!(
+                        "not used by spacing \"{spacing}\" (it takes {})",
+                        allowed.join(", ")
+                    ),
+                ));
             }
         }
         let need = |name: &str, v: Option<f64>| -> Result<f64> {
-            let v = v.ok_or_else(|| self.err(k(name), format!("missing: spacing \"{spacing}\" needs it")))?;
+            let v = v.ok_or_else(|| {
+                self.err(k(name), format!("missing: spacing \"{spacing}\" needs it"))
+            })?;
             self.positive(&k(name), v)
         };
         let range = || -> Result<(f64, f64)> {
             let (start, stop) = (need("start", f.start)?, need("stop", f.stop)?);
             if stop < start {
-                return Err(self.err(k("stop"), format!("expected stop ≥ start ({start}), found {stop}")));
+                return Err(self.err(
+                    k("stop"),
+                    format!("expected stop ≥ start ({start}), found {stop}"),
+                ));
             }
             Ok((start, stop))
         };
@@ -725,27 +883,45 @@ impl Builder<'_> {
                 let (start, stop) = range()?;
                 let step = need("step", f.step)?;
                 if (stop - start) / step > 1e7 {
-                    return Err(self.err(k("step"), format!("{step} gives more than 10 million frequencies")));
+                    return Err(self.err(
+                        k("step"),
+                        format!("{step} gives more than 10 million frequencies"),
+                    ));
                 }
                 FrequencySpec::Linear { start, stop, step }
             }
             "log" => {
                 let (start, stop) = range()?;
-                let points = f.points.ok_or_else(|| self.err(k("points"), "missing: spacing \"log\" needs it"))?;
-                if points < 2 || points > 10_000_000 {
-                    return Err(self.err(k("points"), format!("expected 2 to 10 000 000 points, found {points}")));
+                let points = f
+                    .points
+                    .ok_or_else(|| self.err(k("points"), "missing: spacing \"log\" needs it"))?;
+                if !(2..=10_000_000).contains(&points) {
+                    return Err(self.err(
+                        k("points"),
+                        format!("expected 2 to 10 000 000 points, found {points}"),
+                    ));
                 }
-                FrequencySpec::Log { start, stop, points }
+                FrequencySpec::Log {
+                    start,
+                    stop,
+                    points,
+                }
             }
             "modal" => {
                 let (start, stop) = range()?;
                 let spread = need("spread", Some(f.spread.unwrap_or(0.1)))?;
                 if spread >= 1.0 {
-                    return Err(self.err(k("spread"), format!("expected a fraction < 1, found {spread}")));
+                    return Err(self.err(
+                        k("spread"),
+                        format!("expected a fraction < 1, found {spread}"),
+                    ));
                 }
                 let points_per_mode = f.points_per_mode.unwrap_or(21);
                 if points_per_mode == 0 || points_per_mode > 100_000 {
-                    return Err(self.err(k("points_per_mode"), format!("expected 1 to 100 000, found {points_per_mode}")));
+                    return Err(self.err(
+                        k("points_per_mode"),
+                        format!("expected 1 to 100 000, found {points_per_mode}"),
+                    ));
                 }
                 FrequencySpec::Modal {
                     start,
@@ -768,7 +944,11 @@ impl Builder<'_> {
     }
 
     /// Every analysis frequency must lie inside every ASD table unless that table extrapolates.
-    fn grid_inside_tables(&self, specs: &[FrequencySpec], excitations: &[Excitation]) -> Result<()> {
+    fn grid_inside_tables(
+        &self,
+        specs: &[FrequencySpec],
+        excitations: &[Excitation],
+    ) -> Result<()> {
         let bounds = specs.iter().map(|s| match s {
             FrequencySpec::Linear { start, .. } | FrequencySpec::Log { start, .. } => {
                 let f = s.frequencies(&[]);
@@ -780,11 +960,16 @@ impl Builder<'_> {
                 values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             ),
         });
-        let (lo, hi) = bounds.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| (a.min(c), b.max(d)));
+        let (lo, hi) = bounds.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
+        });
         if !lo.is_finite() {
             return Ok(());
         }
-        for e in excitations.iter().filter(|e| e.asd.extrapolate == Extrapolation::Error) {
+        for e in excitations
+            .iter()
+            .filter(|e| e.asd.extrapolate == Extrapolation::Error)
+        {
             let (f0, f1) = e.asd.range();
             if lo < f0 || hi > f1 {
                 return Err(self.err(

@@ -37,38 +37,63 @@ impl ShapeKind {
     pub const ALL: [(&'static str, ShapeKind, &'static str); 10] = [
         ("point", ShapeKind::Point, "[]"),
         ("cube", ShapeKind::Cube, "[side]"),
-        ("rectangular_prism", ShapeKind::RectangularPrism, "[length_x, length_y, length_z]"),
+        (
+            "rectangular_prism",
+            ShapeKind::RectangularPrism,
+            "[length_x, length_y, length_z]",
+        ),
         (
             "right_rectangular_pyramid",
             ShapeKind::RightRectangularPyramid,
             "[base_a, base_b, height] (base_a along the first axis after `axis`, cyclically)",
         ),
-        ("right_circular_cone", ShapeKind::RightCircularCone, "[radius, height]"),
-        ("right_circular_cylinder", ShapeKind::RightCircularCylinder, "[radius, height]"),
+        (
+            "right_circular_cone",
+            ShapeKind::RightCircularCone,
+            "[radius, height]",
+        ),
+        (
+            "right_circular_cylinder",
+            ShapeKind::RightCircularCylinder,
+            "[radius, height]",
+        ),
         (
             "hollow_right_circular_cylinder",
             ShapeKind::HollowRightCircularCylinder,
             "[outer_radius, inner_radius, height]",
         ),
         ("sphere", ShapeKind::Sphere, "[radius]"),
-        ("hollow_sphere", ShapeKind::HollowSphere, "[outer_radius, inner_radius]"),
+        (
+            "hollow_sphere",
+            ShapeKind::HollowSphere,
+            "[outer_radius, inner_radius]",
+        ),
         ("hemisphere", ShapeKind::Hemisphere, "[radius]"),
     ];
 
     pub fn parse(name: &str) -> Option<Self> {
-        Self::ALL.iter().find(|(n, _, _)| *n == name).map(|(_, k, _)| *k)
+        Self::ALL
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, k, _)| *k)
     }
 
     /// What the `dimensions` array holds, for error messages.
     pub fn dimension_help(self) -> &'static str {
-        Self::ALL.iter().find(|(_, k, _)| *k == self).map(|(_, _, h)| *h).unwrap_or("")
+        Self::ALL
+            .iter()
+            .find(|(_, k, _)| *k == self)
+            .map(|(_, _, h)| *h)
+            .unwrap_or("")
     }
 
     pub fn dimension_count(self) -> usize {
         match self {
             ShapeKind::Point => 0,
             ShapeKind::Cube | ShapeKind::Sphere | ShapeKind::Hemisphere => 1,
-            ShapeKind::RightCircularCone | ShapeKind::RightCircularCylinder | ShapeKind::HollowSphere => 2,
+            ShapeKind::RightCircularCone
+            | ShapeKind::RightCircularCylinder
+            | ShapeKind::HollowSphere => 2,
             ShapeKind::RectangularPrism
             | ShapeKind::RightRectangularPyramid
             | ShapeKind::HollowRightCircularCylinder => 3,
@@ -126,7 +151,10 @@ impl Shape {
             }
             ShapeKind::RightCircularCone => {
                 let (r, h) = (d[0], d[1]);
-                axisymmetric(0.3 * m * r * r, m * (3.0 * r * r / 20.0 + 3.0 * h * h / 80.0))
+                axisymmetric(
+                    0.3 * m * r * r,
+                    m * (3.0 * r * r / 20.0 + 3.0 * h * h / 80.0),
+                )
             }
             ShapeKind::RightCircularCylinder => {
                 let (r, h) = (d[0], d[1]);
@@ -159,11 +187,17 @@ impl Shape {
                 self.dimensions.len()
             ));
         }
-        if let Some(bad) = self.dimensions.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        if let Some(bad) = self
+            .dimensions
+            .iter()
+            .find(|v| !(v.is_finite() && **v > 0.0))
+        {
             return Err(format!("dimensions must be finite and > 0, found {bad}"));
         }
         let hollow_ok = match self.kind {
-            ShapeKind::HollowRightCircularCylinder | ShapeKind::HollowSphere => self.dimensions[1] < self.dimensions[0],
+            ShapeKind::HollowRightCircularCylinder | ShapeKind::HollowSphere => {
+                self.dimensions[1] < self.dimensions[0]
+            }
             _ => true,
         };
         if !hollow_ok {
@@ -186,9 +220,20 @@ mod tests {
         }
     }
 
+    type Inside = Box<dyn Fn(f64, f64, f64) -> bool>;
+
     /// Numerical integration over a voxel grid: an independent route to every closed form.
-    fn voxel_inertia(inside: impl Fn(f64, f64, f64) -> bool, lo: [f64; 3], hi: [f64; 3], n: usize) -> (Vector3<f64>, Vector3<f64>) {
-        let h = [(hi[0] - lo[0]) / n as f64, (hi[1] - lo[1]) / n as f64, (hi[2] - lo[2]) / n as f64];
+    fn voxel_inertia(
+        inside: impl Fn(f64, f64, f64) -> bool,
+        lo: [f64; 3],
+        hi: [f64; 3],
+        n: usize,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let h = [
+            (hi[0] - lo[0]) / n as f64,
+            (hi[1] - lo[1]) / n as f64,
+            (hi[2] - lo[2]) / n as f64,
+        ];
         let (mut count, mut s1, mut s2) = (0.0, Vector3::zeros(), Vector3::zeros());
         for i in 0..n {
             for j in 0..n {
@@ -222,7 +267,7 @@ mod tests {
     #[test]
     fn closed_forms_match_voxel_integration() {
         let n = 120;
-        let cases: Vec<(Shape, Box<dyn Fn(f64, f64, f64) -> bool>, [f64; 3], [f64; 3])> = vec![
+        let cases: Vec<(Shape, Inside, [f64; 3], [f64; 3])> = vec![
             (
                 shape(ShapeKind::RectangularPrism, &[3.0, 2.0, 1.0], 2),
                 Box::new(|_, _, _| true),
@@ -276,12 +321,22 @@ mod tests {
     #[test]
     fn textbook_values() {
         // Solid sphere 2/5 m r², cylinder about its axis m r²/2, cube m a²/6.
-        assert_eq!(shape(ShapeKind::Sphere, &[2.0], 2).principal_moments(5.0), Vector3::repeat(8.0));
-        assert_eq!(shape(ShapeKind::RightCircularCylinder, &[2.0, 1.0], 2).principal_moments(3.0)[2], 6.0);
-        assert_eq!(shape(ShapeKind::Cube, &[3.0], 2).principal_moments(2.0), Vector3::repeat(3.0));
+        assert_eq!(
+            shape(ShapeKind::Sphere, &[2.0], 2).principal_moments(5.0),
+            Vector3::repeat(8.0)
+        );
+        assert_eq!(
+            shape(ShapeKind::RightCircularCylinder, &[2.0, 1.0], 2).principal_moments(3.0)[2],
+            6.0
+        );
+        assert_eq!(
+            shape(ShapeKind::Cube, &[3.0], 2).principal_moments(2.0),
+            Vector3::repeat(3.0)
+        );
         // The paper's box: 1270 × 812.8 × 508 mm, 1.8144 Mg gives Vane's printed moments
         // (Table 3: 138906.2888, 282884.9983, 343754.0462 Mg·mm²).
-        let i = shape(ShapeKind::RectangularPrism, &[1270.0, 812.8, 508.0], 2).principal_moments(1.8144);
+        let i = shape(ShapeKind::RectangularPrism, &[1270.0, 812.8, 508.0], 2)
+            .principal_moments(1.8144);
         assert!((i.x - 138906.2888).abs() < 1e-3 * 138906.0, "{i:?}");
     }
 }

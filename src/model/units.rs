@@ -98,7 +98,9 @@ impl Units {
     /// The force unit the set implies (N for mm–Mg–s and m–kg–s, lbf for in–lbf·s²/in–s).
     pub fn force_symbol(&self) -> String {
         match (self.length, self.mass, self.time.as_str()) {
-            (Length::Millimetre, Mass::Tonne, "s") | (Length::Metre, Mass::Kilogram, "s") => "N".into(),
+            (Length::Millimetre, Mass::Tonne, "s") | (Length::Metre, Mass::Kilogram, "s") => {
+                "N".into()
+            }
             (Length::Inch, Mass::PoundForceSecondSquaredPerInch, "s") => "lbf".into(),
             (l, m, t) => format!("{}*{}/{}^2", m.symbol(), l.symbol(), t),
         }

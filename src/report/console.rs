@@ -11,7 +11,11 @@ pub fn modes_table(model: &Model, modes: &Modes) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}", model.title);
     let _ = writeln!(s, "Natural frequencies");
-    let _ = writeln!(s, "{:>5} {:>14} {:>16} {:>14}", "mode", "frequency [Hz]", "eigenvalue", "omega [rad/s]");
+    let _ = writeln!(
+        s,
+        "{:>5} {:>14} {:>16} {:>14}",
+        "mode", "frequency [Hz]", "eigenvalue", "omega [rad/s]"
+    );
     for m in &modes.modes {
         let repeated = if m.repeated_with.is_empty() {
             String::new()
@@ -24,7 +28,10 @@ pub fn modes_table(model: &Model, modes: &Modes) -> String {
             m.number, m.frequency_hz, m.eigenvalue, m.angular_frequency, repeated
         );
     }
-    let _ = writeln!(s, "\nMass-normalised eigenvectors at the CG (x y z [1/sqrt(mass)], rx ry rz [1/sqrt(inertia)])");
+    let _ = writeln!(
+        s,
+        "\nMass-normalised eigenvectors at the CG (x y z [1/sqrt(mass)], rx ry rz [1/sqrt(inertia)])"
+    );
     let _ = write!(s, "{:>5} {:>14}", "mode", "frequency [Hz]");
     for d in DOF_NAMES {
         let _ = write!(s, " {d:>13}");
@@ -38,7 +45,11 @@ pub fn modes_table(model: &Model, modes: &Modes) -> String {
         let _ = writeln!(s);
     }
     for (title, pick) in [
-        ("Modal effective mass fraction", (|m: &crate::solve::Mode| m.effective_mass_fraction) as fn(&crate::solve::Mode) -> [f64; 6]),
+        (
+            "Modal effective mass fraction",
+            (|m: &crate::solve::Mode| m.effective_mass_fraction)
+                as fn(&crate::solve::Mode) -> [f64; 6],
+        ),
         ("Kinetic energy fraction", |m| m.kinetic_energy_fraction),
     ] {
         let _ = writeln!(s, "\n{title}");
@@ -57,7 +68,11 @@ pub fn modes_table(model: &Model, modes: &Modes) -> String {
     }
     if let Some(d) = &modes.static_deflection_1g {
         let u = &model.units;
-        let _ = writeln!(s, "\nStatic CG deflection under 1 g (translations [{}], rotations [rad])", u.length_symbol());
+        let _ = writeln!(
+            s,
+            "\nStatic CG deflection under 1 g (translations [{}], rotations [rad])",
+            u.length_symbol()
+        );
         for (axis, row) in ["x", "y", "z"].iter().zip(d) {
             let _ = write!(s, "  1 g along {axis}:");
             for c in row {

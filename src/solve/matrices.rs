@@ -13,8 +13,10 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 /// u = B·X with B = [I₃ | skew(P − CG)ᵀ], since θ × a = skew(a)ᵀ θ.
 pub fn rigid_transfer(point: &Vector3<f64>, cg: &Vector3<f64>) -> Matrix3x6<f64> {
     let mut b = Matrix3x6::zeros();
-    b.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-    b.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(&(point - cg)).transpose());
+    b.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    b.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&skew(&(point - cg)).transpose());
     b
 }
 
@@ -24,7 +26,8 @@ pub fn mass_matrix(model: &Model) -> Matrix6<f64> {
     for i in 0..3 {
         m[(i, i)] = model.body.mass;
     }
-    m.fixed_view_mut::<3, 3>(3, 3).copy_from(&model.body.inertia.tensor());
+    m.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&model.body.inertia.tensor());
     m
 }
 
@@ -54,7 +57,10 @@ pub fn isolator_damping_matrix(model: &Model) -> Matrix6<f64> {
     model
         .isolators
         .iter()
-        .filter_map(|i| i.damping.map(|c| at_point(&translational(i, c), &i.position, &model.body.cg)))
+        .filter_map(|i| {
+            i.damping
+                .map(|c| at_point(&translational(i, c), &i.position, &model.body.cg))
+        })
         .sum()
 }
 

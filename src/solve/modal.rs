@@ -57,7 +57,13 @@ impl Modes {
 
     /// The mode shapes as the columns of a 6×6 matrix Φ.
     pub fn shape_matrix(&self) -> Matrix6<f64> {
-        Matrix6::from_columns(&self.modes.iter().map(|m| Vector6::from(m.shape)).collect::<Vec<_>>())
+        Matrix6::from_columns(
+            &self
+                .modes
+                .iter()
+                .map(|m| Vector6::from(m.shape))
+                .collect::<Vec<_>>(),
+        )
     }
 }
 
@@ -76,14 +82,22 @@ pub fn solve_modes(model: &Model) -> Result<Modes> {
     let mut shapes = phi;
     for g in &groups {
         if g.len() > 1 {
-            let basis = axis_aligned_basis(&m, &g.iter().map(|&i| shapes.column(i).into_owned()).collect::<Vec<_>>());
+            let basis = axis_aligned_basis(
+                &m,
+                &g.iter()
+                    .map(|&i| shapes.column(i).into_owned())
+                    .collect::<Vec<_>>(),
+            );
             for (slot, v) in g.iter().zip(basis) {
                 shapes.set_column(*slot, &v);
             }
         }
     }
 
-    let mechanisms = omega2.iter().filter(|&&l| l <= MECHANISM_TOLERANCE * lambda_max).count();
+    let mechanisms = omega2
+        .iter()
+        .filter(|&&l| l <= MECHANISM_TOLERANCE * lambda_max)
+        .count();
     if mechanisms > 0 || lambda_max <= 0.0 {
         warnings.push(format!(
             "the isolators leave {} zero-frequency mode(s): the stiffness matrix is singular (a mechanism)",
@@ -98,7 +112,10 @@ pub fn solve_modes(model: &Model) -> Result<Modes> {
             let mv = m * v;
             let lambda = omega2[i].max(0.0);
             let omega = lambda.sqrt();
-            let group = groups.iter().find(|g| g.contains(&i)).filter(|g| g.len() > 1);
+            let group = groups
+                .iter()
+                .find(|g| g.contains(&i))
+                .filter(|g| g.len() > 1);
             Mode {
                 number: i + 1,
                 frequency_hz: omega / (2.0 * PI),
@@ -109,7 +126,9 @@ pub fn solve_modes(model: &Model) -> Result<Modes> {
                 generalized_stiffness: v.dot(&(k * v)),
                 effective_mass_fraction: std::array::from_fn(|j| mv[j] * mv[j] / m[(j, j)]),
                 kinetic_energy_fraction: std::array::from_fn(|j| v[j] * mv[j]),
-                repeated_with: group.map(|g| g.iter().filter(|&&o| o != i).map(|o| o + 1).collect()).unwrap_or_default(),
+                repeated_with: group
+                    .map(|g| g.iter().filter(|&&o| o != i).map(|o| o + 1).collect())
+                    .unwrap_or_default(),
             }
         })
         .collect();
@@ -140,8 +159,8 @@ pub fn generalized_eigen(m: &Matrix6<f64>, k: &Matrix6<f64>) -> Result<(Vec<f64>
     let l_inv = l
         .try_inverse()
         .ok_or_else(|| Error::Numerics("the mass matrix's Cholesky factor is singular".into()))?;
-    let a = &l_inv * k * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
+    let a = l_inv * k * l_inv.transpose();
+    let a = (a + a.transpose()) * 0.5;
     let eig = SymmetricEigen::new(a);
     let mut order: Vec<usize> = (0..6).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
@@ -175,7 +194,8 @@ fn repeated_groups(omega2: &[f64], lambda_max: f64) -> Vec<Vec<usize>> {
 /// as in the paper's Table 7.
 fn axis_aligned_basis(m: &Matrix6<f64>, vectors: &[Vector6<f64>]) -> Vec<Vector6<f64>> {
     let m_dot = |a: &Vector6<f64>, b: &Vector6<f64>| a.dot(&(m * b));
-    let project = |e: &Vector6<f64>| -> Vector6<f64> { vectors.iter().map(|v| v * m_dot(v, e)).sum() };
+    let project =
+        |e: &Vector6<f64>| -> Vector6<f64> { vectors.iter().map(|v| v * m_dot(v, e)).sum() };
     let mut chosen: Vec<(usize, Vector6<f64>)> = Vec::new();
     for _ in 0..vectors.len() {
         let mut best: Option<(usize, f64, Vector6<f64>)> = None;
@@ -186,7 +206,10 @@ fn axis_aligned_basis(m: &Matrix6<f64>, vectors: &[Vector6<f64>]) -> Vec<Vector6
             }
             let score = m_dot(&r, &r) / m[(j, j)];
             // Strictly greater (with margin) keeps the lowest DOF on ties, whatever the round-off.
-            if best.as_ref().is_none_or(|(_, s, _)| score > s * (1.0 + 1e-9)) {
+            if best
+                .as_ref()
+                .is_none_or(|(_, s, _)| score > s * (1.0 + 1e-9))
+            {
                 best = Some((j, score, r));
             }
         }
@@ -201,9 +224,9 @@ fn axis_aligned_basis(m: &Matrix6<f64>, vectors: &[Vector6<f64>]) -> Vec<Vector6
 /// Largest-magnitude component positive (the first of equal ones, within round-off).
 fn orient(v: &mut Vector6<f64>) {
     let max = v.amax();
-    if let Some(i) = v.iter().position(|c| c.abs() >= max * (1.0 - 1e-9)) {
-        if v[i] < 0.0 {
-            v.neg_mut();
-        }
+    if let Some(i) = v.iter().position(|c| c.abs() >= max * (1.0 - 1e-9))
+        && v[i] < 0.0
+    {
+        v.neg_mut();
     }
 }

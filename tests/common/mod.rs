@@ -1,0 +1,51 @@
+//! Helpers shared by the integration tests: fixture paths, temporary model files, running the
+//! binary.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+pub fn fixture(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures")
+        .join(rel)
+}
+
+pub fn vane_text() -> String {
+    std::fs::read_to_string(fixture("vane1958/model.toml")).expect("vane1958 fixture")
+}
+
+/// A fresh directory under the system temp dir, unique per test name.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("isoverify-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Writes `text` as `model.toml` in a fresh temp dir and returns its path.
+pub fn temp_model(name: &str, text: &str) -> PathBuf {
+    let path = temp_dir(name).join("model.toml");
+    std::fs::write(&path, text).expect("write model");
+    path
+}
+
+pub fn isoverify(args: &[&str]) -> Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args(args)
+        .output()
+        .expect("run isoverify")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Relative difference |a − b| / |b|.
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
