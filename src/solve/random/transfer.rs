@@ -1,0 +1,236 @@
+//! Frequency response of every requested output to a unit base acceleration, by the modal sum when
+//! the damping is proportional and by the complex 6×6 solve when isolator dampers make it not.
+
+use super::{Output, Quantity};
+use crate::model::Model;
+use crate::solve::Modes;
+use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_matrix};
+use nalgebra::{Complex, Matrix6, Vector6};
+
+/// How |H|² of an output follows from the relative response r·Y at ω.
+#[derive(Debug, Clone, Copy)]
+enum Gain {
+    /// Absolute motion: acceleration t − ω² r·Y with t = r·T, divided by ω^power for velocity (2)
+    /// and displacement (4).
+    Absolute { base: f64, power: i32 },
+    /// The relative displacement itself (isolator stroke).
+    Deflection,
+    /// Spring (with structural damping) and damper force: (k(1 + iG) + iωc)·δ.
+    Force { k: f64, c: f64 },
+}
+
+/// One output prepared for one excitation.
+#[derive(Debug, Clone, Copy)]
+struct Prepared {
+    /// r, so that the output's relative displacement is r·Y.
+    row: [f64; 6],
+    /// p_r = −(r·φ_r) Γ_r, so that r·Y = Σ p_r h_r (modal path).
+    participation: [f64; 6],
+    gain: Gain,
+}
+
+enum Path {
+    /// Proportional damping: h_r = 1 / (ω_r² − ω² + i(ω·viscous_r + hysteretic_r)).
+    Modal {
+        omega2: [f64; 6],
+        viscous: [f64; 6],
+        hysteretic: [f64; 6],
+    },
+    /// (K(1 + iG) − ω²M + iωC) Y = −M T solved at each frequency.
+    Direct(Box<Matrices>),
+}
+
+struct Matrices {
+    m: Matrix6<f64>,
+    k: Matrix6<f64>,
+    c: Matrix6<f64>,
+    /// −M T.
+    load: Vector6<f64>,
+}
+
+/// The outputs' transfer functions for one excitation direction.
+pub struct Transfer {
+    path: Path,
+    outputs: Vec<Prepared>,
+    /// Structural damping G of the springs.
+    structural: f64,
+    /// Equivalent viscous damping ratio of each mode, φ_rᵀ C φ_r / (2ω_r) + G/2.
+    pub modal_damping: [f64; 6],
+}
+
+impl Transfer {
+    pub fn new(
+        model: &Model,
+        modes: &Modes,
+        direction: &nalgebra::Vector3<f64>,
+        outputs: &[Output],
+    ) -> Transfer {
+        let m = mass_matrix(model);
+        let k = stiffness_matrix(model);
+        let damping = &model.damping;
+        let (alpha, beta) = damping.rayleigh.unwrap_or((0.0, 0.0));
+        let g = damping.structural.unwrap_or(0.0);
+        let t = Vector6::new(direction.x, direction.y, direction.z, 0.0, 0.0, 0.0);
+        let mt = m * t;
+
+        let phi: [Vector6<f64>; 6] = std::array::from_fn(|r| Vector6::from(modes.modes[r].shape));
+        let omega2: [f64; 6] = std::array::from_fn(|r| modes.modes[r].eigenvalue);
+        let gamma: [f64; 6] = std::array::from_fn(|r| phi[r].dot(&mt));
+        let proportional = proportional_damping(model, &omega2);
+        let modal_damping = modal_damping(model, modes);
+
+        let outputs = outputs
+            .iter()
+            .map(|o| {
+                let row = Vector6::from(o.row);
+                let gain = match o.quantity {
+                    Quantity::Acceleration => Gain::Absolute {
+                        base: row.dot(&t),
+                        power: 0,
+                    },
+                    Quantity::Velocity => Gain::Absolute {
+                        base: row.dot(&t),
+                        power: 2,
+                    },
+                    Quantity::Displacement => Gain::Absolute {
+                        base: row.dot(&t),
+                        power: 4,
+                    },
+                    Quantity::Deflection => Gain::Deflection,
+                    Quantity::Force => Gain::Force {
+                        k: o.spring[0],
+                        c: o.spring[1],
+                    },
+                };
+                Prepared {
+                    row: o.row,
+                    participation: std::array::from_fn(|r| -row.dot(&phi[r]) * gamma[r]),
+                    gain,
+                }
+            })
+            .collect();
+
+        let has_dampers = model.isolators.iter().any(|i| i.damping.is_some());
+        let path = if has_dampers {
+            // Modal ratios enter C as M Φ diag(2ζ_rω_r) Φᵀ M, so the direct path sees them too.
+            let mut c = isolator_damping_matrix(model) + m * alpha + k * beta;
+            for r in 0..6 {
+                let m_phi = m * phi[r];
+                c += m_phi
+                    * m_phi.transpose()
+                    * (2.0 * damping.modal_ratio_of(r) * omega2[r].sqrt());
+            }
+            Path::Direct(Box::new(Matrices { m, k, c, load: -mt }))
+        } else {
+            Path::Modal {
+                omega2,
+                viscous: proportional,
+                hysteretic: omega2.map(|w2| w2 * g),
+            }
+        };
+        Transfer {
+            path,
+            outputs,
+            structural: g,
+            modal_damping,
+        }
+    }
+
+    pub fn output_count(&self) -> usize {
+        self.outputs.len()
+    }
+
+    /// |H_o(f)|² of every output into `gains`.
+    pub fn gains(&self, frequency_hz: f64, gains: &mut [f64]) {
+        let omega = 2.0 * std::f64::consts::PI * frequency_hz;
+        let g = self.structural;
+        match &self.path {
+            Path::Modal {
+                omega2,
+                viscous,
+                hysteretic,
+            } => {
+                let w2 = omega * omega;
+                let mut h_re = [0.0; 6];
+                let mut h_im = [0.0; 6];
+                for r in 0..6 {
+                    let a = omega2[r] - w2;
+                    let b = omega * viscous[r] + hysteretic[r];
+                    let d = 1.0 / (a * a + b * b);
+                    h_re[r] = a * d;
+                    h_im[r] = -b * d;
+                }
+                for (o, gain) in self.outputs.iter().zip(gains.iter_mut()) {
+                    let p = &o.participation;
+                    let (mut y_re, mut y_im) = (0.0, 0.0);
+                    for r in 0..6 {
+                        y_re += p[r] * h_re[r];
+                        y_im += p[r] * h_im[r];
+                    }
+                    *gain = o.gain.squared(omega, Complex::new(y_re, y_im), g);
+                }
+            }
+            Path::Direct(matrices) => {
+                let Matrices { m, k, c, load } = matrices.as_ref();
+                let d = Matrix6::from_fn(|i, j| {
+                    Complex::new(
+                        k[(i, j)] - omega * omega * m[(i, j)],
+                        omega * c[(i, j)] + g * k[(i, j)],
+                    )
+                });
+                let rhs = load.map(|v| Complex::new(v, 0.0));
+                // A damped system's dynamic stiffness is regular at every ω > 0; the checks before
+                // the solve refuse an undamped mode.
+                let y = d.lu().solve(&rhs).unwrap_or_else(Vector6::zeros);
+                for (o, gain) in self.outputs.iter().zip(gains.iter_mut()) {
+                    let ry: Complex<f64> = (0..6).map(|j| y[j] * o.row[j]).sum();
+                    *gain = o.gain.squared(omega, ry, g);
+                }
+            }
+        }
+    }
+}
+
+/// φ_rᵀ C φ_r of the proportional damping: 2ζ_rω_r + α + βω_r² (modal ratio and Rayleigh are
+/// diagonal in the modes).
+fn proportional_damping(model: &Model, omega2: &[f64; 6]) -> [f64; 6] {
+    let damping = &model.damping;
+    let (alpha, beta) = damping.rayleigh.unwrap_or((0.0, 0.0));
+    std::array::from_fn(|r| {
+        2.0 * damping.modal_ratio_of(r) * omega2[r].sqrt() + alpha + beta * omega2[r]
+    })
+}
+
+/// Equivalent viscous damping ratio of each mode, φ_rᵀ C φ_r / (2ω_r) + G/2, with C the
+/// proportional damping plus the isolator dampers (0 for a zero-frequency mode).
+pub fn modal_damping(model: &Model, modes: &Modes) -> [f64; 6] {
+    let omega2: [f64; 6] = std::array::from_fn(|r| modes.modes[r].eigenvalue);
+    let proportional = proportional_damping(model, &omega2);
+    let c_isolators = isolator_damping_matrix(model);
+    let g = model.damping.structural.unwrap_or(0.0);
+    std::array::from_fn(|r| {
+        let omega = omega2[r].sqrt();
+        let phi = Vector6::from(modes.modes[r].shape);
+        let viscous = proportional[r] + phi.dot(&(c_isolators * phi));
+        if omega > 0.0 {
+            viscous / (2.0 * omega) + g / 2.0
+        } else {
+            0.0
+        }
+    })
+}
+
+impl Gain {
+    /// |H|² from the relative response r·Y at ω; `g` is the structural damping the springs carry.
+    fn squared(self, omega: f64, ry: Complex<f64>, g: f64) -> f64 {
+        match self {
+            Gain::Absolute { base, power } => {
+                let w2 = omega * omega;
+                let acc = Complex::new(base - w2 * ry.re, -w2 * ry.im);
+                acc.norm_sqr() / omega.powi(power)
+            }
+            Gain::Deflection => ry.norm_sqr(),
+            Gain::Force { k, c } => ry.norm_sqr() * (k * k + (k * g + omega * c).powi(2)),
+        }
+    }
+}

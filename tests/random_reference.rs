@@ -1,0 +1,89 @@
+//! The paper's random-response case solved natively, against the figures the paper and NASTRAN-95
+//! print (SPEC §5). Reference values are as published, never tuned.
+
+mod common;
+use common::*;
+use isoverify::model::{Model, RmsRule};
+use isoverify::solve::{Quantity, Response, solve_modes, solve_random, solve_random_on};
+use std::path::Path;
+
+fn cg_z(responses: &[Response], quantity: Quantity) -> &Response {
+    responses
+        .iter()
+        .find(|r| r.point == "cg" && r.component == "T3" && r.quantity == quantity)
+        .expect("CG T3 response")
+}
+
+fn assert_cg_z(responses: &[Response], expected: [f64; 3], tolerance: f64) {
+    for (quantity, want) in [
+        Quantity::Displacement,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+    ]
+    .into_iter()
+    .zip(expected)
+    {
+        let got = cg_z(responses, quantity).rms;
+        assert!(
+            rel(got, want) <= tolerance,
+            "{quantity:?}: {got} vs {want} (rel {:.2e})",
+            rel(got, want)
+        );
+    }
+}
+
+/// Paper Table 8: 0.01 g²/Hz along z, grid 10, 11, …, 2000 Hz, trapezoid rule, ζ = 0.05.
+/// 1.77427 mm, 159.586 mm/s and 14778.50 mm/s² are the absolute response on this grid (SPEC §5);
+/// they match the paper's printed 159.592 mm/s and 14779.08 mm/s² within 4e-5, and its 1.774 mm
+/// to the three decimals it prints (1.77427 rounds to it; the relative gap is 1.5e-4).
+#[test]
+fn paper_table_8() {
+    let model = Model::load(&fixture("vane1958/model.toml")).unwrap();
+    let modes = solve_modes(&model).unwrap();
+    let solution = solve_random(&model, &modes).unwrap();
+    assert_eq!(solution.frequencies_hz.len(), 1991);
+    assert_cg_z(&solution.responses, [1.77427, 159.586, 14778.50], 1e-5);
+    let [d, v, a] = [
+        Quantity::Displacement,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+    ]
+    .map(|q| cg_z(&solution.responses, q).rms);
+    assert_eq!(format!("{d:.3}"), "1.774");
+    for (got, paper) in [(v, 159.592), (a, 14779.08)] {
+        assert!(rel(got, paper) < 4e-5, "{got} vs the paper's {paper}");
+    }
+    assert_eq!(
+        cg_z(&solution.responses, Quantity::Displacement).units,
+        "mm"
+    );
+    assert_eq!(cg_z(&solution.responses, Quantity::Velocity).units, "mm/s");
+    assert_eq!(
+        cg_z(&solution.responses, Quantity::Acceleration).units,
+        "mm/s^2"
+    );
+}
+
+/// NASTRAN-95 (SOL 11, TABDMP1 g = 0.1, i.e. ζ = 0.05) on 1, 2, …, 2000 Hz printed 19.19461 mm,
+/// 231.5962 mm/s and 15229.70 mm/s² at the CG along z (SPEC §5).
+#[test]
+fn nastran_95_on_1_to_2000_hz() {
+    let text = vane_text().replace("start = 10.0", "start = 1.0");
+    let model = Model::from_toml(&text, Path::new("vane-1hz.toml"), String::new()).unwrap();
+    let modes = solve_modes(&model).unwrap();
+    let solution = solve_random(&model, &modes).unwrap();
+    assert_eq!(solution.frequencies_hz.len(), 2000);
+    assert_cg_z(&solution.responses, [19.19461, 231.5962, 15229.70], 5e-5);
+
+    // The same through the entry point an FE comparison uses, on the FE's own grid.
+    let grid: Vec<f64> = (1..=2000).map(f64::from).collect();
+    let responses = solve_random_on(
+        &model,
+        &modes,
+        &model.excitations[0],
+        &grid,
+        RmsRule::Trapezoid,
+    )
+    .unwrap();
+    assert_eq!(responses, solution.responses);
+}
