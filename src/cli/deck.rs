@@ -1,7 +1,12 @@
-//! `isoverify deck` (not built yet: issue 4).
+//! `isoverify deck MODEL --dialect D --analysis A -o DIR`: writes the Nastran deck(s) and prints
+//! the path of every file written, one per line.
 
 use super::Outcome;
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::model::Model;
+use crate::nastran::deck::field::FieldWidth;
+use crate::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, save, write_decks};
+use crate::solve::solve_modes;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -25,6 +30,29 @@ pub struct Args {
     pub base_drive: Option<String>,
 }
 
-pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported("`isoverify deck` is not built yet".into()))
+pub fn run(args: &Args) -> Result<Outcome> {
+    let dialect = Dialect::parse(&args.dialect)?;
+    let options = DeckOptions {
+        analysis: Analysis::parse(&args.analysis)?,
+        width: if args.small_field {
+            FieldWidth::Small
+        } else {
+            FieldWidth::Large
+        },
+        base_drive: args
+            .base_drive
+            .as_deref()
+            .map(BaseDrive::parse)
+            .transpose()?,
+    };
+    let model = Model::load(&args.model)?;
+    let modes = solve_modes(&model)?;
+    // Every deck is built before any is written, so a refusal leaves the directory untouched.
+    let decks = write_decks(&model, &modes, dialect, options)?;
+    let written = save(&args.output, &decks)?;
+    let stdout: String = written
+        .iter()
+        .map(|p| format!("{}\n", p.display()))
+        .collect();
+    Ok(Outcome::ok(stdout, modes.warnings.clone()))
 }

@@ -1,1 +1,4 @@
 //! Everything Nastran: writing decks per dialect, reading f06 and punch output, running a solver.
+
+pub mod deck;
+pub mod run;

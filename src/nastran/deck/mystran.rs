@@ -1,0 +1,49 @@
+//! MYSTRAN 18: normal modes only (no frequency response), EIGR with Givens (its EIGRL refuses a
+//! 6-DOF problem), CBUSH/PBUSH K (it does not read PBUSH B), RBE2, CONM2.
+
+use super::field::CardWriter;
+use super::{
+    Analysis, Deck, DeckFile, DeckWriter, assemble, base_grids, body_and_isolators, bushes,
+    eigr_givens, spc1,
+};
+use crate::error::{Error, Result};
+
+pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/mystran_modes.bdf");
+
+pub struct Mystran;
+
+impl DeckWriter for Mystran {
+    fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>> {
+        let m = deck.model;
+        if deck.options.analysis == Analysis::Random {
+            return Err(Error::Unsupported(
+                "MYSTRAN has no frequency response, so no random analysis; use --dialect msc or nastran95".into(),
+            ));
+        }
+        if deck.options.base_drive.is_some() {
+            return Err(Error::Unsupported(
+                "--base-drive applies to random decks only".into(),
+            ));
+        }
+        if let Some(iso) = m.isolators.iter().find(|i| i.damping.is_some()) {
+            return Err(Error::Unsupported(format!(
+                "isolator \"{}\" has viscous dampers, and MYSTRAN does not read PBUSH B; \
+                 a MYSTRAN deck without them would be a different model (use --dialect msc or nastran95)",
+                iso.name
+            )));
+        }
+        let mut w = CardWriter::new(deck.options.width);
+        body_and_isolators(&mut w, m, false, "RBE2")?;
+        bushes(&mut w, m, false, None)?;
+        spc1(&mut w, 123456, &base_grids(m))?;
+        eigr_givens(&mut w, deck, 6)?;
+        Ok(vec![assemble(
+            deck,
+            MODES_TEMPLATE,
+            None,
+            &[],
+            w.finish(),
+            "bdf",
+        )?])
+    }
+}

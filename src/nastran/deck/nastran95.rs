@@ -1,0 +1,196 @@
+//! NASTRAN-95 (COSMIC): SOL 3 normal modes and SOL 11 modal frequency response with RANDOM.
+//! It has no CBUSH, so each isolator is three CELAS2 (and CDAMP2) between body and base grids
+//! that both carry the isolator's CORD2R as CD; RBE2 is spelled CRBE2; the base is driven by a
+//! large mass; TABDMP1 holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is
+//! densified.
+
+use super::field::{Card, CardWriter, Field};
+use super::{
+    Analysis, BaseDrive, Deck, DeckFile, DeckWriter, asd_breakpoints, assemble, base_grid,
+    base_grids, body_and_isolators, body_grid, damping_table, eigr_givens, frequencies,
+    large_mass_drive, randps, scalar_element, spc1, tabrnd1, unit_load_table, upper_frequency,
+};
+use crate::error::{Error, Result};
+
+pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_modes.inp");
+pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_random.inp");
+
+/// Largest relative deviation the densified linear TABRND1 may have from the log-log profile.
+const DENSIFY_TOLERANCE: f64 = 1e-6;
+
+pub struct Nastran95;
+
+impl DeckWriter for Nastran95 {
+    fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>> {
+        let m = deck.model;
+        match (deck.options.analysis, deck.options.base_drive) {
+            (Analysis::Modes, Some(_)) => {
+                return Err(Error::Unsupported(
+                    "--base-drive applies to random decks only".into(),
+                ));
+            }
+            (Analysis::Random, Some(BaseDrive::Spcd)) => {
+                return Err(Error::Unsupported(
+                    "NASTRAN-95 decks drive the base with a large mass; --base-drive spcd is for MSC/NX".into(),
+                ));
+            }
+            _ => {}
+        }
+        match deck.options.analysis {
+            Analysis::Modes => {
+                let mut w = CardWriter::new(deck.options.width);
+                structure(&mut w, deck, false)?;
+                spc1(&mut w, 123456, &base_grids(m))?;
+                eigr_givens(&mut w, deck, 6)?;
+                Ok(vec![assemble(
+                    deck,
+                    MODES_TEMPLATE,
+                    None,
+                    &[],
+                    w.finish(),
+                    "inp",
+                )?])
+            }
+            Analysis::Random => {
+                if m.damping.structural.is_some() {
+                    return Err(Error::Unsupported(
+                        "the model has structural damping; isoverify writes no NASTRAN-95 equivalent \
+                         (use --dialect msc, whose PBUSH GE carries it)"
+                            .into(),
+                    ));
+                }
+                if m.excitations.is_empty() {
+                    return Err(Error::Unsupported(
+                        "a random deck needs at least one [[excitation]]".into(),
+                    ));
+                }
+                let mut out = Vec::new();
+                for e in &m.excitations {
+                    let mut w = CardWriter::new(deck.options.width);
+                    structure(&mut w, deck, true)?;
+                    large_mass_drive(&mut w, deck, e, "CRBE2", None)?;
+                    // Six modes of the body and the large mass's near-zero rigid-body mode.
+                    eigr_givens(&mut w, deck, 7)?;
+                    w.card(&Card::new("PARAM", vec!["LMODES".into(), Field::Int(7)]))?;
+                    let grid = frequencies(&mut w, deck)?;
+                    damping_table(&mut w, deck, None, 2.0)?;
+                    unit_load_table(
+                        &mut w,
+                        upper_frequency(deck.modes).max(grid[grid.len() - 1]) * 10.0,
+                        false,
+                    )?;
+                    randps(&mut w)?;
+                    let (table, bound) = densify(&asd_breakpoints(e, &grid)?);
+                    w.comment(
+                        "base ASD in (length/s^2)^2/Hz: g^2/Hz times g^2 in the TABRND1 values, RANDPS factor 1;",
+                    );
+                    w.comment(&format!(
+                        "  densified to {} points for linear interpolation; largest relative deviation {bound:.1e}",
+                        table.len()
+                    ));
+                    tabrnd1(&mut w, None, &table)?;
+                    out.push(assemble(
+                        deck,
+                        RANDOM_TEMPLATE,
+                        Some(e),
+                        &["XYPRINT,XYPUNCH"],
+                        w.finish(),
+                        "inp",
+                    )?);
+                }
+                Ok(out)
+            }
+        }
+    }
+}
+
+/// Body, isolator grids in their CORD2R, and a CELAS2 (CDAMP2 with `dampers`) per axis.
+fn structure(w: &mut CardWriter, deck: &Deck, dampers: bool) -> Result<()> {
+    let m = deck.model;
+    body_and_isolators(w, m, true, "CRBE2")?;
+    w.comment(
+        "isolators: CELAS2 1000+10i+a (CDAMP2 2000+10i+a) body -> base along CORD2R i axis a",
+    );
+    for (i, iso) in m.isolators.iter().enumerate() {
+        for a in 0..3 {
+            let c = a as i64 + 1;
+            let ends = [
+                Field::Int(body_grid(i)),
+                Field::Int(c),
+                Field::Int(base_grid(i)),
+                Field::Int(c),
+            ];
+            let mut f = vec![
+                Field::Int(scalar_element(1000, i, a)),
+                Field::Real(iso.stiffness[a]),
+            ];
+            f.extend(ends.clone());
+            w.card(&Card::new("CELAS2", f))?;
+            if let (true, Some(c)) = (dampers, iso.damping) {
+                let mut f = vec![Field::Int(scalar_element(2000, i, a)), Field::Real(c[a])];
+                f.extend(ends);
+                w.card(&Card::new("CDAMP2", f))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Log-log breakpoints → points for linear interpolation, each segment split evenly in log f so
+/// that the chord of the power law y ∝ f^s stays within [`DENSIFY_TOLERANCE`] (the chord error is
+/// about |s(s−1)|·h²/8 over a log-width h). Returns the points and the largest relative
+/// deviation found by sampling 64 points inside every interval.
+fn densify(points: &[(f64, f64)]) -> (Vec<(f64, f64)>, f64) {
+    let mut out = vec![points[0]];
+    let mut bound: f64 = 0.0;
+    for pair in points.windows(2) {
+        let ((f0, y0), (f1, y1)) = (pair[0], pair[1]);
+        let h = (f1 / f0).ln();
+        let s = (y1 / y0).ln() / h;
+        let n = (h * ((s * (s - 1.0)).abs() / (8.0 * DENSIFY_TOLERANCE)).sqrt())
+            .ceil()
+            .max(1.0) as usize;
+        let at = |k: usize| -> (f64, f64) {
+            if k == n {
+                return (f1, y1);
+            }
+            let f = f0 * (h * k as f64 / n as f64).exp();
+            (f, y0 * (f / f0).powf(s))
+        };
+        for k in 1..=n {
+            let ((a, ya), (b, yb)) = (at(k - 1), at(k));
+            for t in 1..64 {
+                let f = a + (b - a) * t as f64 / 64.0;
+                let exact = y0 * (f / f0).powf(s);
+                let linear = ya + (yb - ya) * (f - a) / (b - a);
+                bound = bound.max((linear / exact - 1.0).abs());
+            }
+            out.push((b, yb));
+        }
+    }
+    (out, bound)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn densified_profile_stays_within_tolerance() {
+        let mil: Vec<(f64, f64)> = crate::model::MIL_STD_810G_JET
+            .iter()
+            .map(|p| (p[0], p[1]))
+            .collect();
+        let (table, bound) = densify(&mil);
+        assert!(bound < 1.2 * DENSIFY_TOLERANCE, "{bound}");
+        assert!(table.len() < 2000);
+        // Breakpoints survive exactly.
+        for p in &mil {
+            assert!(table.contains(p));
+        }
+        // A flat profile needs no extra points.
+        let (flat, bound) = densify(&[(1.0, 0.01), (2000.0, 0.01)]);
+        assert_eq!(flat.len(), 2);
+        assert!(bound < 1e-15);
+    }
+}

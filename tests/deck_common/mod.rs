@@ -1,0 +1,94 @@
+//! Helpers for the deck integration tests: which solvers are installed, writing a fixture's decks
+//! into a scratch directory, and reading the few numbers the tests need from solver output.
+#![allow(dead_code)]
+
+use isoverify::model::Model;
+use isoverify::nastran::deck::field::FieldWidth;
+use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, save, write_decks};
+use isoverify::solve::solve_modes;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+pub const TIMEOUT: Duration = Duration::from_secs(300);
+
+/// The executable named by environment variable `var`, or None after a loud note on stderr.
+pub fn solver(var: &str, test: &str) -> Option<PathBuf> {
+    match std::env::var_os(var) {
+        Some(p) if !p.is_empty() => Some(PathBuf::from(p)),
+        _ => {
+            eprintln!("SKIPPED: {test}: {var} is not set (.ci/run sets it)");
+            None
+        }
+    }
+}
+
+pub fn fixture(case: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures")
+        .join(case)
+        .join("model.toml");
+    Model::load(&path).unwrap_or_else(|e| panic!("{case}: {e}"))
+}
+
+/// A fresh scratch directory for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("deck-tests")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Writes the decks of `model` into `dir`; returns their paths.
+pub fn write(
+    model: &Model,
+    dialect: Dialect,
+    analysis: Analysis,
+    drive: Option<BaseDrive>,
+    dir: &Path,
+) -> Vec<PathBuf> {
+    let modes = solve_modes(model).unwrap();
+    let options = DeckOptions {
+        analysis,
+        width: FieldWidth::Large,
+        base_drive: drive,
+    };
+    let decks = write_decks(model, &modes, dialect, options).unwrap();
+    save(dir, &decks).unwrap()
+}
+
+/// Cyclic frequencies of the real eigenvalue table (MYSTRAN and NASTRAN-95 print the same seven
+/// columns: mode, extraction order, eigenvalue, radians, cycles, generalized mass, stiffness).
+pub fn eigen_frequencies(text: &str) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut in_table = false;
+    for line in text.lines() {
+        if line.contains("EIGENVALUE") && line.contains("EXTRACTION") {
+            in_table = true;
+            continue;
+        }
+        if !in_table {
+            continue;
+        }
+        let tokens: Vec<&str> = line.split_whitespace().collect();
+        let row = tokens.len() == 7
+            && tokens[0].parse::<usize>().is_ok()
+            && tokens[1].parse::<usize>().is_ok()
+            && tokens[2..].iter().all(|t| t.parse::<f64>().is_ok());
+        if row {
+            out.push(tokens[4].parse().unwrap());
+        } else if !out.is_empty() && !line.trim().is_empty() {
+            break;
+        }
+    }
+    out
+}
+
+pub fn max_relative_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| ((x - y) / y).abs())
+        .fold(0.0, f64::max)
+}
