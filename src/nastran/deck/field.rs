@@ -113,11 +113,15 @@ impl CardWriter {
             FieldWidth::Small => (8, card.name.to_string(), '+'),
             FieldWidth::Large => (4, format!("{}*", card.name), '*'),
         };
-        let lines: Vec<&[String]> = if fields.is_empty() {
+        let mut lines: Vec<&[String]> = if fields.is_empty() {
             vec![&[]]
         } else {
             fields.chunks(slots).collect()
         };
+        // A large-field logical line is always two physical lines; NASTRAN-95 refuses a lone half.
+        if self.width == FieldWidth::Large && lines.len() % 2 == 1 {
+            lines.push(&[]);
+        }
         let mut incoming = first;
         for (i, line) in lines.iter().enumerate() {
             let outgoing = (i + 1 < lines.len()).then(|| self.mark(lead));
@@ -408,12 +412,14 @@ mod tests {
         w.card(&Card::new("TEST", fields)).unwrap();
         let text = w.finish();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines.len(), 3);
+        assert_eq!(lines.len(), 4);
         assert!(lines[0].starts_with("TEST*   "));
         assert_eq!(&lines[0][72..], "*1");
         assert!(lines[1].starts_with("*1      "));
         assert_eq!(&lines[1][72..], "*2");
         assert!(lines[2].starts_with("*2      "));
         assert_eq!(&lines[2][8..24], format!("{:>16}", 9));
+        assert_eq!(&lines[2][72..], "*3");
+        assert_eq!(lines[3], "*3");
     }
 }

@@ -566,32 +566,26 @@ fn upper_frequency(modes: &Modes) -> f64 {
     10f64.powf((top * 10.0).max(1.0).log10().ceil())
 }
 
-/// ζ of each native mode, from the model's modal ratios or its Rayleigh coefficients (which are
-/// proportional damping, so exactly a ζ per mode). Structural damping and dampers are separate.
-fn modal_zeta(deck: &Deck) -> Result<Vec<f64>> {
+/// ζ of each native mode: the model's modal ratio plus its Rayleigh part α/(2ω) + βω/2 (the
+/// native solution adds them the same way; Rayleigh damping is proportional, so exactly a ζ per
+/// mode). Structural damping and the isolators' dampers are written separately.
+fn modal_zeta(deck: &Deck) -> Vec<f64> {
     let d = &deck.model.damping;
-    if d.modal_ratio.is_some() && d.rayleigh.is_some() {
-        return Err(Error::Unsupported(
-            "the model gives both modal ratios and Rayleigh damping; a deck writes one modal damping table, so give one".into(),
-        ));
-    }
-    Ok(deck
-        .modes
+    let (alpha, beta) = d.rayleigh.unwrap_or((0.0, 0.0));
+    deck.modes
         .modes
         .iter()
         .enumerate()
-        .map(|(r, m)| match d.rayleigh {
-            Some((alpha, beta)) => {
-                let w = m.angular_frequency;
-                if w > 0.0 {
-                    alpha / (2.0 * w) + beta * w / 2.0
-                } else {
-                    0.0
-                }
-            }
-            None => d.modal_ratio_of(r),
+        .map(|(r, m)| {
+            let w = m.angular_frequency;
+            let rayleigh = if w > 0.0 {
+                alpha / (2.0 * w) + beta * w / 2.0
+            } else {
+                0.0
+            };
+            d.modal_ratio_of(r) + rayleigh
         })
-        .collect())
+        .collect()
 }
 
 /// TABDMP1 of modal damping: one flat value, or ζ at each native frequency. `type_field` is the
@@ -602,7 +596,7 @@ fn damping_table(
     type_field: Option<&str>,
     factor: f64,
 ) -> Result<()> {
-    let zeta = modal_zeta(deck)?;
+    let zeta = modal_zeta(deck);
     let freqs = deck.modes.frequencies_hz();
     let flat = zeta.windows(2).all(|p| p[0] == p[1]);
     let top = upper_frequency(deck.modes) * 10.0;
