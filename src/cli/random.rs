@@ -1,8 +1,19 @@
-//! `isoverify random` (not built yet: issue 3).
+//! `isoverify random MODEL [--json] [--psd-csv DIR]`
+//!
+//! `--psd-csv DIR` writes one file per excitation, `DIR/<excitation>.csv`: a header row
+//! `frequency_hz,<point>/<quantity>/<component> [<units>^2/Hz],…` (the responses in the order of
+//! the JSON), then one row per analysis frequency, numbers in the shortest form that reads back
+//! to the same double. Each file is written under a temporary name in DIR and renamed into place,
+//! so an error never leaves a half-written curve file.
 
-use super::Outcome;
+use super::{ModelSummary, Outcome, summary, to_json};
 use crate::error::{Error, Result};
-use std::path::PathBuf;
+use crate::model::{Model, RmsRule};
+use crate::report::console;
+use crate::solve::{MilesEstimate, RandomSolution, Response, solve_modes, solve_random};
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -11,11 +22,106 @@ pub struct Args {
     /// Print JSON instead of tables
     #[arg(long)]
     pub json: bool,
-    /// Write every PSD curve as CSV into this directory
+    /// Write every PSD curve as CSV into this directory (one file per excitation)
     #[arg(long, value_name = "DIR")]
     pub psd_csv: Option<PathBuf>,
 }
 
-pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported("`isoverify random` is not built yet".into()))
+pub fn run(args: &Args) -> Result<Outcome> {
+    let model = Model::load(&args.model)?;
+    let modes = solve_modes(&model)?;
+    let solution = solve_random(&model, &modes)?;
+    if let Some(dir) = &args.psd_csv {
+        write_psd_csv(dir, &model, &solution)?;
+    }
+    let stdout = if args.json {
+        to_json(&Out {
+            model: summary(&model),
+            rms_rule: solution.rms_rule,
+            grid: Grid::of(&solution.frequencies_hz),
+            modal_damping_ratio: &solution.modal_damping_ratio,
+            responses: &solution.responses,
+            miles: &solution.miles,
+            warnings: &solution.warnings,
+        })
+    } else {
+        console::random_table(&model, &solution)
+    };
+    let warnings = modes
+        .warnings
+        .iter()
+        .chain(&solution.warnings)
+        .cloned()
+        .collect();
+    Ok(Outcome::ok(stdout, warnings))
+}
+
+#[derive(Serialize)]
+struct Out<'a> {
+    model: ModelSummary<'a>,
+    rms_rule: RmsRule,
+    grid: Grid,
+    modal_damping_ratio: &'a [f64],
+    responses: &'a [Response],
+    miles: &'a [MilesEstimate],
+    warnings: &'a [String],
+}
+
+/// The analysis grid in brief; the curves themselves go to `--psd-csv`.
+#[derive(Serialize)]
+struct Grid {
+    points: usize,
+    start_hz: f64,
+    stop_hz: f64,
+}
+
+impl Grid {
+    fn of(frequencies_hz: &[f64]) -> Grid {
+        Grid {
+            points: frequencies_hz.len(),
+            start_hz: frequencies_hz.first().copied().unwrap_or(0.0),
+            stop_hz: frequencies_hz.last().copied().unwrap_or(0.0),
+        }
+    }
+}
+
+fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    for excitation in &model.excitations {
+        let curves: Vec<&Response> = solution
+            .responses
+            .iter()
+            .filter(|r| r.excitation == excitation.name)
+            .collect();
+        let mut text = String::from("frequency_hz");
+        for r in &curves {
+            let _ = write!(
+                text,
+                ",{}/{}/{} [{}^2/Hz]",
+                r.point,
+                r.quantity.name(),
+                r.component,
+                r.units
+            );
+        }
+        text.push('\n');
+        for (k, f) in solution.frequencies_hz.iter().enumerate() {
+            let _ = write!(text, "{f:e}");
+            for r in &curves {
+                let _ = write!(text, ",{:e}", r.psd[k]);
+            }
+            text.push('\n');
+        }
+        let path = dir.join(format!("{}.csv", excitation.name));
+        let temporary = dir.join(format!(".{}.csv.partial", excitation.name));
+        std::fs::write(&temporary, text).map_err(|e| {
+            let _ = std::fs::remove_file(&temporary);
+            Error::io(&temporary, e)
+        })?;
+        std::fs::rename(&temporary, &path).map_err(|e| {
+            let _ = std::fs::remove_file(&temporary);
+            Error::io(&path, e)
+        })?;
+    }
+    Ok(())
 }

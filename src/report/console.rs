@@ -88,3 +88,76 @@ pub fn modes_table(model: &Model, modes: &Modes) -> String {
 fn clean(v: f64) -> f64 {
     if v.abs() < 1e-13 { 0.0 } else { v }
 }
+
+/// The random response per excitation: RMS by the grid rule and converged, 3σ, N0 and the
+/// expected peak for every output, then Miles' estimate as a sanity line.
+pub fn random_table(model: &Model, solution: &crate::solve::RandomSolution) -> String {
+    let mut s = String::new();
+    let grid = &solution.frequencies_hz;
+    let rule = match solution.rms_rule {
+        crate::model::RmsRule::Trapezoid => "the trapezoid rule",
+        crate::model::RmsRule::Loglog => "log-log integration",
+    };
+    let _ = writeln!(s, "{}", model.title);
+    if let (Some(first), Some(last)) = (grid.first(), grid.last()) {
+        let _ = writeln!(
+            s,
+            "Random response: RMS by {rule} over {} analysis frequencies, {first} to {last} Hz; \
+             rms_exact is the PSD integrated to convergence over the same band",
+            grid.len()
+        );
+    }
+    for excitation in &model.excitations {
+        let d = excitation.direction;
+        let _ = writeln!(
+            s,
+            "\nExcitation {}: base acceleration along ({:.6}, {:.6}, {:.6})",
+            excitation.name, d.x, d.y, d.z
+        );
+        let _ = writeln!(
+            s,
+            "{:<16} {:<13} {:<4} {:>13} {:>13} {:>13} {:>11} {:>13}  units",
+            "point", "quantity", "comp", "rms", "rms_exact", "3 sigma", "N0 [Hz]", "peak"
+        );
+        for r in solution
+            .responses
+            .iter()
+            .filter(|r| r.excitation == excitation.name)
+        {
+            let peak = r
+                .expected_peak
+                .map_or("-".to_string(), |p| format!("{p:.6e}"));
+            let _ = writeln!(
+                s,
+                "{:<16} {:<13} {:<4} {:>13.6e} {:>13.6e} {:>13.6e} {:>11.4} {:>13}  {}",
+                r.point,
+                r.quantity.name(),
+                r.component,
+                r.rms,
+                r.rms_exact,
+                r.three_sigma,
+                r.n0_hz,
+                peak,
+                r.units
+            );
+        }
+        for m in solution
+            .miles
+            .iter()
+            .filter(|m| m.excitation == excitation.name)
+        {
+            let _ = writeln!(
+                s,
+                "Miles' estimate: mode {} at {:.4} Hz, Q = {:.3}, S_a = {:.6} g^2/Hz: {:.5} g rms ({:.6e} {})",
+                m.mode,
+                m.frequency_hz,
+                m.q,
+                m.asd_g2_per_hz,
+                m.grms,
+                m.grms * model.units.gravity,
+                model.units.acceleration_symbol()
+            );
+        }
+    }
+    s
+}

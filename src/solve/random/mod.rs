@@ -42,6 +42,19 @@ pub enum Quantity {
     Force,
 }
 
+impl Quantity {
+    /// The name as it serializes: "displacement", "velocity", …
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Displacement => "displacement",
+            Quantity::Velocity => "velocity",
+            Quantity::Acceleration => "acceleration",
+            Quantity::Deflection => "deflection",
+            Quantity::Force => "force",
+        }
+    }
+}
+
 /// One output: a response quantity at a point along one component.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Output {
