@@ -2,3 +2,4 @@
 
 pub mod deck;
 pub mod run;
+pub mod results;

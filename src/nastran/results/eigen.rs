@@ -1,0 +1,88 @@
+//! REAL EIGENVALUES rows and the headings of REAL EIGENVECTOR tables.
+//!
+//! All three solvers print the eigenvalue rows the same way — mode, extraction order,
+//! eigenvalue, radians, cycles, generalized mass, generalized stiffness — under different
+//! headings (MSC `MODE NO.`, MYSTRAN `MODE NUMBER`, NASTRAN-95 `RADIAN FREQUENCY`).
+//! Eigenvector headings:
+//! - MSC/NX/Simcenter: `EIGENVALUE = …` then `CYCLES = …   R E A L   E I G E N V E C T O R   N O .   1`
+//! - NASTRAN-95: `EIGENVALUE = … (CYCLIC FREQUENCY = … HZ)` then `R E A L   E I G E N V E C T O R   N O .   1`
+//! - MYSTRAN: `OUTPUT FOR EIGENVECTOR        1` (no frequency: it comes from the eigenvalue table)
+
+use super::Eigenvalue;
+use super::number::{all_numbers, integer_after, value_after};
+
+pub const EIGENVALUE_HEADING: &str = "R E A L   E I G E N V A L U E S";
+const EIGENVECTOR_HEADING: &str = "R E A L   E I G E N V E C T O R   N O .";
+const MYSTRAN_EIGENVECTOR_HEADING: &str = "OUTPUT FOR EIGENVECTOR";
+
+/// `mode order eigenvalue radians cycles mass stiffness`.
+pub fn eigenvalue_row(body: &str) -> Option<Eigenvalue> {
+    let v = all_numbers(body)?;
+    let [mode, order, eigenvalue, radians, cycles, mass, stiffness] = v[..] else {
+        return None;
+    };
+    let whole =
+        |x: f64| (x >= 1.0 && x.fract() == 0.0 && x <= f64::from(u32::MAX)).then_some(x as u32);
+    Some(Eigenvalue {
+        mode: whole(mode)?,
+        extraction_order: whole(order)?,
+        eigenvalue,
+        radians,
+        frequency_hz: cycles,
+        generalized_mass: mass,
+        generalized_stiffness: stiffness,
+    })
+}
+
+/// What an eigenvector heading line says: the mode and, for MSC, the frequency.
+pub struct EigenvectorHeading {
+    pub mode: u32,
+    pub cycles: Option<f64>,
+    pub mystran: bool,
+}
+
+pub fn eigenvector_heading(body: &str) -> Option<EigenvectorHeading> {
+    if body.contains(EIGENVECTOR_HEADING) {
+        return Some(EigenvectorHeading {
+            mode: integer_after(body, EIGENVECTOR_HEADING)?,
+            cycles: value_after(body, "CYCLES ="),
+            mystran: false,
+        });
+    }
+    if body.contains(MYSTRAN_EIGENVECTOR_HEADING) {
+        return Some(EigenvectorHeading {
+            mode: integer_after(body, MYSTRAN_EIGENVECTOR_HEADING)?,
+            cycles: None,
+            mystran: true,
+        });
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_of_the_three_layouts() {
+        let msc = "        1         1        8.232777E+06        2.869282E+03        4.566603E+02        8.801022E-03        7.245685E+04";
+        let row = eigenvalue_row(msc);
+        assert_eq!(
+            row.as_ref().map(|r| (r.mode, r.frequency_hz)),
+            Some((1, 4.566603E+02))
+        );
+        let n95 = "        1         2        3.237408E+01        5.689823E+00        9.055634E-01        1.030220E+04        3.335242E+05             ";
+        assert_eq!(eigenvalue_row(n95).map(|r| r.extraction_order), Some(2));
+        assert!(eigenvalue_row("   MODE    EXTRACTION      EIGENVALUE").is_none());
+        assert!(eigenvalue_row("   1   2   3").is_none());
+    }
+
+    #[test]
+    fn headings() {
+        let msc = "         CYCLES =  4.566603E+02         R E A L   E I G E N V E C T O R   N O .          1";
+        let h = eigenvector_heading(msc);
+        assert_eq!(h.map(|h| (h.mode, h.cycles)), Some((1, Some(4.566603E+02))));
+        let h = eigenvector_heading("OUTPUT FOR EIGENVECTOR        4");
+        assert_eq!(h.map(|h| (h.mode, h.mystran)), Some((4, true)));
+    }
+}

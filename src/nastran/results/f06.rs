@@ -1,0 +1,495 @@
+//! The f06 reader: one pass over the lines, routing each to the table it belongs to.
+//!
+//! Column 1 of MSC, NX, Simcenter and NASTRAN-95 output is Fortran carriage control: `1` starts
+//! a page (its header names solver and date), `0` a double space, `+` an overprint. A page break
+//! ends the table being read; when the next page repeats the table heading (same mode, same
+//! point), reading continues into the same result. MYSTRAN prints no carriage control and no
+//! pages; its tables end at their footers (`------`, `MAX* :`) or at `>> LINK … END`.
+//! Rows are only read after a table's heading, so numeric lines elsewhere are never taken.
+
+use super::complex::{Form, complex_eigenvalue};
+use super::detect::Banner;
+use super::eigen::{EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading};
+use super::lines::Lines;
+use super::number::{integer_after, value_after};
+use super::table::{Columns, GridRow, grid_row, values_row, vector_heading};
+use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
+use super::{
+    ComplexVector, Eigenvector, FeResults, FileKind, PointValues, RealVectors, Solver, gpwg,
+    messages,
+};
+use std::io::{self, BufRead};
+
+/// The table rows are being read into.
+enum Table {
+    None,
+    Eigenvalues,
+    /// Index into `eigenvectors`.
+    Eigenvector(usize),
+    /// Index into `real_vectors`.
+    RealVectors(usize),
+    Complex(ComplexTable),
+    /// Index into `curves`.
+    XyData(usize),
+    XySummary(Summary),
+    Gpwg(Box<gpwg::Reader>),
+}
+
+/// Context of a complex table: what the heading and the lines above it said.
+struct ComplexTable {
+    quantity: &'static str,
+    form: Form,
+    /// SORT2: the table's point; rows are frequencies.
+    point: Option<u32>,
+    frequency_hz: Option<f64>,
+    mode: Option<u32>,
+    eigenvalue: Option<[f64; 2]>,
+    /// First line of a point, waiting for its second line.
+    first: Option<GridRow>,
+}
+
+struct Reader {
+    results: FeResults,
+    banner: Banner,
+    table: Table,
+    /// Whether the current table has had a row (lines before the first row are headings).
+    rows_started: bool,
+    columns: Columns,
+    scratch: Vec<(usize, f64)>,
+    subcase: Option<u32>,
+    /// `EIGENVALUE =`, `CYCLIC FREQUENCY =` above a real eigenvector heading.
+    eigenvalue_above: Option<f64>,
+    frequency_above: Option<f64>,
+    /// `POINT-ID =`, `FREQUENCY =`, `COMPLEX EIGENVALUE =` above a complex heading.
+    point_above: Option<u32>,
+    complex_eigenvalue_above: Option<[f64; 2]>,
+    /// A message whose text is on the next line (index into `messages`).
+    message_text_below: Option<usize>,
+    end_of_job: bool,
+    mystran_layout: bool,
+    unpaired_complex_rows: u64,
+    gpwg_count: u32,
+}
+
+pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> {
+    let mut reader = Reader {
+        results: FeResults::new(Solver::Msc, FileKind::F06),
+        banner: Banner::default(),
+        table: Table::None,
+        rows_started: false,
+        columns: Columns::default(),
+        scratch: Vec::with_capacity(8),
+        subcase: None,
+        eigenvalue_above: None,
+        frequency_above: None,
+        point_above: None,
+        complex_eigenvalue_above: None,
+        message_text_below: None,
+        end_of_job: false,
+        mystran_layout: false,
+        unpaired_complex_rows: 0,
+        gpwg_count: 0,
+    };
+    let mut line_no = 0u64;
+    while let Some(line) = lines.next_line()? {
+        line_no += 1;
+        reader.line(line_no, line);
+    }
+    Ok(reader.finish())
+}
+
+impl Reader {
+    fn line(&mut self, line_no: u64, line: &str) {
+        // Carriage control is one ASCII byte; anything else (or an empty line) has none.
+        let (cc, body) = match line.as_bytes().first() {
+            Some(&c) if c.is_ascii() => (c, line.get(1..).unwrap_or("")),
+            _ => (b' ', line),
+        };
+        self.banner.observe(line_no, cc, body);
+        if cc == b'1' {
+            self.end_table();
+            self.end_of_job |= is_end_of_job(body);
+            // What a page said above its headings does not carry to the next page.
+            self.eigenvalue_above = None;
+            self.frequency_above = None;
+            self.point_above = None;
+            self.complex_eigenvalue_above = None;
+            return;
+        }
+        if let Some(index) = self.message_text_below.take()
+            && let Some(text) = messages::continuation(body)
+            && messages::message(cc, body).is_none()
+            && let Some(message) = self.results.messages.get_mut(index)
+        {
+            message.text = text;
+            return;
+        }
+        if self.table_row(body) {
+            return;
+        }
+        self.outside_rows(cc, body);
+    }
+
+    /// Offers the line to the current table; true when it was taken.
+    fn table_row(&mut self, body: &str) -> bool {
+        let taken = match &mut self.table {
+            Table::None => return false,
+            Table::Eigenvalues => match eigenvalue_row(body) {
+                Some(row) => {
+                    self.results.eigenvalues.push(row);
+                    true
+                }
+                None => false,
+            },
+            Table::Eigenvector(index) => {
+                let index = *index;
+                match grid_row(body, &self.columns, &mut self.scratch) {
+                    Some(row) => match self.results.eigenvectors.get_mut(index) {
+                        Some(vector) => {
+                            vector.points.push(point(&row));
+                            true
+                        }
+                        None => false,
+                    },
+                    None => false,
+                }
+            }
+            Table::RealVectors(index) => {
+                let index = *index;
+                match grid_row(body, &self.columns, &mut self.scratch) {
+                    Some(row) => match self.results.real_vectors.get_mut(index) {
+                        Some(vectors) => {
+                            vectors.points.push(point(&row));
+                            true
+                        }
+                        None => false,
+                    },
+                    None => false,
+                }
+            }
+            Table::Complex(table) => {
+                if table.first.is_some() {
+                    match values_row(body, &self.columns, &mut self.scratch) {
+                        Some(second) => {
+                            if let Some(first) = table.first.take()
+                                && let Some(vector) =
+                                    complex_vector(table, &first, second, self.subcase)
+                            {
+                                self.results.complex_vectors.push(vector);
+                            }
+                            true
+                        }
+                        None => false,
+                    }
+                } else {
+                    match grid_row(body, &self.columns, &mut self.scratch) {
+                        Some(first) => {
+                            table.first = Some(first);
+                            true
+                        }
+                        None => false,
+                    }
+                }
+            }
+            Table::XyData(index) => {
+                let index = *index;
+                match (data_row(body), self.results.curves.get_mut(index)) {
+                    (Some(pair), Some(curve)) => {
+                        curve.points.push(pair);
+                        true
+                    }
+                    _ => false,
+                }
+            }
+            Table::XySummary(summary) => {
+                // A summary without a curve name line ends where the printed data starts.
+                if data_heading(body).is_some() || body.contains(SUMMARY_HEADING) {
+                    self.end_table();
+                    return false;
+                }
+                if let Some(curve) = summary.line(body) {
+                    self.results.curves.push(curve);
+                    self.end_table();
+                }
+                // Summary lines that are not read (plot limits, titles) belong to it too.
+                return true;
+            }
+            Table::Gpwg(reader) => {
+                reader.line(body);
+                if reader.done() {
+                    self.end_table();
+                }
+                return true;
+            }
+        };
+        if taken {
+            self.rows_started = true;
+            return true;
+        }
+        let text = body.trim();
+        if let Some(columns) = Columns::from_heading(body) {
+            self.columns = columns;
+            return true;
+        }
+        if let Table::Complex(table) = &mut self.table
+            && let Some(form) = Form::from_line(body)
+        {
+            table.form = form;
+            return true;
+        }
+        // A table ends at the first line after its rows that is not a row; before the first
+        // row, lines are headings (MYSTRAN's title, NASTRAN-95's message box) and are passed on.
+        let ends_table = text.starts_with(">>") || (self.rows_started && !text.is_empty());
+        if ends_table {
+            self.end_table();
+        }
+        false
+    }
+
+    /// Headings, messages and the lines above headings.
+    fn outside_rows(&mut self, cc: u8, body: &str) {
+        if is_end_of_job(body) {
+            self.end_of_job = true;
+            return;
+        }
+        if let Some((message, text_below)) = messages::message(cc, body) {
+            self.results.messages.push(message);
+            if text_below {
+                self.message_text_below = Some(self.results.messages.len() - 1);
+            }
+            return;
+        }
+        if body.contains(EIGENVALUE_HEADING) {
+            self.start_table(Table::Eigenvalues);
+            return;
+        }
+        if let Some(heading) = eigenvector_heading(body) {
+            self.mystran_layout |= heading.mystran;
+            let frequency_hz = heading.cycles.or(self.frequency_above.take());
+            let eigenvalue = self.eigenvalue_above.take();
+            let same = self.results.eigenvectors.last().is_some_and(|v| {
+                v.mode == heading.mode && v.subcase == self.subcase && !heading.mystran
+            });
+            if !same {
+                self.results.eigenvectors.push(Eigenvector {
+                    mode: heading.mode,
+                    frequency_hz,
+                    eigenvalue,
+                    subcase: self.subcase,
+                    points: Vec::new(),
+                });
+            }
+            let index = self.results.eigenvectors.len() - 1;
+            self.start_table(Table::Eigenvector(index));
+            return;
+        }
+        if let Some((quantity, complex)) = vector_heading(body) {
+            if complex {
+                let sort2_point = self.point_above.take();
+                let table = ComplexTable {
+                    quantity,
+                    form: Form::RealImaginary,
+                    point: sort2_point,
+                    frequency_hz: if sort2_point.is_some() {
+                        None
+                    } else {
+                        self.frequency_above.take()
+                    },
+                    mode: (quantity == "EIGENVECTOR")
+                        .then(|| integer_after(body, "NO."))
+                        .flatten(),
+                    eigenvalue: self.complex_eigenvalue_above.take(),
+                    first: None,
+                };
+                self.start_table(Table::Complex(table));
+            } else {
+                let same = self
+                    .results
+                    .real_vectors
+                    .last()
+                    .is_some_and(|v| v.quantity == quantity && v.subcase == self.subcase);
+                if !same {
+                    self.results.real_vectors.push(RealVectors {
+                        quantity: quantity.to_string(),
+                        subcase: self.subcase,
+                        points: Vec::new(),
+                    });
+                }
+                let index = self.results.real_vectors.len() - 1;
+                self.start_table(Table::RealVectors(index));
+            }
+            return;
+        }
+        if body.contains("W E I G H T   G E N E R A T O R") {
+            self.gpwg_count += 1;
+            // Only the first (the whole model); later ones are per superelement or repeats.
+            if self.gpwg_count == 1 {
+                self.start_table(Table::Gpwg(Box::default()));
+            }
+            return;
+        }
+        if body.contains(SUMMARY_HEADING) {
+            self.start_table(Table::XySummary(Summary::default()));
+            return;
+        }
+        if let Some((quantity, grid, component)) = data_heading(body) {
+            let same = self.results.curves.last().is_some_and(|c| {
+                c.quantity == quantity && c.grid == grid && c.component == component
+            });
+            if !same {
+                self.results.curves.push(super::Curve {
+                    kind: "XY".into(),
+                    quantity,
+                    grid,
+                    component,
+                    rms: None,
+                    zero_crossings_hz: None,
+                    points: Vec::new(),
+                });
+            }
+            let index = self.results.curves.len() - 1;
+            self.start_table(Table::XyData(index));
+            return;
+        }
+        self.line_above_heading(body);
+    }
+
+    /// Values printed above a table heading, kept for the heading that follows.
+    fn line_above_heading(&mut self, body: &str) {
+        let text = body.trim_start();
+        if let Some(value) = complex_eigenvalue(text) {
+            self.complex_eigenvalue_above = Some(value);
+        } else if text.starts_with("EIGENVALUE =") {
+            self.eigenvalue_above = value_after(text, "EIGENVALUE =");
+            self.frequency_above = value_after(text, "CYCLIC FREQUENCY =");
+        } else if let Some(point) =
+            integer_after(text, "POINT-ID =").filter(|_| text.starts_with("POINT-ID"))
+        {
+            self.point_above = Some(point);
+        } else if text.starts_with("FREQUENCY =") {
+            self.frequency_above = value_after(text, "FREQUENCY =");
+        } else if let Some(subcase) = integer_after(body, "SUBCASE ").filter(|_| cc_title(body)) {
+            self.subcase = Some(subcase);
+        }
+    }
+
+    fn start_table(&mut self, table: Table) {
+        self.end_table();
+        self.table = table;
+        self.rows_started = false;
+        self.columns = Columns::default();
+    }
+
+    fn end_table(&mut self) {
+        match std::mem::replace(&mut self.table, Table::None) {
+            Table::Complex(table) if table.first.is_some() => self.unpaired_complex_rows += 1,
+            Table::Gpwg(reader) if self.results.grid_point_weight.is_none() => {
+                self.results.grid_point_weight = reader.finish();
+            }
+            _ => {}
+        }
+        self.rows_started = false;
+    }
+
+    fn finish(mut self) -> Option<FeResults> {
+        self.end_table();
+        let r = &mut self.results;
+        let found_anything = !r.eigenvalues.is_empty()
+            || !r.eigenvectors.is_empty()
+            || !r.real_vectors.is_empty()
+            || !r.curves.is_empty()
+            || !r.complex_vectors.is_empty()
+            || r.grid_point_weight.is_some()
+            || !r.messages.is_empty();
+        if self.banner.solver.is_none() && !found_anything {
+            return None;
+        }
+        r.solver = match self.banner.solver {
+            Some(solver) => solver,
+            None if self.mystran_layout => Solver::Mystran,
+            None => {
+                r.warnings
+                    .push("no solver banner or page header found: MSC layout assumed".into());
+                Solver::Msc
+            }
+        };
+        r.version = self.banner.version;
+        r.run_date = self.banner.run_date;
+        // MYSTRAN's eigenvector headings carry no frequency: take it from the eigenvalue table.
+        for vector in &mut r.eigenvectors {
+            if let Some(row) = r.eigenvalues.iter().find(|e| e.mode == vector.mode) {
+                vector.frequency_hz.get_or_insert(row.frequency_hz);
+                vector.eigenvalue.get_or_insert(row.eigenvalue);
+            }
+        }
+        if self.unpaired_complex_rows > 0 {
+            r.warnings.push(format!(
+                "{} complex row(s) without their second (imaginary or phase) line were dropped",
+                self.unpaired_complex_rows
+            ));
+        }
+        if !self.end_of_job {
+            r.warnings.push(
+                "the file ends before the solver's end-of-job line: it is truncated or the run was cut short, \
+                 so results may be partial"
+                    .into(),
+            );
+        }
+        Some(self.results)
+    }
+}
+
+/// MSC, NX, Simcenter and NASTRAN-95 close with `* * * END OF JOB * * *`, MYSTRAN with
+/// `>> MYSTRAN END`; without it the file was cut short.
+fn is_end_of_job(body: &str) -> bool {
+    body.contains("* * * END OF JOB * * *") || body.trim_start().starts_with(">> MYSTRAN END")
+}
+
+/// `SUBCASE n` at the right of the line under a page header (not in the case control echo,
+/// where the line starts with its command count).
+fn cc_title(body: &str) -> bool {
+    body.trim_end()
+        .rsplit_once("SUBCASE ")
+        .is_some_and(|(before, after)| {
+            before.ends_with(' ')
+                && after.trim().bytes().all(|b| b.is_ascii_digit())
+                && before.len() > 60
+        })
+}
+
+fn point(row: &GridRow) -> PointValues {
+    PointValues {
+        grid: row.grid().unwrap_or(0),
+        point_type: row.point_type(),
+        coordinate_system: row.coordinate_system(),
+        values: row.values,
+    }
+}
+
+fn complex_vector(
+    table: &ComplexTable,
+    first: &GridRow,
+    second: [f64; 6],
+    subcase: Option<u32>,
+) -> Option<ComplexVector> {
+    // SORT2 rows start with the frequency, SORT1 rows with the point.
+    let (grid, frequency_hz) = match table.point {
+        Some(point) => (point, Some(first.id)),
+        None => (first.grid()?, table.frequency_hz),
+    };
+    let (re, im) = table.form.re_im(first.values, second);
+    let eigenvalue = table.eigenvalue;
+    Some(ComplexVector {
+        quantity: table.quantity.to_string(),
+        printed_as: table.form.name().to_string(),
+        subcase,
+        frequency_hz: frequency_hz
+            .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
+        mode: table.mode,
+        eigenvalue,
+        grid,
+        point_type: first.point_type(),
+        re,
+        im,
+    })
+}

@@ -1,0 +1,131 @@
+//! Line-by-line reading with a bounded buffer: CR/LF and LF line ends, invalid UTF-8 replaced,
+//! over-long lines cut (a multi-GB file without newlines must not become one String).
+
+use std::io::{self, BufRead};
+
+/// Longest line kept; printed output is 132 columns, punch 80.
+pub const MAX_LINE: usize = 64 * 1024;
+
+pub struct Lines<R> {
+    reader: R,
+    buf: Vec<u8>,
+    /// A line read ahead by `peek_first_text`, handed out again by the first `next_line`.
+    pending: Option<Vec<u8>>,
+    pub clipped_lines: u64,
+}
+
+impl<R: BufRead> Lines<R> {
+    pub fn new(reader: R) -> Self {
+        Lines {
+            reader,
+            buf: Vec::with_capacity(256),
+            pending: None,
+            clipped_lines: 0,
+        }
+    }
+
+    /// The next line without its line end, or `None` at the end of the input.
+    pub fn next_line(&mut self) -> io::Result<Option<&str>> {
+        if let Some(line) = self.pending.take() {
+            self.buf = line;
+        } else if !self.read_raw()? {
+            return Ok(None);
+        }
+        if std::str::from_utf8(&self.buf).is_err() {
+            self.buf = String::from_utf8_lossy(&self.buf).into_owned().into_bytes();
+        }
+        Ok(std::str::from_utf8(&self.buf).ok())
+    }
+
+    /// Reads ahead to the first line that is not blank and returns it; every line read stays
+    /// available to `next_line` except leading blank lines, which no reader needs.
+    pub fn peek_first_text(&mut self) -> io::Result<Option<&str>> {
+        loop {
+            if !self.read_raw()? {
+                return Ok(None);
+            }
+            if self.buf.iter().any(|b| !b.is_ascii_whitespace()) {
+                if std::str::from_utf8(&self.buf).is_err() {
+                    self.buf = String::from_utf8_lossy(&self.buf).into_owned().into_bytes();
+                }
+                self.pending = Some(self.buf.clone());
+                return Ok(std::str::from_utf8(&self.buf).ok());
+            }
+        }
+    }
+
+    /// Fills `buf` with the next raw line; false at the end of the input.
+    fn read_raw(&mut self) -> io::Result<bool> {
+        self.buf.clear();
+        let mut read_any = false;
+        let mut clipped = false;
+        loop {
+            let available = match self.reader.fill_buf() {
+                Ok(bytes) => bytes,
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e) => return Err(e),
+            };
+            if available.is_empty() {
+                break;
+            }
+            read_any = true;
+            let (chunk, used, complete) = match available.iter().position(|&b| b == b'\n') {
+                Some(i) => (&available[..i], i + 1, true),
+                None => (available, available.len(), false),
+            };
+            let room = MAX_LINE.saturating_sub(self.buf.len());
+            if chunk.len() > room {
+                clipped = true;
+            }
+            self.buf.extend_from_slice(&chunk[..chunk.len().min(room)]);
+            self.reader.consume(used);
+            if complete {
+                break;
+            }
+        }
+        if clipped {
+            self.clipped_lines += 1;
+        }
+        if self.buf.last() == Some(&b'\r') {
+            self.buf.pop();
+        }
+        Ok(read_any)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crlf_lf_and_a_last_line_without_end() {
+        let mut lines = Lines::new(&b"a\r\nb\n\nc"[..]);
+        let mut seen = Vec::new();
+        while let Some(line) = lines.next_line().unwrap_or(None) {
+            seen.push(line.to_string());
+        }
+        assert_eq!(seen, ["a", "b", "", "c"]);
+    }
+
+    #[test]
+    fn peek_keeps_the_first_line_with_text() {
+        let mut lines = Lines::new(&b"\n  \n$TITLE\nnext\n"[..]);
+        assert_eq!(lines.peek_first_text().unwrap_or(None), Some("$TITLE"));
+        assert_eq!(lines.next_line().unwrap_or(None), Some("$TITLE"));
+        assert_eq!(lines.next_line().unwrap_or(None), Some("next"));
+        assert_eq!(lines.next_line().unwrap_or(None), None);
+    }
+
+    #[test]
+    fn long_lines_are_cut_and_counted() {
+        let mut text = vec![b'x'; MAX_LINE + 10];
+        text.extend_from_slice(b"\nend\n");
+        let mut lines = Lines::new(&text[..]);
+        assert_eq!(
+            lines.next_line().unwrap_or(None).map(str::len),
+            Some(MAX_LINE)
+        );
+        assert_eq!(lines.next_line().unwrap_or(None), Some("end"));
+        assert_eq!(lines.clipped_lines, 1);
+    }
+}

@@ -1,0 +1,313 @@
+//! Reading solver results: f06 (and NASTRAN-95's printed output) and punch files from
+//! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95.
+//!
+//! Files are read line by line through a bounded buffer, so memory holds the results, never the
+//! file. Each printed table has a small reader (eigenvalues, grid-point tables, XY curves,
+//! grid point weight, messages); the f06 and punch modules route lines to them.
+
+mod complex;
+mod detect;
+mod eigen;
+mod f06;
+mod gpwg;
+mod lines;
+mod messages;
+mod number;
+mod punch;
+mod table;
+mod xy;
+
+use crate::error::{Error, Result};
+use serde::Serialize;
+use std::io::BufRead;
+use std::path::{Path, PathBuf};
+
+pub use number::{fortran_number, number as parse_fortran_number};
+
+#[derive(Debug, Default, Clone)]
+pub struct ParseOptions {
+    /// An f06 whose XY-output summaries name the bare XYPUNCH pairs of a punch file
+    /// (NASTRAN-95 punches (x, y) rows without saying which curve they belong to).
+    pub curves_from: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Solver {
+    #[serde(rename = "MSC")]
+    Msc,
+    #[serde(rename = "NX")]
+    Nx,
+    Simcenter,
+    #[serde(rename = "MYSTRAN")]
+    Mystran,
+    #[serde(rename = "NASTRAN-95")]
+    Nastran95,
+}
+
+impl std::fmt::Display for Solver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Solver::Msc => "MSC",
+            Solver::Nx => "NX",
+            Solver::Simcenter => "Simcenter",
+            Solver::Mystran => "MYSTRAN",
+            Solver::Nastran95 => "NASTRAN-95",
+        })
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum FileKind {
+    #[serde(rename = "f06")]
+    F06,
+    #[serde(rename = "punch")]
+    Punch,
+}
+
+/// One row of the REAL EIGENVALUES table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Eigenvalue {
+    pub mode: u32,
+    pub extraction_order: u32,
+    /// ω² in the model's units.
+    pub eigenvalue: f64,
+    pub radians: f64,
+    pub frequency_hz: f64,
+    pub generalized_mass: f64,
+    pub generalized_stiffness: f64,
+}
+
+/// T1, T2, T3, R1, R2, R3 at one grid (or scalar) point. Blank columns read as 0.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PointValues {
+    pub grid: u32,
+    /// `G` grid, `S` scalar, `E` extra point; empty when the table does not print it.
+    pub point_type: String,
+    /// MYSTRAN's COORD SYS column (the output system of the values).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coordinate_system: Option<u32>,
+    pub values: [f64; 6],
+}
+
+/// A real mode shape.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Eigenvector {
+    pub mode: u32,
+    /// From the table heading, else from the eigenvalue table of the same mode.
+    pub frequency_hz: Option<f64>,
+    pub eigenvalue: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub subcase: Option<u32>,
+    pub points: Vec<PointValues>,
+}
+
+/// A real DISPLACEMENT / VELOCITY / ACCELERATION table (static or transient output).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RealVectors {
+    pub quantity: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub subcase: Option<u32>,
+    pub points: Vec<PointValues>,
+}
+
+/// One complex result at one grid point: a frequency-response row, or a complex mode shape.
+/// Magnitude/phase output is converted, so `re`/`im` always hold real and imaginary parts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComplexVector {
+    /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION` or `EIGENVECTOR`.
+    pub quantity: String,
+    /// How the solver printed it: `REAL/IMAGINARY` or `MAGNITUDE/PHASE`.
+    pub printed_as: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub subcase: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_hz: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode: Option<u32>,
+    /// Complex eigenvalue (real, imaginary) of a complex mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eigenvalue: Option<[f64; 2]>,
+    pub grid: u32,
+    pub point_type: String,
+    pub re: [f64; 6],
+    pub im: [f64; 6],
+}
+
+/// An XY curve: PSD or autocorrelation with its summary (RMS, zero crossings), or bare pairs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    /// `PSDF`, `AUTO`, or `XY` when nothing says what the pairs are.
+    pub kind: String,
+    /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION`, … as printed; empty when unknown.
+    pub quantity: String,
+    pub grid: u32,
+    /// 1..6 for T1..R3.
+    pub component: u32,
+    pub rms: Option<f64>,
+    pub zero_crossings_hz: Option<f64>,
+    /// (frequency, value) pairs.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Mass, centre of gravity and inertia from the GRID POINT WEIGHT GENERATOR.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridPointWeight {
+    pub reference_point: Option<u32>,
+    /// Mass along X (the value engineers quote; Y and Z are in `masses`).
+    pub mass: f64,
+    pub masses: [f64; 3],
+    /// Centre of gravity in basic coordinates.
+    pub cg: [f64; 3],
+    /// MO: rigid-body mass matrix about the reference point.
+    pub rigid_body_mass: Option<[[f64; 6]; 6]>,
+    /// I(S): inertia about the CG, as printed.
+    pub inertia_cg: Option<[[f64; 3]; 3]>,
+    /// I(Q): principal inertias.
+    pub principal_inertia: Option<[f64; 3]>,
+    /// Q: principal directions.
+    pub principal_axes: Option<[[f64; 3]; 3]>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "UPPERCASE")]
+pub enum Severity {
+    Fatal,
+    Warning,
+    Information,
+}
+
+/// A solver message: `*** USER FATAL MESSAGE 3019 (MODULE)` and the text that follows.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Message {
+    pub severity: Severity,
+    pub number: Option<u32>,
+    /// `USER`, `SYSTEM`, `NASTRAN`, … when printed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub origin: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub module: Option<String>,
+    pub text: String,
+}
+
+impl std::fmt::Display for Message {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let severity = match self.severity {
+            Severity::Fatal => "FATAL",
+            Severity::Warning => "WARNING",
+            Severity::Information => "INFORMATION",
+        };
+        if let Some(origin) = &self.origin {
+            write!(f, "{origin} ")?;
+        }
+        write!(f, "{severity} MESSAGE")?;
+        if let Some(n) = self.number {
+            write!(f, " {n}")?;
+        }
+        if !self.text.is_empty() {
+            write!(f, ": {}", self.text)?;
+        }
+        Ok(())
+    }
+}
+
+/// Everything read from one f06 or punch file.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FeResults {
+    pub solver: Solver,
+    pub version: Option<String>,
+    pub run_date: Option<String>,
+    pub kind: FileKind,
+    pub eigenvalues: Vec<Eigenvalue>,
+    pub eigenvectors: Vec<Eigenvector>,
+    pub real_vectors: Vec<RealVectors>,
+    pub curves: Vec<Curve>,
+    pub complex_vectors: Vec<ComplexVector>,
+    pub grid_point_weight: Option<GridPointWeight>,
+    pub messages: Vec<Message>,
+    /// The parser's own warnings (truncated file, unreadable rows, assumptions made).
+    pub warnings: Vec<String>,
+}
+
+impl FeResults {
+    fn new(solver: Solver, kind: FileKind) -> Self {
+        FeResults {
+            solver,
+            version: None,
+            run_date: None,
+            kind,
+            eigenvalues: Vec::new(),
+            eigenvectors: Vec::new(),
+            real_vectors: Vec::new(),
+            curves: Vec::new(),
+            complex_vectors: Vec::new(),
+            grid_point_weight: None,
+            messages: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// A FATAL message means the solver stopped: whatever tables precede it are not results.
+    pub fn has_fatal(&self) -> bool {
+        self.messages.iter().any(|m| m.severity == Severity::Fatal)
+    }
+
+    /// The first FATAL message, to name it in an error.
+    pub fn first_fatal(&self) -> Option<&Message> {
+        self.messages.iter().find(|m| m.severity == Severity::Fatal)
+    }
+}
+
+/// Reads an f06 or punch file (the kind is told by its extension and first line).
+pub fn parse_file(path: &Path, options: &ParseOptions) -> Result<FeResults> {
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    parse_reader(
+        std::io::BufReader::with_capacity(1 << 16, file),
+        path,
+        options,
+    )
+}
+
+/// As [`parse_file`], from any buffered reader; `name` is used in messages and to tell a
+/// punch file by its extension.
+pub fn parse_reader<R: BufRead>(
+    reader: R,
+    name: &Path,
+    options: &ParseOptions,
+) -> Result<FeResults> {
+    let mut lines = lines::Lines::new(reader);
+    let punch_by_name = name
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("pch") || e.eq_ignore_ascii_case("punch"));
+    let io_error = |e: std::io::Error| Error::io(name, e);
+    // The first line with text tells a punch file (`$TITLE`, or bare numeric rows) from an f06.
+    let punch = punch_by_name
+        || lines
+            .peek_first_text()
+            .map_err(io_error)?
+            .is_some_and(punch::looks_like_punch);
+    let results = if punch {
+        let names = match &options.curves_from {
+            Some(f06) => Some(parse_file(f06, &ParseOptions::default())?),
+            None => None,
+        };
+        punch::parse(&mut lines, names.as_ref()).map_err(io_error)?
+    } else {
+        f06::parse(&mut lines).map_err(io_error)?
+    };
+    let Some(mut results) = results else {
+        return Err(Error::Parse {
+            file: name.to_path_buf(),
+            message: "no Nastran banner, page header, message or result table found: not an f06 or punch file"
+                .into(),
+        });
+    };
+    if lines.clipped_lines > 0 {
+        results.warnings.push(format!(
+            "{} line(s) longer than {} bytes were cut to that length",
+            lines.clipped_lines,
+            lines::MAX_LINE
+        ));
+    }
+    Ok(results)
+}

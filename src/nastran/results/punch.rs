@@ -1,0 +1,441 @@
+//! Punch files: 80-column records, a sequence number in columns 73–80.
+//!
+//! ```text
+//! $EIGENVECTOR                                                                   4
+//! $REAL-IMAGINARY OUTPUT                                                         5
+//! $SUBCASE ID =           1                                                      6
+//! $EIGENVALUE = (  0.0000000E+00,  2.4578596E+02) MODE =     2                   7
+//!          1       G      0.000000E+00      0.000000E+00      0.000000E+00       8
+//! -CONT-                  4.325581E-02     -4.325581E-02      0.000000E+00       9
+//! ```
+//! A real point takes two lines (T1–T3, R1–R3), a complex one four (real then imaginary parts,
+//! or magnitudes then phases). XYPUNCH from NASTRAN-95 writes bare `n  x  y` rows, one block per
+//! curve with `n` restarting at 1; the f06 of the same run names them (`--curves-from`).
+
+use super::complex::Form;
+use super::lines::Lines;
+use super::number::{all_numbers, fields, integer_after, number, push_numbers, value_after};
+use super::{
+    ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, RealVectors, Solver,
+};
+use std::io::{self, BufRead};
+
+/// Columns 73–80 hold the sequence number.
+const DATA_COLUMNS: usize = 72;
+
+/// True when the first line with text is a punch record.
+pub fn looks_like_punch(first: &str) -> bool {
+    first.starts_with('$') || xy_row(data_part(first)).is_some()
+}
+
+fn data_part(line: &str) -> &str {
+    line.get(..DATA_COLUMNS).unwrap_or(line)
+}
+
+/// `n  x  y` (NASTRAN-95) or `x  y` → (n, x, y).
+fn xy_row(data: &str) -> Option<(Option<f64>, f64, f64)> {
+    match all_numbers(data)?[..] {
+        [n, x, y] if n.fract() == 0.0 => Some((Some(n), x, y)),
+        [x, y] => Some((None, x, y)),
+        _ => None,
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Block {
+    None,
+    /// `$EIGENVECTOR`, `$DISPLACEMENTS`, `$VELOCITY`, `$ACCELERATION`.
+    Vectors(&'static str),
+    /// A table this reader does not keep (`$SPCF`, `$ELEMENT STRAINS`, …).
+    Skipped,
+}
+
+/// A point's first line and its `-CONT-` lines, until the next point.
+struct Point {
+    id: f64,
+    point_type: String,
+    values: Vec<f64>,
+}
+
+struct Reader<'a> {
+    results: FeResults,
+    names: Option<&'a FeResults>,
+    block: Block,
+    /// None: real output.
+    form: Option<Form>,
+    subcase: Option<u32>,
+    mode: Option<u32>,
+    eigenvalue: Option<[f64; 2]>,
+    frequency_hz: Option<f64>,
+    /// SORT2: the point whose frequencies follow.
+    sort2_point: Option<u32>,
+    point: Option<Point>,
+    short_points: u64,
+    /// The index of the last XY pair, to see a new curve start.
+    last_xy_index: Option<f64>,
+    start_new_curve: bool,
+    scratch: Vec<(usize, f64)>,
+}
+
+pub fn parse<R: BufRead>(
+    lines: &mut Lines<R>,
+    names: Option<&FeResults>,
+) -> io::Result<Option<FeResults>> {
+    let mut reader = Reader {
+        results: FeResults::new(names.map_or(Solver::Msc, |n| n.solver), FileKind::Punch),
+        names,
+        block: Block::None,
+        form: None,
+        subcase: None,
+        mode: None,
+        eigenvalue: None,
+        frequency_hz: None,
+        sort2_point: None,
+        point: None,
+        short_points: 0,
+        last_xy_index: None,
+        start_new_curve: true,
+        scratch: Vec::new(),
+    };
+    let mut headers = 0u64;
+    while let Some(line) = lines.next_line()? {
+        let data = data_part(line);
+        if data.starts_with('$') {
+            headers += 1;
+            reader.header(data);
+        } else if let Some(rest) = data.strip_prefix("-CONT-") {
+            reader.continuation(rest);
+        } else if !data.trim().is_empty() {
+            reader.record(data);
+        }
+    }
+    reader.flush_point();
+    Ok(reader.finish(headers))
+}
+
+impl Reader<'_> {
+    fn header(&mut self, data: &str) {
+        self.flush_point();
+        self.start_new_curve = true;
+        let text = data[1..].trim_end();
+        if text.starts_with("TITLE") || text.starts_with("SUBTITLE") || text.starts_with("LABEL") {
+            return;
+        }
+        if text.starts_with("REAL OUTPUT") {
+            self.form = None;
+        } else if text.starts_with("REAL-IMAGINARY OUTPUT") {
+            self.form = Some(Form::RealImaginary);
+        } else if text.starts_with("MAGNITUDE-PHASE OUTPUT") {
+            self.form = Some(Form::MagnitudePhase);
+        } else if text.starts_with("SUBCASE ID") {
+            self.subcase = integer_after(text, "SUBCASE ID =");
+        } else if text.starts_with("EIGENVALUE") {
+            self.mode = integer_after(text, "MODE =");
+            self.eigenvalue = eigenvalue(text);
+        } else if text.starts_with("FREQUENCY") {
+            self.frequency_hz = value_after(text, "FREQUENCY =");
+        } else if text.starts_with("POINT ID") {
+            self.sort2_point = integer_after(text, "POINT ID =");
+        } else {
+            self.block = match text {
+                "EIGENVECTOR" => Block::Vectors("EIGENVECTOR"),
+                "DISPLACEMENTS" => Block::Vectors("DISPLACEMENT"),
+                "VELOCITY" => Block::Vectors("VELOCITY"),
+                "ACCELERATION" => Block::Vectors("ACCELERATION"),
+                _ => Block::Skipped,
+            };
+            self.form = None;
+            self.mode = None;
+            self.eigenvalue = None;
+            self.frequency_hz = None;
+            self.sort2_point = None;
+        }
+    }
+
+    fn record(&mut self, data: &str) {
+        match self.block {
+            Block::Vectors(_) => {
+                self.flush_point();
+                let mut parts = fields(data);
+                let id = parts.next().and_then(|f| number(f.text));
+                let point_type = parts.next().map(|f| f.text.to_string());
+                let (Some(id), Some(point_type)) = (id, point_type) else {
+                    self.short_points += 1;
+                    return;
+                };
+                let mut values = Vec::with_capacity(12);
+                let rest = data
+                    .get(parts.next().map_or(data.len(), |f| f.start)..)
+                    .unwrap_or("");
+                if self.numbers(rest, &mut values) {
+                    self.point = Some(Point {
+                        id,
+                        point_type,
+                        values,
+                    });
+                } else {
+                    self.short_points += 1;
+                }
+            }
+            Block::None => self.xy_pair(data),
+            Block::Skipped => {}
+        }
+    }
+
+    fn continuation(&mut self, rest: &str) {
+        let mut values = Vec::new();
+        let ok = self.numbers(rest, &mut values);
+        match &mut self.point {
+            Some(point) if ok => point.values.extend(values),
+            _ => {}
+        }
+    }
+
+    fn numbers(&mut self, text: &str, out: &mut Vec<f64>) -> bool {
+        self.scratch.clear();
+        for field in fields(text) {
+            if !push_numbers(field, &mut self.scratch) {
+                return false;
+            }
+        }
+        out.extend(self.scratch.iter().map(|(_, v)| *v));
+        true
+    }
+
+    /// Stores the point read so far, now that its last `-CONT-` line has passed.
+    fn flush_point(&mut self) {
+        let Some(point) = self.point.take() else {
+            return;
+        };
+        let Block::Vectors(quantity) = self.block else {
+            return;
+        };
+        let expected = if self.form.is_some() { 12 } else { 6 };
+        let scalar = point.point_type == "S";
+        if point.values.len() > expected || (point.values.len() < expected && !scalar) {
+            self.short_points += 1;
+        }
+        let grid = if point.id >= 0.0 && point.id.fract() == 0.0 && point.id <= f64::from(u32::MAX)
+        {
+            point.id as u32
+        } else {
+            0
+        };
+        match self.form {
+            None => {
+                let values = six(&point.values);
+                if quantity == "EIGENVECTOR" {
+                    self.eigenvector_point(PointValues {
+                        grid,
+                        point_type: point.point_type,
+                        coordinate_system: None,
+                        values,
+                    });
+                } else {
+                    let same = self
+                        .results
+                        .real_vectors
+                        .last()
+                        .is_some_and(|v| v.quantity == quantity && v.subcase == self.subcase);
+                    if !same {
+                        self.results.real_vectors.push(RealVectors {
+                            quantity: quantity.to_string(),
+                            subcase: self.subcase,
+                            points: Vec::new(),
+                        });
+                    }
+                    if let Some(vectors) = self.results.real_vectors.last_mut() {
+                        vectors.points.push(PointValues {
+                            grid,
+                            point_type: point.point_type,
+                            coordinate_system: None,
+                            values,
+                        });
+                    }
+                }
+            }
+            Some(form) => {
+                let half = point.values.len().div_ceil(2);
+                let (first, second) = point.values.split_at(half);
+                let (re, im) = form.re_im(six(first), six(second));
+                // SORT2 records start with the frequency, SORT1 with the point.
+                let (grid, frequency_hz) = match self.sort2_point {
+                    Some(p) => (p, Some(point.id)),
+                    None => (grid, self.frequency_hz),
+                };
+                let eigenvalue = self.eigenvalue;
+                self.results.complex_vectors.push(ComplexVector {
+                    quantity: quantity.to_string(),
+                    printed_as: form.name().to_string(),
+                    subcase: self.subcase,
+                    frequency_hz: frequency_hz
+                        .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
+                    mode: self.mode,
+                    eigenvalue,
+                    grid,
+                    point_type: point.point_type,
+                    re,
+                    im,
+                });
+            }
+        }
+    }
+
+    fn eigenvector_point(&mut self, point: PointValues) {
+        let mode = self.mode.unwrap_or(0);
+        let same = self
+            .results
+            .eigenvectors
+            .last()
+            .is_some_and(|v| v.mode == mode && v.subcase == self.subcase);
+        if !same {
+            // A real eigenvalue is ω²; f = ω / 2π.
+            let eigenvalue = self.eigenvalue.map(|[re, _]| re);
+            self.results.eigenvectors.push(Eigenvector {
+                mode,
+                frequency_hz: eigenvalue
+                    .filter(|l| *l >= 0.0)
+                    .map(|l| l.sqrt() / std::f64::consts::TAU),
+                eigenvalue,
+                subcase: self.subcase,
+                points: Vec::new(),
+            });
+        }
+        if let Some(vector) = self.results.eigenvectors.last_mut() {
+            vector.points.push(point);
+        }
+    }
+
+    fn xy_pair(&mut self, data: &str) {
+        let Some((index, x, y)) = xy_row(data) else {
+            return;
+        };
+        // A curve's rows are numbered from 1; a number that does not rise starts the next curve.
+        let restarted = matches!((index, self.last_xy_index), (Some(i), Some(last)) if i <= last);
+        self.last_xy_index = index;
+        if self.start_new_curve || restarted || self.results.curves.is_empty() {
+            self.start_new_curve = false;
+            self.results.curves.push(Curve {
+                kind: "XY".into(),
+                quantity: String::new(),
+                grid: 0,
+                component: 0,
+                rms: None,
+                zero_crossings_hz: None,
+                points: Vec::new(),
+            });
+        }
+        if let Some(curve) = self.results.curves.last_mut() {
+            curve.points.push([x, y]);
+        }
+    }
+
+    fn finish(mut self, headers: u64) -> Option<FeResults> {
+        let r = &mut self.results;
+        let found_anything = !r.eigenvectors.is_empty()
+            || !r.real_vectors.is_empty()
+            || !r.complex_vectors.is_empty()
+            || !r.curves.is_empty();
+        if !found_anything && headers == 0 {
+            return None;
+        }
+        if self.short_points > 0 {
+            r.warnings.push(format!(
+                "{} punch record(s) had fewer or more values than their output type needs \
+                 (a truncated file gives partial results)",
+                self.short_points
+            ));
+        }
+        match self.names {
+            Some(names) => {
+                r.version = names.version.clone();
+                r.run_date = names.run_date.clone();
+                name_curves(r, names);
+            }
+            None => {
+                if headers == 0 && !r.curves.is_empty() {
+                    r.solver = Solver::Nastran95;
+                    r.warnings.push(
+                        "bare XYPUNCH pairs carry no curve names: give the run's f06 with --curves-from to name them".into(),
+                    );
+                } else {
+                    r.warnings.push(
+                        "a punch file carries no banner: MSC assumed (NX and Simcenter write the same records)".into(),
+                    );
+                }
+            }
+        }
+        Some(self.results)
+    }
+}
+
+/// `EIGENVALUE =  8.879894E+03  MODE = 1` or `EIGENVALUE = ( re, im) MODE = 1`.
+fn eigenvalue(text: &str) -> Option<[f64; 2]> {
+    let (_, rest) = text.split_once('=')?;
+    let rest = rest.split("MODE").next()?;
+    let parts: Vec<&str> = rest
+        .split(|c: char| c == '(' || c == ')' || c == ',' || c.is_ascii_whitespace())
+        .filter(|p| !p.is_empty())
+        .collect();
+    match parts[..] {
+        [re] => Some([number(re)?, 0.0]),
+        [re, im] => Some([number(re)?, number(im)?]),
+        _ => None,
+    }
+}
+
+fn six(values: &[f64]) -> [f64; 6] {
+    let mut out = [0.0; 6];
+    for (slot, v) in out.iter_mut().zip(values) {
+        *slot = *v;
+    }
+    out
+}
+
+/// Names bare XY curves in order from the curves of the run's f06.
+fn name_curves(results: &mut FeResults, names: &FeResults) {
+    if results.curves.len() != names.curves.len() {
+        results.warnings.push(format!(
+            "the punch file holds {} XY curve(s), the f06 given with --curves-from {}: named in order as far as they go",
+            results.curves.len(),
+            names.curves.len()
+        ));
+    }
+    for (curve, named) in results.curves.iter_mut().zip(&names.curves) {
+        curve.kind = named.kind.clone();
+        curve.quantity = named.quantity.clone();
+        curve.grid = named.grid;
+        curve.component = named.component;
+        curve.rms = named.rms;
+        curve.zero_crossings_hz = named.zero_crossings_hz;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eigenvalue_headers() {
+        assert_eq!(
+            eigenvalue("EIGENVALUE = (  0.0000000E+00,  2.4578596E+02) MODE =     2"),
+            Some([0.0, 2.4578596E+02])
+        );
+        assert_eq!(
+            eigenvalue("EIGENVALUE =  8.879894E+03  MODE =     1"),
+            Some([8.879894E+03, 0.0])
+        );
+    }
+
+    #[test]
+    fn punch_is_told_by_its_first_line() {
+        assert!(looks_like_punch(
+            "$TITLE   =                                                                     1"
+        ));
+        assert!(looks_like_punch(
+            "         1                  1.000000E+00        6.225740E+02                   1"
+        ));
+        assert!(!looks_like_punch("1"));
+        assert!(!looks_like_punch("  1213181734"));
+    }
+}

@@ -1,0 +1,199 @@
+//! The one reader for grid-point tables (eigenvectors, real and complex displacement, velocity
+//! and acceleration): `ID TYPE T1 T2 T3 R1 R2 R3`, MYSTRAN's `GRID COORD-SYS T1 … R3`, and the
+//! value-only second line of complex output.
+//!
+//! Columns may be blank (a scalar point prints T1 only; pyNastran's issue #143 shows tables with
+//! gaps). When a row has fewer than six values, each value goes to the column whose heading
+//! (`T1` … `R3`) is nearest to it; without a heading the values fill T1, T2, … in order.
+
+use super::number::{Field, fields, number, push_numbers};
+
+/// Centres of the T1 … R3 headings.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Columns(Option<[usize; 6]>);
+
+impl Columns {
+    /// Reads the heading line `POINT ID.   TYPE   T1   T2   T3   R1   R2   R3`.
+    pub fn from_heading(body: &str) -> Option<Columns> {
+        let mut centres = [0; 6];
+        let mut found = 0;
+        for field in fields(body) {
+            if found < 6 && field.text == ["T1", "T2", "T3", "R1", "R2", "R3"][found] {
+                centres[found] = field.centre();
+                found += 1;
+            }
+        }
+        (found == 6).then_some(Columns(Some(centres)))
+    }
+
+    /// Puts up to six (centre, value) pairs into their columns; blank columns are 0.
+    pub fn place(&self, values: &[(usize, f64)]) -> Option<[f64; 6]> {
+        let mut out = [0.0; 6];
+        if values.len() == 6 || (self.0.is_none() && values.len() <= 6) {
+            for (slot, (_, v)) in out.iter_mut().zip(values) {
+                *slot = *v;
+            }
+            return Some(out);
+        }
+        let centres = self.0?;
+        if values.len() > 6 {
+            return None;
+        }
+        let mut used = [false; 6];
+        for &(centre, v) in values {
+            let column = (0..6).min_by_key(|&c| centres[c].abs_diff(centre))?;
+            if used[column] {
+                return None;
+            }
+            used[column] = true;
+            out[column] = v;
+        }
+        Some(out)
+    }
+}
+
+/// The second column of a grid row.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PointKind {
+    /// `G`, `S`, `E`, … (MSC, NX, Simcenter, NASTRAN-95).
+    Type(String),
+    /// MYSTRAN's output coordinate system.
+    CoordinateSystem(u32),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridRow {
+    /// Grid number, or the frequency in SORT2 tables.
+    pub id: f64,
+    pub kind: PointKind,
+    pub values: [f64; 6],
+}
+
+impl GridRow {
+    /// The id as a grid number, when it is one.
+    pub fn grid(&self) -> Option<u32> {
+        (self.id >= 0.0 && self.id <= f64::from(u32::MAX) && self.id.fract() == 0.0)
+            .then_some(self.id as u32)
+    }
+
+    pub fn point_type(&self) -> String {
+        match &self.kind {
+            PointKind::Type(t) => t.clone(),
+            PointKind::CoordinateSystem(_) => String::new(),
+        }
+    }
+
+    pub fn coordinate_system(&self) -> Option<u32> {
+        match self.kind {
+            PointKind::Type(_) => None,
+            PointKind::CoordinateSystem(c) => Some(c),
+        }
+    }
+}
+
+/// `ID TYPE values…` or `ID CSYS values…`; `scratch` is reused between rows.
+pub fn grid_row(body: &str, columns: &Columns, scratch: &mut Vec<(usize, f64)>) -> Option<GridRow> {
+    let mut parts = fields(body);
+    let id = number(parts.next()?.text)?;
+    let second = parts.next()?.text;
+    let kind = if second.len() <= 2 && second.bytes().all(|b| b.is_ascii_uppercase()) {
+        PointKind::Type(second.to_string())
+    } else {
+        PointKind::CoordinateSystem(second.parse().ok()?)
+    };
+    let values = values_of(parts, columns, scratch)?;
+    Some(GridRow { id, kind, values })
+}
+
+/// A line of values only (the imaginary or phase line of complex output).
+pub fn values_row(
+    body: &str,
+    columns: &Columns,
+    scratch: &mut Vec<(usize, f64)>,
+) -> Option<[f64; 6]> {
+    values_of(fields(body), columns, scratch)
+}
+
+fn values_of<'a>(
+    parts: impl Iterator<Item = Field<'a>>,
+    columns: &Columns,
+    scratch: &mut Vec<(usize, f64)>,
+) -> Option<[f64; 6]> {
+    scratch.clear();
+    for field in parts {
+        if !push_numbers(field, scratch) || scratch.len() > 6 {
+            return None;
+        }
+    }
+    if scratch.is_empty() {
+        return None;
+    }
+    columns.place(scratch)
+}
+
+/// The quantity a vector-table heading names, and whether the table is complex:
+/// `C O M P L E X   D I S P L A C E M E N T   V E C T O R`, `V E L O C I T Y   V E C T O R`,
+/// `C O M P L E X   E I G E N V E C T O R   NO. 1`, …
+pub fn vector_heading(body: &str) -> Option<(&'static str, bool)> {
+    const QUANTITIES: [(&str, &str); 4] = [
+        ("D I S P L A C E M E N T   V E C T O R", "DISPLACEMENT"),
+        ("V E L O C I T Y   V E C T O R", "VELOCITY"),
+        ("A C C E L E R A T I O N   V E C T O R", "ACCELERATION"),
+        ("C O M P L E X   E I G E N V E C T O R", "EIGENVECTOR"),
+    ];
+    let (_, quantity) = QUANTITIES
+        .iter()
+        .find(|(heading, _)| body.contains(heading))?;
+    Some((quantity, body.contains("C O M P L E X")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MSC_HEADING: &str = "     POINT ID.   TYPE          T1             T2             T3             R1             R2             R3";
+
+    #[test]
+    fn full_row_and_blank_columns() {
+        let columns = Columns::from_heading(MSC_HEADING).unwrap_or_default();
+        let mut scratch = Vec::new();
+        let row = grid_row(
+            "            2      G      1.500483E-18  -3.315288E-03   1.857573E-02   5.360878E-18  -3.055872E-02  -5.453943E-03",
+            &columns,
+            &mut scratch,
+        );
+        assert_eq!(row.as_ref().and_then(GridRow::grid), Some(2));
+        assert_eq!(row.map(|r| r.values[4]), Some(-3.055872E-02));
+        // T2 and R1 blank (issue #143 style).
+        let gappy = "            7      G      1.0E+00                       3.0E+00                       5.0E+00        6.0E+00";
+        let row = grid_row(gappy, &columns, &mut scratch);
+        assert_eq!(row.map(|r| r.values), Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0]));
+        // A scalar point prints T1 only.
+        let scalar = "         1001      S      8.589310E-04";
+        assert_eq!(
+            grid_row(scalar, &columns, &mut scratch).map(|r| r.values[0]),
+            Some(8.589310E-04)
+        );
+    }
+
+    #[test]
+    fn mystran_row_and_non_rows() {
+        let mut scratch = Vec::new();
+        let row = grid_row(
+            "            11        0 -8.231205E-01  9.964090E-01  0.0           0.0           0.0           1.705596E-03",
+            &Columns::default(),
+            &mut scratch,
+        );
+        assert_eq!(row.as_ref().and_then(GridRow::coordinate_system), Some(0));
+        assert_eq!(row.map(|r| r.values[1]), Some(9.964090E-01));
+        assert!(
+            grid_row(
+                "               MAX* :    7.423923E-01  0.0",
+                &Columns::default(),
+                &mut scratch
+            )
+            .is_none()
+        );
+        assert!(grid_row("   POINT ID.   TYPE  T1", &Columns::default(), &mut scratch).is_none());
+    }
+}

@@ -1,0 +1,132 @@
+//! XY output: the `X Y - O U T P U T   S U M M A R Y` of each curve and its printed data.
+//!
+//! ```text
+//!      ROOT MEAN SQUARE VALUE =   1.919461E+01
+//!       FREQUENCY OF ZERO CROSSINGS (N ZERO) =   2.101793E+00
+//!       POWER-SPECTRAL-DENSITY-FUNCTION (PSDF)
+//!       DISPLACEMENT    CURVE        1( 3)
+//! …
+//!      DISPLACEMENT    CURVE   ID =        1     COMPONENT =  3     WHOLE FRAME
+//!                            PRINT NUMBER          X-VALUE              Y-VALUE              CARD NUMBER
+//!                                   1             1.000000E+00         6.225740E+02
+//! ```
+
+use super::Curve;
+use super::number::{all_numbers, integer_after, value_after};
+
+pub const SUMMARY_HEADING: &str = "X Y - O U T P U T   S U M M A R Y";
+
+/// What the summary says before it names the curve.
+#[derive(Debug, Default)]
+pub struct Summary {
+    pub rms: Option<f64>,
+    pub zero_crossings_hz: Option<f64>,
+    pub kind: Option<String>,
+}
+
+impl Summary {
+    /// Takes one summary line; returns the curve once its name line arrives.
+    pub fn line(&mut self, body: &str) -> Option<Curve> {
+        let text = body.trim();
+        if let Some(v) = value_after(text, "ROOT MEAN SQUARE VALUE =") {
+            self.rms = Some(v);
+        } else if let Some(v) = value_after(text, "FREQUENCY OF ZERO CROSSINGS (N ZERO) =") {
+            self.zero_crossings_hz = Some(v);
+        } else if text.starts_with("POWER-SPECTRAL-DENSITY-FUNCTION") {
+            self.kind = Some("PSDF".into());
+        } else if text.starts_with("AUTOCORRELATION") {
+            self.kind = Some("AUTO".into());
+        } else if let Some((quantity, grid, component)) = curve_name(text) {
+            return Some(Curve {
+                kind: self.kind.take().unwrap_or_else(|| "XY".into()),
+                quantity,
+                grid,
+                component,
+                rms: self.rms.take(),
+                zero_crossings_hz: self.zero_crossings_hz.take(),
+                points: Vec::new(),
+            });
+        }
+        None
+    }
+}
+
+/// `DISPLACEMENT    CURVE        6( 3)` → (quantity, grid, component).
+fn curve_name(text: &str) -> Option<(String, u32, u32)> {
+    let (quantity, rest) = text.split_once(" CURVE ")?;
+    let (grid, component) = rest.trim().split_once('(')?;
+    let component = component.trim().strip_suffix(')')?.trim();
+    Some((
+        quantity.trim().to_string(),
+        grid.trim().parse().ok()?,
+        component.parse().ok()?,
+    ))
+}
+
+/// `DISPLACEMENT    CURVE   ID =        6     COMPONENT =  3     WHOLE FRAME`.
+pub fn data_heading(body: &str) -> Option<(String, u32, u32)> {
+    let (quantity, _) = body.split_once(" CURVE ")?;
+    let grid = integer_after(body, "ID =")?;
+    let component = integer_after(body, "COMPONENT =")?;
+    Some((quantity.trim().to_string(), grid, component))
+}
+
+/// `print-number  x  y  [card-number]` → (x, y).
+pub fn data_row(body: &str) -> Option<[f64; 2]> {
+    let v = all_numbers(body)?;
+    match v[..] {
+        [n, x, y] | [n, x, y, _] if n.fract() == 0.0 => Some([x, y]),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_then_data() {
+        let mut s = Summary::default();
+        let lines = [
+            "     ROOT MEAN SQUARE VALUE =   1.522970E+04",
+            "      FREQUENCY OF ZERO CROSSINGS (N ZERO) =   1.564012E+01",
+            "      POWER-SPECTRAL-DENSITY-FUNCTION (PSDF)",
+        ];
+        for l in lines {
+            assert!(s.line(l).is_none());
+        }
+        let curve = s.line("      ACCELERATION    CURVE        1( 3)");
+        assert_eq!(
+            curve.map(|c| (
+                c.kind,
+                c.quantity,
+                c.grid,
+                c.component,
+                c.rms,
+                c.zero_crossings_hz
+            )),
+            Some((
+                "PSDF".into(),
+                "ACCELERATION".into(),
+                1,
+                3,
+                Some(1.522970E+04),
+                Some(1.564012E+01)
+            ))
+        );
+        assert!(
+            s.line("     CURVE  TITLE = POWER SPECTRAL DENSITY OF POINT 6  DISPLACEMENT")
+                .is_none()
+        );
+        let heading =
+            "    ACCELERATION    CURVE   ID =        1     COMPONENT =  3     WHOLE FRAME";
+        assert_eq!(data_heading(heading), Some(("ACCELERATION".into(), 1, 3)));
+        assert_eq!(
+            data_row(
+                "                                  2             2.000000E+00         3.997454E+01"
+            ),
+            Some([2.0, 39.97454])
+        );
+        assert_eq!(data_row("  PRINT NUMBER   X-VALUE"), None);
+    }
+}
