@@ -166,3 +166,19 @@ fn vane1958_random() {
 fn inclined_random() {
     random_matches_native("inclined", |_| {});
 }
+
+/// NASTRAN-95's SOL 11 ignores element dampers, so a damped model is refused, not written.
+#[test]
+fn dampers_are_refused_not_dropped() {
+    let mut model = fixture("inclined");
+    model.isolators[1].damping = Some([0.08, 0.05, 0.04]);
+    let modes = isoverify::solve::solve_modes(&model).unwrap();
+    let options = isoverify::nastran::deck::DeckOptions {
+        analysis: Analysis::Random,
+        width: isoverify::nastran::deck::field::FieldWidth::Large,
+        base_drive: None,
+    };
+    let e = isoverify::nastran::deck::write_decks(&model, &modes, Dialect::Nastran95, options)
+        .unwrap_err();
+    assert!(e.to_string().contains("\"FR\" has viscous dampers"), "{e}");
+}

@@ -11,7 +11,7 @@
 //! | GRID 300+j    | named point j, RBE2 3 dependent on grid 1                             |
 //! | GRID 400      | large-mass base drive: master of the base grids (RBE2 4), CONM2 2     |
 //! | CORD2R 400    | the drive system: x = the excitation direction                        |
-//! | CBUSH/PBUSH 100+i, CELAS2 1000+10i+a, CDAMP2 2000+10i+a (a = 1, 2, 3 for p, q, r)     |
+//! | CBUSH/PBUSH 100+i (MSC, MYSTRAN); CELAS2 1000+10i+a, a = 1, 2, 3 for p, q, r (NASTRAN-95) |
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
 //! SDAMPING 40, RANDOM 50 (the templates refer to them).
@@ -217,9 +217,9 @@ pub fn isolator_cord(i: usize) -> i64 {
 fn bush_id(i: usize) -> i64 {
     101 + i as i64
 }
-/// Spring (CELAS2) or damper (CDAMP2) of isolator `i` along axis `a` (0, 1, 2 = p, q, r).
-fn scalar_element(base: i64, i: usize, a: usize) -> i64 {
-    base + 10 * (i as i64 + 1) + a as i64 + 1
+/// Spring (CELAS2) of isolator `i` along axis `a` (0, 1, 2 = p, q, r).
+fn celas2_id(i: usize, a: usize) -> i64 {
+    1000 + 10 * (i as i64 + 1) + a as i64 + 1
 }
 /// Named point `j` (0-based) → its grid.
 pub fn point_grid(j: usize) -> i64 {
@@ -277,9 +277,7 @@ fn header(deck: &Deck, excitation: Option<&Excitation>) -> String {
         "  (RBE2 3 dependent on GRID 1), GRID 200+i base side, CORD2R i with x, y, z = p, q, r;",
     );
     w.comment("  point j: GRID 300+j (RBE2 3); large-mass drive: GRID 400 in CORD2R 400 (x = drive), CONM2 2;");
-    w.comment(
-        "  CBUSH/PBUSH 100+i; CELAS2 1000+10i+a, CDAMP2 2000+10i+a (a = 1, 2, 3 for p, q, r)",
-    );
+    w.comment("  CBUSH/PBUSH 100+i; CELAS2 1000+10i+a (a = 1, 2, 3 for p, q, r)");
     for (i, iso) in m.isolators.iter().enumerate() {
         w.comment(&format!("  isolator {}: \"{}\"", i + 1, iso.name));
     }
@@ -352,17 +350,17 @@ fn assemble(
     let subtitle = excitation
         .map(|e| title(&format!("base excitation {}", e.name)))
         .unwrap_or_default();
-    let text = render(
-        template,
-        &[
-            ("HEADER", &header(deck, excitation)),
-            ("TITLE", &title(&deck.model.title)),
-            ("SUBTITLE", &subtitle),
-            ("OUTPUT_SET", &output_set(deck.model)),
-            ("XY_REQUESTS", &xy_requests(deck.model, xy_verbs)),
-            ("BULK", &bulk),
-        ],
-    )?;
+    let (header, title_line) = (header(deck, excitation), title(&deck.model.title));
+    let (set, xy) = (output_set(deck.model), xy_requests(deck.model, xy_verbs));
+    let values = [
+        ("HEADER", header.as_str()),
+        ("TITLE", title_line.as_str()),
+        ("SUBTITLE", subtitle.as_str()),
+        ("OUTPUT_SET", set.as_str()),
+        ("XY_REQUESTS", xy.as_str()),
+        ("BULK", bulk.as_str()),
+    ];
+    let text = render(template, &values)?;
     Ok(DeckFile {
         file_name: deck_file_name(deck, excitation, extension),
         text,

@@ -28,6 +28,7 @@ impl DeckWriter for Msc {
                     ));
                 }
                 let mut w = CardWriter::new(deck.options.width);
+                post_op2(&mut w)?;
                 body_and_isolators(&mut w, m, false, "RBE2")?;
                 bushes(&mut w, m, true, structural)?;
                 spc1(&mut w, 123456, &base_grids(m))?;
@@ -51,6 +52,7 @@ impl DeckWriter for Msc {
                 let mut out = Vec::new();
                 for e in &m.excitations {
                     let mut w = CardWriter::new(deck.options.width);
+                    post_op2(&mut w)?;
                     body_and_isolators(&mut w, m, false, "RBE2")?;
                     bushes(&mut w, m, true, structural)?;
                     match drive {
@@ -88,6 +90,11 @@ impl DeckWriter for Msc {
             }
         }
     }
+}
+
+/// PARAM,POST,-1: results also in an OP2, which the users' post-processors read.
+fn post_op2(w: &mut CardWriter) -> Result<()> {
+    w.card(&Card::new("PARAM", vec!["POST".into(), Field::Int(-1)]))
 }
 
 /// The lowest `roots` modes, mass normalised.

@@ -1,14 +1,18 @@
 //! NASTRAN-95 (COSMIC): SOL 3 normal modes and SOL 11 modal frequency response with RANDOM.
-//! It has no CBUSH, so each isolator is three CELAS2 (and CDAMP2) between body and base grids
-//! that both carry the isolator's CORD2R as CD; RBE2 is spelled CRBE2; the base is driven by a
-//! large mass; TABDMP1 holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is
-//! densified.
+//! It has no CBUSH, so each isolator is three CELAS2 between body and base grids that both carry
+//! the isolator's CORD2R as CD; RBE2 is spelled CRBE2; the base is driven by a large mass; TABDMP1
+//! holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is densified.
+//!
+//! Viscous isolator dampers are refused for random decks: rigid format 11 builds no element
+//! damping matrix (its EMG call produces stiffness and mass only), so a CDAMP2 is silently
+//! ignored — a run with CDAMP2 gave the undamped RMS to the last digit. (A DMIG for B2PP would
+//! carry them, but NASTRAN-95's bulk sort does not keep a DMIG header ahead of its columns.)
 
 use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, Deck, DeckFile, DeckWriter, asd_breakpoints, assemble, base_grid,
-    base_grids, body_and_isolators, body_grid, damping_table, eigr_givens, frequencies,
-    large_mass_drive, randps, scalar_element, spc1, tabrnd1, unit_load_table, upper_frequency,
+    base_grids, body_and_isolators, body_grid, celas2_id, damping_table, eigr_givens, frequencies,
+    large_mass_drive, randps, spc1, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 
@@ -39,7 +43,7 @@ impl DeckWriter for Nastran95 {
         match deck.options.analysis {
             Analysis::Modes => {
                 let mut w = CardWriter::new(deck.options.width);
-                structure(&mut w, deck, false)?;
+                structure(&mut w, deck)?;
                 spc1(&mut w, 123456, &base_grids(m))?;
                 eigr_givens(&mut w, deck, 6)?;
                 Ok(vec![assemble(
@@ -59,6 +63,13 @@ impl DeckWriter for Nastran95 {
                             .into(),
                     ));
                 }
+                if let Some(iso) = m.isolators.iter().find(|i| i.damping.is_some()) {
+                    return Err(Error::Unsupported(format!(
+                        "isolator \"{}\" has viscous dampers, which NASTRAN-95's modal frequency response \
+                         (SOL 11) ignores: a CDAMP2 there gives the undamped answer (use --dialect msc)",
+                        iso.name
+                    )));
+                }
                 if m.excitations.is_empty() {
                     return Err(Error::Unsupported(
                         "a random deck needs at least one [[excitation]]".into(),
@@ -67,7 +78,7 @@ impl DeckWriter for Nastran95 {
                 let mut out = Vec::new();
                 for e in &m.excitations {
                     let mut w = CardWriter::new(deck.options.width);
-                    structure(&mut w, deck, true)?;
+                    structure(&mut w, deck)?;
                     large_mass_drive(&mut w, deck, e, "CRBE2", None)?;
                     // Six modes of the body and the large mass's near-zero rigid-body mode.
                     eigr_givens(&mut w, deck, 7)?;
@@ -104,33 +115,23 @@ impl DeckWriter for Nastran95 {
     }
 }
 
-/// Body, isolator grids in their CORD2R, and a CELAS2 (CDAMP2 with `dampers`) per axis.
-fn structure(w: &mut CardWriter, deck: &Deck, dampers: bool) -> Result<()> {
+/// Body, isolator grids in their CORD2R, and a CELAS2 per axis.
+fn structure(w: &mut CardWriter, deck: &Deck) -> Result<()> {
     let m = deck.model;
     body_and_isolators(w, m, true, "CRBE2")?;
-    w.comment(
-        "isolators: CELAS2 1000+10i+a (CDAMP2 2000+10i+a) body -> base along CORD2R i axis a",
-    );
+    w.comment("isolators: CELAS2 1000+10i+a body -> base along CORD2R i axis a");
     for (i, iso) in m.isolators.iter().enumerate() {
         for a in 0..3 {
             let c = a as i64 + 1;
-            let ends = [
+            let f = vec![
+                Field::Int(celas2_id(i, a)),
+                Field::Real(iso.stiffness[a]),
                 Field::Int(body_grid(i)),
                 Field::Int(c),
                 Field::Int(base_grid(i)),
                 Field::Int(c),
             ];
-            let mut f = vec![
-                Field::Int(scalar_element(1000, i, a)),
-                Field::Real(iso.stiffness[a]),
-            ];
-            f.extend(ends.clone());
             w.card(&Card::new("CELAS2", f))?;
-            if let (true, Some(c)) = (dampers, iso.damping) {
-                let mut f = vec![Field::Int(scalar_element(2000, i, a)), Field::Real(c[a])];
-                f.extend(ends);
-                w.card(&Card::new("CDAMP2", f))?;
-            }
         }
     }
     Ok(())
