@@ -17,8 +17,7 @@ fn mystran_matches_native(case: &str) {
     let decks = write(&model, Dialect::Mystran, Analysis::Modes, None, &dir);
     assert_eq!(decks.len(), 1);
     let run = run_mystran(&exe, &decks[0], TIMEOUT).unwrap_or_else(|e| panic!("{test}: {e}"));
-    let text = std::fs::read_to_string(&run.output).unwrap();
-    let fe = eigen_frequencies(&text);
+    let fe = eigen_frequencies(&run.output);
     let native = solve_modes(&model).unwrap().frequencies_hz();
     let diff = max_relative_difference(&fe, &native);
     eprintln!("{test}: MYSTRAN {fe:?}, native {native:?}, max relative difference {diff:.2e}");

@@ -28,8 +28,7 @@ fn modes_match_native(case: &str) {
     let decks = write(&model, Dialect::Nastran95, Analysis::Modes, None, &dir);
     let run =
         run_nastran95(&exe, None, &decks[0], TIMEOUT).unwrap_or_else(|e| panic!("{test}: {e}"));
-    let text = std::fs::read_to_string(&run.output).unwrap();
-    let fe = eigen_frequencies(&text);
+    let fe = eigen_frequencies(&run.output);
     let native = solve_modes(&model).unwrap().frequencies_hz();
     let diff = max_relative_difference(&fe, &native);
     eprintln!("{test}: NASTRAN-95 {fe:?}, native {native:?}, max relative difference {diff:.2e}");
@@ -37,39 +36,20 @@ fn modes_match_native(case: &str) {
 }
 
 /// (quantity, grid, component 1–3, rms) of every XY summary.
-fn xy_summaries(text: &str) -> Vec<(Quantity, i64, usize, f64)> {
-    let mut out = Vec::new();
-    let mut rms = None;
-    for line in text.lines() {
-        let t = line.trim();
-        if let Some(v) = t.strip_prefix("ROOT MEAN SQUARE VALUE =") {
-            rms = v.trim().parse::<f64>().ok();
-            continue;
-        }
-        let quantity = match t.split_whitespace().next() {
-            Some("DISPLACEMENT") => Quantity::Displacement,
-            Some("VELOCITY") => Quantity::Velocity,
-            Some("ACCELERATION") => Quantity::Acceleration,
-            _ => continue,
-        };
-        // "ACCELERATION    CURVE        1( 3)"
-        let Some(rest) = t.split_once("CURVE").map(|(_, r)| r.trim()) else {
-            continue;
-        };
-        let Some((grid, comp)) = rest.split_once('(') else {
-            continue;
-        };
-        let (Ok(grid), Ok(comp)) = (
-            grid.trim().parse(),
-            comp.trim_end_matches(')').trim().parse(),
-        ) else {
-            continue;
-        };
-        if let Some(r) = rms.take() {
-            out.push((quantity, grid, comp, r));
-        }
-    }
-    out
+fn xy_summaries(path: &std::path::Path) -> Vec<(Quantity, i64, u32, f64)> {
+    results(path)
+        .curves
+        .iter()
+        .filter_map(|c| {
+            let quantity = match c.quantity.as_str() {
+                "DISPLACEMENT" => Quantity::Displacement,
+                "VELOCITY" => Quantity::Velocity,
+                "ACCELERATION" => Quantity::Acceleration,
+                _ => return None,
+            };
+            Some((quantity, i64::from(c.grid), c.component, c.rms?))
+        })
+        .collect()
 }
 
 fn random_matches_native(case: &str, adjust: impl Fn(&mut Model)) {
@@ -86,8 +66,7 @@ fn random_matches_native(case: &str, adjust: impl Fn(&mut Model)) {
     for (deck, excitation) in decks.iter().zip(&model.excitations) {
         let run =
             run_nastran95(&exe, None, deck, TIMEOUT).unwrap_or_else(|e| panic!("{test}: {e}"));
-        let text = std::fs::read_to_string(&run.output).unwrap();
-        let fe = xy_summaries(&text);
+        let fe = xy_summaries(&run.output);
         let native = solve_random_on(
             &model,
             &modes,

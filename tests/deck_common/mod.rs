@@ -5,6 +5,7 @@
 use isoverify::model::Model;
 use isoverify::nastran::deck::field::FieldWidth;
 use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, save, write_decks};
+use isoverify::nastran::results::{FeResults, ParseOptions, parse_file};
 use isoverify::solve::solve_modes;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -58,31 +59,21 @@ pub fn write(
     save(dir, &decks).unwrap()
 }
 
-/// Cyclic frequencies of the real eigenvalue table (MYSTRAN and NASTRAN-95 print the same seven
-/// columns: mode, extraction order, eigenvalue, radians, cycles, generalized mass, stiffness).
-pub fn eigen_frequencies(text: &str) -> Vec<f64> {
-    let mut out = Vec::new();
-    let mut in_table = false;
-    for line in text.lines() {
-        if line.contains("EIGENVALUE") && line.contains("EXTRACTION") {
-            in_table = true;
-            continue;
-        }
-        if !in_table {
-            continue;
-        }
-        let tokens: Vec<&str> = line.split_whitespace().collect();
-        let row = tokens.len() == 7
-            && tokens[0].parse::<usize>().is_ok()
-            && tokens[1].parse::<usize>().is_ok()
-            && tokens[2..].iter().all(|t| t.parse::<f64>().is_ok());
-        if row {
-            out.push(tokens[4].parse().unwrap());
-        } else if !out.is_empty() && !line.trim().is_empty() {
-            break;
-        }
-    }
-    out
+/// A solver output read by the harness's own parser, with no FATAL message in it.
+pub fn results(path: &Path) -> FeResults {
+    let r = parse_file(path, &ParseOptions::default())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(!r.has_fatal(), "{}: {:?}", path.display(), r.first_fatal());
+    r
+}
+
+/// Cyclic frequencies of the real eigenvalue table.
+pub fn eigen_frequencies(path: &Path) -> Vec<f64> {
+    results(path)
+        .eigenvalues
+        .iter()
+        .map(|e| e.frequency_hz)
+        .collect()
 }
 
 pub fn max_relative_difference(a: &[f64], b: &[f64]) -> f64 {
