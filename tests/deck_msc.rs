@@ -33,13 +33,30 @@ fn decks_text(
         .collect())
 }
 
+/// What tests/pynastran_mass.py prints for `deck`.
+fn pynastran_json(python: &Path, deck: &Path) -> serde_json::Value {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pynastran_mass.py");
+    let out = Command::new(python)
+        .arg(&script)
+        .arg(deck)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        deck.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(stdout.lines().last().unwrap_or("")).unwrap()
+}
+
 fn pynastran_reads(case: &str) {
     let test = format!("pyNastran mass properties {case}");
     let Some(python) = solver("ISOVERIFY_PYTHON", &test) else {
         return;
     };
     let model = fixture(case);
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pynastran_mass.py");
     let mut checked = 0;
     for (name, analysis, drive) in [
         ("modes", Analysis::Modes, None),
@@ -52,20 +69,7 @@ fn pynastran_reads(case: &str) {
     ] {
         let dir = scratch(&format!("msc-{case}-{name}"));
         for deck in write(&model, Dialect::Msc, analysis, drive, &dir) {
-            let out = Command::new(&python)
-                .arg(&script)
-                .arg(&deck)
-                .output()
-                .unwrap();
-            assert!(
-                out.status.success(),
-                "{test} {}: {}",
-                deck.display(),
-                String::from_utf8_lossy(&out.stderr)
-            );
-            let stdout = String::from_utf8_lossy(&out.stdout);
-            let json: serde_json::Value =
-                serde_json::from_str(stdout.lines().last().unwrap_or("")).unwrap();
+            let json = pynastran_json(&python, &deck);
             let number = |v: &serde_json::Value| v.as_f64().unwrap();
             let b = &model.body;
             let mass = number(&json["mass"]);
@@ -121,6 +125,46 @@ fn pynastran_reads_vane1958() {
 #[test]
 fn pynastran_reads_inclined() {
     pynastran_reads("inclined");
+}
+
+/// Viscous dampers (PBUSH B) and structural damping (PBUSH GE) land in the fields pyNastran
+/// reads them from.
+#[test]
+fn pynastran_reads_dampers_and_structural_damping() {
+    let test = "pyNastran PBUSH B and GE";
+    let Some(python) = solver("ISOVERIFY_PYTHON", test) else {
+        return;
+    };
+    let mut model = fixture("inclined");
+    for (i, iso) in model.isolators.iter_mut().enumerate() {
+        iso.damping = Some([0.08, [0.05, 0.06, 0.07, 0.03][i % 4], 0.04]);
+    }
+    model.damping.structural = Some(0.06);
+    let dir = scratch("msc-damped");
+    let decks = write(&model, Dialect::Msc, Analysis::Random, None, &dir);
+    let json = pynastran_json(&python, &decks[0]);
+    for (i, iso) in model.isolators.iter().enumerate() {
+        let p = &json["pbush"][(101 + i).to_string()];
+        let values = |key: &str| -> Vec<f64> {
+            p[key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        };
+        assert_eq!(values("k")[..3], iso.stiffness, "{test}: isolator {i} K");
+        assert_eq!(
+            values("b")[..3],
+            iso.damping.unwrap(),
+            "{test}: isolator {i} B"
+        );
+        assert_eq!(values("ge"), vec![0.06; 6], "{test}: isolator {i} GE");
+    }
+    eprintln!(
+        "{test}: K, B and GE of {} isolators read back",
+        model.isolators.len()
+    );
 }
 
 #[test]

@@ -1,5 +1,6 @@
 """Reads a generated MSC/NX deck with pyNastran (cross-referenced) and prints its mass properties
-as JSON: the body's CONM2 (mass id 1) about its own CG, and the total mass of every mass card.
+as JSON: the body's CONM2 (mass id 1) about its own CG, the total mass of every mass card, and
+each PBUSH's K, B and GE.
 
 Usage: python pynastran_mass.py DECK
 
@@ -26,6 +27,11 @@ def main() -> None:
         "tensor": [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]],
         "total_mass": float(total),
         "cards": sorted(model.card_count),
+        "pbush": {
+            str(pid): {"k": list(p.Ki), "b": list(p.Bi), "ge": list(p.GEi)}
+            for pid, p in sorted(model.properties.items())
+            if p.type == "PBUSH"
+        },
     }))
 
 

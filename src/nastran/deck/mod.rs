@@ -11,10 +11,12 @@
 //! | GRID 300+j    | named point j, RBE2 3 dependent on grid 1                             |
 //! | GRID 400      | large-mass base drive: master of the base grids (RBE2 4), CONM2 2     |
 //! | CORD2R 400    | the drive system: x = the excitation direction                        |
-//! | CBUSH/PBUSH 100+i (MSC, MYSTRAN); CELAS2 1000+10i+a, a = 1, 2, 3 for p, q, r (NASTRAN-95) |
+//! | CBUSH 100+i   | isolator i, base -> body grid in CORD2R i, PBUSH 100+i (MSC, MYSTRAN)  |
+//! | CELAS2 1000+10i+a | isolator i along its axis a = 1, 2, 3 (p, q, r) (NASTRAN-95)      |
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
-//! SDAMPING 40, RANDOM 50 (the templates refer to them).
+//! SDAMPING 40, RANDOM 50 (the templates refer to them); the base drive's SPCD or DAREA is set 31,
+//! its TABLED1 32, the ASD's TABRND1 51.
 
 pub mod field;
 mod msc;
@@ -534,7 +536,9 @@ fn bushes(w: &mut CardWriter, model: &Model, dampers: bool, structural: Option<f
             f.extend([cp, cq, cr, 0.0, 0.0, 0.0].map(Field::Real));
         }
         if let Some(g) = structural {
-            f.extend([Field::Blank, "GE".into(), Field::Real(g)]);
+            // All six written: no reader has to guess whether GE1 alone applies to every axis.
+            f.extend([Field::Blank, "GE".into()]);
+            f.extend([g; 6].map(Field::Real));
         }
         w.card(&Card::new("PBUSH", f))?;
     }
