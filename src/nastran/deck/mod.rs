@@ -176,11 +176,14 @@ pub fn save(dir: &Path, decks: &[DeckFile]) -> Result<Vec<PathBuf>> {
     for d in decks {
         let path = dir.join(&d.file_name);
         let temp = dir.join(format!(".{}.tmp", d.file_name));
-        std::fs::write(&temp, &d.text).map_err(|e| Error::io(&temp, e))?;
-        std::fs::rename(&temp, &path).map_err(|e| {
+        let result = std::fs::write(&temp, &d.text)
+            .map_err(|e| Error::io(&temp, e))
+            .and_then(|()| std::fs::rename(&temp, &path).map_err(|e| Error::io(&path, e)));
+        if let Err(e) = result {
+            // A partly written temporary file is not a deck; do not leave it behind.
             let _ = std::fs::remove_file(&temp);
-            Error::io(&path, e)
-        })?;
+            return Err(e);
+        }
         written.push(path);
     }
     Ok(written)
