@@ -113,3 +113,33 @@ fn nastran95_reads_stdin_and_environment() {
         "scratch directory left behind"
     );
 }
+
+/// The solver runs in the deck's (or a scratch) directory, so relative paths given by the caller
+/// must not reach it as they are. (The only test here that changes the working directory; the
+/// others use absolute paths only.)
+#[test]
+fn relative_deck_and_executable() {
+    let dir = scratch("run-relative");
+    std::fs::create_dir_all(dir.join("rf")).unwrap();
+    let bin = dir.join("bin");
+    std::fs::create_dir_all(&bin).unwrap();
+    stand_in(
+        &bin,
+        "nastrn",
+        "cat > /dev/null; echo punched > \"$PUNCHNM\"; echo ' * * * END OF JOB * * *'",
+    );
+    deck(&dir);
+    std::env::set_current_dir(&dir).unwrap();
+    let out = run_nastran95(
+        Path::new("bin/nastrn"),
+        None,
+        Path::new("case.bdf"),
+        Duration::from_secs(5),
+    )
+    .unwrap();
+    assert_eq!(
+        std::fs::read_to_string(out.punch.unwrap()).unwrap(),
+        "punched\n"
+    );
+    assert!(out.output.is_absolute() && out.output.is_file());
+}

@@ -22,6 +22,7 @@ pub struct RunOutput {
 /// Runs MYSTRAN on `deck`; its output is `<deck stem>.F06` beside the deck.
 pub fn run_mystran(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutput> {
     let (dir, stem) = deck_parts(deck)?;
+    let exe = absolute_exe(exe, "MYSTRAN")?;
     let output = dir.join(format!("{stem}.F06"));
     // A stale F06 from an earlier run must not pass for this run's output.
     remove_if_present(&output)?;
@@ -29,7 +30,7 @@ pub fn run_mystran(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutp
     let log_file = File::create(&log).map_err(|e| Error::io(&log, e))?;
     let err_file = log_file.try_clone().map_err(|e| Error::io(&log, e))?;
     let file_name = deck.file_name().map(PathBuf::from).unwrap_or_default();
-    let child = Command::new(exe)
+    let child = Command::new(&exe)
         .arg(&file_name)
         .current_dir(&dir)
         .stdin(Stdio::null())
@@ -68,6 +69,7 @@ pub fn run_nastran95(
     timeout: Duration,
 ) -> Result<RunOutput> {
     let (dir, stem) = deck_parts(deck)?;
+    let exe = absolute_exe(exe, "NASTRAN-95")?;
     let rf = match rf_dir {
         Some(r) => r.to_path_buf(),
         None => exe
@@ -76,6 +78,8 @@ pub fn run_nastran95(
             .map(|p| p.join("rf"))
             .unwrap_or_else(|| PathBuf::from("rf")),
     };
+    // Absolute for the same reason as the deck's directory (see deck_parts).
+    let rf = rf.canonicalize().unwrap_or(rf);
     if !rf.is_dir() {
         return Err(Error::Solver(format!(
             "NASTRAN-95 rigid formats not found at {}",
@@ -92,7 +96,7 @@ pub fn run_nastran95(
     let out_file = File::create(&output).map_err(|e| Error::io(&output, e))?;
     let err_file = out_file.try_clone().map_err(|e| Error::io(&output, e))?;
     let s = |name: &str| scratch.join(name).display().to_string();
-    let mut command = Command::new(exe);
+    let mut command = Command::new(&exe);
     command
         .current_dir(&scratch)
         .stdin(input)
@@ -149,7 +153,17 @@ fn deck_parts(deck: &Path) -> Result<(PathBuf, String)> {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
+    // Absolute, because NASTRAN-95 runs in its scratch directory and reads every path it is
+    // given in the environment from there.
+    let dir = dir.canonicalize().map_err(|e| Error::io(&dir, e))?;
     Ok((dir, stem.to_string()))
+}
+
+/// The executable as an absolute path: the solver runs in another directory, where a relative
+/// path would name something else.
+fn absolute_exe(exe: &Path, solver: &str) -> Result<PathBuf> {
+    exe.canonicalize()
+        .map_err(|e| Error::Solver(format!("cannot start {solver} at {}: {e}", exe.display())))
 }
 
 fn remove_if_present(path: &Path) -> Result<()> {
