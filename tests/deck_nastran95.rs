@@ -52,14 +52,15 @@ fn xy_summaries(path: &std::path::Path) -> Vec<(Quantity, i64, u32, f64)> {
         .collect()
 }
 
-fn random_matches_native(case: &str, adjust: impl Fn(&mut Model)) {
-    let test = format!("nastran95 random {case}");
+/// `label` names the variant (scratch directory and messages); `adjust` changes the fixture.
+fn random_matches_native(case: &str, label: &str, adjust: impl Fn(&mut Model)) {
+    let test = format!("nastran95 random {label}");
     let Some(exe) = nastran95(&test) else { return };
     let mut model = fixture(case);
     adjust(&mut model);
     let modes = solve_modes(&model).unwrap();
     let grid = frequency_grid(&model.frequencies, &modes.frequencies_hz());
-    let dir = scratch(&format!("nastran95-random-{case}"));
+    let dir = scratch(&format!("nastran95-random-{label}"));
     let decks = write(&model, Dialect::Nastran95, Analysis::Random, None, &dir);
     assert_eq!(decks.len(), model.excitations.len());
     let mut worst: f64 = 0.0;
@@ -132,7 +133,7 @@ fn inclined_modes() {
 /// The paper's case on NASTRAN-95's own grid of SPEC §5 (1, 2, …, 2000 Hz).
 #[test]
 fn vane1958_random() {
-    random_matches_native("vane1958", |m| {
+    random_matches_native("vane1958", "vane1958", |m| {
         m.frequencies = vec![isoverify::model::FrequencySpec::Linear {
             start: 1.0,
             stop: 2000.0,
@@ -143,7 +144,7 @@ fn vane1958_random() {
 
 #[test]
 fn inclined_random() {
-    random_matches_native("inclined", |_| {});
+    random_matches_native("inclined", "inclined", |_| {});
 }
 
 /// NASTRAN-95's SOL 11 ignores element dampers, so a damped model is refused, not written.
@@ -160,4 +161,35 @@ fn dampers_are_refused_not_dropped() {
     let e = isoverify::nastran::deck::write_decks(&model, &modes, Dialect::Nastran95, options)
         .unwrap_err();
     assert!(e.to_string().contains("\"FR\" has viscous dampers"), "{e}");
+}
+
+/// A grid that is not evenly spaced (log-spaced plus clusters around each mode) goes in as FREQ
+/// with every value.
+#[test]
+fn inclined_random_on_log_and_modal_grid() {
+    random_matches_native("inclined", "inclined-log-modal-grid", |m| {
+        use isoverify::model::FrequencySpec;
+        m.frequencies = vec![
+            FrequencySpec::Log {
+                start: 5.0,
+                stop: 2000.0,
+                points: 300,
+            },
+            FrequencySpec::Modal {
+                start: 5.0,
+                stop: 2000.0,
+                spread: 0.1,
+                points_per_mode: 21,
+            },
+        ];
+    });
+}
+
+/// Rayleigh damping is a ζ per mode: a TABDMP1 with a point at each native frequency.
+#[test]
+fn inclined_random_rayleigh_damping() {
+    random_matches_native("inclined", "inclined-rayleigh", |m| {
+        m.damping.modal_ratio = None;
+        m.damping.rayleigh = Some((10.0, 1e-4));
+    });
 }
