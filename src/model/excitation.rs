@@ -93,6 +93,31 @@ impl Asd {
         Some(y0 * (f / f0).powf(slope))
     }
 
+    /// Levels in (length/time²)²/Hz at `frequencies` into `levels`: the values of
+    /// [`Asd::level_model_units`], with each table segment's log-log slope worked out once for a
+    /// run of frequencies inside it rather than at every one (ascending frequencies hit the cache).
+    /// None if a frequency is outside a table that may not be extrapolated.
+    pub fn levels_model_units(&self, frequencies: &[f64], levels: &mut [f64]) -> Option<()> {
+        let p = &self.points;
+        // (f0, y0, f1, slope) of the segment the previous frequency fell strictly inside.
+        let mut cached: Option<(f64, f64, f64, f64)> = None;
+        for (&f, y) in frequencies.iter().zip(levels.iter_mut()) {
+            let level = match cached {
+                Some((f0, y0, f1, slope)) if f > f0 && f < f1 => y0 * (f / f0).powf(slope),
+                _ => {
+                    let segment = p.partition_point(|q| q[0] <= f);
+                    if segment > 0 && segment < p.len() {
+                        let ([f0, y0], [f1, y1]) = (p[segment - 1], p[segment]);
+                        cached = Some((f0, y0, f1, (y1 / y0).ln() / (f1 / f0).ln()));
+                    }
+                    self.level(f)?
+                }
+            };
+            *y = level * self.to_model;
+        }
+        Some(())
+    }
+
     /// Level in (length/time²)²/Hz.
     pub fn level_model_units(&self, f: f64) -> Option<f64> {
         self.level(f).map(|y| y * self.to_model)
@@ -223,6 +248,29 @@ mod tests {
         assert!((10.0 * (y / 0.04).log10() - db_per_octave).abs() < 1e-12);
         assert_eq!(asd.level(10.0), None);
         assert_eq!(asd.level(2001.0), None);
+    }
+
+    #[test]
+    fn levels_on_a_grid_equal_single_levels() {
+        for extrapolate in [Extrapolation::Hold, Extrapolation::Slope] {
+            let mut asd = mil_std();
+            asd.extrapolate = extrapolate;
+            asd.to_model = 9806.65f64.powi(2);
+            let f: Vec<f64> = (0..=900)
+                .map(|i| 10.0 + 2.5 * i as f64)
+                .chain([15.0, 89.0, 7.0])
+                .collect();
+            let mut levels = vec![0.0; f.len()];
+            asd.levels_model_units(&f, &mut levels).unwrap();
+            for (f, y) in f.iter().zip(&levels) {
+                assert_eq!(Some(*y), asd.level_model_units(*f), "{f} Hz");
+            }
+        }
+        let mut levels = [0.0; 2];
+        assert_eq!(
+            mil_std().levels_model_units(&[20.0, 2001.0], &mut levels),
+            None
+        );
     }
 
     #[test]

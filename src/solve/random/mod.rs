@@ -25,7 +25,7 @@ use crate::solve::matrices::{mass_matrix, rigid_transfer};
 use nalgebra::Vector6;
 use serde::Serialize;
 use std::f64::consts::PI;
-use transfer::Transfer;
+use transfer::{BLOCK, Transfer};
 
 /// Fewer analysis frequencies than this inside a mode's half-power band draws a warning.
 pub const MIN_POINTS_PER_HALF_POWER_BAND: usize = 5;
@@ -302,27 +302,33 @@ fn solve_excitation(
     }
     let key = format!("excitation.{}.asd", excitation.name);
     let asd = &excitation.asd;
-    let levels = frequencies_hz
-        .iter()
-        .map(|&f| {
-            asd.level_model_units(f).ok_or_else(|| {
-                Error::model(
-                    &model.source.path,
-                    &key,
-                    statistics::outside(asd, f).to_string(),
-                )
-            })
-        })
-        .collect::<Result<Vec<f64>>>()?;
+    let outside = || {
+        Error::model(
+            &model.source.path,
+            &key,
+            statistics::outside(asd, frequencies_hz[0]).to_string(),
+        )
+    };
     let transfer = Transfer::new(model, modes, &excitation.direction, outputs);
     refuse_undamped(model, modes, &transfer.modal_damping)?;
 
     let mut psd = vec![vec![0.0; frequencies_hz.len()]; outputs.len()];
-    let mut gains = vec![0.0; outputs.len()];
-    for (k, (&f, &s)) in frequencies_hz.iter().zip(&levels).enumerate() {
-        transfer.gains(f, &mut gains);
-        for (curve, g) in psd.iter_mut().zip(&gains) {
-            curve[k] = g * s;
+    let mut gains = vec![[0.0; BLOCK]; outputs.len()];
+    let mut levels = [0.0; BLOCK];
+    for (block, frequencies) in frequencies_hz.chunks(BLOCK).enumerate() {
+        let levels = &mut levels[..frequencies.len()];
+        asd.levels_model_units(frequencies, levels)
+            .ok_or_else(outside)?;
+        transfer.gains(frequencies, &mut gains);
+        let start = block * BLOCK;
+        for (curve, gains) in psd.iter_mut().zip(&gains) {
+            for ((y, g), s) in curve[start..start + frequencies.len()]
+                .iter_mut()
+                .zip(gains)
+                .zip(levels.iter())
+            {
+                *y = g * s;
+            }
         }
     }
 
@@ -342,8 +348,7 @@ fn solve_excitation(
         .zip(psd)
         .zip(exact)
         .map(|((o, psd), exact)| {
-            let m0 = statistics::integral(frequencies_hz, &psd, rule);
-            let m2 = statistics::second_moment(frequencies_hz, &psd, rule);
+            let (m0, m2) = statistics::moments(frequencies_hz, &psd, rule);
             let rms = m0.sqrt();
             let n0_hz = if m0 > 0.0 { (m2 / m0).sqrt() } else { 0.0 };
             Response {

@@ -1,20 +1,23 @@
 //! Integrals of tabulated PSDs (the analysis grid's rule and a converged one) and the statistics
 //! that follow from them: RMS, N0 and the expected peak.
 
-use super::transfer::Transfer;
+use super::transfer::{BLOCK, Transfer};
 use crate::error::{Error, Result};
 use crate::model::{Asd, RmsRule};
 
-/// ∫ y df over the tabulated points by `rule`.
-pub fn integral(frequencies: &[f64], y: &[f64], rule: RmsRule) -> f64 {
-    frequencies
-        .windows(2)
-        .zip(y.windows(2))
-        .map(|(f, y)| match rule {
-            RmsRule::Trapezoid => trapezoid(f[0], f[1], y[0], y[1]),
-            RmsRule::Loglog => power_law(f[0], f[1], y[0], y[1]),
-        })
-        .sum()
+/// ∫ y df and ∫ f² y df (the spectral moments m0 and m2) over the tabulated points by `rule`;
+/// f²·y is interpolated the same way as y (log-log: f² times a power law is a power law).
+pub fn moments(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
+    let segment = |f0: f64, f1: f64, y0: f64, y1: f64| match rule {
+        RmsRule::Trapezoid => trapezoid(f0, f1, y0, y1),
+        RmsRule::Loglog => power_law(f0, f1, y0, y1),
+    };
+    let (mut m0, mut m2) = (0.0, 0.0);
+    for (f, y) in frequencies.windows(2).zip(y.windows(2)) {
+        m0 += segment(f[0], f[1], y[0], y[1]);
+        m2 += segment(f[0], f[1], f[0] * f[0] * y[0], f[1] * f[1] * y[1]);
+    }
+    (m0, m2)
 }
 
 fn trapezoid(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
@@ -37,12 +40,6 @@ fn power_law(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
     }
 }
 
-/// ∫ f² y df, the second spectral moment (in Hz²) by `rule`.
-pub fn second_moment(frequencies: &[f64], y: &[f64], rule: RmsRule) -> f64 {
-    let f2y: Vec<f64> = frequencies.iter().zip(y).map(|(f, y)| f * f * y).collect();
-    integral(frequencies, &f2y, rule)
-}
-
 /// Davenport's expected largest peak of a stationary Gaussian process over `duration_s`:
 /// σ·(√(2 ln ν₀T) + γ/√(2 ln ν₀T)), γ = 0.5772 (Euler's constant), ν₀ = N0. It needs ν₀T > 1
 /// (at least one expected zero crossing); below that there is no peak statistic to give.
@@ -54,35 +51,41 @@ pub fn expected_peak(sigma: f64, n0_hz: f64, duration_s: f64) -> Option<f64> {
     })
 }
 
-/// Gauss–Legendre 8-point nodes and weights on [−1, 1] (exact for degree ≤ 15).
-const GAUSS_8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
-    (-0.525_532_409_916_329, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
-    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
-    (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+/// Kronrod 15-point nodes on [0, 1] (mirrored to [−1, 0]) with their weights, and the weights
+/// of the embedded 7-point Gauss rule on the odd nodes (QUADPACK's QK15).
+const KRONROD_15: [(f64, f64); 8] = [
+    (0.991_455_371_120_812_6, 0.022_935_322_010_529_225),
+    (0.949_107_912_342_758_5, 0.063_092_092_629_978_55),
+    (0.864_864_423_359_769_1, 0.104_790_010_322_250_18),
+    (0.741_531_185_599_394_4, 0.140_653_259_715_525_92),
+    (0.586_087_235_467_691_1, 0.169_004_726_639_267_9),
+    (0.405_845_151_377_397_2, 0.190_350_578_064_785_4),
+    (0.207_784_955_007_898_5, 0.204_432_940_075_298_9),
+    (0.0, 0.209_482_141_084_727_83),
+];
+const GAUSS_7: [f64; 4] = [
+    0.129_484_966_168_869_7,
+    0.279_705_391_489_276_7,
+    0.381_830_050_505_118_9,
+    0.417_959_183_673_469_4,
 ];
 
-/// Relative agreement between two refinement levels at which the exact integral is accepted.
-const EXACT_TOLERANCE: f64 = 1e-10;
-/// Refinement levels (each halves every panel) before giving up on the tolerance.
-const MAX_LEVELS: usize = 6;
-/// The widest panel, as a frequency ratio, away from the modes and breakpoints.
-const MAX_PANEL_RATIO: f64 = 1.1;
-/// Panel edges around each mode at f_r(1 + mζ_r) for these m: fine inside the half-power band,
-/// coarser on the flanks.
-const MODE_EDGES: [f64; 17] = [
-    -16.0, -8.0, -4.0, -2.0, -1.0, -0.5, -0.25, -0.125, 0.0, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0,
-    16.0,
-];
+/// The converged integral is accepted when the summed error estimates |K15 − G7| of the panels
+/// are below this fraction of the integral, for every output. The estimate is pessimistic: the
+/// Kronrod value it bounds is far more accurate than that.
+const EXACT_TOLERANCE: f64 = 1e-9;
+/// Bisection rounds before giving up on the tolerance.
+const MAX_ROUNDS: usize = 30;
+/// The widest starting panel, as a frequency ratio.
+const MAX_PANEL_RATIO: f64 = 1.5;
+/// Starting panel edges around each mode at f_r(1 + mζ_r): the half-power band and its flanks.
+const MODE_EDGES: [f64; 9] = [-10.0, -3.0, -1.0, -0.3, 0.0, 0.3, 1.0, 3.0, 10.0];
 
-/// ∫ |H_o|² S_a df over [f_lo, f_hi] for every output, with S_a interpolated log-log between
-/// its breakpoints. Panels break at the ASD breakpoints (where S_a has a kink) and cluster around
-/// each mode's half-power band; Gauss–Legendre on each panel, every panel halved until two
-/// levels agree within [`EXACT_TOLERANCE`] for every output. The flag says whether they did.
+/// ∫ |H_o|² S_a df over [f_lo, f_hi] for every output, with S_a interpolated log-log between its
+/// breakpoints. Panels start at the ASD breakpoints (where S_a has a kink) and around each mode's
+/// half-power band; each panel is integrated by the 15-point Gauss–Kronrod rule, and the panels
+/// whose error estimate |K15 − G7| is largest are bisected until the estimates sum to less than
+/// [`EXACT_TOLERANCE`] of the integral for every output. The flag says whether they did.
 pub fn exact_integrals(
     transfer: &Transfer,
     asd: &Asd,
@@ -109,40 +112,108 @@ pub fn exact_integrals(
         }
     }
 
-    let mut gains = vec![0.0; transfer.output_count()];
-    let mut integrate = |panels: &[(f64, f64)]| -> Result<Vec<f64>> {
-        let mut sums = vec![0.0; gains.len()];
-        for &(a, b) in panels {
-            let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-            for (x, w) in GAUSS_8 {
-                let f = mid + half * x;
-                let s = asd.level_model_units(f).ok_or_else(|| outside(asd, f))?;
-                transfer.gains(f, &mut gains);
-                for (sum, g) in sums.iter_mut().zip(&gains) {
-                    *sum += w * half * g * s;
+    let outputs = transfer.output_count();
+    let mut rule = PanelRule::new(outputs);
+    // Per panel and output: the Kronrod integral and its error estimate, flat [panel][output].
+    let mut values = Vec::new();
+    let mut errors = Vec::new();
+    for &(a, b) in &panels {
+        rule.integrate(transfer, asd, a, b, &mut values, &mut errors)?;
+    }
+    for _ in 0..MAX_ROUNDS {
+        let total = column_sums(&values, outputs);
+        let error = column_sums(&errors, outputs);
+        let worst = |p: usize| {
+            (0..outputs).any(|o| {
+                errors[p * outputs + o] * panels.len() as f64 > EXACT_TOLERANCE * total[o].abs()
+            })
+        };
+        if error
+            .iter()
+            .zip(&total)
+            .all(|(e, t)| *e <= EXACT_TOLERANCE * t.abs())
+        {
+            return Ok((total, true));
+        }
+        // Bisect every panel whose error exceeds its share of the tolerance.
+        let (mut next_panels, mut next_values, mut next_errors) =
+            (Vec::new(), Vec::new(), Vec::new());
+        for (p, &(a, b)) in panels.iter().enumerate() {
+            if worst(p) {
+                let mid = 0.5 * (a + b);
+                for (a, b) in [(a, mid), (mid, b)] {
+                    rule.integrate(transfer, asd, a, b, &mut next_values, &mut next_errors)?;
+                    next_panels.push((a, b));
                 }
+            } else {
+                next_values.extend_from_slice(&values[p * outputs..(p + 1) * outputs]);
+                next_errors.extend_from_slice(&errors[p * outputs..(p + 1) * outputs]);
+                next_panels.push((a, b));
             }
         }
-        Ok(sums)
-    };
-    let mut previous = integrate(&panels)?;
-    let mut converged = false;
-    for _ in 0..MAX_LEVELS {
-        panels = panels
-            .iter()
-            .flat_map(|&(a, b)| [(a, 0.5 * (a + b)), (0.5 * (a + b), b)])
-            .collect();
-        let current = integrate(&panels)?;
-        converged = current
-            .iter()
-            .zip(&previous)
-            .all(|(c, p)| (c - p).abs() <= EXACT_TOLERANCE * c.abs() + f64::MIN_POSITIVE);
-        previous = current;
-        if converged {
-            break;
+        (panels, values, errors) = (next_panels, next_values, next_errors);
+    }
+    Ok((column_sums(&values, outputs), false))
+}
+
+fn column_sums(flat: &[f64], columns: usize) -> Vec<f64> {
+    let mut sums = vec![0.0; columns];
+    for row in flat.chunks(columns) {
+        for (s, v) in sums.iter_mut().zip(row) {
+            *s += v;
         }
     }
-    Ok((previous, converged))
+    sums
+}
+
+/// Scratch space for one panel's 15 nodes.
+struct PanelRule {
+    gains: Vec<[f64; BLOCK]>,
+}
+
+impl PanelRule {
+    fn new(outputs: usize) -> PanelRule {
+        PanelRule {
+            gains: vec![[0.0; BLOCK]; outputs],
+        }
+    }
+
+    /// Appends the Kronrod integral over [a, b] and |K15 − G7| of every output.
+    fn integrate(
+        &mut self,
+        transfer: &Transfer,
+        asd: &Asd,
+        a: f64,
+        b: f64,
+        values: &mut Vec<f64>,
+        errors: &mut Vec<f64>,
+    ) -> Result<()> {
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        // Nodes ascending: −x₀ … −x₆, 0, x₆ … x₀.
+        let mut nodes = [0.0; 15];
+        for (i, (x, _)) in KRONROD_15.iter().enumerate() {
+            nodes[i] = mid - half * x;
+            nodes[14 - i] = mid + half * x;
+        }
+        let mut levels = [0.0; 15];
+        asd.levels_model_units(&nodes, &mut levels)
+            .ok_or_else(|| outside(asd, a))?;
+        transfer.gains(&nodes, &mut self.gains);
+        for gains in &self.gains {
+            let y: [f64; 15] = std::array::from_fn(|i| gains[i] * levels[i]);
+            let (mut kronrod, mut gauss) = (0.0, 0.0);
+            for (i, (_, wk)) in KRONROD_15.iter().enumerate() {
+                let pair = if i == 7 { y[7] } else { y[i] + y[14 - i] };
+                kronrod += wk * pair;
+                if i % 2 == 1 {
+                    gauss += GAUSS_7[i / 2] * pair;
+                }
+            }
+            values.push(kronrod * half);
+            errors.push(((kronrod - gauss) * half).abs());
+        }
+        Ok(())
+    }
 }
 
 /// The error for a frequency the ASD table does not cover (and may not extrapolate to).
@@ -158,16 +229,39 @@ mod tests {
     use super::*;
 
     #[test]
-    fn gauss_8_is_exact_to_degree_15() {
-        for n in 0..=15 {
-            let sum: f64 = GAUSS_8.iter().map(|(x, w)| w * x.powi(n)).sum();
+    fn kronrod_15_and_gauss_7_are_exact_to_their_degrees() {
+        // K15 integrates polynomials of degree ≤ 22 exactly, its embedded G7 degree ≤ 13.
+        let rule = |n: i32| -> (f64, f64) {
+            let (mut k, mut g) = (0.0, 0.0);
+            for (i, (x, w)) in KRONROD_15.iter().enumerate() {
+                let pair = if i == 7 {
+                    x.powi(n)
+                } else {
+                    x.powi(n) + (-x).powi(n)
+                };
+                k += w * pair;
+                if i % 2 == 1 {
+                    g += GAUSS_7[i / 2] * pair;
+                }
+            }
+            (k, g)
+        };
+        for n in 0..=22 {
             let exact = if n % 2 == 0 {
                 2.0 / (n + 1) as f64
             } else {
                 0.0
             };
-            assert!((sum - exact).abs() < 1e-15, "degree {n}: {sum} vs {exact}");
+            let (k, g) = rule(n);
+            assert!((k - exact).abs() < 1e-15, "K15 degree {n}: {k} vs {exact}");
+            if n <= 13 {
+                assert!((g - exact).abs() < 1e-15, "G7 degree {n}: {g} vs {exact}");
+            }
         }
+        assert!(
+            (rule(14).1 - 2.0 / 15.0).abs() > 1e-6,
+            "G7 is not exact at degree 14"
+        );
     }
 
     #[test]
@@ -175,12 +269,15 @@ mod tests {
         // y = f^-2 from 10 to 20: ∫ = 1/10 − 1/20.
         let f = [10.0, 20.0];
         let y = [0.01, 0.0025];
-        assert!((integral(&f, &y, RmsRule::Loglog) - 0.05).abs() < 1e-15);
+        let m0 = |y: &[f64], rule| moments(&f, y, rule).0;
+        assert!((m0(&y, RmsRule::Loglog) - 0.05).abs() < 1e-15);
+        // and f²·f^-2 = 1: m2 = 10.
+        assert!((moments(&f, &y, RmsRule::Loglog).1 - 10.0).abs() < 1e-13);
         // y = 1/f: ln 2.
-        assert!((integral(&f, &[0.1, 0.05], RmsRule::Loglog) - 2f64.ln()).abs() < 1e-15);
+        assert!((m0(&[0.1, 0.05], RmsRule::Loglog) - 2f64.ln()).abs() < 1e-15);
         // Flat: the trapezoid and the power law agree.
-        assert!((integral(&f, &[3.0, 3.0], RmsRule::Loglog) - 30.0).abs() < 1e-12);
-        assert_eq!(integral(&f, &[3.0, 3.0], RmsRule::Trapezoid), 30.0);
+        assert!((m0(&[3.0, 3.0], RmsRule::Loglog) - 30.0).abs() < 1e-12);
+        assert_eq!(m0(&[3.0, 3.0], RmsRule::Trapezoid), 30.0);
     }
 
     #[test]

@@ -10,9 +10,9 @@ use nalgebra::{Complex, Matrix6, Vector6};
 /// How |H|² of an output follows from the relative response r·Y at ω.
 #[derive(Debug, Clone, Copy)]
 enum Gain {
-    /// Absolute motion: acceleration t − ω² r·Y with t = r·T, divided by ω^power for velocity (2)
-    /// and displacement (4).
-    Absolute { base: f64, power: i32 },
+    /// Absolute motion: acceleration t − ω² r·Y with t = r·T; its |·|² divided by ω² for
+    /// velocity (`per_omega2` = 1) and by ω⁴ for displacement (2).
+    Absolute { base: f64, per_omega2: i32 },
     /// The relative displacement itself (isolator stroke).
     Deflection,
     /// Spring (with structural damping) and damper force: (k(1 + iG) + iωc)·δ.
@@ -47,6 +47,9 @@ struct Matrices {
     /// −M T.
     load: Vector6<f64>,
 }
+
+/// Frequencies per call of [`Transfer::gains`].
+pub const BLOCK: usize = 64;
 
 /// The outputs' transfer functions for one excitation direction.
 pub struct Transfer {
@@ -86,15 +89,15 @@ impl Transfer {
                 let gain = match o.quantity {
                     Quantity::Acceleration => Gain::Absolute {
                         base: row.dot(&t),
-                        power: 0,
+                        per_omega2: 0,
                     },
                     Quantity::Velocity => Gain::Absolute {
                         base: row.dot(&t),
-                        power: 2,
+                        per_omega2: 1,
                     },
                     Quantity::Displacement => Gain::Absolute {
                         base: row.dot(&t),
-                        power: 4,
+                        per_omega2: 2,
                     },
                     Quantity::Deflection => Gain::Deflection,
                     Quantity::Force => Gain::Force {
@@ -140,51 +143,78 @@ impl Transfer {
         self.outputs.len()
     }
 
-    /// |H_o(f)|² of every output into `gains`.
-    pub fn gains(&self, frequency_hz: f64, gains: &mut [f64]) {
-        let omega = 2.0 * std::f64::consts::PI * frequency_hz;
-        let g = self.structural;
+    /// |H_o(f)|² of every output o at up to [`BLOCK`] frequencies into `gains[o][..]`. Working a
+    /// block at a time keeps the loops over frequency free of branches, so they vectorise.
+    pub fn gains(&self, frequencies_hz: &[f64], gains: &mut [[f64; BLOCK]]) {
+        let n = frequencies_hz.len();
+        debug_assert!(n <= BLOCK, "at most BLOCK frequencies per call");
+        let mut omega = [0.0; BLOCK];
+        for (w, f) in omega.iter_mut().zip(frequencies_hz) {
+            *w = 2.0 * std::f64::consts::PI * f;
+        }
+        let omega = &omega[..n];
+        // The output's relative response r·Y at each frequency of the block.
+        let mut y_re = [0.0; BLOCK];
+        let mut y_im = [0.0; BLOCK];
         match &self.path {
             Path::Modal {
                 omega2,
                 viscous,
                 hysteretic,
             } => {
-                let w2 = omega * omega;
-                let mut h_re = [0.0; 6];
-                let mut h_im = [0.0; 6];
+                // Modal receptances h_r = (a − ib)/(a² + b²), a = ω_r² − ω², b = ω·viscous_r + hysteretic_r.
+                let mut h_re = [[0.0; BLOCK]; 6];
+                let mut h_im = [[0.0; BLOCK]; 6];
                 for r in 0..6 {
-                    let a = omega2[r] - w2;
-                    let b = omega * viscous[r] + hysteretic[r];
-                    let d = 1.0 / (a * a + b * b);
-                    h_re[r] = a * d;
-                    h_im[r] = -b * d;
-                }
-                for (o, gain) in self.outputs.iter().zip(gains.iter_mut()) {
-                    let p = &o.participation;
-                    let (mut y_re, mut y_im) = (0.0, 0.0);
-                    for r in 0..6 {
-                        y_re += p[r] * h_re[r];
-                        y_im += p[r] * h_im[r];
+                    for ((w, h_re), h_im) in omega.iter().zip(&mut h_re[r]).zip(&mut h_im[r]) {
+                        let a = omega2[r] - w * w;
+                        let b = w * viscous[r] + hysteretic[r];
+                        let d = 1.0 / (a * a + b * b);
+                        *h_re = a * d;
+                        *h_im = -b * d;
                     }
-                    *gain = o.gain.squared(omega, Complex::new(y_re, y_im), g);
+                }
+                for (o, gains) in self.outputs.iter().zip(gains.iter_mut()) {
+                    y_re[..n].fill(0.0);
+                    y_im[..n].fill(0.0);
+                    for r in 0..6 {
+                        let p = o.participation[r];
+                        for (y, h) in y_re[..n].iter_mut().zip(&h_re[r]) {
+                            *y += p * h;
+                        }
+                        for (y, h) in y_im[..n].iter_mut().zip(&h_im[r]) {
+                            *y += p * h;
+                        }
+                    }
+                    o.gain.squared(
+                        omega,
+                        &y_re[..n],
+                        &y_im[..n],
+                        self.structural,
+                        &mut gains[..n],
+                    );
                 }
             }
             Path::Direct(matrices) => {
                 let Matrices { m, k, c, load } = matrices.as_ref();
-                let d = Matrix6::from_fn(|i, j| {
-                    Complex::new(
-                        k[(i, j)] - omega * omega * m[(i, j)],
-                        omega * c[(i, j)] + g * k[(i, j)],
-                    )
-                });
+                let g = self.structural;
                 let rhs = load.map(|v| Complex::new(v, 0.0));
-                // A damped system's dynamic stiffness is regular at every ω > 0; the checks before
-                // the solve refuse an undamped mode.
-                let y = d.lu().solve(&rhs).unwrap_or_else(Vector6::zeros);
-                for (o, gain) in self.outputs.iter().zip(gains.iter_mut()) {
-                    let ry: Complex<f64> = (0..6).map(|j| y[j] * o.row[j]).sum();
-                    *gain = o.gain.squared(omega, ry, g);
+                let mut y = [Vector6::<Complex<f64>>::zeros(); BLOCK];
+                for (y, &w) in y.iter_mut().zip(omega) {
+                    let d = Matrix6::from_fn(|i, j| {
+                        Complex::new(k[(i, j)] - w * w * m[(i, j)], w * c[(i, j)] + g * k[(i, j)])
+                    });
+                    // A damped system's dynamic stiffness is regular at every ω > 0 (an undamped
+                    // mode is refused before the solve).
+                    *y = d.lu().solve(&rhs).unwrap_or_else(Vector6::zeros);
+                }
+                for (o, gains) in self.outputs.iter().zip(gains.iter_mut()) {
+                    for ((y, re), im) in y[..n].iter().zip(&mut y_re).zip(&mut y_im) {
+                        let ry: Complex<f64> = (0..6).map(|j| y[j] * o.row[j]).sum();
+                        (*re, *im) = (ry.re, ry.im);
+                    }
+                    o.gain
+                        .squared(omega, &y_re[..n], &y_im[..n], g, &mut gains[..n]);
                 }
             }
         }
@@ -221,16 +251,35 @@ pub fn modal_damping(model: &Model, modes: &Modes) -> [f64; 6] {
 }
 
 impl Gain {
-    /// |H|² from the relative response r·Y at ω; `g` is the structural damping the springs carry.
-    fn squared(self, omega: f64, ry: Complex<f64>, g: f64) -> f64 {
+    /// |H|² at each ω from the relative response r·Y = y_re + i·y_im; `g` is the structural
+    /// damping the springs carry.
+    fn squared(self, omega: &[f64], y_re: &[f64], y_im: &[f64], g: f64, out: &mut [f64]) {
+        let points = omega.iter().zip(y_re).zip(y_im).zip(out);
         match self {
-            Gain::Absolute { base, power } => {
-                let w2 = omega * omega;
-                let acc = Complex::new(base - w2 * ry.re, -w2 * ry.im);
-                acc.norm_sqr() / omega.powi(power)
+            Gain::Absolute { base, per_omega2 } => {
+                for (((w, re), im), out) in points {
+                    let w2 = w * w;
+                    let (acc_re, acc_im) = (base - w2 * re, -w2 * im);
+                    // Velocity and displacement PSDs are the acceleration PSD over ω², ω⁴.
+                    let divisor = match per_omega2 {
+                        0 => 1.0,
+                        1 => w2,
+                        _ => w2 * w2,
+                    };
+                    *out = (acc_re * acc_re + acc_im * acc_im) / divisor;
+                }
             }
-            Gain::Deflection => ry.norm_sqr(),
-            Gain::Force { k, c } => ry.norm_sqr() * (k * k + (k * g + omega * c).powi(2)),
+            Gain::Deflection => {
+                for (((_, re), im), out) in points {
+                    *out = re * re + im * im;
+                }
+            }
+            Gain::Force { k, c } => {
+                for (((w, re), im), out) in points {
+                    let loss = k * g + w * c;
+                    *out = (re * re + im * im) * (k * k + loss * loss);
+                }
+            }
         }
     }
 }
