@@ -215,6 +215,36 @@ fn same_model_same_bytes() {
     }
 }
 
+/// Fixed-format readers look at 80 columns only: no line of any deck may pass them, even with
+/// many response points (a long SET list) and long names.
+#[test]
+fn every_line_fits_80_columns() {
+    let mut crowded = fixture("inclined");
+    let template = crowded.points[0].clone();
+    for j in 0..60 {
+        let mut p = template.clone();
+        p.name = format!("a-rather-long-response-point-name-number-{j}");
+        p.position.x += j as f64;
+        crowded.points.push(p);
+    }
+    crowded.excitations[0].name =
+        "a-very-long-excitation-name-that-goes-on-and-on-and-on-and-on".into();
+    for model in [fixture("vane1958"), fixture("inclined"), crowded] {
+        for dialect in [Dialect::Msc, Dialect::Mystran, Dialect::Nastran95] {
+            for analysis in [Analysis::Modes, Analysis::Random] {
+                let Ok(decks) = decks_text(&model, dialect, options(analysis, None)) else {
+                    continue;
+                };
+                for text in decks {
+                    for line in text.lines() {
+                        assert!(line.len() <= 80, "{} columns: {line}", line.len());
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn header_records_version_sha_and_numbering() {
     let model = fixture("vane1958");
@@ -222,6 +252,12 @@ fn header_records_version_sha_and_numbering() {
     assert!(text.contains(&format!("isoverify {}", env!("CARGO_PKG_VERSION"))));
     assert!(text.contains(&model.source.sha256));
     assert!(text.contains("GRID 100+i body side"));
+    // Written to fit: no header line is wrapped.
+    assert!(
+        !text
+            .lines()
+            .any(|l| l.trim() == "$   r" || l.trim() == "$   r)" || l.trim() == "$   CONM2 2")
+    );
 }
 
 #[test]

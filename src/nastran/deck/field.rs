@@ -87,13 +87,34 @@ impl CardWriter {
         }
     }
 
-    /// A `$` comment line.
-    pub fn comment(&mut self, line: &str) {
-        self.text.push('$');
-        if !line.is_empty() {
-            self.text.push(' ');
-            self.text.push_str(line);
+    /// `$` comment lines, wrapped at spaces (or cut) so no line passes column 80, which is all a
+    /// fixed-format reader looks at.
+    pub fn comment(&mut self, text: &str) {
+        let mut line = String::from("$");
+        for word in text.split(' ') {
+            if line.len() > 1 && line.len() + 1 + word.len() > 80 {
+                self.text.push_str(&line);
+                self.text.push('\n');
+                line = String::from("$  ");
+            }
+            let mut rest = word;
+            while line.len() + 1 + rest.len() > 80 {
+                let room = 80 - line.len() - 1;
+                let cut = (1..=room)
+                    .rev()
+                    .find(|&i| rest.is_char_boundary(i))
+                    .unwrap_or(rest.len());
+                line.push(' ');
+                line.push_str(&rest[..cut]);
+                self.text.push_str(&line);
+                self.text.push('\n');
+                line = String::from("$  ");
+                rest = &rest[cut..];
+            }
+            line.push(' ');
+            line.push_str(rest);
         }
+        self.text.push_str(line.trim_end());
         self.text.push('\n');
     }
 
@@ -394,6 +415,23 @@ mod tests {
         // 138906.2888 → 138906.3 moves it by 8e-8: accepted.
         let card = Card::new("CONM2", vec![Field::Real(138906.2888)]);
         assert!(CardWriter::new(FieldWidth::Small).card(&card).is_ok());
+    }
+
+    #[test]
+    fn comments_stay_within_80_columns() {
+        let mut w = CardWriter::new(FieldWidth::Large);
+        w.comment(&format!(
+            "model: /a/very/long/path/{}/model.toml and more words",
+            "x".repeat(150)
+        ));
+        w.comment("short");
+        let text = w.finish();
+        assert!(
+            text.lines().all(|l| l.starts_with('$') && l.len() <= 80),
+            "{text}"
+        );
+        assert!(text.ends_with("$ short\n"));
+        assert!(text.replace("\n$   ", "").contains(&"x".repeat(150)));
     }
 
     #[test]

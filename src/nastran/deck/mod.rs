@@ -277,12 +277,15 @@ fn header(deck: &Deck, excitation: Option<&Excitation>) -> String {
             e.name, d.x, d.y, d.z
         ));
     }
-    w.comment("numbering: GRID 1 = CG with CONM2 1; isolator i (model order, from 1): GRID 100+i body side");
-    w.comment(
-        "  (RBE2 3 dependent on GRID 1), GRID 200+i base side, CORD2R i with x, y, z = p, q, r;",
-    );
-    w.comment("  point j: GRID 300+j (RBE2 3); large-mass drive: GRID 400 in CORD2R 400 (x = drive), CONM2 2;");
-    w.comment("  CBUSH/PBUSH 100+i; CELAS2 1000+10i+a (a = 1, 2, 3 for p, q, r)");
+    for line in [
+        "numbering (i, j count isolators and points from 1 in model order):",
+        "  GRID 1 = CG with CONM2 1; RBE2 3 ties GRIDs 100+i and 300+j rigidly to it",
+        "  isolator i: GRID 100+i body side, 200+i base side; CORD2R i axes p, q, r",
+        "  CBUSH/PBUSH 100+i; CELAS2 1000+10i+a along axis a = 1, 2, 3 (p, q, r)",
+        "  point j: GRID 300+j; large mass: GRID 400 in CORD2R 400 (x = drive), CONM2 2",
+    ] {
+        w.comment(line);
+    }
     for (i, iso) in m.isolators.iter().enumerate() {
         w.comment(&format!("  isolator {}: \"{}\"", i + 1, iso.name));
     }
@@ -378,7 +381,23 @@ fn output_set(model: &Model) -> String {
         .iter()
         .map(|g| g.to_string())
         .collect();
-    format!("SET 1 = {}", ids.join(", "))
+    // Case control continues a line that ends in a comma; keep each within 72 columns.
+    let mut text = String::from("SET 1 =");
+    let mut line_len = text.len() + 2;
+    for (k, id) in ids.iter().enumerate() {
+        let piece = if k + 1 < ids.len() {
+            format!(" {id},")
+        } else {
+            format!(" {id}")
+        };
+        if line_len + piece.len() > 72 {
+            text.push_str("\n   ");
+            line_len = 5;
+        }
+        text.push_str(&piece);
+        line_len += piece.len();
+    }
+    text
 }
 
 /// XY requests, one line per quantity and point with T1–T3 (NASTRAN-95 fails on anything more
