@@ -857,6 +857,30 @@ mod tests {
     }
 
     #[test]
+    fn templates_select_the_sets_the_bulk_data_defines() {
+        let modes = [
+            msc::MODES_TEMPLATE,
+            mystran::MODES_TEMPLATE,
+            nastran95::MODES_TEMPLATE,
+        ];
+        let random = [msc::RANDOM_TEMPLATE, nastran95::RANDOM_TEMPLATE];
+        for t in modes.iter().chain(&random) {
+            assert!(t.contains(&format!("\nMETHOD = {METHOD_SET}\n")), "{t}");
+            assert!(t.contains(&format!("\nSPC = {SPC_SET}\n")), "{t}");
+        }
+        for t in random {
+            for (name, id) in [
+                ("FREQUENCY", FREQUENCY_SET),
+                ("DLOAD", DLOAD_SET),
+                ("SDAMPING", SDAMPING_SET),
+                ("RANDOM", RANDOM_SET),
+            ] {
+                assert!(t.contains(&format!("{name} = {id}\n")), "{name} in {t}");
+            }
+        }
+    }
+
+    #[test]
     fn perpendicular_is_perpendicular() {
         for d in [
             Vector3::x(),
