@@ -199,7 +199,7 @@ fn msc_actuator_complex_modes() {
     assert_eq!(first.eigenvalue, Some([0.0, -4.633926E-01]));
     assert_close(first.re[0], 6.558146E-01);
     let scalar = &r.complex_vectors[3];
-    assert_eq!((scalar.grid, scalar.point_type.as_str()), (1001, "S"));
+    assert_eq!((scalar.grid, scalar.point_type), (1001, Some('S')));
     assert_eq!(scalar.re, [8.589310E-04, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let mode3 = r
         .complex_vectors
@@ -248,8 +248,8 @@ fn msc_fsi_complex_eigenvector_punch() {
     assert_eq!(r.complex_vectors.len(), 360);
     let grid2 = &r.complex_vectors[1];
     assert_eq!(
-        (grid2.mode, grid2.grid, grid2.point_type.as_str()),
-        (Some(1), 2, "G")
+        (grid2.mode, grid2.grid, grid2.point_type),
+        (Some(1), 2, Some('G'))
     );
     assert_eq!(
         grid2.re,
@@ -267,8 +267,8 @@ fn msc_fsi_complex_eigenvector_punch() {
         .iter()
         .find(|v| v.grid == 233 && v.mode == Some(1));
     assert_eq!(
-        scalar.map(|v| (v.point_type.as_str(), v.re[0])),
-        Some(("S", 1.0))
+        scalar.map(|v| (v.point_type, v.re[0])),
+        Some((Some('S'), 1.0))
     );
     assert!(
         r.warnings.iter().all(|w| !w.contains("fewer or more")),

@@ -49,7 +49,7 @@ fn msc_eigenvector_across_a_page_break_with_blank_and_touching_fields() {
             [0.4, 0.0, 0.0, 0.0, 0.0, 0.0],
         ]
     );
-    assert_eq!(mode1.points[3].point_type, "S");
+    assert_eq!(mode1.points[3].point_type, Some('S'));
     assert_eq!(r.eigenvectors[1].points[0].values[4], -1.880161E-03);
     assert_eq!(r.messages.len(), 1);
     assert_eq!(

@@ -1,5 +1,5 @@
 //! Everything Nastran: writing decks per dialect, reading f06 and punch output, running a solver.
 
 pub mod deck;
-pub mod run;
 pub mod results;
+pub mod run;

@@ -57,39 +57,31 @@ impl<R: BufRead> Lines<R> {
     /// Fills `buf` with the next raw line; false at the end of the input.
     fn read_raw(&mut self) -> io::Result<bool> {
         self.buf.clear();
-        let mut read_any = false;
-        let mut clipped = false;
-        loop {
-            let available = match self.reader.fill_buf() {
-                Ok(bytes) => bytes,
-                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-                Err(e) => return Err(e),
-            };
-            if available.is_empty() {
-                break;
-            }
-            read_any = true;
-            let (chunk, used, complete) = match available.iter().position(|&b| b == b'\n') {
-                Some(i) => (&available[..i], i + 1, true),
-                None => (available, available.len(), false),
-            };
-            let room = MAX_LINE.saturating_sub(self.buf.len());
-            if chunk.len() > room {
-                clipped = true;
-            }
-            self.buf.extend_from_slice(&chunk[..chunk.len().min(room)]);
-            self.reader.consume(used);
-            if complete {
-                break;
-            }
+        // `take` bounds the line; the standard library finds the newline quickly.
+        let read =
+            io::Read::take(&mut self.reader, MAX_LINE as u64).read_until(b'\n', &mut self.buf)?;
+        if read == 0 {
+            return Ok(false);
         }
-        if clipped {
+        if self.buf.last() == Some(&b'\n') {
+            self.buf.pop();
+        } else if self.buf.len() >= MAX_LINE {
+            // Skip the rest of an over-long line, a bounded piece at a time.
             self.clipped_lines += 1;
+            let mut rest = Vec::new();
+            loop {
+                rest.clear();
+                let n = io::Read::take(&mut self.reader, MAX_LINE as u64)
+                    .read_until(b'\n', &mut rest)?;
+                if n == 0 || rest.last() == Some(&b'\n') {
+                    break;
+                }
+            }
         }
         if self.buf.last() == Some(&b'\r') {
             self.buf.pop();
         }
-        Ok(read_any)
+        Ok(true)
     }
 }
 

@@ -81,8 +81,9 @@ pub struct Eigenvalue {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PointValues {
     pub grid: u32,
-    /// `G` grid, `S` scalar, `E` extra point; empty when the table does not print it.
-    pub point_type: String,
+    /// `G` grid, `S` scalar, `E` extra point; none when the table does not print it (MYSTRAN).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub point_type: Option<char>,
     /// MYSTRAN's COORD SYS column (the output system of the values).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub coordinate_system: Option<u32>,
@@ -128,7 +129,7 @@ pub struct ComplexVector {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub eigenvalue: Option<[f64; 2]>,
     pub grid: u32,
-    pub point_type: String,
+    pub point_type: Option<char>,
     pub re: [f64; 6],
     pub im: [f64; 6],
 }

@@ -27,9 +27,80 @@ pub fn fortran_number(input: &str) -> IResult<&str, &str> {
     Ok((rest, &input[..input.len() - rest.len()]))
 }
 
+/// `[-]d.ddddddE±dd` as printed in tables, read exactly: when the digits form an integer
+/// below 2^53 and the power of ten is at most 22, both are exact doubles and one
+/// multiplication or division rounds once, which gives the same double as the standard
+/// library's parser. Anything else returns `None` for that parser to read.
+fn table_decimal(text: &str) -> Option<f64> {
+    let bytes = text.as_bytes();
+    let (negative, mut i) = match bytes.first()? {
+        b'-' => (true, 1),
+        b'+' => (false, 1),
+        _ => (false, 0),
+    };
+    let mut digits: u64 = 0;
+    let mut count = 0;
+    let mut fraction_digits: i32 = 0;
+    let mut seen_point = false;
+    while let Some(&b) = bytes.get(i) {
+        match b {
+            b'0'..=b'9' => {
+                count += 1;
+                if count > 15 {
+                    return None;
+                }
+                digits = digits * 10 + u64::from(b - b'0');
+                fraction_digits += i32::from(seen_point);
+            }
+            b'.' if !seen_point => seen_point = true,
+            _ => break,
+        }
+        i += 1;
+    }
+    if count == 0 {
+        return None;
+    }
+    let mut exponent: i32 = 0;
+    if let Some(b'E' | b'e') = bytes.get(i) {
+        let sign = match bytes.get(i + 1)? {
+            b'-' => -1,
+            b'+' => 1,
+            _ => return None,
+        };
+        let exponent_digits = bytes.get(i + 2..)?;
+        if exponent_digits.is_empty()
+            || exponent_digits.len() > 3
+            || !exponent_digits.iter().all(u8::is_ascii_digit)
+        {
+            return None;
+        }
+        exponent = sign
+            * exponent_digits
+                .iter()
+                .fold(0, |e, d| e * 10 + i32::from(d - b'0'));
+    } else if i != bytes.len() {
+        return None;
+    }
+    const POWERS: [f64; 23] = [
+        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+        1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+    ];
+    let power = exponent - fraction_digits;
+    let magnitude = digits as f64;
+    let value = if power >= 0 {
+        magnitude * *POWERS.get(power as usize)?
+    } else {
+        magnitude / *POWERS.get(power.unsigned_abs() as usize)?
+    };
+    Some(if negative { -value } else { value })
+}
+
 /// The value of a [`fortran_number`] text.
 pub fn to_f64(text: &str) -> Option<f64> {
-    // Common case first: the standard library reads `1.5E-03` and `0.0` directly.
+    // Common case first: table decimals, then what the standard library reads directly.
+    if let Some(v) = table_decimal(text) {
+        return Some(v);
+    }
     if let Ok(v) = text.parse::<f64>() {
         return Some(v);
     }
@@ -50,6 +121,9 @@ pub fn to_f64(text: &str) -> Option<f64> {
 
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
+    if let Some(value) = table_decimal(field) {
+        return Some(value);
+    }
     match fortran_number(field) {
         Ok(("", text)) => to_f64(text),
         _ => None,
@@ -98,6 +172,20 @@ pub fn fields(line: &str) -> impl Iterator<Item = Field<'_>> {
 /// Splits a field into the numbers it holds (touching numbers), each with the column of its
 /// middle. Returns false, leaving `out` as it was, when any part of the field is not a number.
 pub fn push_numbers(field: Field<'_>, out: &mut Vec<(usize, f64)>) -> bool {
+    // Most fields are one number in E format, which the standard library reads directly; only
+    // Fortran forms and touching numbers need the grammar. (The first and last bytes keep
+    // `inf` and `NaN` out.)
+    if field
+        .text
+        .starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.')
+        && field
+            .text
+            .ends_with(|c: char| c.is_ascii_digit() || c == '.')
+        && let Some(value) = table_decimal(field.text).or_else(|| field.text.parse::<f64>().ok())
+    {
+        out.push((field.centre(), value));
+        return true;
+    }
     let before = out.len();
     let mut rest = field.text;
     while !rest.is_empty() {
@@ -165,6 +253,39 @@ mod tests {
         assert_eq!(number("G"), None);
         assert_eq!(number("-"), None);
         assert_eq!(number("**"), None);
+    }
+
+    #[test]
+    fn table_decimals_are_the_standard_parse() {
+        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let mantissa = state % 10_000_000;
+            let exponent = ((state >> 32) % 61) as i32 - 30;
+            let sign = if state & 1 == 0 { "-" } else { "" };
+            let text = format!(
+                "{sign}{}.{:06}E{exponent:+03}",
+                mantissa / 1_000_000,
+                mantissa % 1_000_000
+            );
+            assert_eq!(to_f64(&text), text.parse::<f64>().ok(), "{text}");
+        }
+        for text in [
+            "0.0",
+            "22.9204",
+            "-.5",
+            "1.",
+            "123456789012345678",
+            "1234567890123456789012345.0",
+            "1.0E+",
+            "1.0E+1234",
+            "1.0EE5",
+        ] {
+            let fast = table_decimal(text);
+            assert!(fast.is_none() || fast == text.parse::<f64>().ok(), "{text}");
+        }
     }
 
     #[test]

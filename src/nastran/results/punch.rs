@@ -53,7 +53,7 @@ enum Block {
 /// A point's first line and its `-CONT-` lines, until the next point.
 struct Point {
     id: f64,
-    point_type: String,
+    point_type: Option<char>,
     values: Vec<f64>,
 }
 
@@ -158,7 +158,7 @@ impl Reader<'_> {
                 self.flush_point();
                 let mut parts = fields(data);
                 let id = parts.next().and_then(|f| number(f.text));
-                let point_type = parts.next().map(|f| f.text.to_string());
+                let point_type = parts.next().and_then(|f| f.text.chars().next());
                 let (Some(id), Some(point_type)) = (id, point_type) else {
                     self.short_points += 1;
                     return;
@@ -170,7 +170,7 @@ impl Reader<'_> {
                 if self.numbers(rest, &mut values) {
                     self.point = Some(Point {
                         id,
-                        point_type,
+                        point_type: Some(point_type),
                         values,
                     });
                 } else {
@@ -211,7 +211,7 @@ impl Reader<'_> {
             return;
         };
         let expected = if self.form.is_some() { 12 } else { 6 };
-        let scalar = point.point_type == "S";
+        let scalar = point.point_type == Some('S');
         if point.values.len() > expected || (point.values.len() < expected && !scalar) {
             self.short_points += 1;
         }

@@ -56,7 +56,7 @@ impl Columns {
 #[derive(Debug, Clone, PartialEq)]
 pub enum PointKind {
     /// `G`, `S`, `E`, … (MSC, NX, Simcenter, NASTRAN-95).
-    Type(String),
+    Type(char),
     /// MYSTRAN's output coordinate system.
     CoordinateSystem(u32),
 }
@@ -76,10 +76,10 @@ impl GridRow {
             .then_some(self.id as u32)
     }
 
-    pub fn point_type(&self) -> String {
-        match &self.kind {
-            PointKind::Type(t) => t.clone(),
-            PointKind::CoordinateSystem(_) => String::new(),
+    pub fn point_type(&self) -> Option<char> {
+        match self.kind {
+            PointKind::Type(t) => Some(t),
+            PointKind::CoordinateSystem(_) => None,
         }
     }
 
@@ -96,8 +96,10 @@ pub fn grid_row(body: &str, columns: &Columns, scratch: &mut Vec<(usize, f64)>) 
     let mut parts = fields(body);
     let id = number(parts.next()?.text)?;
     let second = parts.next()?.text;
-    let kind = if second.len() <= 2 && second.bytes().all(|b| b.is_ascii_uppercase()) {
-        PointKind::Type(second.to_string())
+    let kind = if let [letter] = second.as_bytes()
+        && letter.is_ascii_uppercase()
+    {
+        PointKind::Type(char::from(*letter))
     } else {
         PointKind::CoordinateSystem(second.parse().ok()?)
     };

@@ -1,0 +1,100 @@
+//! Parsing speed on a synthetic MSC-layout f06: 50 000 grids × 20 modes of REAL EIGENVECTOR
+//! tables (about 120 MB), with a page header and the repeated table heading every 50 rows as
+//! MSC prints them. Reports MB/s from memory and from a file on disk; the file stays at the
+//! printed path so `grep -c` can be timed on the same bytes.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
+use std::fmt::Write;
+use std::hint::black_box;
+use std::path::Path;
+
+const GRIDS: u32 = 50_000;
+const MODES: u32 = 20;
+const ROWS_PER_PAGE: u32 = 50;
+
+fn synthetic_f06() -> String {
+    let mut s = String::with_capacity(130 * (GRIDS * MODES) as usize);
+    let mut page = 1;
+    let mut page_header = |s: &mut String| {
+        let _ = writeln!(
+            s,
+            "1    SYNTHETIC ISOLATED BOX                                                DECEMBER  29, 2015  MSC.NASTRAN  6/17/05   PAGE {page:>5}"
+        );
+        s.push_str("0                                                                                                            SUBCASE 1\n");
+        page += 1;
+    };
+    page_header(&mut s);
+    s.push_str("                                              R E A L   E I G E N V A L U E S\n");
+    for mode in 1..=MODES {
+        let lambda = (f64::from(mode) * 10.0 * std::f64::consts::TAU).powi(2);
+        let _ = writeln!(
+            s,
+            "{mode:>9}{mode:>10}        {lambda:.6E}        {:.6E}        {:.6E}        1.000000E+00        {lambda:.6E}",
+            lambda.sqrt(),
+            f64::from(mode) * 10.0
+        );
+    }
+    for mode in 1..=MODES {
+        let lambda = (f64::from(mode) * 10.0 * std::f64::consts::TAU).powi(2);
+        for grid in 1..=GRIDS {
+            if (grid - 1) % ROWS_PER_PAGE == 0 {
+                page_header(&mut s);
+                let _ = writeln!(s, "      EIGENVALUE =  {lambda:.6E}");
+                let _ = writeln!(
+                    s,
+                    "          CYCLES =  {:.6E}         R E A L   E I G E N V E C T O R   N O . {mode:>10}",
+                    f64::from(mode) * 10.0
+                );
+                s.push_str(" \n      POINT ID.   TYPE          T1             T2             T3             R1             R2             R3\n");
+            }
+            let x = f64::from(grid) / f64::from(GRIDS);
+            let _ = write!(s, "{grid:>14}      G    ");
+            for c in 0..6 {
+                let v = ((x + f64::from(c)) * f64::from(mode)).sin() * 10f64.powi(c - 3);
+                let _ = write!(s, "{v:>15.6E}");
+            }
+            s.push('\n');
+        }
+    }
+    s.push_str("1                                        * * * END OF JOB * * *\n");
+    s
+}
+
+fn bench(c: &mut Criterion) {
+    let text = synthetic_f06();
+    let path = std::env::temp_dir().join("isoverify-bench-synthetic.f06");
+    if let Err(e) = std::fs::write(&path, &text) {
+        eprintln!("cannot write {}: {e}", path.display());
+        return;
+    }
+    eprintln!(
+        "synthetic f06: {} ({:.1} MB); compare: time grep -c G {}",
+        path.display(),
+        text.len() as f64 / 1e6,
+        path.display()
+    );
+    let mut group = c.benchmark_group("parse");
+    group.sample_size(10);
+    group.throughput(Throughput::Bytes(text.len() as u64));
+    group.bench_function("msc_eigenvectors_50k_grids_20_modes_memory", |b| {
+        b.iter(|| {
+            let r = parse_reader(
+                text.as_bytes(),
+                Path::new("synthetic.f06"),
+                &ParseOptions::default(),
+            );
+            black_box(r.map(|r| r.eigenvectors.len()).unwrap_or(0))
+        })
+    });
+    group.bench_function("msc_eigenvectors_50k_grids_20_modes_file", |b| {
+        b.iter(|| {
+            let r = parse_file(&path, &ParseOptions::default());
+            black_box(r.map(|r| r.eigenvectors.len()).unwrap_or(0))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
