@@ -28,6 +28,9 @@ pub enum Error {
     /// A request the chosen dialect, solver or command cannot honour.
     #[error("{0}")]
     Unsupported(String),
+    /// A plot or report that could not be rendered.
+    #[error("rendering the report: {0}")]
+    Render(String),
     /// An external solver that failed to run or finished with a fatal message.
     #[error("{0}")]
     Solver(String),

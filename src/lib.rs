@@ -5,6 +5,7 @@
 //! The `isoverify` binary is a thin command-line layer over [`cli`].
 
 pub mod cli;
+pub mod compare;
 pub mod error;
 pub mod model;
 pub mod nastran;

@@ -1,17 +1,61 @@
-//! `isoverify check` (not built yet: issue 6).
+//! `isoverify check CASE_DIR [-o DIR]`: re-solves the case's model natively and compares it with
+//! the FE results stored in the case, after checking the manifest's sha256. This is the
+//! regression check a CI pipeline runs.
 
 use super::Outcome;
-use crate::error::{Error, Result};
+use super::compare::exit_code;
+use crate::compare::case::{MODEL, Manifest, TOLERANCES};
+use crate::compare::{Request, Tolerances, compare};
+use crate::error::Result;
+use crate::model::Model;
+use crate::report;
+use crate::report::tables::comparison_text;
+use crate::solve::solve_modes;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Case directory: model.toml, stored FE results, manifest
+    /// Case directory: model.toml, stored FE results, manifest.toml, optional tolerances.toml
     pub case_dir: PathBuf,
+    /// Also write the report into this directory
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: Option<PathBuf>,
 }
 
-pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported(
-        "`isoverify check` is not built yet".into(),
-    ))
+pub fn run(args: &Args) -> Result<Outcome> {
+    let case = &args.case_dir;
+    let manifest = Manifest::load(case)?;
+    let files = manifest.verified_files(case)?;
+    let model = Model::load(&case.join(MODEL))?;
+    let native = solve_modes(&model)?;
+    let tolerance_file = case.join(TOLERANCES);
+    let tolerances = if tolerance_file.exists() {
+        Tolerances::load(&tolerance_file)?
+    } else {
+        Tolerances::identical_model()
+    };
+    let comparison = compare(
+        &model,
+        &native,
+        Request {
+            files: &files,
+            tolerances,
+            cg_grid: 1,
+            excitation: None,
+        },
+    )?;
+    let mut stdout = comparison_text(&model, &native, &comparison);
+    if let Some(dir) = &args.output {
+        let command = format!("isoverify check {}", case.display());
+        for p in report::write_report(dir, &model, &native, &comparison, &command)? {
+            stdout.push_str(&format!("wrote {}\n", p.display()));
+        }
+    }
+    let mut warnings = native.warnings.clone();
+    warnings.extend(comparison.warnings.iter().cloned());
+    Ok(Outcome {
+        stdout,
+        warnings,
+        exit: exit_code(&comparison),
+    })
 }

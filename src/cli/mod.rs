@@ -10,8 +10,6 @@ pub mod random;
 pub mod report;
 pub mod verify;
 
-use crate::model::Model;
-use serde::Serialize;
 
 /// Exit codes: 0 pass, 1 out of tolerance, 2 bad input or error.
 pub const EXIT_OK: u8 = 0;
@@ -37,27 +35,4 @@ impl Outcome {
     }
 }
 
-/// Pretty JSON with a trailing newline; serde_json writes floats in the shortest form that reads
-/// back to the same double, so the text is byte-identical for identical inputs.
-pub fn to_json<T: Serialize>(value: &T) -> String {
-    let mut s =
-        serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
-    s.push('\n');
-    s
-}
-
-#[derive(Serialize)]
-pub struct ModelSummary<'a> {
-    pub title: &'a str,
-    pub file: String,
-    pub sha256: &'a str,
-}
-
-/// Title, file and sha256 of the model, for the head of every JSON output.
-pub fn summary(model: &Model) -> ModelSummary<'_> {
-    ModelSummary {
-        title: &model.title,
-        file: model.source.path.display().to_string(),
-        sha256: &model.source.sha256,
-    }
-}
+pub use crate::report::json::{ModelSummary, summary, to_json};

@@ -1,8 +1,21 @@
-//! `isoverify verify` (not built yet: issue 6).
+//! `isoverify verify MODEL --solver mystran|nastran95|msc [--exe PATH] -o DIR`: writes the decks,
+//! runs the solver, stores its output as a case (model, results, manifest), compares and
+//! reports.
 
 use super::Outcome;
+use super::compare::exit_code;
+use crate::compare::case::{MANIFEST, MODEL, Manifest, StoredResult, relative, write_atomic};
+use crate::compare::{FeFile, Request, Tolerances, compare};
 use crate::error::{Error, Result};
-use std::path::PathBuf;
+use crate::model::{Model, sha256_hex};
+use crate::nastran::deck::field::FieldWidth;
+use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
+use crate::nastran::run::{RunOutput, run_mystran, run_nastran95};
+use crate::report;
+use crate::report::tables::comparison_text;
+use crate::solve::{Modes, solve_modes};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -11,22 +24,185 @@ pub struct Args {
     /// Solver: mystran, nastran95 or msc
     #[arg(long)]
     pub solver: String,
-    /// Solver executable (default: from ISOVERIFY_MYSTRAN / ISOVERIFY_NASTRAN95, or `nastran` on PATH for msc)
+    /// Solver executable (default: ISOVERIFY_MYSTRAN / ISOVERIFY_NASTRAN95, else `mystran`, `nastrn` or `nastran` on PATH)
     #[arg(long, value_name = "PATH")]
     pub exe: Option<PathBuf>,
-    /// NASTRAN-95 rigid formats (default: ../rf beside the exe, or ISOVERIFY_NASTRAN95_RF)
+    /// NASTRAN-95 rigid formats (default: ISOVERIFY_NASTRAN95_RF, else ../rf beside the exe)
     #[arg(long, value_name = "DIR")]
     pub rfdir: Option<PathBuf>,
     /// Seconds a solver run may take
     #[arg(long, default_value_t = 600)]
     pub timeout: u64,
-    /// Output directory
+    /// Tolerance file (TOML) or preset name: identical-model (default) or test-analysis
+    #[arg(long, value_name = "FILE")]
+    pub tolerances: Option<String>,
+    /// Case directory to write: model.toml, decks and results per solver, manifest.toml
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: PathBuf,
 }
 
-pub fn run(_args: &Args) -> Result<Outcome> {
-    Err(Error::Unsupported(
-        "`isoverify verify` is not built yet".into(),
-    ))
+/// The solvers `verify` can run, with the analyses each can do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Solver {
+    Mystran,
+    Nastran95,
+    Msc,
+}
+
+impl Solver {
+    fn parse(name: &str) -> Result<Self> {
+        match name {
+            "mystran" => Ok(Solver::Mystran),
+            "nastran95" => Ok(Solver::Nastran95),
+            "msc" => Ok(Solver::Msc),
+            other => Err(Error::Unsupported(format!(
+                "unknown solver \"{other}\"; expected mystran, nastran95 or msc"
+            ))),
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Solver::Mystran => "mystran",
+            Solver::Nastran95 => "nastran95",
+            Solver::Msc => "msc",
+        }
+    }
+
+    fn dialect(self) -> Dialect {
+        match self {
+            Solver::Mystran => Dialect::Mystran,
+            Solver::Nastran95 => Dialect::Nastran95,
+            Solver::Msc => Dialect::Msc,
+        }
+    }
+
+    /// MYSTRAN has no frequency response; the other two do random as well.
+    fn does_random(self) -> bool {
+        self != Solver::Mystran
+    }
+
+    fn executable(self, given: Option<&Path>) -> PathBuf {
+        if let Some(p) = given {
+            return p.to_path_buf();
+        }
+        let (variable, default) = match self {
+            Solver::Mystran => ("ISOVERIFY_MYSTRAN", "mystran"),
+            Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
+            Solver::Msc => ("ISOVERIFY_MSC", "nastran"),
+        };
+        std::env::var_os(variable).map(PathBuf::from).unwrap_or_else(|| PathBuf::from(default))
+    }
+}
+
+pub fn run(args: &Args) -> Result<Outcome> {
+    let solver = Solver::parse(&args.solver)?;
+    let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
+    let exe = solver.executable(args.exe.as_deref());
+    let rfdir = args.rfdir.clone().or_else(|| std::env::var_os("ISOVERIFY_NASTRAN95_RF").map(PathBuf::from));
+    let timeout = Duration::from_secs(args.timeout);
+    let case = &args.output;
+
+    // Validate before touching the case directory.
+    let source = Model::load(&args.model)?;
+    solve_modes(&source)?;
+    std::fs::create_dir_all(case).map_err(|e| Error::io(case, e))?;
+    let case_model = case.join(MODEL);
+    let bytes = std::fs::read(&args.model).map_err(|e| Error::io(&args.model, e))?;
+    if std::fs::read(&case_model).ok().as_deref() != Some(&bytes[..]) {
+        write_atomic(&case_model, &bytes)?;
+    }
+    let model = Model::load(&case_model)?;
+    let native = solve_modes(&model)?;
+    let model_sha = sha256_hex(&bytes);
+    let work = case.join(solver.name());
+
+    let mut warnings = native.warnings.clone();
+    let mut stored = Vec::new();
+    let mut files = Vec::new();
+    let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
+    if solver.does_random() {
+        if model.excitations.is_empty() || model.frequencies.is_empty() {
+            warnings.push("the model has no [[excitation]] or [frequencies]: random analysis skipped".into());
+        } else {
+            jobs.extend(model.excitations.iter().map(|e| (Analysis::Random, Some(e.name.clone()))));
+        }
+    }
+    for (analysis, excitation) in jobs {
+        let output = run_job(&model, &native, solver, analysis, excitation.as_deref(), &work, &exe, rfdir.as_deref(), timeout)?;
+        let result_bytes = std::fs::read(&output.output).map_err(|e| Error::io(&output.output, e))?;
+        stored.push(StoredResult {
+            file: relative(&output.output, case)?,
+            sha256: sha256_hex(&result_bytes),
+            model_sha256: model_sha.clone(),
+            solver: solver.name().into(),
+            analysis: analysis.name().into(),
+            excitation: excitation.clone(),
+        });
+        let mut file = FeFile::load(&output.output)?;
+        file.excitation = excitation;
+        files.push(file);
+    }
+
+    let mut manifest = Manifest::load_or_new(case)?;
+    manifest.replace_solver(solver.name(), stored);
+    write_atomic(&case.join(MANIFEST), manifest.text().as_bytes())?;
+
+    let comparison = compare(
+        &model,
+        &native,
+        Request {
+            files: &files,
+            tolerances,
+            cg_grid: 1,
+            excitation: None,
+        },
+    )?;
+    warnings.extend(comparison.warnings.iter().cloned());
+    let command = format!("isoverify verify {} --solver {}", args.model.display(), solver.name());
+    let written = report::write_report(&work.join("report"), &model, &native, &comparison, &command)?;
+    let mut stdout = comparison_text(&model, &native, &comparison);
+    for p in written {
+        stdout.push_str(&format!("wrote {}\n", p.display()));
+    }
+    Ok(Outcome {
+        stdout,
+        warnings,
+        exit: exit_code(&comparison),
+    })
+}
+
+/// Writes one deck (a random deck holds one excitation) into `work`, runs the solver on it and
+/// returns the output files.
+#[allow(clippy::too_many_arguments)]
+fn run_job(
+    model: &Model,
+    native: &Modes,
+    solver: Solver,
+    analysis: Analysis,
+    excitation: Option<&str>,
+    work: &Path,
+    exe: &Path,
+    rfdir: Option<&Path>,
+    timeout: Duration,
+) -> Result<RunOutput> {
+    let mut single = model.clone();
+    if let Some(name) = excitation {
+        single.excitations.retain(|e| e.name == name);
+    }
+    let options = DeckOptions {
+        analysis,
+        width: FieldWidth::Large,
+        base_drive: None,
+    };
+    let decks = write_decks(&single, native, solver.dialect(), options)?;
+    let paths = save(work, &decks)?;
+    let deck = paths
+        .first()
+        .ok_or_else(|| Error::Unsupported(format!("the {} writer produced no deck", solver.name())))?;
+    match solver {
+        Solver::Mystran => run_mystran(exe, deck, timeout),
+        Solver::Nastran95 => run_nastran95(exe, rfdir, deck, timeout),
+        Solver::Msc => Err(Error::Unsupported("running MSC/NX Nastran is not built yet".into())),
+    }
 }

@@ -1,0 +1,154 @@
+//! What the comparison needs from parsed FE files: mode frequencies and CG shapes (fitted from
+//! the body's RBE2 grids when the CG grid is not printed), and mass properties.
+
+use super::MassProperties;
+use super::modes::FeMode;
+use crate::error::{Error, Result};
+use crate::model::{Model, sha256_hex};
+use crate::nastran::deck::{CG_GRID, body_grid, point_grid};
+use crate::nastran::results::{FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file};
+use crate::solve::rigid_transfer;
+use nalgebra::{DMatrix, DVector, Matrix3, SymmetricEigen, Vector3};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// A parsed FE file with its provenance.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FeFile {
+    pub path: PathBuf,
+    pub sha256: String,
+    pub solver: Solver,
+    pub version: Option<String>,
+    pub run_date: Option<String>,
+    /// The model's excitation a random run belongs to, when known (from a case manifest).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excitation: Option<String>,
+    #[serde(skip)]
+    pub results: FeResults,
+}
+
+impl FeFile {
+    /// Reads and parses a file; a file whose solver stopped with a FATAL message is refused.
+    pub fn load(path: &Path) -> Result<FeFile> {
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let results = parse_file(path, &ParseOptions::default())?;
+        if let Some(fatal) = results.first_fatal() {
+            return Err(Error::Parse {
+                file: path.to_path_buf(),
+                message: format!("the solver stopped: {fatal}"),
+            });
+        }
+        Ok(FeFile {
+            path: path.to_path_buf(),
+            sha256: sha256_hex(&bytes),
+            solver: results.solver,
+            version: results.version.clone(),
+            run_date: results.run_date.clone(),
+            excitation: None,
+            results,
+        })
+    }
+}
+
+/// The FE modes of one file, with CG shapes where it prints eigenvectors.
+pub fn fe_modes(model: &Model, file: &FeFile, cg_grid: u32, warnings: &mut Vec<String>) -> Vec<FeMode> {
+    let mut fitted = false;
+    let modes = file
+        .results
+        .eigenvalues
+        .iter()
+        .map(|e| {
+            let shape = file.results.eigenvectors.iter().find(|ev| ev.mode == e.mode).and_then(|vector| {
+                match vector.points.iter().find(|p| p.grid == cg_grid) {
+                    Some(p) => Some(p.values),
+                    None => {
+                        fitted = true;
+                        fit_rigid_motion(model, file.solver, &vector.points)
+                    }
+                }
+            });
+            FeMode {
+                mode: e.mode as usize,
+                frequency_hz: e.frequency_hz,
+                shape,
+                generalized_mass: Some(e.generalized_mass),
+            }
+        })
+        .collect();
+    if fitted {
+        warnings.push(format!(
+            "{}: grid {cg_grid} is not in the eigenvector output; the CG motion was fitted (least squares) to the body's RBE2 grids",
+            file.path.display()
+        ));
+    }
+    modes
+}
+
+/// A grid rigidly tied to the CG: id, position, and the axes its output is printed in.
+type BodyGrid = (u32, Vector3<f64>, Matrix3<f64>);
+
+/// Least-squares CG motion X from the six components of body grids (isolator body grids and
+/// named points, all rigidly tied to the CG): each grid moves by [B; 0 I]·X.
+fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Option<[f64; 6]> {
+    let cg = model.body.cg;
+    let mut known: Vec<BodyGrid> = model
+        .isolators
+        .iter()
+        .enumerate()
+        .map(|(i, iso)| {
+            // NASTRAN-95's body grids carry the isolator's CORD2R as their output system.
+            let axes = if solver == Solver::Nastran95 { iso.axes } else { Matrix3::identity() };
+            (body_grid(i) as u32, iso.position, axes)
+        })
+        .collect();
+    known.extend(model.points.iter().enumerate().map(|(j, p)| (point_grid(j) as u32, p.position, Matrix3::identity())));
+    known.push((CG_GRID as u32, cg, Matrix3::identity()));
+    let rows: Vec<(&PointValues, &BodyGrid)> = points
+        .iter()
+        .filter_map(|p| known.iter().find(|k| k.0 == p.grid).map(|k| (p, k)))
+        .collect();
+    if rows.len() < 2 {
+        return None;
+    }
+    let n = rows.len() * 6;
+    let mut a = DMatrix::zeros(n, 6);
+    let mut b = DVector::zeros(n);
+    for (r, (p, (_, position, axes))) in rows.iter().enumerate() {
+        // Values are in the grid's output axes: basic = axes · values.
+        let t = axes * Vector3::new(p.values[0], p.values[1], p.values[2]);
+        let rot = axes * Vector3::new(p.values[3], p.values[4], p.values[5]);
+        let transfer = rigid_transfer(position, &cg);
+        for k in 0..3 {
+            for c in 0..6 {
+                a[(6 * r + k, c)] = transfer[(k, c)];
+            }
+            a[(6 * r + 3 + k, 3 + k)] = 1.0;
+            b[6 * r + k] = t[k];
+            b[6 * r + 3 + k] = rot[k];
+        }
+    }
+    let x = a.svd(true, true).solve(&b, 1e-12).ok()?;
+    Some(std::array::from_fn(|i| x[i]))
+}
+
+pub fn mass_properties(model: &Model, g: &GridPointWeight) -> MassProperties {
+    let principal = |m: Matrix3<f64>| {
+        let mut p: Vec<f64> = SymmetricEigen::new(m).eigenvalues.iter().map(|v| v.abs()).collect();
+        p.sort_by(f64::total_cmp);
+        [p[0], p[1], p[2]]
+    };
+    MassProperties {
+        native_mass: model.body.mass,
+        fe_mass: g.mass,
+        native_cg: model.body.cg.into(),
+        fe_cg: g.cg,
+        native_principal_inertia: principal(model.body.inertia.tensor()),
+        // Nastran prints I(S) in tensor form (off-diagonal −∫xy dm), like the model's tensor.
+        fe_principal_inertia: g.inertia_cg.map(|i| principal(Matrix3::from_fn(|r, c| i[r][c]))),
+    }
+}
+
+/// Reads several FE files, naming the one that fails.
+pub fn load_files(paths: &[PathBuf]) -> Result<Vec<FeFile>> {
+    paths.iter().map(|p| FeFile::load(p)).collect()
+}

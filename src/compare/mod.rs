@@ -1,0 +1,327 @@
+//! Comparison of FE results with the native solution. The native side is evaluated at the FE's
+//! own frequency points with the same integration rule, so a difference measures the model and
+//! the solvers, not the grids. Every delta stands beside its expected floor: what the FE file's
+//! printed digits, a large-mass base drive or a densified ASD table can resolve.
+
+pub mod case;
+mod fe;
+mod modes;
+mod random;
+mod tolerances;
+
+pub use fe::{FeFile, fe_modes, load_files};
+pub use modes::{FeMode, ModeComparison, ModePair, Subspace, compare_modes, mac, print_floor};
+pub use random::{PsdDelta, RmsDelta};
+pub use tolerances::Tolerances;
+
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::nastran::deck::LARGE_MASS_FACTOR;
+use crate::solve::Modes;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    Pass,
+    Fail,
+}
+
+/// One acceptance test: a value against its limit, with the floor the data can resolve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Check {
+    /// frequency, mac, cross-orthogonality, generalized-mass, rms, psd, mass-properties.
+    pub kind: &'static str,
+    pub subject: String,
+    pub value: f64,
+    /// The check passes when `value` is within `limit` (≤ for deltas, ≥ for MAC-like values).
+    pub limit: f64,
+    pub at_least: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub floor: Option<f64>,
+    pub pass: bool,
+}
+
+impl Check {
+    fn at_most(kind: &'static str, subject: String, value: f64, limit: f64, floor: Option<f64>) -> Self {
+        Check {
+            kind,
+            subject,
+            value,
+            limit,
+            at_least: false,
+            floor,
+            pass: value.abs() <= limit,
+        }
+    }
+
+    fn at_least(kind: &'static str, subject: String, value: f64, limit: f64) -> Self {
+        Check {
+            kind,
+            subject,
+            value,
+            limit,
+            at_least: true,
+            floor: None,
+            pass: value >= limit,
+        }
+    }
+}
+
+/// Mass properties from the grid point weight generator against the model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MassProperties {
+    pub native_mass: f64,
+    pub fe_mass: f64,
+    pub native_cg: [f64; 3],
+    pub fe_cg: [f64; 3],
+    /// Principal moments about the CG, ascending.
+    pub native_principal_inertia: [f64; 3],
+    pub fe_principal_inertia: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Comparison {
+    pub verdict: Verdict,
+    pub tolerances: Tolerances,
+    pub fe_files: Vec<FeFile>,
+    /// Every paired mode of every FE file.
+    pub modes: Vec<ModePair>,
+    /// Per FE file with modes: subspaces, MAC and cross-orthogonality matrices.
+    pub mode_sets: Vec<ModeComparison>,
+    pub rms: Vec<RmsDelta>,
+    pub psd: Vec<PsdDelta>,
+    pub mass_properties: Option<MassProperties>,
+    pub checks: Vec<Check>,
+    pub warnings: Vec<String>,
+}
+
+/// Inputs of a comparison besides the model and its modes.
+pub struct Request<'a> {
+    pub files: &'a [FeFile],
+    pub tolerances: Tolerances,
+    pub cg_grid: u32,
+    /// The excitation of FE random results not tied to one (default: the model's first).
+    pub excitation: Option<&'a str>,
+}
+
+pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Comparison> {
+    let Request {
+        files,
+        tolerances: tol,
+        cg_grid,
+        excitation,
+    } = request;
+    let mut warnings = Vec::new();
+    let mut checks = Vec::new();
+
+    let mut mode_sets = Vec::new();
+    for file in files.iter().filter(|f| !f.results.eigenvalues.is_empty()) {
+        let fe = fe_modes(model, file, cg_grid, &mut warnings);
+        if !file.results.eigenvectors.is_empty() && fe.iter().all(|m| m.shape.is_none()) {
+            return Err(Error::Unsupported(format!(
+                "{}: the eigenvectors hold neither grid {cg_grid} nor any body grid of this model: the FE file does not match the model (say --cg-grid?)",
+                file.path.display()
+            )));
+        }
+        let mut set = compare_modes(native, &fe, &file.path.display().to_string());
+        if set.large_mass {
+            // The body's frequencies move by about m/(2·M_large) along the drive.
+            for p in &mut set.pairs {
+                p.frequency_floor_pct += 50.0 / LARGE_MASS_FACTOR;
+            }
+        }
+        mode_checks(native, &set, &tol, &mut checks);
+        mode_sets.push(set);
+    }
+    let large_mass = mode_sets.iter().any(|s| s.large_mass);
+
+    let mass_properties = files.iter().find_map(|f| f.results.grid_point_weight.as_ref()).map(|g| {
+        let mp = fe::mass_properties(model, g);
+        checks.push(Check::at_most(
+            "mass-properties",
+            "mass".into(),
+            (mp.fe_mass - mp.native_mass) / mp.native_mass,
+            tol.mass_properties,
+            Some(print_floor(mp.fe_mass)),
+        ));
+        if let Some(fe_i) = mp.fe_principal_inertia {
+            for (k, (fe, n)) in fe_i.iter().zip(mp.native_principal_inertia).enumerate() {
+                checks.push(Check::at_most(
+                    "mass-properties",
+                    format!("principal inertia {}", k + 1),
+                    (fe - n) / n,
+                    tol.mass_properties,
+                    Some(print_floor(*fe)),
+                ));
+            }
+        }
+        mp
+    });
+
+    let has_curves = files.iter().any(|f| f.results.curves.iter().any(|c| c.kind == "PSDF"));
+    let default_excitation = match excitation {
+        Some(name) => Some(name.to_string()),
+        None if has_curves && files.iter().any(|f| f.excitation.is_none()) => {
+            if model.excitations.len() > 1 {
+                warnings.push(format!(
+                    "the model has {} excitations; FE curves not tied to one are compared with the first, \"{}\" (say --excitation)",
+                    model.excitations.len(),
+                    model.excitations[0].name
+                ));
+            }
+            model.excitations.first().map(|e| e.name.clone())
+        }
+        None => None,
+    };
+    let (rms, psd) = random::compare_curves(model, native, default_excitation.as_deref(), files, large_mass, &mut warnings)?;
+    for r in &rms {
+        checks.push(Check::at_most(
+            "rms",
+            subject(&r.excitation, &r.point, r.quantity, &r.component),
+            r.delta_pct,
+            tol.rms_pct,
+            Some(r.floor_pct),
+        ));
+    }
+    for p in &psd {
+        checks.push(Check::at_most(
+            "psd",
+            subject(&p.excitation, &p.point, p.quantity, &p.component),
+            p.max_db,
+            tol.psd_db,
+            Some(p.floor_db),
+        ));
+    }
+
+    if has_curves && rms.is_empty() {
+        return Err(Error::Unsupported(
+            "no FE PSD curve belongs to a response grid of this model (CG grid 1, point grids 301…): the FE files do not match the model".into(),
+        ));
+    }
+    let modes: Vec<ModePair> = mode_sets.iter().flat_map(|s| s.pairs.iter().cloned()).collect();
+    if modes.is_empty() && rms.is_empty() && mass_properties.is_none() {
+        return Err(Error::Unsupported(
+            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight".into(),
+        ));
+    }
+    for c in checks.iter().filter(|c| c.floor.is_some_and(|f| !c.at_least && f > c.limit)) {
+        warnings.push(format!(
+            "{} {}: the tolerance {} is below what the FE data can resolve ({:.3e})",
+            c.kind,
+            c.subject,
+            c.limit,
+            c.floor.unwrap_or(0.0)
+        ));
+    }
+    let verdict = if checks.iter().all(|c| c.pass) { Verdict::Pass } else { Verdict::Fail };
+    Ok(Comparison {
+        verdict,
+        tolerances: tol,
+        fe_files: files.to_vec(),
+        modes,
+        mode_sets,
+        rms,
+        psd,
+        mass_properties,
+        checks,
+        warnings,
+    })
+}
+
+/// Frequency, MAC and generalised mass per pair, the subspace of each repeated root, and the
+/// cross-orthogonality.
+fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &mut Vec<Check>) {
+    let file = file_label(&set.fe_file);
+    for p in &set.pairs {
+        let subject = format!("{file}: native mode {} / FE mode {}", p.native_mode, p.fe_mode);
+        checks.push(Check::at_most(
+            "frequency",
+            subject.clone(),
+            p.delta_pct,
+            tol.frequency_pct,
+            Some(p.frequency_floor_pct),
+        ));
+        if let Some(m) = p.effective_mac() {
+            checks.push(Check::at_least("mac", subject.clone(), m, tol.mac_min));
+        }
+        if let Some(g) = p.generalized_mass {
+            checks.push(Check::at_most(
+                "generalized-mass",
+                subject,
+                g - 1.0,
+                tol.generalized_mass,
+                Some(print_floor(g)),
+            ));
+        }
+    }
+    for s in &set.subspaces {
+        checks.push(Check::at_least(
+            "mac",
+            format!("{file}: repeated root, native modes {:?} / FE modes {:?} (subspace)", s.native_modes, s.fe_modes),
+            s.mac,
+            tol.mac_min,
+        ));
+    }
+    if let Some(x) = &set.cross_orthogonality {
+        cross_orthogonality_checks(native, set, x, tol, &mut *checks);
+    }
+}
+
+/// The file name alone, for check subjects.
+pub fn file_label(path: &str) -> String {
+    std::path::Path::new(path)
+        .file_name()
+        .map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned())
+}
+
+fn subject(excitation: &str, point: &str, quantity: crate::solve::random::Quantity, component: &str) -> String {
+    format!("{excitation}: {point} {} {component}", format!("{quantity:?}").to_lowercase())
+}
+
+/// Diagonal ≥ limit per mode and the largest off-diagonal ≤ limit, except inside a repeated
+/// root, where any rotation of the basis is right: there the subspace cosine stands for the
+/// diagonal and the block's off-diagonal terms are not tested.
+fn cross_orthogonality_checks(
+    native: &Modes,
+    modes: &ModeComparison,
+    x: &[Vec<f64>],
+    tol: &Tolerances,
+    checks: &mut Vec<Check>,
+) {
+    let file = file_label(&modes.fe_file);
+    let mut off_diagonal: Option<(f64, String)> = None;
+    for (a, pa) in modes.pairs.iter().enumerate() {
+        let subject = format!("{file}: native mode {} / FE mode {}", pa.native_mode, pa.fe_mode);
+        match modes.subspaces.iter().find(|s| s.native_modes.contains(&pa.native_mode)) {
+            Some(s) => checks.push(Check::at_least(
+                "cross-orthogonality",
+                format!("{subject} (repeated root: subspace cosine)"),
+                s.mac.sqrt(),
+                tol.cross_orthogonality_diagonal_min,
+            )),
+            None => checks.push(Check::at_least(
+                "cross-orthogonality",
+                subject,
+                x[a][a].abs(),
+                tol.cross_orthogonality_diagonal_min,
+            )),
+        }
+        for (b, pb) in modes.pairs.iter().enumerate() {
+            let same_root = native.modes[pa.native_mode - 1].repeated_with.contains(&pb.native_mode);
+            let v = x[a][b].abs();
+            if a != b && !same_root && off_diagonal.as_ref().is_none_or(|(m, _)| v > *m) {
+                off_diagonal = Some((v, format!("{file}: largest off-diagonal, native mode {} / FE mode {}", pa.native_mode, pb.fe_mode)));
+            }
+        }
+    }
+    if let Some((v, subject)) = off_diagonal {
+        checks.push(Check::at_most(
+            "cross-orthogonality",
+            subject,
+            v,
+            tol.cross_orthogonality_off_diagonal_max,
+            None,
+        ));
+    }
+}

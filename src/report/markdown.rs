@@ -1,0 +1,175 @@
+//! `report.md`: what a certification reviewer reads — provenance, the model, the paper's tables
+//! with differences, the verdict per tolerance with its floor, and the plots.
+
+use super::{Report, ReportFormat, tables};
+use crate::compare::Verdict;
+use crate::error::Result;
+use std::fmt::Write;
+
+pub struct Markdown;
+
+impl ReportFormat for Markdown {
+    fn file_name(&self) -> &'static str {
+        "report.md"
+    }
+
+    fn render(&self, r: &Report) -> Result<Vec<u8>> {
+        Ok(markdown(r).into_bytes())
+    }
+}
+
+fn verdict_word(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Pass => "PASS",
+        Verdict::Fail => "FAIL",
+    }
+}
+
+fn vec3(v: &[f64]) -> String {
+    format!("({})", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", "))
+}
+
+pub fn markdown(r: &Report) -> String {
+    let (m, c) = (r.model, r.comparison);
+    let u = &m.units;
+    let mut s = String::new();
+    let _ = writeln!(s, "# Verification report: {}\n", m.title);
+    let failed = c.checks.iter().filter(|k| !k.pass).count();
+    let _ = writeln!(
+        s,
+        "**Verdict: {}** — {} checks, {} failed, tolerance set `{}`.\n",
+        verdict_word(c.verdict),
+        c.checks.len(),
+        failed,
+        c.tolerances.name
+    );
+
+    let _ = writeln!(s, "## Provenance\n\n| item | value |\n|---|---|");
+    let _ = writeln!(
+        s,
+        "| isoverify | {} (commit {}) |",
+        env!("CARGO_PKG_VERSION"),
+        env!("ISOVERIFY_GIT_COMMIT")
+    );
+    let _ = writeln!(s, "| command | `{}` |", r.command);
+    let _ = writeln!(s, "| model | `{}` sha256 `{}` |", m.source.path.display(), m.source.sha256);
+    for f in &c.fe_files {
+        let _ = writeln!(
+            s,
+            "| FE file | `{}` sha256 `{}`; {} {}{}{} |",
+            f.path.display(),
+            f.sha256,
+            f.solver,
+            f.version.as_deref().unwrap_or(""),
+            f.run_date.as_deref().map(|d| format!(", run {d}")).unwrap_or_default(),
+            f.excitation.as_deref().map(|e| format!(", excitation {e}")).unwrap_or_default()
+        );
+    }
+    let t = &c.tolerances;
+    let _ = writeln!(
+        s,
+        "| tolerances | `{}`: frequency ≤ {} %, MAC ≥ {}, cross-orthogonality diagonal ≥ {} and off-diagonal ≤ {}, RMS ≤ {} %, PSD ≤ {} dB, generalised mass ±{}, mass properties ±{} |\n",
+        t.name,
+        t.frequency_pct,
+        t.mac_min,
+        t.cross_orthogonality_diagonal_min,
+        t.cross_orthogonality_off_diagonal_max,
+        t.rms_pct,
+        t.psd_db,
+        t.generalized_mass,
+        t.mass_properties
+    );
+
+    let _ = writeln!(s, "## Model\n");
+    let b = &m.body;
+    let _ = writeln!(
+        s,
+        "Units {}, {}, {} (force {}). Body mass {} {}, CG {} {}, inertia at the CG [{}]: xx {}, yy {}, zz {}, xy {}, xz {}, yz {} (xy = ∫xy dm).\n",
+        u.length_symbol(),
+        u.mass.symbol(),
+        u.time,
+        u.force_symbol(),
+        b.mass,
+        u.mass.symbol(),
+        vec3(b.cg.as_slice()),
+        u.length_symbol(),
+        u.inertia_symbol(),
+        b.inertia.xx,
+        b.inertia.yy,
+        b.inertia.zz,
+        b.inertia.xy,
+        b.inertia.xz,
+        b.inertia.yz
+    );
+    let _ = writeln!(
+        s,
+        "| isolator | elastic centre [{}] | p (axial) | q | r | kp, kq, kr [{}] | cp, cq, cr |\n|---|---|---|---|---|---|---|",
+        u.length_symbol(),
+        u.stiffness_symbol()
+    );
+    for i in &m.isolators {
+        let axis = |k: usize| vec3(i.axes.column(k).as_slice());
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            i.name,
+            vec3(i.position.as_slice()),
+            axis(0),
+            axis(1),
+            axis(2),
+            vec3(&i.stiffness),
+            i.damping.map_or("–".into(), |d| vec3(&d))
+        );
+    }
+    let d = &m.damping;
+    let _ = writeln!(
+        s,
+        "\nDamping: modal ratio {}, Rayleigh {}, structural {}.",
+        d.modal_ratio.as_ref().map_or("none".into(), |z| format!("{z:?}")),
+        d.rayleigh.map_or("none".into(), |(a, b)| format!("α = {a}, β = {b}")),
+        d.structural.map_or("none".into(), |g| format!("G = {g}"))
+    );
+    for p in &m.points {
+        let _ = writeln!(s, "\nResponse point `{}` at {} {}.", p.name, vec3(p.position.as_slice()), u.length_symbol());
+    }
+    for e in &m.excitations {
+        let unit = match e.asd.unit {
+            crate::model::AsdUnit::GSquaredPerHz => "g²/Hz",
+            crate::model::AsdUnit::ModelUnits => "(length/s²)²/Hz",
+        };
+        let _ = writeln!(
+            s,
+            "\nExcitation `{}`: base acceleration along {}, ASD breakpoints (Hz, {unit}) {:?}, interpolated log-log.",
+            e.name,
+            vec3(e.direction.as_slice()),
+            e.asd.points
+        );
+    }
+    let _ = writeln!(s);
+
+    if !c.mode_sets.is_empty() {
+        let _ = writeln!(s, "## Normal modes (cf. the paper's Tables 6 and 7)");
+        for set in &c.mode_sets {
+            let _ = writeln!(s, "{}", tables::mode_set_text(set, r.native));
+        }
+    }
+    if !c.rms.is_empty() {
+        let _ = writeln!(s, "## Random response (cf. the paper's Table 8)\n\n{}", tables::rms_table(c));
+        let _ = writeln!(s, "### PSD curves\n\n{}", tables::psd_table(c));
+    }
+    let _ = writeln!(s, "## Checks\n\nEach value beside its limit and the floor the FE data can resolve.\n\n{}", tables::checks_table(c));
+    if !c.warnings.is_empty() {
+        let _ = writeln!(s, "## Warnings\n");
+        for w in &c.warnings {
+            let _ = writeln!(s, "- {w}");
+        }
+        let _ = writeln!(s);
+    }
+    if !r.plots.is_empty() {
+        let _ = writeln!(s, "## Plots\n");
+        for p in &r.plots {
+            let _ = writeln!(s, "### {}\n\n![{}]({})\n", p.title, p.title, p.file_name);
+        }
+    }
+    s
+}

@@ -1,0 +1,326 @@
+//! PNG evidence drawn with plotters on an embedded font (DejaVu Sans), so that the same inputs
+//! give the same pixels on any machine: no system font is ever looked up.
+
+use crate::compare::{Comparison, ModeComparison, PsdDelta, file_label};
+use crate::error::{Error, Result};
+use crate::model::Model;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use std::sync::Once;
+
+pub const FONT: &str = "sans-serif";
+const WIDTH: u32 = 960;
+const HEIGHT: u32 = 640;
+
+/// One rendered plot: its file name and PNG bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    pub file_name: String,
+    pub title: String,
+    pub png: Vec<u8>,
+}
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The embedded font is valid by construction; a failure would only lose the labels.
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+    });
+}
+
+fn render_error<E: std::fmt::Debug>(e: E) -> Error {
+    Error::Render(format!("{e:?}"))
+}
+
+/// Draws on an RGB buffer with `draw` and encodes it as PNG.
+fn png(draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>) -> Result<Vec<u8>> {
+    register_font();
+    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(render_error)?;
+        draw(&root)?;
+        root.present().map_err(render_error)?;
+    }
+    let mut out = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &buffer,
+        WIDTH,
+        HEIGHT,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(render_error)?;
+    Ok(out)
+}
+
+/// All plots of a comparison, in a fixed order.
+pub fn plots(model: &Model, c: &Comparison) -> Result<Vec<Plot>> {
+    let mut out = Vec::new();
+    for set in &c.mode_sets {
+        let file = file_label(&set.fe_file);
+        let stem = slug(&[file.rsplit_once('.').map_or(file.as_str(), |(s, _)| s)]);
+        out.push(Plot {
+            file_name: format!("frequencies_{stem}.png"),
+            title: format!("Natural frequencies, native and {file}, with the difference"),
+            png: frequencies(c, set)?,
+        });
+        if set.pairs.iter().any(|p| p.mac.is_some()) {
+            let columns: Vec<String> = set.fe_modes_in_matrix.iter().map(|m| format!("FE {m}")).collect();
+            out.push(Plot {
+                file_name: format!("mac_{stem}.png"),
+                title: format!("MAC matrix over the CG's six DOF: native and {file}"),
+                png: heat_map(&format!("MAC: native (rows) vs {file} (columns)"), &set.mac_matrix, &columns)?,
+            });
+        }
+        if let Some(x) = &set.cross_orthogonality {
+            let abs: Vec<Vec<f64>> = x.iter().map(|r| r.iter().map(|v| v.abs()).collect()).collect();
+            let columns: Vec<String> = set.pairs.iter().map(|p| format!("FE {}", p.fe_mode)).collect();
+            out.push(Plot {
+                file_name: format!("cross_orthogonality_{stem}.png"),
+                title: format!("Cross-orthogonality |Φ_nativeᵀ M Φ_FE| of the paired modes: {file}"),
+                png: heat_map(&format!("|cross-orthogonality|: native (rows) vs {file} (columns)"), &abs, &columns)?,
+            });
+        }
+    }
+    for p in &c.psd {
+        out.push(Plot {
+            file_name: format!("psd_{}.png", slug(&[&p.excitation, &p.point, &quantity(p), &p.component])),
+            title: format!("PSD of {} {} {} under {}", p.point, quantity(p), p.component, p.excitation),
+            png: psd(model, p)?,
+        });
+    }
+    Ok(out)
+}
+
+fn quantity(p: &PsdDelta) -> String {
+    format!("{:?}", p.quantity).to_lowercase()
+}
+
+/// A file-name-safe join of the parts.
+fn slug(parts: &[&str]) -> String {
+    parts
+        .iter()
+        .map(|p| p.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' }).collect::<String>())
+        .collect::<Vec<_>>()
+        .join("_")
+}
+
+fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
+    png(|root| {
+        let (top, bottom) = root.split_vertically(HEIGHT * 3 / 5);
+        let n = set.pairs.len() as f64;
+        let f_max = set.pairs.iter().map(|p| p.native_hz.max(p.fe_hz)).fold(0.0, f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(&top)
+            .caption("Natural frequencies", (FONT, 22))
+            .margin(12)
+            .x_label_area_size(30)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.5..n + 0.5, 0.0..f_max.max(1e-9))
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("pair (native mode order)")
+            .y_desc("frequency [Hz]")
+            .label_style((FONT, 14))
+            .draw()
+            .map_err(render_error)?;
+        let native: Vec<(f64, f64)> = set.pairs.iter().enumerate().map(|(i, p)| (i as f64 + 1.0, p.native_hz)).collect();
+        let fe: Vec<(f64, f64)> = set.pairs.iter().enumerate().map(|(i, p)| (i as f64 + 1.0, p.fe_hz)).collect();
+        chart
+            .draw_series(native.iter().map(|&(x, y)| Circle::new((x, y), 7, BLUE.stroke_width(2))))
+            .map_err(render_error)?
+            .label("native")
+            .legend(|(x, y)| Circle::new((x, y), 5, BLUE.stroke_width(2)));
+        chart
+            .draw_series(fe.iter().map(|&(x, y)| Cross::new((x, y), 6, RED.stroke_width(2))))
+            .map_err(render_error)?
+            .label("FE")
+            .legend(|(x, y)| Cross::new((x, y), 5, RED.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .label_font((FONT, 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(render_error)?;
+
+        // Scaled to the differences, not to the tolerance, so that they can be seen; the
+        // tolerance lines show when they fall inside the scale.
+        let limit = c.tolerances.frequency_pct;
+        let worst = set.pairs.iter().map(|p| p.delta_pct.abs().max(p.frequency_floor_pct)).fold(0.0, f64::max).max(1e-12) * 1.6;
+        let mut chart = ChartBuilder::on(&bottom)
+            .caption(
+                format!("Difference FE − native [%] (bars), print floor (green), tolerance ±{limit} %"),
+                (FONT, 18),
+            )
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.5..n + 0.5, -worst..worst)
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("pair")
+            .y_desc("difference [%]")
+            .y_label_formatter(&|v| format!("{v:.1e}"))
+            .label_style((FONT, 14))
+            .draw()
+            .map_err(render_error)?;
+        for sign in [-1.0, 1.0].into_iter().filter(|_| limit < worst) {
+            chart
+                .draw_series(LineSeries::new([(0.5, sign * limit), (n + 0.5, sign * limit)], RED.stroke_width(1)))
+                .map_err(render_error)?;
+        }
+        chart
+            .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
+                let x = i as f64 + 1.0;
+                Rectangle::new([(x - 0.08, -p.frequency_floor_pct), (x + 0.08, p.frequency_floor_pct)], GREEN.mix(0.4).filled())
+            }))
+            .map_err(render_error)?;
+        chart
+            .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
+                let x = i as f64 + 1.0;
+                Rectangle::new([(x - 0.25, 0.0), (x + 0.25, p.delta_pct)], BLUE.filled())
+            }))
+            .map_err(render_error)?;
+        chart
+            .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
+                Text::new(format!("{:+.2e} %", p.delta_pct), (i as f64 + 0.7, worst * 0.8), (FONT, 13))
+            }))
+            .map_err(render_error)?;
+        Ok(())
+    })
+}
+
+/// A matrix of values in [0, 1] as white-to-blue cells with the value written in each.
+fn heat_map(caption: &str, values: &[Vec<f64>], columns: &[String]) -> Result<Vec<u8>> {
+    png(|root| {
+        let rows = values.len() as i32;
+        let cols = values.first().map_or(0, Vec::len) as i32;
+        let mut chart = ChartBuilder::on(root)
+            .caption(caption, (FONT, 20))
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(90)
+            .build_cartesian_2d((0..(cols - 1).max(0)).into_segmented(), (0..(rows - 1).max(0)).into_segmented())
+            .map_err(render_error)?;
+        // Row 0 (native mode 1) on top.
+        let label = |v: &SegmentValue<i32>, names: &dyn Fn(usize) -> String| match v {
+            SegmentValue::CenterOf(i) => names(*i as usize),
+            _ => String::new(),
+        };
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_labels(cols.max(1) as usize)
+            .y_labels(rows.max(1) as usize)
+            .x_label_formatter(&|v| label(v, &|i| columns.get(i).cloned().unwrap_or_default()))
+            .y_label_formatter(&|v| label(v, &|i| format!("native {}", rows as usize - i)))
+            .label_style((FONT, 14))
+            .draw()
+            .map_err(render_error)?;
+        for (r, row) in values.iter().enumerate() {
+            let y = rows - 1 - r as i32;
+            for (col, &v) in row.iter().enumerate() {
+                let x = col as i32;
+                let t = v.clamp(0.0, 1.0);
+                let shade = RGBColor((255.0 * (1.0 - 0.85 * t)) as u8, (255.0 * (1.0 - 0.6 * t)) as u8, 255);
+                let cell = [(SegmentValue::Exact(x), SegmentValue::Exact(y)), (SegmentValue::Exact(x + 1), SegmentValue::Exact(y + 1))];
+                chart.draw_series(std::iter::once(Rectangle::new(cell.clone(), shade.filled()))).map_err(render_error)?;
+                chart.draw_series(std::iter::once(Rectangle::new(cell, BLACK.mix(0.3)))).map_err(render_error)?;
+                let text_colour = if t > 0.6 { WHITE } else { BLACK };
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{v:.4}"),
+                        (SegmentValue::CenterOf(x), SegmentValue::CenterOf(y)),
+                        (FONT, 14).into_font().color(&text_colour).pos(plotters::style::text_anchor::Pos::new(
+                            plotters::style::text_anchor::HPos::Center,
+                            plotters::style::text_anchor::VPos::Center,
+                        )),
+                    )))
+                    .map_err(render_error)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Native and FE PSD on log-log axes (with the input ASD on acceleration plots), and below it
+/// the dB difference along frequency.
+fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
+    let points: Vec<[f64; 3]> = p.curve.iter().copied().filter(|q| q[0] > 0.0 && q[1] > 0.0 && q[2] > 0.0).collect();
+    let asd: Vec<(f64, f64)> = match (p.quantity, model.excitations.iter().find(|e| e.name == p.excitation)) {
+        (crate::solve::random::Quantity::Acceleration, Some(e)) => points
+            .iter()
+            .filter_map(|q| e.asd.level_model_units(q[0]).map(|a| (q[0], a)))
+            .collect(),
+        _ => Vec::new(),
+    };
+    png(|root| {
+        let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
+        let f0 = points.first().map_or(1.0, |q| q[0]);
+        let f1 = points.last().map_or(10.0, |q| q[0]).max(f0 * 1.0001);
+        let values = points.iter().flat_map(|q| [q[1], q[2]]).chain(asd.iter().map(|a| a.1));
+        let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+        let (lo, hi) = if lo.is_finite() && hi > 0.0 { (lo / 2.0, hi * 2.0) } else { (1e-12, 1.0) };
+        let mut chart = ChartBuilder::on(&top)
+            .caption(format!("{} {} {} — {}", p.point, quantity(p), p.component, p.excitation), (FONT, 20))
+            .margin(12)
+            .x_label_area_size(30)
+            .y_label_area_size(80)
+            .build_cartesian_2d((f0..f1).log_scale(), (lo..hi).log_scale())
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .y_desc(format!("PSD [{}]", p.units))
+            .label_style((FONT, 13))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .draw()
+            .map_err(render_error)?;
+        if !asd.is_empty() {
+            chart
+                .draw_series(LineSeries::new(asd.iter().copied(), GREEN.stroke_width(2)))
+                .map_err(render_error)?
+                .label("input ASD")
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+        }
+        chart
+            .draw_series(LineSeries::new(points.iter().map(|q| (q[0], q[1])), BLUE.stroke_width(3)))
+            .map_err(render_error)?
+            .label("native")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(3)));
+        chart
+            .draw_series(LineSeries::new(points.iter().map(|q| (q[0], q[2])), RED.stroke_width(1)))
+            .map_err(render_error)?
+            .label("FE")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
+        chart
+            .configure_series_labels()
+            .label_font((FONT, 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(render_error)?;
+
+        let db: Vec<(f64, f64)> = points.iter().map(|q| (q[0], 10.0 * (q[2] / q[1]).log10())).collect();
+        let span = db.iter().map(|d| d.1.abs()).fold(p.floor_db, f64::max).max(1e-9) * 1.2;
+        let mut chart = ChartBuilder::on(&bottom)
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(80)
+            .build_cartesian_2d((f0..f1).log_scale(), -span..span)
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency [Hz]")
+            .y_desc("FE − native [dB]")
+            .label_style((FONT, 13))
+            .y_label_formatter(&|v| format!("{v:.1e}"))
+            .draw()
+            .map_err(render_error)?;
+        chart.draw_series(LineSeries::new(db, BLUE)).map_err(render_error)?;
+        Ok(())
+    })
+}

@@ -1,0 +1,208 @@
+//! The comparison as Markdown tables, in the form of the paper's Tables 6–8 with differences.
+//! The same text serves the terminal and `report.md`.
+
+use crate::compare::{Check, Comparison, ModeComparison, Verdict, file_label};
+use crate::model::Model;
+use crate::solve::Modes;
+use crate::solve::modal::DOF_NAMES;
+use std::fmt::Write;
+
+/// Fixed-point per cent with enough digits to show a 1e-5 % difference.
+fn pct(v: f64) -> String {
+    format!("{v:+.6}")
+}
+
+/// Paper Table 6: natural frequencies, FE vs native, with the difference and its floor.
+pub fn frequency_table(c: &ModeComparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "| native mode | FE mode | native [Hz] | FE [Hz] | difference [%] | floor [%] | MAC | subspace MAC |");
+    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for p in &c.pairs {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.6} | {:.6} | {} | {:.1e} | {} | {} |",
+            p.native_mode,
+            p.fe_mode,
+            p.native_hz,
+            p.fe_hz,
+            pct(p.delta_pct),
+            p.frequency_floor_pct,
+            p.mac.map_or("–".into(), |m| format!("{m:.6}")),
+            p.subspace_mac.map_or("–".into(), |m| format!("{m:.6}")),
+        );
+    }
+    s
+}
+
+/// Paper Table 7: mass-normalised constituents at the CG, native beside FE, with differences.
+/// FE signs are arbitrary, so each FE vector is shown with the sign that best matches.
+pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
+    let mut s = String::new();
+    let _ = write!(s, "| mode | Hz | source |");
+    for d in DOF_NAMES {
+        let _ = write!(s, " {d} |");
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(s, "|---:|---:|---|{}", "---:|".repeat(6));
+    for p in &c.pairs {
+        let n = &native.modes[p.native_mode - 1];
+        let fe = p.fe_shape;
+        let _ = write!(s, "| {} | {:.3} | native |", n.number, n.frequency_hz);
+        for v in n.shape {
+            let _ = write!(s, " {} |", sig(v));
+        }
+        let _ = writeln!(s);
+        if let Some(f) = fe {
+            let sign = if f.iter().zip(n.shape).map(|(a, b)| a * b).sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+            let _ = write!(s, "| | | FE {} |", p.fe_mode);
+            for v in f {
+                let _ = write!(s, " {} |", sig(sign * v));
+            }
+            let _ = writeln!(s);
+            let _ = write!(s, "| | | difference |");
+            for (a, b) in f.iter().zip(n.shape) {
+                let _ = write!(s, " {} |", sig(sign * a - b));
+            }
+            let _ = writeln!(s);
+        }
+    }
+    s
+}
+
+/// Four significant figures like the paper, zero printed as 0.
+fn sig(v: f64) -> String {
+    if v.abs() < 1e-12 { "0".into() } else { format!("{v:.4e}") }
+}
+
+/// Paper Table 8: RMS FE vs native with the difference and its floor.
+pub fn rms_table(c: &Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "| excitation | point | quantity | component | units | native | FE | difference [%] | floor [%] |");
+    let _ = writeln!(s, "|---|---|---|---|---|---:|---:|---:|---:|");
+    for r in &c.rms {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {:.7e} | {:.7e} | {} | {:.1e} |",
+            r.excitation,
+            r.point,
+            format!("{:?}", r.quantity).to_lowercase(),
+            r.component,
+            r.units,
+            r.native,
+            r.fe,
+            pct(r.delta_pct),
+            r.floor_pct
+        );
+    }
+    s
+}
+
+pub fn psd_table(c: &Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "| excitation | point | quantity | component | points | max diff [dB] | RMS diff [dB] | FRAC | floor [dB] |");
+    let _ = writeln!(s, "|---|---|---|---|---:|---:|---:|---:|---:|");
+    for p in &c.psd {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {:.2e} | {:.2e} | {:.9} | {:.1e} |",
+            p.excitation,
+            p.point,
+            format!("{:?}", p.quantity).to_lowercase(),
+            p.component,
+            p.points,
+            p.max_db,
+            p.rms_db,
+            p.frac,
+            p.floor_db
+        );
+    }
+    s
+}
+
+/// Every check with its limit and floor; failures first so a reviewer sees them.
+pub fn checks_table(c: &Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "| result | check | subject | value | limit | floor |");
+    let _ = writeln!(s, "|---|---|---|---:|---:|---:|");
+    let mut rows: Vec<&Check> = c.checks.iter().collect();
+    rows.sort_by_key(|c| c.pass);
+    for k in rows {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.6e} | {} {} | {} |",
+            if k.pass { "pass" } else { "**FAIL**" },
+            k.kind,
+            k.subject,
+            k.value,
+            if k.at_least { "≥" } else { "≤" },
+            k.limit,
+            k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
+        );
+    }
+    s
+}
+
+/// One FE file's modes: frequencies, shapes, repeated roots, left-out modes.
+pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "\nNatural frequencies: {}\n\n{}", file_label(&set.fe_file), frequency_table(set));
+    if set.pairs.iter().any(|p| p.fe_shape.is_some()) {
+        let _ = writeln!(s, "Mode shapes at the CG: {}\n\n{}", file_label(&set.fe_file), constituent_table(set, native));
+    }
+    for sub in &set.subspaces {
+        let _ = writeln!(
+            s,
+            "Repeated root: native modes {:?} and FE modes {:?} compared as subspaces: principal angles {} degrees, subspace MAC {:.9}.\n",
+            sub.native_modes,
+            sub.fe_modes,
+            sub.principal_angles_deg.iter().map(|a| format!("{a:.3e}")).collect::<Vec<_>>().join(", "),
+            sub.mac
+        );
+    }
+    if !set.excluded_fe_modes.is_empty() {
+        let _ = writeln!(
+            s,
+            "FE modes {:?} are left out of the pairing ({}).\n",
+            set.excluded_fe_modes,
+            if set.large_mass { "near-zero frequency: the large-mass base drive's rigid-body mode" } else { "unpaired" }
+        );
+    }
+    s
+}
+
+/// The whole comparison for the terminal.
+pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{}", model.title);
+    let _ = writeln!(s, "tolerances: {}", c.tolerances.name);
+    for f in &c.fe_files {
+        let _ = writeln!(
+            s,
+            "FE file: {} ({} {}{})",
+            f.path.display(),
+            f.solver,
+            f.version.as_deref().unwrap_or(""),
+            f.run_date.as_deref().map(|d| format!(", run {d}")).unwrap_or_default()
+        );
+    }
+    for set in &c.mode_sets {
+        let _ = writeln!(s, "{}", mode_set_text(set, native));
+    }
+    if !c.rms.is_empty() {
+        let _ = writeln!(s, "\nRMS\n\n{}", rms_table(c));
+        let _ = writeln!(s, "PSD curves\n\n{}", psd_table(c));
+    }
+    let failed = c.checks.iter().filter(|k| !k.pass).count();
+    let _ = writeln!(s, "\nChecks\n\n{}", checks_table(c));
+    let _ = writeln!(
+        s,
+        "verdict: {} ({} checks, {} failed)",
+        match c.verdict {
+            Verdict::Pass => "PASS",
+            Verdict::Fail => "FAIL",
+        },
+        c.checks.len(),
+        failed
+    );
+    s
+}
