@@ -26,7 +26,13 @@ fn paper_case_passes_against_both_solvers() {
         &case_file(NASTRAN95_RANDOM),
         "--json",
     ]);
-    assert_eq!(out.status.code(), Some(0), "{}\n{}", stdout(&out), stderr(&out));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}\n{}",
+        stdout(&out),
+        stderr(&out)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "pass");
     // Six modes from each file: MYSTRAN's with shapes, NASTRAN-95's random run (modal SOL 11,
@@ -36,19 +42,40 @@ fn paper_case_passes_against_both_solvers() {
     for m in modes {
         // MYSTRAN and NASTRAN-95 print 7 digits: 14.99768 against 14.997678 is 1.3e-5 %.
         assert!(m["delta_pct"].as_f64().unwrap().abs() < 1e-4, "{m}");
-        for key in ["native_mode", "fe_mode", "native_hz", "fe_hz", "delta_pct", "mac"] {
+        for key in [
+            "native_mode",
+            "fe_mode",
+            "native_hz",
+            "fe_hz",
+            "delta_pct",
+            "mac",
+        ] {
             assert!(m.get(key).is_some(), "{key} missing");
         }
     }
-    for m in modes.iter().filter(|m| m["fe_file"].as_str().unwrap().contains("mystran")) {
+    for m in modes
+        .iter()
+        .filter(|m| m["fe_file"].as_str().unwrap().contains("mystran"))
+    {
         assert!(m["mac"].as_f64().unwrap() > 0.99999999, "{m}");
     }
-    assert_eq!(v["mode_sets"][1]["excluded_fe_modes"], serde_json::json!([1]));
+    assert_eq!(
+        v["mode_sets"][1]["excluded_fe_modes"],
+        serde_json::json!([1])
+    );
     // Paper Table 8 on 10..2000 Hz: NASTRAN-95 prints 1.774270 mm, 159.5858 mm/s, 14778.40 mm/s²
     // at the CG along z; native 1.77427, 159.586, 14778.50 (SPEC §5).
     let rms = v["rms"].as_array().unwrap();
-    let z = |q: &str| rms.iter().find(|r| r["point"] == "cg" && r["quantity"] == q && r["component"] == "T3").unwrap();
-    for (q, native) in [("displacement", 1.77427), ("velocity", 159.586), ("acceleration", 14778.50)] {
+    let z = |q: &str| {
+        rms.iter()
+            .find(|r| r["point"] == "cg" && r["quantity"] == q && r["component"] == "T3")
+            .unwrap()
+    };
+    for (q, native) in [
+        ("displacement", 1.77427),
+        ("velocity", 159.586),
+        ("acceleration", 14778.50),
+    ] {
         let r = z(q);
         assert!(rel(r["native"].as_f64().unwrap(), native) < 1e-5, "{r}");
         assert!(r["delta_pct"].as_f64().unwrap().abs() < 1e-3, "{r}");
@@ -62,17 +89,31 @@ fn a_two_percent_stiffer_model_fails() {
         .unwrap()
         .replace("4027.92", &format!("{}", 4027.92 * 1.02));
     let path = temp_model("stiffer", &text);
-    let out = isoverify(&["compare", path.to_str().unwrap(), &case_file(MYSTRAN_MODES), "--json"]);
+    let out = isoverify(&[
+        "compare",
+        path.to_str().unwrap(),
+        &case_file(MYSTRAN_MODES),
+        "--json",
+    ]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "fail");
     // √1.02 − 1: every frequency is 0.995 % higher natively, so FE reads 0.985 % low.
     let expected = (1.0 / 1.02f64.sqrt() - 1.0) * 100.0;
     for m in v["modes"].as_array().unwrap() {
-        assert!((m["delta_pct"].as_f64().unwrap() - expected).abs() < 1e-4, "{m}");
+        assert!(
+            (m["delta_pct"].as_f64().unwrap() - expected).abs() < 1e-4,
+            "{m}"
+        );
     }
     // The same model under test-analysis tolerances (5 %) passes.
-    let out = isoverify(&["compare", path.to_str().unwrap(), &case_file(MYSTRAN_MODES), "--tolerances", "test-analysis"]);
+    let out = isoverify(&[
+        "compare",
+        path.to_str().unwrap(),
+        &case_file(MYSTRAN_MODES),
+        "--tolerances",
+        "test-analysis",
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
 }
 
@@ -85,13 +126,23 @@ fn rotated_basis_inside_the_triple_root_passes() {
     let (a, b) = (0.7f64, 0.4f64);
     let rot = Matrix3::new(a.cos(), -a.sin(), 0.0, a.sin(), a.cos(), 0.0, 0.0, 0.0, 1.0)
         * Matrix3::new(1.0, 0.0, 0.0, 0.0, b.cos(), -b.sin(), 0.0, b.sin(), b.cos());
-    let shapes: Vec<Vector6<f64>> = native.modes.iter().map(|m| Vector6::from(m.shape)).collect();
+    let shapes: Vec<Vector6<f64>> = native
+        .modes
+        .iter()
+        .map(|m| Vector6::from(m.shape))
+        .collect();
     let fe: Vec<FeMode> = native
         .modes
         .iter()
         .enumerate()
         .map(|(i, m)| {
-            let shape = if i < 3 { (0..3).map(|k| shapes[k] * rot[(k, i)]).sum::<Vector6<f64>>() } else { -shapes[i] };
+            let shape = if i < 3 {
+                (0..3)
+                    .map(|k| shapes[k] * rot[(k, i)])
+                    .sum::<Vector6<f64>>()
+            } else {
+                -shapes[i]
+            };
             FeMode {
                 mode: i + 1,
                 frequency_hz: m.frequency_hz,
@@ -102,37 +153,67 @@ fn rotated_basis_inside_the_triple_root_passes() {
         .collect();
     let c = compare_modes(&native, &fe, "synthetic");
     assert_eq!(c.pairs.len(), 6);
-    assert!(c.pairs[..3].iter().any(|p| p.mac.unwrap() < 0.9), "the rotation must spoil vector MAC");
+    assert!(
+        c.pairs[..3].iter().any(|p| p.mac.unwrap() < 0.9),
+        "the rotation must spoil vector MAC"
+    );
     for p in &c.pairs {
         assert!(p.effective_mac().unwrap() > 1.0 - 1e-12, "{p:?}");
     }
     assert_eq!(c.subspaces.len(), 1);
     assert!(c.subspaces[0].mac > 1.0 - 1e-12);
-    assert!(c.subspaces[0].principal_angles_deg.iter().all(|a| *a < 1e-5));
+    assert!(
+        c.subspaces[0]
+            .principal_angles_deg
+            .iter()
+            .all(|a| *a < 1e-5)
+    );
 }
 
 #[test]
 fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
     let out = isoverify(&["check", &case_file("")]);
-    assert_eq!(out.status.code(), Some(0), "{}\n{}", stdout(&out), stderr(&out));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}\n{}",
+        stdout(&out),
+        stderr(&out)
+    );
     assert!(stdout(&out).contains("verdict: PASS"));
 
     // A copy of the case whose model changed by one comment: refused, naming what changed.
     let dir = temp_dir("stale");
-    for rel in ["model.toml", "manifest.toml", MYSTRAN_MODES, NASTRAN95_RANDOM, "nastran95/model_nastran95_modes.out"] {
+    for rel in [
+        "model.toml",
+        "manifest.toml",
+        MYSTRAN_MODES,
+        NASTRAN95_RANDOM,
+        "nastran95/model_nastran95_modes.out",
+    ] {
         let to = dir.join(rel);
         std::fs::create_dir_all(to.parent().unwrap()).unwrap();
         std::fs::copy(fixture(&format!("vane1958/{rel}")), &to).unwrap();
     }
     let out = isoverify(&["check", dir.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(0), "the copy itself is fresh: {}", stderr(&out));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "the copy itself is fresh: {}",
+        stderr(&out)
+    );
     let model = dir.join("model.toml");
     let text = std::fs::read_to_string(&model).unwrap();
     std::fs::write(&model, format!("# edited\n{text}")).unwrap();
     let out = isoverify(&["check", dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = stderr(&out);
-    assert!(err.contains("stale case") && err.contains("model.toml changed") && err.contains("isoverify verify"), "{err}");
+    assert!(
+        err.contains("stale case")
+            && err.contains("model.toml changed")
+            && err.contains("isoverify verify"),
+        "{err}"
+    );
 
     // A result file edited after the manifest was written is refused too.
     std::fs::write(&model, text).unwrap();
@@ -142,7 +223,11 @@ fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
     std::fs::write(&f06, bytes).unwrap();
     let out = isoverify(&["check", dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("model_mystran_modes.F06 changed since the manifest was written"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("model_mystran_modes.F06 changed since the manifest was written"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -153,9 +238,24 @@ fn bad_input_exits_2() {
     assert!(stderr(&missing).contains("/nonexistent/run.f06"));
     let not_fe = isoverify(&["compare", &model, &model]);
     assert_eq!(not_fe.status.code(), Some(2), "{}", stderr(&not_fe));
-    let bad_tol = isoverify(&["compare", &model, &case_file(MYSTRAN_MODES), "--tolerances", "/nonexistent/tol.toml"]);
+    let bad_tol = isoverify(&[
+        "compare",
+        &model,
+        &case_file(MYSTRAN_MODES),
+        "--tolerances",
+        "/nonexistent/tol.toml",
+    ]);
     assert_eq!(bad_tol.status.code(), Some(2));
     // FE results of a different model: the inclined case's grids are not the paper's.
-    let other = isoverify(&["compare", fixture("inclined/model.toml").to_str().unwrap(), &case_file(MYSTRAN_MODES)]);
-    assert_eq!(other.status.code(), Some(1), "different frequencies are a failed comparison: {}", stderr(&other));
+    let other = isoverify(&[
+        "compare",
+        fixture("inclined/model.toml").to_str().unwrap(),
+        &case_file(MYSTRAN_MODES),
+    ]);
+    assert_eq!(
+        other.status.code(),
+        Some(1),
+        "different frequencies are a failed comparison: {}",
+        stderr(&other)
+    );
 }

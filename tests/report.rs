@@ -21,19 +21,35 @@ fn run_in_root(args: &[&str]) -> std::process::Output {
 }
 
 fn report(dir: &Path) -> std::process::Output {
-    run_in_root(&["report", MODEL, MYSTRAN_MODES, NASTRAN95_RANDOM, "-o", dir.to_str().unwrap()])
+    run_in_root(&[
+        "report",
+        MODEL,
+        MYSTRAN_MODES,
+        NASTRAN95_RANDOM,
+        "-o",
+        dir.to_str().unwrap(),
+    ])
 }
 
 /// The build's commit changes with every commit; everything else in the report must not.
 fn without_commit(text: &str) -> String {
     text.lines()
-        .map(|l| if l.starts_with("| isoverify |") { "| isoverify | [version and commit] |" } else { l })
+        .map(|l| {
+            if l.starts_with("| isoverify |") {
+                "| isoverify | [version and commit] |"
+            } else {
+                l
+            }
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
 
 fn files(dir: &Path) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
     v.sort();
     v
 }
@@ -46,9 +62,17 @@ fn same_inputs_give_byte_identical_reports() {
     for _ in 0..2 {
         let out = report(&dir);
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-        runs.push(files(&dir).iter().map(|p| (p.clone(), std::fs::read(p).unwrap())).collect::<Vec<_>>());
+        runs.push(
+            files(&dir)
+                .iter()
+                .map(|p| (p.clone(), std::fs::read(p).unwrap()))
+                .collect::<Vec<_>>(),
+        );
     }
-    let names: Vec<String> = runs[0].iter().map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    let names: Vec<String> = runs[0]
+        .iter()
+        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
     for expected in [
         "report.md",
         "report.html",
@@ -59,7 +83,10 @@ fn same_inputs_give_byte_identical_reports() {
         "frequencies_model_nastran95_random_flat-z.png",
         "psd_flat-z_cg_acceleration_T3.png",
     ] {
-        assert!(names.iter().any(|n| n == expected), "{expected} missing from {names:?}");
+        assert!(
+            names.iter().any(|n| n == expected),
+            "{expected} missing from {names:?}"
+        );
     }
     assert_eq!(runs[0].len(), runs[1].len());
     for ((p, a), (_, b)) in runs[0].iter().zip(&runs[1]) {
@@ -92,7 +119,13 @@ fn compare_json_snapshot() {
 fn bad_paths_leave_no_partial_report() {
     let dir = temp_dir("report-bad");
     let target = dir.join("out");
-    let out = run_in_root(&["report", MODEL, "/nonexistent/run.f06", "-o", target.to_str().unwrap()]);
+    let out = run_in_root(&[
+        "report",
+        MODEL,
+        "/nonexistent/run.f06",
+        "-o",
+        target.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(!target.exists(), "nothing written on bad input");
     // An output path that is a file, not a directory.
@@ -108,9 +141,16 @@ fn bad_paths_leave_no_partial_report() {
 fn report_renders_in_chromium() {
     let chromium = std::env::var_os("ISOVERIFY_CHROMIUM")
         .map(PathBuf::from)
-        .or_else(|| ["/usr/bin/chromium", "/usr/bin/chromium-browser"].iter().map(PathBuf::from).find(|p| p.exists()));
+        .or_else(|| {
+            ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
+                .iter()
+                .map(PathBuf::from)
+                .find(|p| p.exists())
+        });
     let Some(chromium) = chromium else {
-        eprintln!("SKIPPED: report_renders_in_chromium: no Chromium (install Debian's chromium or set ISOVERIFY_CHROMIUM)");
+        eprintln!(
+            "SKIPPED: report_renders_in_chromium: no Chromium (install Debian's chromium or set ISOVERIFY_CHROMIUM)"
+        );
         return;
     };
     let dir = temp_dir("report-browser");
@@ -136,20 +176,41 @@ fn report_renders_in_chromium() {
         .output()
         .expect("run chromium");
     let dom = String::from_utf8_lossy(&dom.stdout);
-    assert!(dom.contains("Verification report"), "the page rendered: {}", &dom[..dom.len().min(500)]);
+    assert!(
+        dom.contains("Verification report"),
+        "the page rendered: {}",
+        &dom[..dom.len().min(500)]
+    );
     let images = dom.matches("<img src=\"data:image/png;base64,").count();
-    let plots = files(&dir).iter().filter(|p| p.extension().is_some_and(|e| e == "png")).count();
+    let plots = files(&dir)
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "png"))
+        .count();
     assert!(plots >= 7);
     assert_eq!(images, plots, "every plot embedded");
     let status = Command::new(&chromium)
         .args(flags)
         .arg(format!("--user-data-dir={}", profile.display()))
-        .args(["--window-size=1200,9000", &format!("--screenshot={}", shot.display()), &url])
+        .args([
+            "--window-size=1200,9000",
+            &format!("--screenshot={}", shot.display()),
+            &url,
+        ])
         .output()
         .expect("run chromium");
-    assert!(shot.exists(), "no screenshot: {}", String::from_utf8_lossy(&status.stderr));
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
     // The plots' pure blue (native curves, MAC cells) shows only if the images were drawn.
     let img = image::open(&shot).unwrap().to_rgb8();
-    let blue = img.pixels().filter(|p| p.0[0] < 60 && p.0[1] < 60 && p.0[2] > 200).count();
-    assert!(blue > 2000, "the screenshot shows the plots ({blue} blue pixels)");
+    let blue = img
+        .pixels()
+        .filter(|p| p.0[0] < 60 && p.0[1] < 60 && p.0[2] > 200)
+        .count();
+    assert!(
+        blue > 2000,
+        "the screenshot shows the plots ({blue} blue pixels)"
+    );
 }

@@ -10,7 +10,6 @@ pub mod random;
 pub mod report;
 pub mod verify;
 
-
 /// Exit codes: 0 pass, 1 out of tolerance, 2 bad input or error.
 pub const EXIT_OK: u8 = 0;
 pub const EXIT_OUT_OF_TOLERANCE: u8 = 1;

@@ -36,10 +36,22 @@ pub fn run(args: &Args) -> Result<Outcome> {
         args.cg_grid,
         args.excitation.as_deref(),
     )?;
-    let files: Vec<String> = args.fe_files.iter().map(|p| p.display().to_string()).collect();
-    let command = format!("isoverify report {} {} -o {}", args.model.display(), files.join(" "), args.output.display());
+    let files: Vec<String> = args
+        .fe_files
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect();
+    let command = format!(
+        "isoverify report {} {} -o {}",
+        args.model.display(),
+        files.join(" "),
+        args.output.display()
+    );
     let written = write_report(&args.output, &c.model, &c.native, &c.comparison, &command)?;
-    let stdout: String = written.iter().map(|p| format!("{}\n", p.display())).collect();
+    let stdout: String = written
+        .iter()
+        .map(|p| format!("{}\n", p.display()))
+        .collect();
     Ok(Outcome {
         stdout,
         warnings: c.comparison.warnings.clone(),

@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::model::{Model, sha256_hex};
 use crate::nastran::deck::field::FieldWidth;
 use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
-use crate::nastran::run::{RunOutput, run_mystran, run_nastran95};
+use crate::nastran::run::{RunOutput, run_msc, run_mystran, run_nastran95};
 use crate::report;
 use crate::report::tables::comparison_text;
 use crate::solve::{Modes, solve_modes};
@@ -91,7 +91,9 @@ impl Solver {
             Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
             Solver::Msc => ("ISOVERIFY_MSC", "nastran"),
         };
-        std::env::var_os(variable).map(PathBuf::from).unwrap_or_else(|| PathBuf::from(default))
+        std::env::var_os(variable)
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from(default))
     }
 }
 
@@ -99,7 +101,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let solver = Solver::parse(&args.solver)?;
     let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
     let exe = solver.executable(args.exe.as_deref());
-    let rfdir = args.rfdir.clone().or_else(|| std::env::var_os("ISOVERIFY_NASTRAN95_RF").map(PathBuf::from));
+    let rfdir = args
+        .rfdir
+        .clone()
+        .or_else(|| std::env::var_os("ISOVERIFY_NASTRAN95_RF").map(PathBuf::from));
     let timeout = Duration::from_secs(args.timeout);
     let case = &args.output;
 
@@ -123,14 +128,32 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
     if solver.does_random() {
         if model.excitations.is_empty() || model.frequencies.is_empty() {
-            warnings.push("the model has no [[excitation]] or [frequencies]: random analysis skipped".into());
+            warnings.push(
+                "the model has no [[excitation]] or [frequencies]: random analysis skipped".into(),
+            );
         } else {
-            jobs.extend(model.excitations.iter().map(|e| (Analysis::Random, Some(e.name.clone()))));
+            jobs.extend(
+                model
+                    .excitations
+                    .iter()
+                    .map(|e| (Analysis::Random, Some(e.name.clone()))),
+            );
         }
     }
     for (analysis, excitation) in jobs {
-        let output = run_job(&model, &native, solver, analysis, excitation.as_deref(), &work, &exe, rfdir.as_deref(), timeout)?;
-        let result_bytes = std::fs::read(&output.output).map_err(|e| Error::io(&output.output, e))?;
+        let output = run_job(
+            &model,
+            &native,
+            solver,
+            analysis,
+            excitation.as_deref(),
+            &work,
+            &exe,
+            rfdir.as_deref(),
+            timeout,
+        )?;
+        let result_bytes =
+            std::fs::read(&output.output).map_err(|e| Error::io(&output.output, e))?;
         stored.push(StoredResult {
             file: relative(&output.output, case)?,
             sha256: sha256_hex(&result_bytes),
@@ -159,8 +182,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
     )?;
     warnings.extend(comparison.warnings.iter().cloned());
-    let command = format!("isoverify verify {} --solver {}", args.model.display(), solver.name());
-    let written = report::write_report(&work.join("report"), &model, &native, &comparison, &command)?;
+    let command = format!(
+        "isoverify verify {} --solver {}",
+        args.model.display(),
+        solver.name()
+    );
+    let written =
+        report::write_report(&work.join("report"), &model, &native, &comparison, &command)?;
     let mut stdout = comparison_text(&model, &native, &comparison);
     for p in written {
         stdout.push_str(&format!("wrote {}\n", p.display()));
@@ -197,12 +225,12 @@ fn run_job(
     };
     let decks = write_decks(&single, native, solver.dialect(), options)?;
     let paths = save(work, &decks)?;
-    let deck = paths
-        .first()
-        .ok_or_else(|| Error::Unsupported(format!("the {} writer produced no deck", solver.name())))?;
+    let deck = paths.first().ok_or_else(|| {
+        Error::Unsupported(format!("the {} writer produced no deck", solver.name()))
+    })?;
     match solver {
         Solver::Mystran => run_mystran(exe, deck, timeout),
         Solver::Nastran95 => run_nastran95(exe, rfdir, deck, timeout),
-        Solver::Msc => Err(Error::Unsupported("running MSC/NX Nastran is not built yet".into())),
+        Solver::Msc => run_msc(exe, deck, timeout),
     }
 }

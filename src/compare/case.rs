@@ -83,7 +83,11 @@ impl Manifest {
         let model_bytes = std::fs::read(&model_path).map_err(|e| Error::io(&model_path, e))?;
         let model_sha = sha256_hex(&model_bytes);
         if self.results.is_empty() {
-            return Err(stale(case, "the manifest lists no results".into(), "the solvers"));
+            return Err(stale(
+                case,
+                "the manifest lists no results".into(),
+                "the solvers",
+            ));
         }
         let mut files = Vec::new();
         for r in &self.results {
@@ -145,15 +149,28 @@ pub fn relative(path: &Path, base: &Path) -> Result<String> {
     let base = base.canonicalize().map_err(|e| Error::io(base, e))?;
     let rel: PathBuf = path
         .strip_prefix(&base)
-        .map_err(|_| Error::Unsupported(format!("{} is not inside {}", path.display(), base.display())))?
+        .map_err(|_| {
+            Error::Unsupported(format!(
+                "{} is not inside {}",
+                path.display(),
+                base.display()
+            ))
+        })?
         .to_path_buf();
-    Ok(rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect::<Vec<_>>().join("/"))
+    Ok(rel
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect::<Vec<_>>()
+        .join("/"))
 }
 
 /// Writes a file through a temporary name and a rename, so a reader never sees half of it.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let temp = dir.join(format!(".{name}.tmp"));
     std::fs::write(&temp, bytes).map_err(|e| Error::io(&temp, e))?;
     std::fs::rename(&temp, path).map_err(|e| {

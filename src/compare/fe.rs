@@ -6,7 +6,9 @@ use super::modes::FeMode;
 use crate::error::{Error, Result};
 use crate::model::{Model, sha256_hex};
 use crate::nastran::deck::{CG_GRID, body_grid, point_grid};
-use crate::nastran::results::{FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file};
+use crate::nastran::results::{
+    FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file,
+};
 use crate::solve::rigid_transfer;
 use nalgebra::{DMatrix, DVector, Matrix3, SymmetricEigen, Vector3};
 use serde::Serialize;
@@ -51,22 +53,32 @@ impl FeFile {
 }
 
 /// The FE modes of one file, with CG shapes where it prints eigenvectors.
-pub fn fe_modes(model: &Model, file: &FeFile, cg_grid: u32, warnings: &mut Vec<String>) -> Vec<FeMode> {
+pub fn fe_modes(
+    model: &Model,
+    file: &FeFile,
+    cg_grid: u32,
+    warnings: &mut Vec<String>,
+) -> Vec<FeMode> {
     let mut fitted = false;
     let modes = file
         .results
         .eigenvalues
         .iter()
         .map(|e| {
-            let shape = file.results.eigenvectors.iter().find(|ev| ev.mode == e.mode).and_then(|vector| {
-                match vector.points.iter().find(|p| p.grid == cg_grid) {
-                    Some(p) => Some(p.values),
-                    None => {
-                        fitted = true;
-                        fit_rigid_motion(model, file.solver, &vector.points)
-                    }
-                }
-            });
+            let shape = file
+                .results
+                .eigenvectors
+                .iter()
+                .find(|ev| ev.mode == e.mode)
+                .and_then(
+                    |vector| match vector.points.iter().find(|p| p.grid == cg_grid) {
+                        Some(p) => Some(p.values),
+                        None => {
+                            fitted = true;
+                            fit_rigid_motion(model, file.solver, &vector.points)
+                        }
+                    },
+                );
             FeMode {
                 mode: e.mode as usize,
                 frequency_hz: e.frequency_hz,
@@ -97,11 +109,21 @@ fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Op
         .enumerate()
         .map(|(i, iso)| {
             // NASTRAN-95's body grids carry the isolator's CORD2R as their output system.
-            let axes = if solver == Solver::Nastran95 { iso.axes } else { Matrix3::identity() };
+            let axes = if solver == Solver::Nastran95 {
+                iso.axes
+            } else {
+                Matrix3::identity()
+            };
             (body_grid(i) as u32, iso.position, axes)
         })
         .collect();
-    known.extend(model.points.iter().enumerate().map(|(j, p)| (point_grid(j) as u32, p.position, Matrix3::identity())));
+    known.extend(
+        model
+            .points
+            .iter()
+            .enumerate()
+            .map(|(j, p)| (point_grid(j) as u32, p.position, Matrix3::identity())),
+    );
     known.push((CG_GRID as u32, cg, Matrix3::identity()));
     let rows: Vec<(&PointValues, &BodyGrid)> = points
         .iter()
@@ -133,7 +155,11 @@ fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Op
 
 pub fn mass_properties(model: &Model, g: &GridPointWeight) -> MassProperties {
     let principal = |m: Matrix3<f64>| {
-        let mut p: Vec<f64> = SymmetricEigen::new(m).eigenvalues.iter().map(|v| v.abs()).collect();
+        let mut p: Vec<f64> = SymmetricEigen::new(m)
+            .eigenvalues
+            .iter()
+            .map(|v| v.abs())
+            .collect();
         p.sort_by(f64::total_cmp);
         [p[0], p[1], p[2]]
     };
@@ -144,7 +170,9 @@ pub fn mass_properties(model: &Model, g: &GridPointWeight) -> MassProperties {
         fe_cg: g.cg,
         native_principal_inertia: principal(model.body.inertia.tensor()),
         // Nastran prints I(S) in tensor form (off-diagonal −∫xy dm), like the model's tensor.
-        fe_principal_inertia: g.inertia_cg.map(|i| principal(Matrix3::from_fn(|r, c| i[r][c]))),
+        fe_principal_inertia: g
+            .inertia_cg
+            .map(|i| principal(Matrix3::from_fn(|r, c| i[r][c]))),
     }
 }
 

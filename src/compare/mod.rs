@@ -43,7 +43,13 @@ pub struct Check {
 }
 
 impl Check {
-    fn at_most(kind: &'static str, subject: String, value: f64, limit: f64, floor: Option<f64>) -> Self {
+    fn at_most(
+        kind: &'static str,
+        subject: String,
+        value: f64,
+        limit: f64,
+        floor: Option<f64>,
+    ) -> Self {
         Check {
             kind,
             subject,
@@ -136,33 +142,41 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     }
     let large_mass = mode_sets.iter().any(|s| s.large_mass);
 
-    let mass_properties = files.iter().find_map(|f| f.results.grid_point_weight.as_ref()).map(|g| {
-        let mp = fe::mass_properties(model, g);
-        checks.push(Check::at_most(
-            "mass-properties",
-            "mass".into(),
-            (mp.fe_mass - mp.native_mass) / mp.native_mass,
-            tol.mass_properties,
-            Some(print_floor(mp.fe_mass)),
-        ));
-        if let Some(fe_i) = mp.fe_principal_inertia {
-            for (k, (fe, n)) in fe_i.iter().zip(mp.native_principal_inertia).enumerate() {
-                checks.push(Check::at_most(
-                    "mass-properties",
-                    format!("principal inertia {}", k + 1),
-                    (fe - n) / n,
-                    tol.mass_properties,
-                    Some(print_floor(*fe)),
-                ));
+    let mass_properties = files
+        .iter()
+        .find_map(|f| f.results.grid_point_weight.as_ref())
+        .map(|g| {
+            let mp = fe::mass_properties(model, g);
+            checks.push(Check::at_most(
+                "mass-properties",
+                "mass".into(),
+                (mp.fe_mass - mp.native_mass) / mp.native_mass,
+                tol.mass_properties,
+                Some(print_floor(mp.fe_mass)),
+            ));
+            if let Some(fe_i) = mp.fe_principal_inertia {
+                for (k, (fe, n)) in fe_i.iter().zip(mp.native_principal_inertia).enumerate() {
+                    checks.push(Check::at_most(
+                        "mass-properties",
+                        format!("principal inertia {}", k + 1),
+                        (fe - n) / n,
+                        tol.mass_properties,
+                        Some(print_floor(*fe)),
+                    ));
+                }
             }
-        }
-        mp
-    });
+            mp
+        });
 
-    let has_curves = files.iter().any(|f| f.results.curves.iter().any(|c| c.kind == "PSDF"));
+    let has_curves = files
+        .iter()
+        .any(|f| f.results.curves.iter().any(|c| c.kind == "PSDF"));
     let default_excitation = match excitation {
         Some(name) => Some(name.to_string()),
-        None if has_curves && files.iter().any(|f| f.excitation.is_none()) => {
+        None if files.iter().any(|f| {
+            f.excitation.is_none() && f.results.curves.iter().any(|c| c.kind == "PSDF")
+        }) =>
+        {
             if model.excitations.len() > 1 {
                 warnings.push(format!(
                     "the model has {} excitations; FE curves not tied to one are compared with the first, \"{}\" (say --excitation)",
@@ -174,7 +188,14 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         }
         None => None,
     };
-    let (rms, psd) = random::compare_curves(model, native, default_excitation.as_deref(), files, large_mass, &mut warnings)?;
+    let (rms, psd) = random::compare_curves(
+        model,
+        native,
+        default_excitation.as_deref(),
+        files,
+        large_mass,
+        &mut warnings,
+    )?;
     for r in &rms {
         checks.push(Check::at_most(
             "rms",
@@ -199,13 +220,19 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
             "no FE PSD curve belongs to a response grid of this model (CG grid 1, point grids 301…): the FE files do not match the model".into(),
         ));
     }
-    let modes: Vec<ModePair> = mode_sets.iter().flat_map(|s| s.pairs.iter().cloned()).collect();
+    let modes: Vec<ModePair> = mode_sets
+        .iter()
+        .flat_map(|s| s.pairs.iter().cloned())
+        .collect();
     if modes.is_empty() && rms.is_empty() && mass_properties.is_none() {
         return Err(Error::Unsupported(
             "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight".into(),
         ));
     }
-    for c in checks.iter().filter(|c| c.floor.is_some_and(|f| !c.at_least && f > c.limit)) {
+    for c in checks
+        .iter()
+        .filter(|c| c.floor.is_some_and(|f| !c.at_least && f > c.limit))
+    {
         warnings.push(format!(
             "{} {}: the tolerance {} is below what the FE data can resolve ({:.3e})",
             c.kind,
@@ -214,7 +241,11 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
             c.floor.unwrap_or(0.0)
         ));
     }
-    let verdict = if checks.iter().all(|c| c.pass) { Verdict::Pass } else { Verdict::Fail };
+    let verdict = if checks.iter().all(|c| c.pass) {
+        Verdict::Pass
+    } else {
+        Verdict::Fail
+    };
     Ok(Comparison {
         verdict,
         tolerances: tol,
@@ -234,7 +265,10 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
 fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &mut Vec<Check>) {
     let file = file_label(&set.fe_file);
     for p in &set.pairs {
-        let subject = format!("{file}: native mode {} / FE mode {}", p.native_mode, p.fe_mode);
+        let subject = format!(
+            "{file}: native mode {} / FE mode {}",
+            p.native_mode, p.fe_mode
+        );
         checks.push(Check::at_most(
             "frequency",
             subject.clone(),
@@ -258,7 +292,10 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
     for s in &set.subspaces {
         checks.push(Check::at_least(
             "mac",
-            format!("{file}: repeated root, native modes {:?} / FE modes {:?} (subspace)", s.native_modes, s.fe_modes),
+            format!(
+                "{file}: repeated root, native modes {:?} / FE modes {:?} (subspace)",
+                s.native_modes, s.fe_modes
+            ),
             s.mac,
             tol.mac_min,
         ));
@@ -275,8 +312,16 @@ pub fn file_label(path: &str) -> String {
         .map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned())
 }
 
-fn subject(excitation: &str, point: &str, quantity: crate::solve::random::Quantity, component: &str) -> String {
-    format!("{excitation}: {point} {} {component}", format!("{quantity:?}").to_lowercase())
+fn subject(
+    excitation: &str,
+    point: &str,
+    quantity: crate::solve::random::Quantity,
+    component: &str,
+) -> String {
+    format!(
+        "{excitation}: {point} {} {component}",
+        format!("{quantity:?}").to_lowercase()
+    )
 }
 
 /// Diagonal ≥ limit per mode and the largest off-diagonal ≤ limit, except inside a repeated
@@ -292,8 +337,15 @@ fn cross_orthogonality_checks(
     let file = file_label(&modes.fe_file);
     let mut off_diagonal: Option<(f64, String)> = None;
     for (a, pa) in modes.pairs.iter().enumerate() {
-        let subject = format!("{file}: native mode {} / FE mode {}", pa.native_mode, pa.fe_mode);
-        match modes.subspaces.iter().find(|s| s.native_modes.contains(&pa.native_mode)) {
+        let subject = format!(
+            "{file}: native mode {} / FE mode {}",
+            pa.native_mode, pa.fe_mode
+        );
+        match modes
+            .subspaces
+            .iter()
+            .find(|s| s.native_modes.contains(&pa.native_mode))
+        {
             Some(s) => checks.push(Check::at_least(
                 "cross-orthogonality",
                 format!("{subject} (repeated root: subspace cosine)"),
@@ -308,10 +360,18 @@ fn cross_orthogonality_checks(
             )),
         }
         for (b, pb) in modes.pairs.iter().enumerate() {
-            let same_root = native.modes[pa.native_mode - 1].repeated_with.contains(&pb.native_mode);
+            let same_root = native.modes[pa.native_mode - 1]
+                .repeated_with
+                .contains(&pb.native_mode);
             let v = x[a][b].abs();
             if a != b && !same_root && off_diagonal.as_ref().is_none_or(|(m, _)| v > *m) {
-                off_diagonal = Some((v, format!("{file}: largest off-diagonal, native mode {} / FE mode {}", pa.native_mode, pb.fe_mode)));
+                off_diagonal = Some((
+                    v,
+                    format!(
+                        "{file}: largest off-diagonal, native mode {} / FE mode {}",
+                        pa.native_mode, pb.fe_mode
+                    ),
+                ));
             }
         }
     }

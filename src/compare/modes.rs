@@ -97,31 +97,49 @@ pub fn print_floor(value: f64) -> f64 {
     }
     let text = format!("{:e}", value.abs());
     let mantissa = text.split('e').next().unwrap_or("");
-    let digits = mantissa.chars().filter(|c| c.is_ascii_digit()).count().max(PRINTED_DIGITS);
+    let digits = mantissa
+        .chars()
+        .filter(|c| c.is_ascii_digit())
+        .count()
+        .max(PRINTED_DIGITS);
     let leading: f64 = mantissa.parse().unwrap_or(1.0);
     0.5 * 10f64.powi(1 - digits as i32) / leading
 }
 
 pub fn compare_modes(native: &Modes, fe: &[FeMode], fe_file: &str) -> ModeComparison {
     let lowest = native.modes.first().map_or(0.0, |m| m.frequency_hz);
-    let (kept, mut excluded): (Vec<&FeMode>, Vec<&FeMode>) =
-        fe.iter().partition(|m| m.frequency_hz >= NEAR_ZERO_FRACTION * lowest);
+    let (kept, mut excluded): (Vec<&FeMode>, Vec<&FeMode>) = fe
+        .iter()
+        .partition(|m| m.frequency_hz >= NEAR_ZERO_FRACTION * lowest);
     let excluded_near_zero: Vec<usize> = excluded.iter().map(|m| m.mode).collect();
     let m = Matrix6::from_fn(|i, j| native.mass_matrix[i][j]);
-    let native_shapes: Vec<Vector6<f64>> = native.modes.iter().map(|m| Vector6::from(m.shape)).collect();
+    let native_shapes: Vec<Vector6<f64>> = native
+        .modes
+        .iter()
+        .map(|m| Vector6::from(m.shape))
+        .collect();
     let groups = repeated_groups(native);
     let with_shapes = !kept.is_empty() && kept.iter().all(|f| f.shape.is_some());
-    let fe_shapes: Vec<Vector6<f64>> = kept.iter().map(|f| Vector6::from(f.shape.unwrap_or_default())).collect();
+    let fe_shapes: Vec<Vector6<f64>> = kept
+        .iter()
+        .map(|f| Vector6::from(f.shape.unwrap_or_default()))
+        .collect();
 
     let mac_matrix: Vec<Vec<f64>> = native_shapes
         .iter()
-        .map(|a| fe_shapes.iter().map(|b| if with_shapes { mac(a, b) } else { 0.0 }).collect())
+        .map(|a| {
+            fe_shapes
+                .iter()
+                .map(|b| if with_shapes { mac(a, b) } else { 0.0 })
+                .collect()
+        })
         .collect();
 
     // Score for pairing: the MAC, or inside a repeated root the share of the FE vector lying in
     // the native subspace; ties go to the nearer frequency.
     let score = |i: usize, j: usize| -> f64 {
-        let closeness = -1e-6 * ((kept[j].frequency_hz - native.modes[i].frequency_hz) / lowest.max(1e-300)).abs();
+        let closeness = -1e-6
+            * ((kept[j].frequency_hz - native.modes[i].frequency_hz) / lowest.max(1e-300)).abs();
         if !with_shapes {
             return closeness;
         }
@@ -136,14 +154,19 @@ pub fn compare_modes(native: &Modes, fe: &[FeMode], fe_file: &str) -> ModeCompar
         assign(native.modes.len(), kept.len(), &score)
     } else {
         // Without shapes, pair in frequency order.
-        (0..native.modes.len()).map(|i| (i < kept.len()).then_some(i)).collect()
+        (0..native.modes.len())
+            .map(|i| (i < kept.len()).then_some(i))
+            .collect()
     };
 
     let mut pairs = Vec::new();
     for (i, j) in assignment.iter().enumerate() {
         let Some(j) = *j else { continue };
         let (n, f) = (&native.modes[i], kept[j]);
-        let in_group = groups.iter().find(|g| g.contains(&i)).filter(|g| g.len() > 1);
+        let in_group = groups
+            .iter()
+            .find(|g| g.contains(&i))
+            .filter(|g| g.len() > 1);
         pairs.push(ModePair {
             fe_file: fe_file.to_string(),
             native_mode: n.number,
@@ -161,7 +184,12 @@ pub fn compare_modes(native: &Modes, fe: &[FeMode], fe_file: &str) -> ModeCompar
         });
     }
     let paired: Vec<usize> = assignment.iter().flatten().copied().collect();
-    excluded.extend(kept.iter().enumerate().filter(|(j, _)| !paired.contains(j)).map(|(_, f)| *f));
+    excluded.extend(
+        kept.iter()
+            .enumerate()
+            .filter(|(j, _)| !paired.contains(j))
+            .map(|(_, f)| *f),
+    );
     let mut excluded_fe_modes: Vec<usize> = excluded.iter().map(|f| f.mode).collect();
     excluded_fe_modes.sort_unstable();
 
@@ -180,7 +208,10 @@ pub fn compare_modes(native: &Modes, fe: &[FeMode], fe_file: &str) -> ModeCompar
                 Subspace {
                     native_modes: g.iter().map(|i| i + 1).collect(),
                     fe_modes: fe_idx.iter().map(|j| kept[*j].mode).collect(),
-                    principal_angles_deg: cosines.iter().map(|c| c.clamp(-1.0, 1.0).acos().to_degrees()).collect(),
+                    principal_angles_deg: cosines
+                        .iter()
+                        .map(|c| c.clamp(-1.0, 1.0).acos().to_degrees())
+                        .collect(),
                     mac: min_cos * min_cos,
                 }
             })
@@ -233,13 +264,22 @@ pub fn repeated_groups(native: &Modes) -> Vec<Vec<usize>> {
 
 /// ‖P φ‖²_M / ‖φ‖²_M with P the M-orthogonal projector on the span of the (M-orthonormal)
 /// native vectors of `group`.
-fn subspace_share(m: &Matrix6<f64>, native: &[Vector6<f64>], group: &[usize], fe: &Vector6<f64>) -> f64 {
+fn subspace_share(
+    m: &Matrix6<f64>,
+    native: &[Vector6<f64>],
+    group: &[usize],
+    fe: &Vector6<f64>,
+) -> f64 {
     let mf = m * fe;
     let norm = fe.dot(&mf);
     if norm <= 0.0 {
         return 0.0;
     }
-    group.iter().map(|&i| native[i].dot(&mf).powi(2)).sum::<f64>() / norm
+    group
+        .iter()
+        .map(|&i| native[i].dot(&mf).powi(2))
+        .sum::<f64>()
+        / norm
 }
 
 /// Cosines of the principal angles between span(a) and span(b) in the M-inner product.
@@ -303,7 +343,9 @@ fn assign(n: usize, m: usize, score: &dyn Fn(usize, usize) -> f64) -> Vec<Option
             }
         }
     }
-    let mut mask = (0..states).max_by(|a, b| best[m][*a].total_cmp(&best[m][*b])).unwrap_or(0);
+    let mut mask = (0..states)
+        .max_by(|a, b| best[m][*a].total_cmp(&best[m][*b]))
+        .unwrap_or(0);
     let mut out = vec![None; n];
     for j in (1..=m).rev() {
         if let Some(i) = choice[j][mask] {
@@ -335,6 +377,9 @@ mod tests {
         assert_eq!(out, vec![Some(0), Some(1)]);
         let s = [[0.9, 0.95], [0.1, 0.99]];
         assert_eq!(assign(2, 2, &|i, j| s[i][j]), vec![Some(0), Some(1)]);
-        assert_eq!(assign(2, 1, &|i, j| [[0.2], [0.9]][i][j]), vec![None, Some(0)]);
+        assert_eq!(
+            assign(2, 1, &|i, j| [[0.2], [0.9]][i][j]),
+            vec![None, Some(0)]
+        );
     }
 }

@@ -1,14 +1,14 @@
 //! Random response: RMS and PSD of each FE curve against the native response evaluated on the
 //! curve's own frequencies with the model's integration rule.
 
+use super::fe::FeFile;
+use super::modes::print_floor;
 use crate::error::{Error, Result};
 use crate::model::{Excitation, Model};
 use crate::nastran::deck::{CG_GRID, point_grid};
 use crate::nastran::results::{Curve, Solver};
 use crate::solve::Modes;
 use crate::solve::random::{Quantity, Response, solve_random_on};
-use super::fe::FeFile;
-use super::modes::print_floor;
 use serde::Serialize;
 
 /// The measured perturbation of a large-mass base drive (10⁶ × the body's mass) on RMS values.
@@ -68,7 +68,12 @@ fn point_of(model: &Model, grid: u32) -> Option<String> {
     if grid as i64 == CG_GRID {
         return Some("cg".into());
     }
-    model.points.iter().enumerate().find(|(j, _)| point_grid(*j) == grid as i64).map(|(_, p)| p.name.clone())
+    model
+        .points
+        .iter()
+        .enumerate()
+        .find(|(j, _)| point_grid(*j) == grid as i64)
+        .map(|(_, p)| p.name.clone())
 }
 
 fn component_of(c: u32) -> Option<String> {
@@ -93,20 +98,38 @@ pub fn compare_curves(
     let mut cache: Vec<(String, Vec<f64>, Vec<Response>)> = Vec::new();
     for file in files {
         let large_mass = large_mass || file.solver == Solver::Nastran95;
-        let curves: Vec<&Curve> = file.results.curves.iter().filter(|c| c.kind == "PSDF").collect();
+        let curves: Vec<&Curve> = file
+            .results
+            .curves
+            .iter()
+            .filter(|c| c.kind == "PSDF")
+            .collect();
         if curves.is_empty() {
             continue;
         }
-        let name = file.excitation.as_deref().or(default_excitation).ok_or_else(|| {
-            Error::Unsupported(format!("{}: PSD curves but the model has no [[excitation]]", file.path.display()))
-        })?;
-        let excitation: &Excitation = model.excitations.iter().find(|e| e.name == name).ok_or_else(|| {
-            Error::Unsupported(format!("the model has no excitation named \"{name}\""))
-        })?;
+        let name = file
+            .excitation
+            .as_deref()
+            .or(default_excitation)
+            .ok_or_else(|| {
+                Error::Unsupported(format!(
+                    "{}: PSD curves but the model has no [[excitation]]",
+                    file.path.display()
+                ))
+            })?;
+        let excitation: &Excitation = model
+            .excitations
+            .iter()
+            .find(|e| e.name == name)
+            .ok_or_else(|| {
+                Error::Unsupported(format!("the model has no excitation named \"{name}\""))
+            })?;
         for curve in curves {
-            let (Some(quantity), Some(point), Some(component)) =
-                (quantity_of(&curve.quantity), point_of(model, curve.grid), component_of(curve.component))
-            else {
+            let (Some(quantity), Some(point), Some(component)) = (
+                quantity_of(&curve.quantity),
+                point_of(model, curve.grid),
+                component_of(curve.component),
+            ) else {
                 warnings.push(format!(
                     "{}: curve {} grid {} component {} is not a response of this model: skipped",
                     file.path.display(),
@@ -127,11 +150,14 @@ pub fn compare_curves(
                 ));
                 continue;
             }
-            let cached = cache.iter().position(|(e, f, _)| e == name && *f == frequencies);
+            let cached = cache
+                .iter()
+                .position(|(e, f, _)| e == name && *f == frequencies);
             let responses = match cached {
                 Some(i) => &cache[i].2,
                 None => {
-                    let r = solve_random_on(model, native, excitation, &frequencies, model.rms_rule)?;
+                    let r =
+                        solve_random_on(model, native, excitation, &frequencies, model.rms_rule)?;
                     cache.push((name.to_string(), frequencies.clone(), r));
                     &cache[cache.len() - 1].2
                 }
@@ -183,14 +209,20 @@ fn set_rms_deltas(rms: &mut [RmsDelta]) {
         .iter()
         .map(|r| {
             rms.iter()
-                .filter(|o| o.excitation == r.excitation && o.point == r.point && o.quantity == r.quantity)
+                .filter(|o| {
+                    o.excitation == r.excitation && o.point == r.point && o.quantity == r.quantity
+                })
                 .map(|o| o.native.abs())
                 .fold(0.0, f64::max)
         })
         .collect();
     for (r, big) in rms.iter_mut().zip(largest) {
         let scale = r.native.abs().max(1e-9 * big);
-        r.delta_pct = if scale > 0.0 { (r.fe - r.native) / scale * 100.0 } else { 0.0 };
+        r.delta_pct = if scale > 0.0 {
+            (r.fe - r.native) / scale * 100.0
+        } else {
+            0.0
+        };
     }
 }
 
@@ -203,7 +235,13 @@ fn trapezoid_rms(curve: &Curve) -> f64 {
         .sqrt()
 }
 
-fn psd_delta(curve: &Curve, native: &Response, point: String, component: String, floor: f64) -> PsdDelta {
+fn psd_delta(
+    curve: &Curve,
+    native: &Response,
+    point: String,
+    component: String,
+    floor: f64,
+) -> PsdDelta {
     let mut max_db: f64 = 0.0;
     let mut sum_db2 = 0.0;
     let mut counted = 0usize;
@@ -223,7 +261,11 @@ fn psd_delta(curve: &Curve, native: &Response, point: String, component: String,
         }
     }
     // The curve's printed digits bound each PSD value, on top of the RMS floor (in power: ×2).
-    let point_floor = curve.points.iter().map(|p| print_floor(p[1])).fold(0.0, f64::max);
+    let point_floor = curve
+        .points
+        .iter()
+        .map(|p| print_floor(p[1]))
+        .fold(0.0, f64::max);
     PsdDelta {
         excitation: native.excitation.clone(),
         point,
@@ -231,8 +273,16 @@ fn psd_delta(curve: &Curve, native: &Response, point: String, component: String,
         component,
         units: format!("({})^2/Hz", native.units),
         max_db,
-        rms_db: if counted > 0 { (sum_db2 / counted as f64).sqrt() } else { 0.0 },
-        frac: if aa > 0.0 && bb > 0.0 { ab * ab / (aa * bb) } else { 0.0 },
+        rms_db: if counted > 0 {
+            (sum_db2 / counted as f64).sqrt()
+        } else {
+            0.0
+        },
+        frac: if aa > 0.0 && bb > 0.0 {
+            ab * ab / (aa * bb)
+        } else {
+            0.0
+        },
         floor_db: 10.0 * (1.0 + 2.0 * floor + point_floor).log10(),
         points: counted,
         curve: data,

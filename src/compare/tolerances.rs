@@ -97,15 +97,17 @@ impl Tolerances {
             generalized_mass: Option<f64>,
             mass_properties: Option<f64>,
         }
-        let f: File = toml::from_str(text).map_err(|e| {
-            Error::model(path, "(tolerances)", e.to_string().trim().to_string())
-        })?;
+        let f: File = toml::from_str(text)
+            .map_err(|e| Error::model(path, "(tolerances)", e.to_string().trim().to_string()))?;
         let base_name = f.preset.as_deref().unwrap_or("identical-model");
         let mut t = Self::preset(base_name).ok_or_else(|| {
             Error::model(
                 path,
                 "preset",
-                format!("expected one of {}, found \"{base_name}\"", Self::PRESETS.join(", ")),
+                format!(
+                    "expected one of {}, found \"{base_name}\"",
+                    Self::PRESETS.join(", ")
+                ),
             )
         })?;
         t.name = format!("{} ({base_name} with overrides)", path.display());
@@ -124,13 +126,21 @@ impl Tolerances {
             ),
             ("rms_pct", f.rms_pct, &mut t.rms_pct),
             ("psd_db", f.psd_db, &mut t.psd_db),
-            ("generalized_mass", f.generalized_mass, &mut t.generalized_mass),
+            (
+                "generalized_mass",
+                f.generalized_mass,
+                &mut t.generalized_mass,
+            ),
             ("mass_properties", f.mass_properties, &mut t.mass_properties),
         ];
         for (key, value, slot) in overrides {
             if let Some(v) = value {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(Error::model(path, key, format!("expected a finite number ≥ 0, found {v}")));
+                    return Err(Error::model(
+                        path,
+                        key,
+                        format!("expected a finite number ≥ 0, found {v}"),
+                    ));
                 }
                 *slot = v;
             }
@@ -146,11 +156,24 @@ mod tests {
     #[test]
     fn presets_and_overrides() {
         let t = Tolerances::resolve(None).unwrap();
-        assert_eq!((t.frequency_pct, t.mac_min, t.rms_pct, t.psd_db), (1e-3, 0.9999, 1e-2, 0.01));
+        assert_eq!(
+            (t.frequency_pct, t.mac_min, t.rms_pct, t.psd_db),
+            (1e-3, 0.9999, 1e-2, 0.01)
+        );
         let t = Tolerances::resolve(Some("test-analysis")).unwrap();
         assert_eq!((t.frequency_pct, t.mac_min), (5.0, 0.9));
-        assert_eq!((t.cross_orthogonality_diagonal_min, t.cross_orthogonality_off_diagonal_max), (0.9, 0.1));
-        let t = Tolerances::from_toml("preset = \"test-analysis\"\nmac_min = 0.95\n", Path::new("t.toml")).unwrap();
+        assert_eq!(
+            (
+                t.cross_orthogonality_diagonal_min,
+                t.cross_orthogonality_off_diagonal_max
+            ),
+            (0.9, 0.1)
+        );
+        let t = Tolerances::from_toml(
+            "preset = \"test-analysis\"\nmac_min = 0.95\n",
+            Path::new("t.toml"),
+        )
+        .unwrap();
         assert_eq!((t.frequency_pct, t.mac_min), (5.0, 0.95));
         let e = Tolerances::from_toml("mac_minimum = 0.95\n", Path::new("t.toml")).unwrap_err();
         assert!(e.to_string().contains("mac_minimum"), "{e}");

@@ -1,5 +1,5 @@
-//! Running the open solvers on a deck: MYSTRAN (deck path on the command line, output in
-//! `<deck>.F06` beside it) and NASTRAN-95 (deck on stdin, output on stdout, punch at $PUNCHNM,
+//! Running a solver on a deck: MYSTRAN and MSC/NX Nastran (deck path on the command line,
+//! output `<deck>.F06` / `<deck>.f06` beside it) and NASTRAN-95 (deck on stdin, output on stdout, punch at $PUNCHNM,
 //! everything else from environment variables, SPEC §6). Both run in the deck's directory with a
 //! timeout; a missing executable, a non-zero exit, a timeout or a FATAL message is an
 //! [`Error::Solver`] carrying the solver's own words.
@@ -21,35 +21,62 @@ pub struct RunOutput {
 
 /// Runs MYSTRAN on `deck`; its output is `<deck stem>.F06` beside the deck.
 pub fn run_mystran(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutput> {
+    run_beside_deck("MYSTRAN", exe, deck, &[], "F06", timeout)
+}
+
+/// Runs MSC or NX Nastran — the site's `nastran` command — on `deck` in its directory, in the
+/// foreground (`batch=no`) with scratch removed afterwards (`scr=yes`); its output is
+/// `<deck stem>.f06` beside the deck.
+pub fn run_msc(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutput> {
+    run_beside_deck(
+        "MSC/NX Nastran",
+        exe,
+        deck,
+        &["batch=no", "scr=yes"],
+        "f06",
+        timeout,
+    )
+}
+
+/// Runs `exe DECK ARGS…` in the deck's directory; the solver writes `<stem>.<extension>` there.
+fn run_beside_deck(
+    solver: &str,
+    exe: &Path,
+    deck: &Path,
+    args: &[&str],
+    extension: &str,
+    timeout: Duration,
+) -> Result<RunOutput> {
     let (dir, stem) = deck_parts(deck)?;
-    let exe = absolute_exe(exe, "MYSTRAN")?;
-    let output = dir.join(format!("{stem}.F06"));
-    // A stale F06 from an earlier run must not pass for this run's output.
+    let exe = absolute_exe(exe, solver)?;
+    let output = dir.join(format!("{stem}.{extension}"));
+    // A stale output from an earlier run must not pass for this run's.
     remove_if_present(&output)?;
-    let log = dir.join(format!("{stem}.mystran.log"));
+    let log = dir.join(format!("{stem}.console.log"));
     let log_file = File::create(&log).map_err(|e| Error::io(&log, e))?;
     let err_file = log_file.try_clone().map_err(|e| Error::io(&log, e))?;
     let file_name = deck.file_name().map(PathBuf::from).unwrap_or_default();
     let child = Command::new(&exe)
         .arg(&file_name)
+        .args(args)
         .current_dir(&dir)
         .stdin(Stdio::null())
         .stdout(log_file)
         .stderr(err_file)
         .spawn()
-        .map_err(|e| Error::Solver(format!("cannot start MYSTRAN at {}: {e}", exe.display())))?;
-    let status = wait_with_timeout(child, timeout, "MYSTRAN")?;
+        .map_err(|e| Error::Solver(format!("cannot start {solver} at {}: {e}", exe.display())))?;
+    let status = wait_with_timeout(child, timeout, solver)?;
     let text = std::fs::read_to_string(&output).map_err(|e| {
         Error::Solver(format!(
-            "MYSTRAN wrote no {} ({e}); its console said: {}",
+            "{solver} wrote no {} ({e}); its console said: {}",
             output.display(),
             tail(&std::fs::read_to_string(&log).unwrap_or_default())
         ))
     })?;
-    check_messages("MYSTRAN", &output, &text)?;
+    check_messages(solver, &output, &text)?;
     if !status.success() {
         return Err(Error::Solver(format!(
-            "MYSTRAN exited with {status}; see {}",
+            "{solver} exited with {status}; see {}",
             output.display()
         )));
     }
@@ -160,9 +187,22 @@ fn deck_parts(deck: &Path) -> Result<(PathBuf, String)> {
 }
 
 /// The executable as an absolute path: the solver runs in another directory, where a relative
-/// path would name something else.
+/// path would name something else. A bare name (`nastran`) is looked up on PATH.
 fn absolute_exe(exe: &Path, solver: &str) -> Result<PathBuf> {
-    exe.canonicalize()
+    let on_path = || {
+        let paths = std::env::var_os("PATH")?;
+        std::env::split_paths(&paths)
+            .map(|d| d.join(exe))
+            .find(|p| p.is_file())
+    };
+    let found = if exe.components().count() == 1 && !exe.exists() {
+        on_path()
+    } else {
+        Some(exe.to_path_buf())
+    };
+    found
+        .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "not found on PATH"))
+        .and_then(|p| p.canonicalize())
         .map_err(|e| Error::Solver(format!("cannot start {solver} at {}: {e}", exe.display())))
 }
 

@@ -26,7 +26,13 @@ fn verdict_word(v: Verdict) -> &'static str {
 }
 
 fn vec3(v: &[f64]) -> String {
-    format!("({})", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", "))
+    format!(
+        "({})",
+        v.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 pub fn markdown(r: &Report) -> String {
@@ -52,7 +58,12 @@ pub fn markdown(r: &Report) -> String {
         env!("ISOVERIFY_GIT_COMMIT")
     );
     let _ = writeln!(s, "| command | `{}` |", r.command);
-    let _ = writeln!(s, "| model | `{}` sha256 `{}` |", m.source.path.display(), m.source.sha256);
+    let _ = writeln!(
+        s,
+        "| model | `{}` sha256 `{}` |",
+        m.source.path.display(),
+        m.source.sha256
+    );
     for f in &c.fe_files {
         let _ = writeln!(
             s,
@@ -61,8 +72,14 @@ pub fn markdown(r: &Report) -> String {
             f.sha256,
             f.solver,
             f.version.as_deref().unwrap_or(""),
-            f.run_date.as_deref().map(|d| format!(", run {d}")).unwrap_or_default(),
-            f.excitation.as_deref().map(|e| format!(", excitation {e}")).unwrap_or_default()
+            f.run_date
+                .as_deref()
+                .map(|d| format!(", run {d}"))
+                .unwrap_or_default(),
+            f.excitation
+                .as_deref()
+                .map(|e| format!(", excitation {e}"))
+                .unwrap_or_default()
         );
     }
     let t = &c.tolerances;
@@ -125,12 +142,21 @@ pub fn markdown(r: &Report) -> String {
     let _ = writeln!(
         s,
         "\nDamping: modal ratio {}, Rayleigh {}, structural {}.",
-        d.modal_ratio.as_ref().map_or("none".into(), |z| format!("{z:?}")),
-        d.rayleigh.map_or("none".into(), |(a, b)| format!("α = {a}, β = {b}")),
+        d.modal_ratio
+            .as_ref()
+            .map_or("none".into(), |z| format!("{z:?}")),
+        d.rayleigh
+            .map_or("none".into(), |(a, b)| format!("α = {a}, β = {b}")),
         d.structural.map_or("none".into(), |g| format!("G = {g}"))
     );
     for p in &m.points {
-        let _ = writeln!(s, "\nResponse point `{}` at {} {}.", p.name, vec3(p.position.as_slice()), u.length_symbol());
+        let _ = writeln!(
+            s,
+            "\nResponse point `{}` at {} {}.",
+            p.name,
+            vec3(p.position.as_slice()),
+            u.length_symbol()
+        );
     }
     for e in &m.excitations {
         let unit = match e.asd.unit {
@@ -154,10 +180,18 @@ pub fn markdown(r: &Report) -> String {
         }
     }
     if !c.rms.is_empty() {
-        let _ = writeln!(s, "## Random response (cf. the paper's Table 8)\n\n{}", tables::rms_table(c));
+        let _ = writeln!(
+            s,
+            "## Random response (cf. the paper's Table 8)\n\n{}",
+            tables::rms_table(c)
+        );
         let _ = writeln!(s, "### PSD curves\n\n{}", tables::psd_table(c));
     }
-    let _ = writeln!(s, "## Checks\n\nEach value beside its limit and the floor the FE data can resolve.\n\n{}", tables::checks_table(c));
+    let _ = writeln!(
+        s,
+        "## Checks\n\nEach value beside its limit and the floor the FE data can resolve.\n\n{}",
+        tables::checks_table(c)
+    );
     if !c.warnings.is_empty() {
         let _ = writeln!(s, "## Warnings\n");
         for w in &c.warnings {

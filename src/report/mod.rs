@@ -53,7 +53,13 @@ impl Format {
 /// Renders every format and plot in memory, then writes them into `dir`; returns the files
 /// written. An error before writing leaves nothing behind, and an error while writing removes
 /// what this call wrote.
-pub fn write_report(dir: &Path, model: &Model, native: &Modes, comparison: &Comparison, command: &str) -> Result<Vec<PathBuf>> {
+pub fn write_report(
+    dir: &Path,
+    model: &Model,
+    native: &Modes,
+    comparison: &Comparison,
+    command: &str,
+) -> Result<Vec<PathBuf>> {
     let report = Report {
         model,
         native,
@@ -66,7 +72,12 @@ pub fn write_report(dir: &Path, model: &Model, native: &Modes, comparison: &Comp
         let w = format.writer();
         files.push((w.file_name().to_string(), w.render(&report)?));
     }
-    files.extend(report.plots.iter().map(|p| (p.file_name.clone(), p.png.clone())));
+    files.extend(
+        report
+            .plots
+            .iter()
+            .map(|p| (p.file_name.clone(), p.png.clone())),
+    );
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let mut written = Vec::new();
     for (name, bytes) in files {

@@ -33,7 +33,9 @@ fn render_error<E: std::fmt::Debug>(e: E) -> Error {
 }
 
 /// Draws on an RGB buffer with `draw` and encodes it as PNG.
-fn png(draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>) -> Result<Vec<u8>> {
+fn png(
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
     register_font();
     let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
     {
@@ -66,27 +68,57 @@ pub fn plots(model: &Model, c: &Comparison) -> Result<Vec<Plot>> {
             png: frequencies(c, set)?,
         });
         if set.pairs.iter().any(|p| p.mac.is_some()) {
-            let columns: Vec<String> = set.fe_modes_in_matrix.iter().map(|m| format!("FE {m}")).collect();
+            let columns: Vec<String> = set
+                .fe_modes_in_matrix
+                .iter()
+                .map(|m| format!("FE {m}"))
+                .collect();
             out.push(Plot {
                 file_name: format!("mac_{stem}.png"),
                 title: format!("MAC matrix over the CG's six DOF: native and {file}"),
-                png: heat_map(&format!("MAC: native (rows) vs {file} (columns)"), &set.mac_matrix, &columns)?,
+                png: heat_map(
+                    &format!("MAC: native (rows) vs {file} (columns)"),
+                    &set.mac_matrix,
+                    &columns,
+                )?,
             });
         }
         if let Some(x) = &set.cross_orthogonality {
-            let abs: Vec<Vec<f64>> = x.iter().map(|r| r.iter().map(|v| v.abs()).collect()).collect();
-            let columns: Vec<String> = set.pairs.iter().map(|p| format!("FE {}", p.fe_mode)).collect();
+            let abs: Vec<Vec<f64>> = x
+                .iter()
+                .map(|r| r.iter().map(|v| v.abs()).collect())
+                .collect();
+            let columns: Vec<String> = set
+                .pairs
+                .iter()
+                .map(|p| format!("FE {}", p.fe_mode))
+                .collect();
             out.push(Plot {
                 file_name: format!("cross_orthogonality_{stem}.png"),
-                title: format!("Cross-orthogonality |Φ_nativeᵀ M Φ_FE| of the paired modes: {file}"),
-                png: heat_map(&format!("|cross-orthogonality|: native (rows) vs {file} (columns)"), &abs, &columns)?,
+                title: format!(
+                    "Cross-orthogonality |Φ_nativeᵀ M Φ_FE| of the paired modes: {file}"
+                ),
+                png: heat_map(
+                    &format!("|cross-orthogonality|: native (rows) vs {file} (columns)"),
+                    &abs,
+                    &columns,
+                )?,
             });
         }
     }
     for p in &c.psd {
         out.push(Plot {
-            file_name: format!("psd_{}.png", slug(&[&p.excitation, &p.point, &quantity(p), &p.component])),
-            title: format!("PSD of {} {} {} under {}", p.point, quantity(p), p.component, p.excitation),
+            file_name: format!(
+                "psd_{}.png",
+                slug(&[&p.excitation, &p.point, &quantity(p), &p.component])
+            ),
+            title: format!(
+                "PSD of {} {} {} under {}",
+                p.point,
+                quantity(p),
+                p.component,
+                p.excitation
+            ),
             png: psd(model, p)?,
         });
     }
@@ -101,7 +133,17 @@ fn quantity(p: &PsdDelta) -> String {
 fn slug(parts: &[&str]) -> String {
     parts
         .iter()
-        .map(|p| p.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' }).collect::<String>())
+        .map(|p| {
+            p.chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '-' {
+                        c
+                    } else {
+                        '_'
+                    }
+                })
+                .collect::<String>()
+        })
         .collect::<Vec<_>>()
         .join("_")
 }
@@ -110,7 +152,12 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
     png(|root| {
         let (top, bottom) = root.split_vertically(HEIGHT * 3 / 5);
         let n = set.pairs.len() as f64;
-        let f_max = set.pairs.iter().map(|p| p.native_hz.max(p.fe_hz)).fold(0.0, f64::max) * 1.1;
+        let f_max = set
+            .pairs
+            .iter()
+            .map(|p| p.native_hz.max(p.fe_hz))
+            .fold(0.0, f64::max)
+            * 1.1;
         let mut chart = ChartBuilder::on(&top)
             .caption("Natural frequencies", (FONT, 22))
             .margin(12)
@@ -125,15 +172,32 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .label_style((FONT, 14))
             .draw()
             .map_err(render_error)?;
-        let native: Vec<(f64, f64)> = set.pairs.iter().enumerate().map(|(i, p)| (i as f64 + 1.0, p.native_hz)).collect();
-        let fe: Vec<(f64, f64)> = set.pairs.iter().enumerate().map(|(i, p)| (i as f64 + 1.0, p.fe_hz)).collect();
+        let native: Vec<(f64, f64)> = set
+            .pairs
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i as f64 + 1.0, p.native_hz))
+            .collect();
+        let fe: Vec<(f64, f64)> = set
+            .pairs
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i as f64 + 1.0, p.fe_hz))
+            .collect();
         chart
-            .draw_series(native.iter().map(|&(x, y)| Circle::new((x, y), 7, BLUE.stroke_width(2))))
+            .draw_series(
+                native
+                    .iter()
+                    .map(|&(x, y)| Circle::new((x, y), 7, BLUE.stroke_width(2))),
+            )
             .map_err(render_error)?
             .label("native")
             .legend(|(x, y)| Circle::new((x, y), 5, BLUE.stroke_width(2)));
         chart
-            .draw_series(fe.iter().map(|&(x, y)| Cross::new((x, y), 6, RED.stroke_width(2))))
+            .draw_series(
+                fe.iter()
+                    .map(|&(x, y)| Cross::new((x, y), 6, RED.stroke_width(2))),
+            )
             .map_err(render_error)?
             .label("FE")
             .legend(|(x, y)| Cross::new((x, y), 5, RED.stroke_width(2)));
@@ -149,10 +213,18 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
         // Scaled to the differences, not to the tolerance, so that they can be seen; the
         // tolerance lines show when they fall inside the scale.
         let limit = c.tolerances.frequency_pct;
-        let worst = set.pairs.iter().map(|p| p.delta_pct.abs().max(p.frequency_floor_pct)).fold(0.0, f64::max).max(1e-12) * 1.6;
+        let worst = set
+            .pairs
+            .iter()
+            .map(|p| p.delta_pct.abs().max(p.frequency_floor_pct))
+            .fold(0.0, f64::max)
+            .max(1e-12)
+            * 1.6;
         let mut chart = ChartBuilder::on(&bottom)
             .caption(
-                format!("Difference FE − native [%] (bars), print floor (green), tolerance ±{limit} %"),
+                format!(
+                    "Difference FE − native [%] (bars), print floor (green), tolerance ±{limit} %"
+                ),
                 (FONT, 18),
             )
             .margin(12)
@@ -170,13 +242,22 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .map_err(render_error)?;
         for sign in [-1.0, 1.0].into_iter().filter(|_| limit < worst) {
             chart
-                .draw_series(LineSeries::new([(0.5, sign * limit), (n + 0.5, sign * limit)], RED.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    [(0.5, sign * limit), (n + 0.5, sign * limit)],
+                    RED.stroke_width(1),
+                ))
                 .map_err(render_error)?;
         }
         chart
             .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
                 let x = i as f64 + 1.0;
-                Rectangle::new([(x - 0.08, -p.frequency_floor_pct), (x + 0.08, p.frequency_floor_pct)], GREEN.mix(0.4).filled())
+                Rectangle::new(
+                    [
+                        (x - 0.08, -p.frequency_floor_pct),
+                        (x + 0.08, p.frequency_floor_pct),
+                    ],
+                    GREEN.mix(0.4).filled(),
+                )
             }))
             .map_err(render_error)?;
         chart
@@ -187,7 +268,11 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .map_err(render_error)?;
         chart
             .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
-                Text::new(format!("{:+.2e} %", p.delta_pct), (i as f64 + 0.7, worst * 0.8), (FONT, 13))
+                Text::new(
+                    format!("{:+.2e} %", p.delta_pct),
+                    (i as f64 + 0.7, worst * 0.8),
+                    (FONT, 13),
+                )
             }))
             .map_err(render_error)?;
         Ok(())
@@ -204,7 +289,10 @@ fn heat_map(caption: &str, values: &[Vec<f64>], columns: &[String]) -> Result<Ve
             .margin(16)
             .x_label_area_size(40)
             .y_label_area_size(90)
-            .build_cartesian_2d((0..(cols - 1).max(0)).into_segmented(), (0..(rows - 1).max(0)).into_segmented())
+            .build_cartesian_2d(
+                (0..(cols - 1).max(0)).into_segmented(),
+                (0..(rows - 1).max(0)).into_segmented(),
+            )
             .map_err(render_error)?;
         // Row 0 (native mode 1) on top.
         let label = |v: &SegmentValue<i32>, names: &dyn Fn(usize) -> String| match v {
@@ -226,19 +314,35 @@ fn heat_map(caption: &str, values: &[Vec<f64>], columns: &[String]) -> Result<Ve
             for (col, &v) in row.iter().enumerate() {
                 let x = col as i32;
                 let t = v.clamp(0.0, 1.0);
-                let shade = RGBColor((255.0 * (1.0 - 0.85 * t)) as u8, (255.0 * (1.0 - 0.6 * t)) as u8, 255);
-                let cell = [(SegmentValue::Exact(x), SegmentValue::Exact(y)), (SegmentValue::Exact(x + 1), SegmentValue::Exact(y + 1))];
-                chart.draw_series(std::iter::once(Rectangle::new(cell.clone(), shade.filled()))).map_err(render_error)?;
-                chart.draw_series(std::iter::once(Rectangle::new(cell, BLACK.mix(0.3)))).map_err(render_error)?;
+                let shade = RGBColor(
+                    (255.0 * (1.0 - 0.85 * t)) as u8,
+                    (255.0 * (1.0 - 0.6 * t)) as u8,
+                    255,
+                );
+                let cell = [
+                    (SegmentValue::Exact(x), SegmentValue::Exact(y)),
+                    (SegmentValue::Exact(x + 1), SegmentValue::Exact(y + 1)),
+                ];
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        cell.clone(),
+                        shade.filled(),
+                    )))
+                    .map_err(render_error)?;
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(cell, BLACK.mix(0.3))))
+                    .map_err(render_error)?;
                 let text_colour = if t > 0.6 { WHITE } else { BLACK };
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("{v:.4}"),
                         (SegmentValue::CenterOf(x), SegmentValue::CenterOf(y)),
-                        (FONT, 14).into_font().color(&text_colour).pos(plotters::style::text_anchor::Pos::new(
-                            plotters::style::text_anchor::HPos::Center,
-                            plotters::style::text_anchor::VPos::Center,
-                        )),
+                        (FONT, 14).into_font().color(&text_colour).pos(
+                            plotters::style::text_anchor::Pos::new(
+                                plotters::style::text_anchor::HPos::Center,
+                                plotters::style::text_anchor::VPos::Center,
+                            ),
+                        ),
                     )))
                     .map_err(render_error)?;
             }
@@ -250,8 +354,16 @@ fn heat_map(caption: &str, values: &[Vec<f64>], columns: &[String]) -> Result<Ve
 /// Native and FE PSD on log-log axes (with the input ASD on acceleration plots), and below it
 /// the dB difference along frequency.
 fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
-    let points: Vec<[f64; 3]> = p.curve.iter().copied().filter(|q| q[0] > 0.0 && q[1] > 0.0 && q[2] > 0.0).collect();
-    let asd: Vec<(f64, f64)> = match (p.quantity, model.excitations.iter().find(|e| e.name == p.excitation)) {
+    let points: Vec<[f64; 3]> = p
+        .curve
+        .iter()
+        .copied()
+        .filter(|q| q[0] > 0.0 && q[1] > 0.0 && q[2] > 0.0)
+        .collect();
+    let asd: Vec<(f64, f64)> = match (
+        p.quantity,
+        model.excitations.iter().find(|e| e.name == p.excitation),
+    ) {
         (crate::solve::random::Quantity::Acceleration, Some(e)) => points
             .iter()
             .filter_map(|q| e.asd.level_model_units(q[0]).map(|a| (q[0], a)))
@@ -262,11 +374,29 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
         let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
         let f0 = points.first().map_or(1.0, |q| q[0]);
         let f1 = points.last().map_or(10.0, |q| q[0]).max(f0 * 1.0001);
-        let values = points.iter().flat_map(|q| [q[1], q[2]]).chain(asd.iter().map(|a| a.1));
-        let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-        let (lo, hi) = if lo.is_finite() && hi > 0.0 { (lo / 2.0, hi * 2.0) } else { (1e-12, 1.0) };
+        let values = points
+            .iter()
+            .flat_map(|q| [q[1], q[2]])
+            .chain(asd.iter().map(|a| a.1));
+        let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        let (lo, hi) = if lo.is_finite() && hi > 0.0 {
+            (lo / 2.0, hi * 2.0)
+        } else {
+            (1e-12, 1.0)
+        };
         let mut chart = ChartBuilder::on(&top)
-            .caption(format!("{} {} {} — {}", p.point, quantity(p), p.component, p.excitation), (FONT, 20))
+            .caption(
+                format!(
+                    "{} {} {} — {}",
+                    p.point,
+                    quantity(p),
+                    p.component,
+                    p.excitation
+                ),
+                (FONT, 20),
+            )
             .margin(12)
             .x_label_area_size(30)
             .y_label_area_size(80)
@@ -287,12 +417,18 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
                 .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], GREEN.stroke_width(2)));
         }
         chart
-            .draw_series(LineSeries::new(points.iter().map(|q| (q[0], q[1])), BLUE.stroke_width(3)))
+            .draw_series(LineSeries::new(
+                points.iter().map(|q| (q[0], q[1])),
+                BLUE.stroke_width(3),
+            ))
             .map_err(render_error)?
             .label("native")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(3)));
         chart
-            .draw_series(LineSeries::new(points.iter().map(|q| (q[0], q[2])), RED.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                points.iter().map(|q| (q[0], q[2])),
+                RED.stroke_width(1),
+            ))
             .map_err(render_error)?
             .label("FE")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
@@ -304,8 +440,16 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .draw()
             .map_err(render_error)?;
 
-        let db: Vec<(f64, f64)> = points.iter().map(|q| (q[0], 10.0 * (q[2] / q[1]).log10())).collect();
-        let span = db.iter().map(|d| d.1.abs()).fold(p.floor_db, f64::max).max(1e-9) * 1.2;
+        let db: Vec<(f64, f64)> = points
+            .iter()
+            .map(|q| (q[0], 10.0 * (q[2] / q[1]).log10()))
+            .collect();
+        let span = db
+            .iter()
+            .map(|d| d.1.abs())
+            .fold(p.floor_db, f64::max)
+            .max(1e-9)
+            * 1.2;
         let mut chart = ChartBuilder::on(&bottom)
             .margin(12)
             .x_label_area_size(35)
@@ -320,7 +464,9 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .y_label_formatter(&|v| format!("{v:.1e}"))
             .draw()
             .map_err(render_error)?;
-        chart.draw_series(LineSeries::new(db, BLUE)).map_err(render_error)?;
+        chart
+            .draw_series(LineSeries::new(db, BLUE))
+            .map_err(render_error)?;
         Ok(())
     })
 }

@@ -15,7 +15,10 @@ fn pct(v: f64) -> String {
 /// Paper Table 6: natural frequencies, FE vs native, with the difference and its floor.
 pub fn frequency_table(c: &ModeComparison) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| native mode | FE mode | native [Hz] | FE [Hz] | difference [%] | floor [%] | MAC | subspace MAC |");
+    let _ = writeln!(
+        s,
+        "| native mode | FE mode | native [Hz] | FE [Hz] | difference [%] | floor [%] | MAC | subspace MAC |"
+    );
     let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
     for p in &c.pairs {
         let _ = writeln!(
@@ -53,7 +56,11 @@ pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
         }
         let _ = writeln!(s);
         if let Some(f) = fe {
-            let sign = if f.iter().zip(n.shape).map(|(a, b)| a * b).sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+            let sign = if f.iter().zip(n.shape).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
             let _ = write!(s, "| | | FE {} |", p.fe_mode);
             for v in f {
                 let _ = write!(s, " {} |", sig(sign * v));
@@ -71,13 +78,20 @@ pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
 
 /// Four significant figures like the paper, zero printed as 0.
 fn sig(v: f64) -> String {
-    if v.abs() < 1e-12 { "0".into() } else { format!("{v:.4e}") }
+    if v.abs() < 1e-12 {
+        "0".into()
+    } else {
+        format!("{v:.4e}")
+    }
 }
 
 /// Paper Table 8: RMS FE vs native with the difference and its floor.
 pub fn rms_table(c: &Comparison) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| excitation | point | quantity | component | units | native | FE | difference [%] | floor [%] |");
+    let _ = writeln!(
+        s,
+        "| excitation | point | quantity | component | units | native | FE | difference [%] | floor [%] |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---:|---:|---:|---:|");
     for r in &c.rms {
         let _ = writeln!(
@@ -99,7 +113,10 @@ pub fn rms_table(c: &Comparison) -> String {
 
 pub fn psd_table(c: &Comparison) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| excitation | point | quantity | component | points | max diff [dB] | RMS diff [dB] | FRAC | floor [dB] |");
+    let _ = writeln!(
+        s,
+        "| excitation | point | quantity | component | points | max diff [dB] | RMS diff [dB] | FRAC | floor [dB] |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---:|---:|---:|---:|---:|");
     for p in &c.psd {
         let _ = writeln!(
@@ -145,9 +162,19 @@ pub fn checks_table(c: &Comparison) -> String {
 /// One FE file's modes: frequencies, shapes, repeated roots, left-out modes.
 pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "\nNatural frequencies: {}\n\n{}", file_label(&set.fe_file), frequency_table(set));
+    let _ = writeln!(
+        s,
+        "\nNatural frequencies: {}\n\n{}",
+        file_label(&set.fe_file),
+        frequency_table(set)
+    );
     if set.pairs.iter().any(|p| p.fe_shape.is_some()) {
-        let _ = writeln!(s, "Mode shapes at the CG: {}\n\n{}", file_label(&set.fe_file), constituent_table(set, native));
+        let _ = writeln!(
+            s,
+            "Mode shapes at the CG: {}\n\n{}",
+            file_label(&set.fe_file),
+            constituent_table(set, native)
+        );
     }
     for sub in &set.subspaces {
         let _ = writeln!(
@@ -155,7 +182,11 @@ pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
             "Repeated root: native modes {:?} and FE modes {:?} compared as subspaces: principal angles {} degrees, subspace MAC {:.9}.\n",
             sub.native_modes,
             sub.fe_modes,
-            sub.principal_angles_deg.iter().map(|a| format!("{a:.3e}")).collect::<Vec<_>>().join(", "),
+            sub.principal_angles_deg
+                .iter()
+                .map(|a| format!("{a:.3e}"))
+                .collect::<Vec<_>>()
+                .join(", "),
             sub.mac
         );
     }
@@ -164,7 +195,11 @@ pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
             s,
             "FE modes {:?} are left out of the pairing ({}).\n",
             set.excluded_fe_modes,
-            if set.large_mass { "near-zero frequency: the large-mass base drive's rigid-body mode" } else { "unpaired" }
+            if set.large_mass {
+                "near-zero frequency: the large-mass base drive's rigid-body mode"
+            } else {
+                "unpaired"
+            }
         );
     }
     s
@@ -182,7 +217,10 @@ pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String 
             f.path.display(),
             f.solver,
             f.version.as_deref().unwrap_or(""),
-            f.run_date.as_deref().map(|d| format!(", run {d}")).unwrap_or_default()
+            f.run_date
+                .as_deref()
+                .map(|d| format!(", run {d}"))
+                .unwrap_or_default()
         );
     }
     for set in &c.mode_sets {
