@@ -108,11 +108,30 @@ fn report_markdown_snapshot() {
     insta::assert_snapshot!("vane1958_report_md", without_commit(&md));
 }
 
+/// Numbers to 9 significant figures: the snapshot guards the comparison's content and layout,
+/// not the last bits of a sum that an equivalent reordering may change (byte-identity of
+/// repeated runs is tested above).
+fn rounded(v: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) if n.is_f64() => {
+            let x = n.as_f64().unwrap_or(0.0);
+            let r: f64 = format!("{x:.8e}").parse().unwrap_or(x);
+            serde_json::json!(r)
+        }
+        Value::Array(a) => Value::Array(a.into_iter().map(rounded).collect()),
+        Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, rounded(v))).collect()),
+        other => other,
+    }
+}
+
 #[test]
 fn compare_json_snapshot() {
     let out = run_in_root(&["compare", MODEL, MYSTRAN_MODES, NASTRAN95_RANDOM, "--json"]);
     assert_eq!(out.status.code(), Some(0));
-    insta::assert_snapshot!("vane1958_compare_json", stdout(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let text = serde_json::to_string_pretty(&rounded(v)).unwrap();
+    insta::assert_snapshot!("vane1958_compare_json", text);
 }
 
 #[test]

@@ -133,3 +133,70 @@ fn solver_failures_exit_2_with_the_solvers_words() {
     // No manifest is written for a failed run.
     assert!(!dir.join("a/manifest.toml").exists());
 }
+
+/// The sign slip SPEC §6 warns of: CONM2's I21 written as the tensor entry (−Ixy) instead of
+/// +Ixy. Run MYSTRAN on a deck with that slip: the comparison must fail on the frequencies and on
+/// the xy term of the grid point weight generator's inertia, while the right deck passes.
+#[test]
+fn a_conm2_product_of_inertia_sign_slip_is_caught() {
+    let Some(mystran) = solver("ISOVERIFY_MYSTRAN") else {
+        return;
+    };
+    let dir = temp_dir("conm2-slip");
+    let model = fixture("inclined/model.toml");
+    let out = isoverify(&[
+        "deck",
+        model.to_str().unwrap(),
+        "--dialect",
+        "mystran",
+        "--analysis",
+        "modes",
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let deck = dir.join("model_mystran_modes.bdf");
+    let text = std::fs::read_to_string(&deck).unwrap();
+    // CONM2 continuation 2: I11, I21, I22, I31 in large field (Ixy = 4.2 in the model).
+    let right = "61.5             4.2             88.";
+    assert!(text.contains(right), "the CONM2 layout changed:\n{text}");
+    let run = |name: &str, deck_text: &str| {
+        let path = dir.join(format!("{name}.bdf"));
+        std::fs::write(&path, deck_text).unwrap();
+        let status = std::process::Command::new(&mystran)
+            .arg(format!("{name}.bdf"))
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(status.status.success());
+        isoverify(&[
+            "compare",
+            model.to_str().unwrap(),
+            dir.join(format!("{name}.F06")).to_str().unwrap(),
+            "--json",
+        ])
+    };
+    let good = run("right", &text);
+    assert_eq!(good.status.code(), Some(0), "{}", stdout(&good));
+    let bad = run(
+        "slip",
+        &text.replace(right, "61.5            -4.2             88."),
+    );
+    assert_eq!(bad.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&bad.stdout).unwrap();
+    let failed: Vec<&str> = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["pass"] == false)
+        .map(|c| c["subject"].as_str().unwrap())
+        .collect();
+    assert!(
+        failed.iter().any(|s| s.contains("inertia tensor xy")),
+        "{failed:?}"
+    );
+    assert!(
+        failed.iter().any(|s| s.contains("native mode")),
+        "{failed:?}"
+    );
+}

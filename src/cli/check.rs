@@ -3,13 +3,11 @@
 //! regression check a CI pipeline runs.
 
 use super::Outcome;
-use super::compare::exit_code;
+use super::compare::Compared;
 use crate::compare::case::{MODEL, Manifest, TOLERANCES};
 use crate::compare::{Request, Tolerances, compare};
 use crate::error::Result;
 use crate::model::Model;
-use crate::report;
-use crate::report::tables::comparison_text;
 use crate::solve::solve_modes;
 use std::path::PathBuf;
 
@@ -34,28 +32,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else {
         Tolerances::identical_model()
     };
-    let comparison = compare(
-        &model,
-        &native,
-        Request {
-            files: &files,
-            tolerances,
-            cg_grid: 1,
-            excitation: None,
-        },
-    )?;
-    let mut stdout = comparison_text(&model, &native, &comparison);
-    if let Some(dir) = &args.output {
-        let command = format!("isoverify check {}", case.display());
-        for p in report::write_report(dir, &model, &native, &comparison, &command)? {
-            stdout.push_str(&format!("wrote {}\n", p.display()));
-        }
+    let comparison = compare(&model, &native, Request::case(&files, tolerances))?;
+    let command = format!("isoverify check {}", case.display());
+    Compared {
+        model,
+        native,
+        comparison,
     }
-    let mut warnings = native.warnings.clone();
-    warnings.extend(comparison.warnings.iter().cloned());
-    Ok(Outcome {
-        stdout,
-        warnings,
-        exit: exit_code(&comparison),
-    })
+    .outcome(args.output.as_deref(), &command)
 }

@@ -3,7 +3,7 @@
 //! reports.
 
 use super::Outcome;
-use super::compare::exit_code;
+use super::compare::Compared;
 use crate::compare::case::{MANIFEST, MODEL, Manifest, StoredResult, relative, write_atomic};
 use crate::compare::{FeFile, Request, Tolerances, compare};
 use crate::error::{Error, Result};
@@ -11,8 +11,6 @@ use crate::model::{Model, sha256_hex};
 use crate::nastran::deck::field::FieldWidth;
 use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
 use crate::nastran::run::{RunOutput, run_msc, run_mystran, run_nastran95};
-use crate::report;
-use crate::report::tables::comparison_text;
 use crate::solve::{Modes, solve_modes};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -122,7 +120,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let model_sha = sha256_hex(&bytes);
     let work = case.join(solver.name());
 
-    let mut warnings = native.warnings.clone();
+    // Verify's own warnings; the model's and the comparison's come with the outcome.
+    let mut warnings = Vec::new();
     let mut stored = Vec::new();
     let mut files = Vec::new();
     let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
@@ -171,33 +170,20 @@ pub fn run(args: &Args) -> Result<Outcome> {
     manifest.replace_solver(solver.name(), stored);
     write_atomic(&case.join(MANIFEST), manifest.text().as_bytes())?;
 
-    let comparison = compare(
-        &model,
-        &native,
-        Request {
-            files: &files,
-            tolerances,
-            cg_grid: 1,
-            excitation: None,
-        },
-    )?;
-    warnings.extend(comparison.warnings.iter().cloned());
+    let comparison = compare(&model, &native, Request::case(&files, tolerances))?;
     let command = format!(
         "isoverify verify {} --solver {}",
         args.model.display(),
         solver.name()
     );
-    let written =
-        report::write_report(&work.join("report"), &model, &native, &comparison, &command)?;
-    let mut stdout = comparison_text(&model, &native, &comparison);
-    for p in written {
-        stdout.push_str(&format!("wrote {}\n", p.display()));
+    let mut outcome = Compared {
+        model,
+        native,
+        comparison,
     }
-    Ok(Outcome {
-        stdout,
-        warnings,
-        exit: exit_code(&comparison),
-    })
+    .outcome(Some(&work.join("report")), &command)?;
+    outcome.warnings.extend(warnings);
+    Ok(outcome)
 }
 
 /// Writes one deck (a random deck holds one excitation) into `work`, runs the solver on it and

@@ -10,7 +10,7 @@ use crate::nastran::results::{
     FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file,
 };
 use crate::solve::rigid_transfer;
-use nalgebra::{DMatrix, DVector, Matrix3, SymmetricEigen, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -153,26 +153,30 @@ fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Op
     Some(std::array::from_fn(|i| x[i]))
 }
 
-pub fn mass_properties(model: &Model, g: &GridPointWeight) -> MassProperties {
-    let principal = |m: Matrix3<f64>| {
-        let mut p: Vec<f64> = SymmetricEigen::new(m)
-            .eigenvalues
-            .iter()
-            .map(|v| v.abs())
-            .collect();
-        p.sort_by(f64::total_cmp);
-        [p[0], p[1], p[2]]
-    };
+pub fn mass_properties(model: &Model, file: &FeFile, g: &GridPointWeight) -> MassProperties {
+    // MYSTRAN prints the products as integrals (+∫xy dm, like CONM2's I21) — seen on a run of
+    // the inclined case, whose frequencies match; Nastran's I(S) is the tensor itself.
+    let integral = file.solver == Solver::Mystran;
+    let tensor = g.inertia_cg.map(|i| {
+        std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                if r != c && integral {
+                    -i[r][c]
+                } else {
+                    i[r][c]
+                }
+            })
+        })
+    });
+    let n = model.body.inertia.tensor();
     MassProperties {
+        fe_file: file.path.display().to_string(),
         native_mass: model.body.mass,
         fe_mass: g.mass,
-        native_cg: model.body.cg.into(),
         fe_cg: g.cg,
-        native_principal_inertia: principal(model.body.inertia.tensor()),
-        // Nastran prints I(S) in tensor form (off-diagonal −∫xy dm), like the model's tensor.
-        fe_principal_inertia: g
-            .inertia_cg
-            .map(|i| principal(Matrix3::from_fn(|r, c| i[r][c]))),
+        native_inertia: std::array::from_fn(|r| std::array::from_fn(|c| n[(r, c)])),
+        fe_inertia: tensor,
+        products_printed_as: if integral { "integral" } else { "tensor" },
     }
 }
 

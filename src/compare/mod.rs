@@ -16,7 +16,7 @@ pub use tolerances::Tolerances;
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::nastran::deck::LARGE_MASS_FACTOR;
+use crate::nastran::deck::{CG_GRID, LARGE_MASS_FACTOR};
 use crate::solve::Modes;
 use serde::Serialize;
 
@@ -77,13 +77,16 @@ impl Check {
 /// Mass properties from the grid point weight generator against the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MassProperties {
+    pub fe_file: String,
     pub native_mass: f64,
     pub fe_mass: f64,
-    pub native_cg: [f64; 3],
+    /// The FE CG as printed: relative to the generator's reference point (the CG grid).
     pub fe_cg: [f64; 3],
-    /// Principal moments about the CG, ascending.
-    pub native_principal_inertia: [f64; 3],
-    pub fe_principal_inertia: Option<[f64; 3]>,
+    /// Inertia tensor about the CG (off-diagonal −∫xy dm), the model's and the FE's.
+    pub native_inertia: [[f64; 3]; 3],
+    pub fe_inertia: Option<[[f64; 3]; 3]>,
+    /// How the solver prints the products of inertia: "tensor" (−∫xy dm) or "integral" (∫xy dm).
+    pub products_printed_as: &'static str,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -109,6 +112,18 @@ pub struct Request<'a> {
     pub cg_grid: u32,
     /// The excitation of FE random results not tied to one (default: the model's first).
     pub excitation: Option<&'a str>,
+}
+
+impl<'a> Request<'a> {
+    /// Files stored in a case: the CG on grid 1, each random result tied to its excitation.
+    pub fn case(files: &'a [FeFile], tolerances: Tolerances) -> Self {
+        Request {
+            files,
+            tolerances,
+            cg_grid: CG_GRID as u32,
+            excitation: None,
+        }
+    }
 }
 
 pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Comparison> {
@@ -142,31 +157,15 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     }
     let large_mass = mode_sets.iter().any(|s| s.large_mass);
 
-    let mass_properties = files
-        .iter()
-        .find_map(|f| f.results.grid_point_weight.as_ref())
-        .map(|g| {
-            let mp = fe::mass_properties(model, g);
-            checks.push(Check::at_most(
-                "mass-properties",
-                "mass".into(),
-                (mp.fe_mass - mp.native_mass) / mp.native_mass,
-                tol.mass_properties,
-                Some(print_floor(mp.fe_mass)),
-            ));
-            if let Some(fe_i) = mp.fe_principal_inertia {
-                for (k, (fe, n)) in fe_i.iter().zip(mp.native_principal_inertia).enumerate() {
-                    checks.push(Check::at_most(
-                        "mass-properties",
-                        format!("principal inertia {}", k + 1),
-                        (fe - n) / n,
-                        tol.mass_properties,
-                        Some(print_floor(*fe)),
-                    ));
-                }
-            }
-            mp
-        });
+    let mass_properties = files.iter().find_map(|f| {
+        f.results
+            .grid_point_weight
+            .as_ref()
+            .map(|g| fe::mass_properties(model, f, g))
+    });
+    if let Some(mp) = &mass_properties {
+        mass_checks(mp, &tol, &mut checks);
+    }
 
     let has_curves = files
         .iter()
@@ -258,6 +257,33 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         checks,
         warnings,
     })
+}
+
+/// Mass, and each of the six inertia terms relative to the largest moment, so that a sign slip
+/// in a product of inertia (CONM2 I21 is +Ixy) shows even when the products are small.
+fn mass_checks(mp: &MassProperties, tol: &Tolerances, checks: &mut Vec<Check>) {
+    let file = file_label(&mp.fe_file);
+    checks.push(Check::at_most(
+        "mass-properties",
+        format!("{file}: mass"),
+        (mp.fe_mass - mp.native_mass) / mp.native_mass,
+        tol.mass_properties,
+        Some(print_floor(mp.fe_mass)),
+    ));
+    let Some(fe) = mp.fe_inertia else { return };
+    let n = mp.native_inertia;
+    let scale = (0..3).map(|i| n[i][i].abs()).fold(0.0, f64::max);
+    let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
+    let at = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+    for (name, (i, j)) in names.iter().zip(at) {
+        checks.push(Check::at_most(
+            "mass-properties",
+            format!("{file}: inertia tensor {name} (relative to the largest moment)"),
+            (fe[i][j] - n[i][j]) / scale,
+            tol.mass_properties,
+            Some(print_floor(scale)),
+        ));
+    }
 }
 
 /// Frequency, MAC and generalised mass per pair, the subspace of each repeated root, and the

@@ -526,6 +526,15 @@ fn base_grids(model: &Model) -> Vec<i64> {
     (0..model.isolators.len()).map(base_grid).collect()
 }
 
+/// PARAM,GRDPNT,1: the grid point weight generator prints the deck's mass, CG and inertia about
+/// the CG grid, which the comparison checks against the model.
+fn grid_point_weight(w: &mut CardWriter) -> Result<()> {
+    w.card(&Card::new(
+        "PARAM",
+        vec!["GRDPNT".into(), Field::Int(CG_GRID)],
+    ))
+}
+
 fn spc1(w: &mut CardWriter, components: i64, grids: &[i64]) -> Result<()> {
     let mut f = vec![Field::Int(SPC_SET), Field::Int(components)];
     f.extend(grids.iter().map(|&g| Field::Int(g)));

@@ -6,7 +6,7 @@ use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, DLOAD_SET, Deck, DeckFile, DeckWriter, EXCITE_SET, LOAD_TABLE, METHOD_SET,
     asd_breakpoints, assemble, base_grids, body_and_isolators, bushes, damping_table, frequencies,
-    large_mass_drive, randps, spc1, tabrnd1, unit_load_table, upper_frequency,
+    grid_point_weight, large_mass_drive, randps, spc1, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 use crate::model::Excitation;
@@ -28,6 +28,7 @@ impl DeckWriter for Msc {
                     ));
                 }
                 let mut w = CardWriter::new(deck.options.width);
+                grid_point_weight(&mut w)?;
                 post_op2(&mut w)?;
                 body_and_isolators(&mut w, m, false, "RBE2")?;
                 bushes(&mut w, m, true, structural)?;

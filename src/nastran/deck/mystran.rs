@@ -4,7 +4,7 @@
 use super::field::CardWriter;
 use super::{
     Analysis, Deck, DeckFile, DeckWriter, assemble, base_grids, body_and_isolators, bushes,
-    eigr_givens, spc1,
+    eigr_givens, grid_point_weight, spc1,
 };
 use crate::error::{Error, Result};
 
@@ -33,6 +33,7 @@ impl DeckWriter for Mystran {
             )));
         }
         let mut w = CardWriter::new(deck.options.width);
+        grid_point_weight(&mut w)?;
         body_and_isolators(&mut w, m, false, "RBE2")?;
         bushes(&mut w, m, false, None)?;
         spc1(&mut w, 123456, &base_grids(m))?;
