@@ -60,6 +60,45 @@ fn msc_eigenvector_across_a_page_break_with_blank_and_touching_fields() {
 }
 
 #[test]
+fn msc_sort1_complex_tables_one_frequency_each() {
+    let r = parsed("msc_sort1_complex.f06");
+    let rows: Vec<_> = r
+        .complex_vectors
+        .iter()
+        .map(|v| {
+            (
+                v.quantity.as_str(),
+                v.subcase,
+                v.frequency_hz,
+                v.grid,
+                v.printed_as.as_str(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        rows,
+        [
+            ("ACCELERATION", Some(2), Some(20.0), 1, "MAGNITUDE/PHASE"),
+            ("ACCELERATION", Some(2), Some(20.0), 11, "MAGNITUDE/PHASE"),
+            ("ACCELERATION", Some(2), Some(30.0), 1, "REAL/IMAGINARY"),
+        ]
+    );
+    // 2 at 180° and 1 at 90°, as real and imaginary parts.
+    let [at_cg, at_11, at_30hz] = &r.complex_vectors[..] else {
+        panic!("three rows expected")
+    };
+    assert!((at_cg.re[2] + 2.0).abs() < 1e-15 && at_cg.im[2].abs() < 1e-15);
+    assert!(at_11.re[0].abs() < 1e-15 && (at_11.im[0] - 1.0).abs() < 1e-15);
+    assert_eq!((at_30hz.re[2], at_30hz.im[2]), (1.5, -0.25));
+    // Grid 11 at 30 Hz lost its second line: dropped, and said so.
+    assert!(
+        r.warnings.iter().any(|w| w.contains("1 complex row(s)")),
+        "{:?}",
+        r.warnings
+    );
+}
+
+#[test]
 fn crlf_line_ends_read_the_same() {
     let Ok(text) = std::fs::read_to_string(fixture("msc_pages.f06")) else {
         panic!("fixture missing")
