@@ -65,7 +65,7 @@ pub fn write_report(
         native,
         comparison,
         command,
-        plots: plots::plots(model, comparison)?,
+        plots: plots::plots(model, native, comparison)?,
     };
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     for format in Format::ALL {
