@@ -66,11 +66,19 @@ pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
                 let _ = write!(s, " {} |", sig(sign * v));
             }
             let _ = writeln!(s);
-            let _ = write!(s, "| | | difference |");
-            for (a, b) in f.iter().zip(n.shape) {
-                let _ = write!(s, " {} |", sig(sign * a - b));
+            if let Some(m) = p.subspace_mac {
+                // Any basis of a repeated root is right; vector differences mean nothing there.
+                let _ = writeln!(
+                    s,
+                    "| | | repeated root | compared as a subspace (subspace MAC {m:.9}) |||||"
+                );
+            } else {
+                let _ = write!(s, "| | | difference |");
+                for (a, b) in f.iter().zip(n.shape) {
+                    let _ = write!(s, " {} |", sig(sign * a - b));
+                }
+                let _ = writeln!(s);
             }
-            let _ = writeln!(s);
         }
     }
     s
