@@ -94,26 +94,38 @@ impl Asd {
     }
 
     /// Levels in (length/time²)²/Hz at `frequencies` into `levels`: the values of
-    /// [`Asd::level_model_units`], with each table segment's log-log slope worked out once for a
-    /// run of frequencies inside it rather than at every one (ascending frequencies hit the cache).
-    /// None if a frequency is outside a table that may not be extrapolated.
+    /// [`Asd::level_model_units`], for many frequencies at once. Each run of frequencies strictly
+    /// inside one table segment shares its log-log slope, worked out once (ascending frequencies
+    /// make long runs), and a flat segment needs no power at all; breakpoints and extrapolated
+    /// ends take [`Asd::level`]. None if a frequency is outside a table that may not be
+    /// extrapolated.
     pub fn levels_model_units(&self, frequencies: &[f64], levels: &mut [f64]) -> Option<()> {
         let p = &self.points;
-        // (f0, y0, f1, slope) of the segment the previous frequency fell strictly inside.
-        let mut cached: Option<(f64, f64, f64, f64)> = None;
-        for (&f, y) in frequencies.iter().zip(levels.iter_mut()) {
-            let level = match cached {
-                Some((f0, y0, f1, slope)) if f > f0 && f < f1 => y0 * (f / f0).powf(slope),
-                _ => {
-                    let segment = p.partition_point(|q| q[0] <= f);
-                    if segment > 0 && segment < p.len() {
-                        let ([f0, y0], [f1, y1]) = (p[segment - 1], p[segment]);
-                        cached = Some((f0, y0, f1, (y1 / y0).ln() / (f1 / f0).ln()));
-                    }
-                    self.level(f)?
+        let mut i = 0;
+        while i < frequencies.len() {
+            let f = frequencies[i];
+            let segment = p.partition_point(|q| q[0] <= f);
+            if segment == 0 || segment == p.len() || f == p[segment - 1][0] {
+                levels[i] = self.level(f)? * self.to_model;
+                i += 1;
+                continue;
+            }
+            let ([f0, y0], [f1, y1]) = (p[segment - 1], p[segment]);
+            let slope = (y1 / y0).ln() / (f1 / f0).ln();
+            let run = frequencies[i..]
+                .iter()
+                .take_while(|&&f| f > f0 && f < f1)
+                .count();
+            let run_levels = &mut levels[i..i + run];
+            if slope == 0.0 {
+                run_levels.fill(y0 * self.to_model);
+            } else {
+                // The same operations in the same order as `level`, so the same bits.
+                for (f, y) in frequencies[i..i + run].iter().zip(run_levels) {
+                    *y = y0 * (f / f0).powf(slope) * self.to_model;
                 }
-            };
-            *y = level * self.to_model;
+            }
+            i += run;
         }
         Some(())
     }

@@ -8,16 +8,54 @@ use crate::model::{Asd, RmsRule};
 /// ∫ y df and ∫ f² y df (the spectral moments m0 and m2) over the tabulated points by `rule`;
 /// f²·y is interpolated the same way as y (log-log: f² times a power law is a power law).
 pub fn moments(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
-    let segment = |f0: f64, f1: f64, y0: f64, y1: f64| match rule {
-        RmsRule::Trapezoid => trapezoid(f0, f1, y0, y1),
-        RmsRule::Loglog => power_law(f0, f1, y0, y1),
-    };
-    let (mut m0, mut m2) = (0.0, 0.0);
-    for (f, y) in frequencies.windows(2).zip(y.windows(2)) {
-        m0 += segment(f[0], f[1], y[0], y[1]);
-        m2 += segment(f[0], f[1], f[0] * f[0] * y[0], f[1] * f[1] * y[1]);
+    match rule {
+        RmsRule::Trapezoid => sum_segments(frequencies, y, trapezoid),
+        RmsRule::Loglog => sum_segments(frequencies, y, power_law),
     }
-    (m0, m2)
+}
+
+/// Σ segment(f_k, f_k+1, y_k, y_k+1) and the same for f²·y.
+#[inline(always)]
+fn sum_segments(
+    frequencies: &[f64],
+    y: &[f64],
+    segment: impl Fn(f64, f64, f64, f64) -> f64,
+) -> (f64, f64) {
+    let n = frequencies.len().min(y.len());
+    if n < 2 {
+        return (0.0, 0.0);
+    }
+    let (f0, f1, y0, y1) = (
+        &frequencies[..n - 1],
+        &frequencies[1..n],
+        &y[..n - 1],
+        &y[1..n],
+    );
+    // Four running sums in lanes, not one: a single chain of dependent additions is what would
+    // limit the speed.
+    let (mut m0, mut m2) = ([0.0; 4], [0.0; 4]);
+    let mut add = |lane: usize, f0: f64, f1: f64, y0: f64, y1: f64| {
+        m0[lane] += segment(f0, f1, y0, y1);
+        m2[lane] += segment(f0, f1, f0 * f0 * y0, f1 * f1 * y1);
+    };
+    let chunks = f0
+        .chunks_exact(4)
+        .zip(f1.chunks_exact(4))
+        .zip(y0.chunks_exact(4))
+        .zip(y1.chunks_exact(4));
+    for (((a, b), c), d) in chunks {
+        for lane in 0..4 {
+            add(lane, a[lane], b[lane], c[lane], d[lane]);
+        }
+    }
+    let tail = (n - 1) / 4 * 4;
+    for k in tail..n - 1 {
+        add(0, f0[k], f1[k], y0[k], y1[k]);
+    }
+    (
+        (m0[0] + m0[1]) + (m0[2] + m0[3]),
+        (m2[0] + m2[1]) + (m2[2] + m2[3]),
+    )
 }
 
 fn trapezoid(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {

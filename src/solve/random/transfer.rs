@@ -144,8 +144,27 @@ impl Transfer {
     }
 
     /// |H_o(f)|² of every output o at up to [`BLOCK`] frequencies into `gains[o][..]`. Working a
-    /// block at a time keeps the loops over frequency free of branches, so they vectorise.
+    /// block at a time keeps the loops over frequency free of branches, so they vectorise; on a
+    /// CPU with AVX2 the same code is compiled for 4-wide vectors. Without FMA contraction
+    /// (Rust never fuses a·b + c on its own) both builds give the same bits.
     pub fn gains(&self, frequencies_hz: &[f64], gains: &mut [[f64; BLOCK]]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            unsafe { self.gains_avx2(frequencies_hz, gains) };
+            return;
+        }
+        self.gains_portable(frequencies_hz, gains);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn gains_avx2(&self, frequencies_hz: &[f64], gains: &mut [[f64; BLOCK]]) {
+        self.gains_portable(frequencies_hz, gains);
+    }
+
+    #[inline(always)]
+    fn gains_portable(&self, frequencies_hz: &[f64], gains: &mut [[f64; BLOCK]]) {
         let n = frequencies_hz.len();
         debug_assert!(n <= BLOCK, "at most BLOCK frequencies per call");
         let mut omega = [0.0; BLOCK];
@@ -253,6 +272,7 @@ pub fn modal_damping(model: &Model, modes: &Modes) -> [f64; 6] {
 impl Gain {
     /// |H|² at each ω from the relative response r·Y = y_re + i·y_im; `g` is the structural
     /// damping the springs carry.
+    #[inline(always)]
     fn squared(self, omega: &[f64], y_re: &[f64], y_im: &[f64], g: f64, out: &mut [f64]) {
         let points = omega.iter().zip(y_re).zip(y_im).zip(out);
         match self {
