@@ -87,3 +87,49 @@ fn nastran_95_on_1_to_2000_hz() {
     .unwrap();
     assert_eq!(responses, solution.responses);
 }
+
+/// The same box in metres and kilograms (positions /1000, inertia Mg·mm² → kg·m² ×1e-3,
+/// stiffness N/mm → N/m ×1000): the same frequencies, so RMS in m, m/s, m/s² is the paper's
+/// figure /1000 — g²/Hz converts with g = 9.80665 m/s² there. Given as (mm/s²)²/Hz instead of
+/// g²/Hz, the input 0.01·9806.65² gives the same response.
+#[test]
+fn unit_systems_agree() {
+    let metric = vane_text()
+        .replace("length = \"mm\"", "length = \"m\"")
+        .replace("mass = \"Mg\"", "mass = \"kg\"")
+        .replace("mass = 1.8144", "mass = 1814.4")
+        .replace("[635.0, 406.4, 254.0]", "[0.635, 0.4064, 0.254]")
+        .replace(
+            "xx = 138906.2888, yy = 282884.9983, zz = 343754.0462",
+            "xx = 138.9062888, yy = 282.8849983, zz = 343.7540462",
+        )
+        .replace("[1219.2, 889.0, 254.0]", "[1.2192, 0.889, 0.254]")
+        .replace("[50.8, 889.0, 254.0]", "[0.0508, 0.889, 0.254]")
+        .replace("[50.8, -76.2, 254.0]", "[0.0508, -0.0762, 0.254]")
+        .replace("[1219.2, -76.2, 254.0]", "[1.2192, -0.0762, 0.254]")
+        .replace(
+            "axial = 4027.92, radial = 4027.92",
+            "axial = 4027920.0, radial = 4027920.0",
+        );
+    let model = Model::from_toml(&metric, Path::new("metric.toml"), String::new()).unwrap();
+    let solution = solve_random(&model, &solve_modes(&model).unwrap()).unwrap();
+    assert_cg_z(
+        &solution.responses,
+        [1.77427e-3, 159.586e-3, 14778.50e-3],
+        1e-5,
+    );
+    assert_eq!(
+        cg_z(&solution.responses, Quantity::Acceleration).units,
+        "m/s^2"
+    );
+
+    let level = 0.01 * 9806.65f64.powi(2);
+    let text = vane_text().replace(
+        "asd = { unit = \"g2/Hz\", points = [[1.0, 0.01], [2000.0, 0.01]] }",
+        &format!("asd = {{ unit = \"accel2/Hz\", points = [[1.0, {level}], [2000.0, {level}]] }}"),
+    );
+    assert!(text.contains("accel2/Hz"), "the fixture's ASD line changed");
+    let model = Model::from_toml(&text, Path::new("accel2.toml"), String::new()).unwrap();
+    let solution = solve_random(&model, &solve_modes(&model).unwrap()).unwrap();
+    assert_cg_z(&solution.responses, [1.77427, 159.586, 14778.50], 1e-5);
+}
