@@ -5,7 +5,8 @@ use super::{Output, Quantity};
 use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_matrix};
-use nalgebra::{Complex, Matrix6, Vector6};
+use crate::solve::modal::rows;
+use nalgebra::{Complex, Vector6};
 
 /// How |H|² of an output follows from the relative response r·Y at ω.
 #[derive(Debug, Clone, Copy)]
@@ -41,11 +42,11 @@ enum Path {
 }
 
 struct Matrices {
-    m: Matrix6<f64>,
-    k: Matrix6<f64>,
-    c: Matrix6<f64>,
+    m: [[f64; 6]; 6],
+    k: [[f64; 6]; 6],
+    c: [[f64; 6]; 6],
     /// −M T.
-    load: Vector6<f64>,
+    load: [f64; 6],
 }
 
 /// Frequencies per call of [`Transfer::gains`].
@@ -123,7 +124,12 @@ impl Transfer {
                     * m_phi.transpose()
                     * (2.0 * damping.modal_ratio_of(r) * omega2[r].sqrt());
             }
-            Path::Direct(Box::new(Matrices { m, k, c, load: -mt }))
+            Path::Direct(Box::new(Matrices {
+                m: rows(&m),
+                k: rows(&k),
+                c: rows(&c),
+                load: (-mt).into(),
+            }))
         } else {
             Path::Modal {
                 omega2,
@@ -217,15 +223,19 @@ impl Transfer {
             Path::Direct(matrices) => {
                 let Matrices { m, k, c, load } = matrices.as_ref();
                 let g = self.structural;
-                let rhs = load.map(|v| Complex::new(v, 0.0));
-                let mut y = [Vector6::<Complex<f64>>::zeros(); BLOCK];
+                let mut y = [[Complex::new(0.0, 0.0); 6]; BLOCK];
                 for (y, &w) in y.iter_mut().zip(omega) {
-                    let d = Matrix6::from_fn(|i, j| {
-                        Complex::new(k[(i, j)] - w * w * m[(i, j)], w * c[(i, j)] + g * k[(i, j)])
+                    let mut d: [[Complex<f64>; 6]; 6] = std::array::from_fn(|i| {
+                        std::array::from_fn(|j| {
+                            Complex::new(k[i][j] - w * w * m[i][j], w * c[i][j] + g * k[i][j])
+                        })
                     });
+                    *y = load.map(|v| Complex::new(v, 0.0));
                     // A damped system's dynamic stiffness is regular at every ω > 0 (an undamped
-                    // mode is refused before the solve).
-                    *y = d.lu().solve(&rhs).unwrap_or_else(Vector6::zeros);
+                    // mode is refused before the solve); a singular one would give zeros.
+                    if !solve_in_place(&mut d, y) {
+                        *y = [Complex::new(0.0, 0.0); 6];
+                    }
                 }
                 for (o, gains) in self.outputs.iter().zip(gains.iter_mut()) {
                     for ((y, re), im) in y[..n].iter().zip(&mut y_re).zip(&mut y_im) {
@@ -238,6 +248,41 @@ impl Transfer {
             }
         }
     }
+}
+
+/// Solves D·y = b for a complex 6×6 D in place (b becomes y) by Gaussian elimination with
+/// partial pivoting on |re| + |im|, as LAPACK's zgesv does; false if D is singular. Written out
+/// on stack arrays because the direct path does this at every frequency.
+fn solve_in_place(d: &mut [[Complex<f64>; 6]; 6], b: &mut [Complex<f64>; 6]) -> bool {
+    for col in 0..6 {
+        let mut pivot = col;
+        for row in col + 1..6 {
+            if d[row][col].l1_norm() > d[pivot][col].l1_norm() {
+                pivot = row;
+            }
+        }
+        if d[pivot][col].l1_norm() == 0.0 {
+            return false;
+        }
+        d.swap(col, pivot);
+        b.swap(col, pivot);
+        let (pivot_row, inverse) = (d[col], d[col][col].inv());
+        for row in col + 1..6 {
+            let factor = d[row][col] * inverse;
+            for j in col + 1..6 {
+                d[row][j] -= factor * pivot_row[j];
+            }
+            b[row] -= factor * b[col];
+        }
+    }
+    for col in (0..6).rev() {
+        let mut sum = b[col];
+        for j in col + 1..6 {
+            sum -= d[col][j] * b[j];
+        }
+        b[col] = sum / d[col][col];
+    }
+    true
 }
 
 /// φ_rᵀ C φ_r of the proportional damping: 2ζ_rω_r + α + βω_r² (modal ratio and Rayleigh are
