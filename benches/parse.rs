@@ -96,5 +96,11 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+// No plots: criterion's plotters backend panics on text once the crate's own plotters
+// features (ab_glyph) are unified in, and the MB/s figure is what this bench is for.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
 criterion_main!(benches);
