@@ -200,16 +200,14 @@ impl Transfer {
                     }
                 }
                 for (o, gains) in self.outputs.iter().zip(gains.iter_mut()) {
-                    y_re[..n].fill(0.0);
-                    y_im[..n].fill(0.0);
-                    for r in 0..6 {
-                        let p = o.participation[r];
-                        for (y, h) in y_re[..n].iter_mut().zip(&h_re[r]) {
-                            *y += p * h;
+                    let p = &o.participation;
+                    for i in 0..n {
+                        let (mut re, mut im) = (0.0, 0.0);
+                        for r in 0..6 {
+                            re += p[r] * h_re[r][i];
+                            im += p[r] * h_im[r][i];
                         }
-                        for (y, h) in y_im[..n].iter_mut().zip(&h_im[r]) {
-                            *y += p * h;
-                        }
+                        (y_re[i], y_im[i]) = (re, im);
                     }
                     o.gain.squared(
                         omega,
