@@ -47,8 +47,14 @@ fn msc_eigenvector_across_a_page_break_with_blank_and_touching_fields() {
             [1.0, 0.0, 3.0, 0.0, 5.0, 6.0],
             // The scalar point on the next page, under the repeated heading.
             [0.4, 0.0, 0.0, 0.0, 0.0, 0.0],
+            // Consecutive scalar points 2001, 2002, 2003 printed on one row.
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         ]
     );
+    let grids: Vec<u32> = mode1.points.iter().map(|p| p.grid).collect();
+    assert_eq!(grids, [1, 2, 3, 1001, 2001, 2002, 2003]);
     assert_eq!(mode1.points[3].point_type, Some('S'));
     assert_eq!(r.eigenvectors[1].points[0].values[4], -1.880161E-03);
     assert_eq!(r.messages.len(), 1);

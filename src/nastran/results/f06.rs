@@ -12,7 +12,7 @@ use super::detect::Banner;
 use super::eigen::{EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading};
 use super::lines::Lines;
 use super::number::{integer_after, value_after};
-use super::table::{Columns, GridRow, grid_row, values_row, vector_heading};
+use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvector, FeResults, FileKind, PointValues, RealVectors, Solver, gpwg,
@@ -146,7 +146,7 @@ impl Reader {
                 match grid_row(body, &self.columns, &mut self.scratch) {
                     Some(row) => match self.results.eigenvectors.get_mut(index) {
                         Some(vector) => {
-                            vector.points.push(point(&row));
+                            push_points(&row, &mut vector.points);
                             true
                         }
                         None => false,
@@ -159,7 +159,7 @@ impl Reader {
                 match grid_row(body, &self.columns, &mut self.scratch) {
                     Some(row) => match self.results.real_vectors.get_mut(index) {
                         Some(vectors) => {
-                            vectors.points.push(point(&row));
+                            push_points(&row, &mut vectors.points);
                             true
                         }
                         None => false,
@@ -171,11 +171,14 @@ impl Reader {
                 if table.first.is_some() {
                     match values_row(body, &self.columns, &mut self.scratch) {
                         Some(second) => {
-                            if let Some(first) = table.first.take()
-                                && let Some(vector) =
-                                    complex_vector(table, &first, second, self.subcase)
-                            {
-                                self.results.complex_vectors.push(vector);
+                            if let Some(first) = table.first.take() {
+                                push_complex(
+                                    table,
+                                    &first,
+                                    second,
+                                    self.subcase,
+                                    &mut self.results.complex_vectors,
+                                );
                             }
                             true
                         }
@@ -457,39 +460,53 @@ fn cc_title(body: &str) -> bool {
         })
 }
 
-fn point(row: &GridRow) -> PointValues {
-    PointValues {
-        grid: row.grid().unwrap_or(0),
-        point_type: row.point_type(),
-        coordinate_system: row.coordinate_system(),
-        values: row.values,
+fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
+    for (grid, column) in row.points() {
+        out.push(PointValues {
+            grid,
+            point_type: row.point_type(),
+            coordinate_system: row.coordinate_system(),
+            values: values_of_point(&row.values, column),
+        });
     }
 }
 
-fn complex_vector(
+fn push_complex(
     table: &ComplexTable,
     first: &GridRow,
     second: [f64; 6],
     subcase: Option<u32>,
-) -> Option<ComplexVector> {
-    // SORT2 rows start with the frequency, SORT1 rows with the point.
-    let (grid, frequency_hz) = match table.point {
-        Some(point) => (point, Some(first.id)),
-        None => (first.grid()?, table.frequency_hz),
-    };
-    let (re, im) = table.form.re_im(first.values, second);
+    out: &mut Vec<ComplexVector>,
+) {
     let eigenvalue = table.eigenvalue;
-    Some(ComplexVector {
-        quantity: table.quantity.to_string(),
-        printed_as: table.form.name().to_string(),
-        subcase,
-        frequency_hz: frequency_hz
-            .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
-        mode: table.mode,
-        eigenvalue,
-        grid,
-        point_type: first.point_type(),
-        re,
-        im,
-    })
+    let mut record = |grid: u32, column: Option<usize>, frequency_hz: Option<f64>| {
+        let (re, im) = table.form.re_im(
+            values_of_point(&first.values, column),
+            values_of_point(&second, column),
+        );
+        out.push(ComplexVector {
+            quantity: table.quantity.to_string(),
+            printed_as: table.form.name().to_string(),
+            subcase,
+            frequency_hz: frequency_hz
+                .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
+            mode: table.mode,
+            eigenvalue,
+            grid,
+            point_type: first.point_type(),
+            re,
+            im,
+        });
+    };
+    match table.point {
+        // SORT2 rows start with the frequency of the table's point.
+        Some(point) => record(point, None, Some(first.id)),
+        // SORT1 rows start with the point.
+        None if first.grid().is_some() => {
+            for (grid, column) in first.points() {
+                record(grid, column, table.frequency_hz);
+            }
+        }
+        None => {}
+    }
 }

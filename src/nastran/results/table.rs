@@ -67,6 +67,8 @@ pub struct GridRow {
     pub id: f64,
     pub kind: PointKind,
     pub values: [f64; 6],
+    /// How many values the row printed (blank columns are not counted).
+    pub printed: usize,
 }
 
 impl GridRow {
@@ -89,6 +91,34 @@ impl GridRow {
             PointKind::CoordinateSystem(c) => Some(c),
         }
     }
+
+    /// The points the row holds: MSC prints consecutive scalar points up to six to a row
+    /// (`1001 S v1001 v1002 …`), every other row is one point. Yields (grid, column of its
+    /// values: None for all six, Some(i) for a scalar point's single value).
+    pub fn points(&self) -> impl Iterator<Item = (u32, Option<usize>)> {
+        let grid = self.grid().unwrap_or(0);
+        let scalars = self.point_type() == Some('S') && self.printed > 1;
+        let count = if scalars { self.printed.min(6) } else { 1 };
+        (0..count).map(move |i| {
+            if scalars {
+                (grid.saturating_add(i as u32), Some(i))
+            } else {
+                (grid, None)
+            }
+        })
+    }
+}
+
+/// The six values of one point of a row: all of them, or a scalar point's one value as T1.
+pub fn values_of_point(values: &[f64; 6], column: Option<usize>) -> [f64; 6] {
+    match column {
+        None => *values,
+        Some(i) => {
+            let mut one = [0.0; 6];
+            one[0] = values[i.min(5)];
+            one
+        }
+    }
 }
 
 /// `ID TYPE values…` or `ID CSYS values…`; `scratch` is reused between rows.
@@ -104,7 +134,12 @@ pub fn grid_row(body: &str, columns: &Columns, scratch: &mut Vec<(usize, f64)>) 
         PointKind::CoordinateSystem(second.parse().ok()?)
     };
     let values = values_of(parts, columns, scratch)?;
-    Some(GridRow { id, kind, values })
+    Some(GridRow {
+        id,
+        kind,
+        values,
+        printed: scratch.len(),
+    })
 }
 
 /// A line of values only (the imaginary or phase line of complex output).
