@@ -312,23 +312,19 @@ fn solve_excitation(
     let transfer = Transfer::new(model, modes, &excitation.direction, outputs);
     refuse_undamped(model, modes, &transfer.modal_damping)?;
 
-    let mut psd = vec![vec![0.0; frequencies_hz.len()]; outputs.len()];
+    let mut psd: Vec<Vec<f64>> = outputs
+        .iter()
+        .map(|_| Vec::with_capacity(frequencies_hz.len()))
+        .collect();
     let mut gains = vec![[0.0; BLOCK]; outputs.len()];
     let mut levels = [0.0; BLOCK];
-    for (block, frequencies) in frequencies_hz.chunks(BLOCK).enumerate() {
+    for frequencies in frequencies_hz.chunks(BLOCK) {
         let levels = &mut levels[..frequencies.len()];
         asd.levels_model_units(frequencies, levels)
             .ok_or_else(outside)?;
         transfer.gains(frequencies, &mut gains);
-        let start = block * BLOCK;
         for (curve, gains) in psd.iter_mut().zip(&gains) {
-            for ((y, g), s) in curve[start..start + frequencies.len()]
-                .iter_mut()
-                .zip(gains)
-                .zip(levels.iter())
-            {
-                *y = g * s;
-            }
+            curve.extend(gains.iter().zip(levels.iter()).map(|(g, s)| g * s));
         }
     }
 
