@@ -169,6 +169,33 @@ fn truncated_f06_gives_partial_results_and_a_warning() {
 }
 
 #[test]
+fn an_unfinished_mystran_weight_table_ends_at_its_link() {
+    // (No `\` line continuation: it would eat the carriage-control column.)
+    let text = "
+ MYSTRAN Version 18.0.0   APR 20 2026 MYSTRAN developed by Dr Bill Case
+       O U T P U T   F R O M   T H E   G R I D   P O I N T   W E I G H T   G E N E R A T O R
+                                                      Total mass =  1.814400E+00
+                                       C.G. location :  6.350000E+02  4.064000E+02  2.540000E+02
+ >> LINK  0 END
+ *WARNING    : NO MASS IN ROTATIONAL DOF
+                                            R E A L   E I G E N V A L U E S
+        1       1        8.879894E+03        9.423319E+01        1.499768E+01        1.000000E+00        8.879894E+03
+ >> MYSTRAN END    : 12/13/2026 at 18:17:34.847
+";
+    let Ok(r) = parse_bytes(text.as_bytes(), "run.F06") else {
+        panic!("did not parse")
+    };
+    assert_eq!(
+        r.grid_point_weight.map(|w| (w.mass, w.cg)),
+        Some((1.8144, [635.0, 406.4, 254.0]))
+    );
+    assert_eq!(r.messages.len(), 1);
+    assert_eq!(r.messages[0].text, "NO MASS IN ROTATIONAL DOF");
+    assert_eq!(r.eigenvalues.len(), 1);
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+#[test]
 fn not_an_f06_is_an_error() {
     assert!(parse_bytes(b"hello world\nthis is not solver output\n", "notes.txt").is_err());
     assert!(parse_bytes(b"", "empty.f06").is_err());

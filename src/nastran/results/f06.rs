@@ -132,6 +132,11 @@ impl Reader {
 
     /// Offers the line to the current table; true when it was taken.
     fn table_row(&mut self, body: &str) -> bool {
+        // MYSTRAN has no pages: its `>> LINK … END` lines close whatever table was open.
+        if body.trim_start().starts_with(">>") {
+            self.end_table();
+            return false;
+        }
         let taken = match &mut self.table {
             Table::None => return false,
             Table::Eigenvalues => match eigenvalue_row(body) {
@@ -242,7 +247,7 @@ impl Reader {
         }
         // A table ends at the first line after its rows that is not a row; before the first
         // row, lines are headings (MYSTRAN's title, NASTRAN-95's message box) and are passed on.
-        let ends_table = text.starts_with(">>") || (self.rows_started && !text.is_empty());
+        let ends_table = self.rows_started && !text.is_empty();
         if ends_table {
             self.end_table();
         }
