@@ -90,7 +90,7 @@ fn psd_csv_is_complete_and_deterministic() {
     assert_eq!(header.len(), 1 + 18 + 18 + 24);
     assert_eq!(header[0], "frequency_hz");
     assert_eq!(header[1], "cg/displacement/T1 [mm^2/Hz]");
-    assert!(header.contains(&"connector/acceleration/T3 [mm/s^2^2/Hz]"));
+    assert!(header.contains(&"connector/acceleration/T3 [(mm/s^2)^2/Hz]"));
     assert!(header.contains(&"isolator:RR/force/q [N^2/Hz]"));
     let row: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(row[0], 5.0);

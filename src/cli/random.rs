@@ -1,9 +1,9 @@
 //! `isoverify random MODEL [--json] [--psd-csv DIR]`
 //!
 //! `--psd-csv DIR` writes one file per excitation, `DIR/<excitation>.csv`: a header row
-//! `frequency_hz,<point>/<quantity>/<component> [<units>^2/Hz],…` (the responses in the order of
-//! the JSON), then one row per analysis frequency, numbers in the shortest form that reads back
-//! to the same double. Each file is written under a temporary name in DIR and renamed into place,
+//! `frequency_hz,<point>/<quantity>/<component> [<units>^2/Hz],…` (compound units bracketed,
+//! `(mm/s^2)^2/Hz`; the responses in the order of the JSON), then one row per analysis
+//! frequency, numbers in the shortest exponent form that reads back to the same double. Each file is written under a temporary name in DIR and renamed into place,
 //! so an error never leaves a half-written curve file.
 
 use super::{ModelSummary, Outcome, summary, to_json};
@@ -97,11 +97,11 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
         for r in &curves {
             let _ = write!(
                 text,
-                ",{}/{}/{} [{}^2/Hz]",
+                ",{}/{}/{} [{}]",
                 r.point,
                 r.quantity.name(),
                 r.component,
-                r.units
+                psd_units(&r.units)
             );
         }
         text.push('\n');
@@ -124,4 +124,13 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
         })?;
     }
     Ok(())
+}
+
+/// The PSD's units from the amplitude's: "mm" → "mm^2/Hz", "mm/s^2" → "(mm/s^2)^2/Hz".
+fn psd_units(units: &str) -> String {
+    if units.contains(['/', '*']) {
+        format!("({units})^2/Hz")
+    } else {
+        format!("{units}^2/Hz")
+    }
 }
