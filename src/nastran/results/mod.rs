@@ -137,7 +137,7 @@ pub struct ComplexVector {
 /// An XY curve: PSD or autocorrelation with its summary (RMS, zero crossings), or bare pairs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Curve {
-    /// `PSDF`, `AUTO`, or `XY` when nothing says what the pairs are.
+    /// `PSDF`, `AUTO`, `RESPONSE`, or `XY` when nothing says what the pairs are.
     pub kind: String,
     /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION`, … as printed; empty when unknown.
     pub quantity: String,

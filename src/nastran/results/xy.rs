@@ -36,6 +36,8 @@ impl Summary {
             self.kind = Some("PSDF".into());
         } else if text.starts_with("AUTOCORRELATION") {
             self.kind = Some("AUTO".into());
+        } else if text.starts_with("RESPONSE") {
+            self.kind = Some("RESPONSE".into());
         } else if let Some((quantity, grid, component)) = curve_name(text) {
             return Some(Curve {
                 kind: self.kind.take().unwrap_or_else(|| "XY".into()),
@@ -51,11 +53,13 @@ impl Summary {
     }
 }
 
-/// `DISPLACEMENT    CURVE        6( 3)` → (quantity, grid, component).
+/// `DISPLACEMENT    CURVE        6( 3)` → (quantity, grid, component). A curve on half a
+/// frame prints `6(--, 3)` or `6( 3,--)`.
 fn curve_name(text: &str) -> Option<(String, u32, u32)> {
     let (quantity, rest) = text.split_once(" CURVE ")?;
     let (grid, component) = rest.trim().split_once('(')?;
-    let component = component.trim().strip_suffix(')')?.trim();
+    let component = component.trim().strip_suffix(')')?;
+    let component = component.trim_matches(|c: char| c == '-' || c == ',' || c == ' ');
     Some((
         quantity.trim().to_string(),
         grid.trim().parse().ok()?,
@@ -117,6 +121,17 @@ mod tests {
         assert!(
             s.line("     CURVE  TITLE = POWER SPECTRAL DENSITY OF POINT 6  DISPLACEMENT")
                 .is_none()
+        );
+        // Frequency response on the lower half of a frame.
+        assert!(s.line("      RESPONSE").is_none());
+        let curve = s.line("      VELOCITY        CURVE       12(--, 5)");
+        assert_eq!(
+            curve.map(|c| (c.kind, c.grid, c.component, c.rms)),
+            Some(("RESPONSE".into(), 12, 5, None))
+        );
+        assert_eq!(
+            curve_name("ACCELERATION    CURVE        1( 3,--)").map(|c| c.2),
+            Some(3)
         );
         let heading =
             "    ACCELERATION    CURVE   ID =        1     COMPONENT =  3     WHOLE FRAME";
