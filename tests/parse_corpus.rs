@@ -540,6 +540,14 @@ fn nastran95_vane1958_random_matches_spec() {
         r.messages.iter().filter(|m| m.number == Some(3022)).count(),
         16
     );
+    // The text is the line after NASTRAN-95's `+` overprint (a manual reference).
+    let data_block = r.messages.iter().find(|m| m.number == Some(3022));
+    assert_eq!(
+        data_block.map(|m| m.text.as_str()),
+        Some(
+            "DATA BLOCK OPPC2    MAY BE REQUIRED AS INPUT AND IS NOT OUTPUT BY A PREVIOUS MODULE IN THE CURRENT DMAP ROUTE."
+        )
+    );
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
 }
 

@@ -116,7 +116,9 @@ impl Reader {
             self.complex_eigenvalue_above = None;
             return;
         }
-        if let Some(index) = self.message_text_below.take()
+        // An overprint line (`+`, NASTRAN-95's manual reference) is not the message's text.
+        if cc != b'+'
+            && let Some(index) = self.message_text_below.take()
             && let Some(text) = messages::continuation(body)
             && messages::message(cc, body).is_none()
             && let Some(message) = self.results.messages.get_mut(index)
