@@ -133,3 +133,25 @@ fn unit_systems_agree() {
     let solution = solve_random(&model, &solve_modes(&model).unwrap()).unwrap();
     assert_cg_z(&solution.responses, [1.77427, 159.586, 14778.50], 1e-5);
 }
+
+/// An FE grid the ASD table does not cover, or one that does not ascend, is refused by name.
+#[test]
+fn foreign_grid_refusals() {
+    let model = Model::load(&fixture("vane1958/model.toml")).unwrap();
+    let modes = solve_modes(&model).unwrap();
+    let excitation = &model.excitations[0];
+    let solve = |grid: &[f64]| {
+        solve_random_on(&model, &modes, excitation, grid, RmsRule::Trapezoid)
+            .unwrap_err()
+            .to_string()
+    };
+    let err = solve(&[10.0, 100.0, 2500.0]);
+    assert!(
+        err.contains("excitation.flat-z.asd") && err.contains("2500 Hz"),
+        "{err}"
+    );
+    let err = solve(&[10.0, 5.0, 20.0]);
+    assert!(err.contains("strictly increasing"), "{err}");
+    let err = solve(&[10.0]);
+    assert!(err.contains("at least two"), "{err}");
+}

@@ -302,13 +302,17 @@ fn solve_excitation(
     }
     let key = format!("excitation.{}.asd", excitation.name);
     let asd = &excitation.asd;
-    let outside = || {
+    let outside = |f: f64| {
         Error::model(
             &model.source.path,
             &key,
-            statistics::outside(asd, frequencies_hz[0]).to_string(),
+            statistics::outside(asd, f).to_string(),
         )
     };
+    // The grid ascends, so only its ends can fall outside the table.
+    for f in [frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]] {
+        asd.level(f).ok_or_else(|| outside(f))?;
+    }
     let transfer = Transfer::new(model, modes, &excitation.direction, outputs);
     refuse_undamped(model, modes, &transfer.modal_damping)?;
 
@@ -321,7 +325,7 @@ fn solve_excitation(
     for frequencies in frequencies_hz.chunks(BLOCK) {
         let levels = &mut levels[..frequencies.len()];
         asd.levels_model_units(frequencies, levels)
-            .ok_or_else(outside)?;
+            .ok_or_else(|| outside(frequencies[0]))?;
         transfer.gains(frequencies, &mut gains);
         for (curve, gains) in psd.iter_mut().zip(&gains) {
             curve.extend(gains.iter().zip(levels.iter()).map(|(g, s)| g * s));
