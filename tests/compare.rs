@@ -259,3 +259,32 @@ fn bad_input_exits_2() {
         stderr(&other)
     );
 }
+
+/// Without the CG grid in the output, the CG motion is fitted to the body's RBE2 grids — in
+/// NASTRAN-95's output those carry the isolator's CORD2R (here p = z, q = x, r = y), so the fit
+/// must rotate them into basic axes to find the same shapes.
+#[test]
+fn cg_motion_fitted_from_the_rbe2_grids() {
+    for file in [MYSTRAN_MODES, "nastran95/model_nastran95_modes.out"] {
+        let out = isoverify(&[
+            "compare",
+            &case_file("model.toml"),
+            &case_file(file),
+            "--cg-grid",
+            "999",
+            "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{file}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains("fitted (least squares)"),
+            "{}",
+            stderr(&out)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for m in v["modes"].as_array().unwrap() {
+            // Grids printed to 7 digits far from the CG leave about 2e-8 of MAC.
+            let mac = m["subspace_mac"].as_f64().or(m["mac"].as_f64()).unwrap();
+            assert!(mac > 1.0 - 1e-7, "{file}: {m}");
+        }
+    }
+}
