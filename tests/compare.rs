@@ -26,13 +26,7 @@ fn paper_case_passes_against_both_solvers() {
         &case_file(NASTRAN95_RANDOM),
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}\n{}",
-        stdout(&out),
-        stderr(&out)
-    );
+    assert_exit(&out, 0);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "pass");
     // Six modes from each file: MYSTRAN's with shapes, NASTRAN-95's random run (modal SOL 11,
@@ -173,13 +167,7 @@ fn rotated_basis_inside_the_triple_root_passes() {
 #[test]
 fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
     let out = isoverify(&["check", &case_file("")]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}\n{}",
-        stdout(&out),
-        stderr(&out)
-    );
+    assert_exit(&out, 0);
     assert!(stdout(&out).contains("verdict: PASS"));
 
     // A copy of the case whose model changed by one comment: refused, naming what changed.

@@ -55,13 +55,7 @@ fn verify_inclined_with_both_solvers_then_check() {
     assert!(manifest.contains("excitation = \"jet-oblique\""));
 
     let out = isoverify(&["check", case.to_str().unwrap()]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}\n{}",
-        stdout(&out),
-        stderr(&out)
-    );
+    assert_exit(&out, 0);
     let text = stdout(&out);
     // Both drives' RMS: T1–T3 of displacement, velocity and acceleration at the CG and both points.
     assert!(text.matches("| jet-oblique |").count() >= 27, "{text}");

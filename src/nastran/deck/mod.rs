@@ -526,6 +526,26 @@ fn base_grids(model: &Model) -> Vec<i64> {
     (0..model.isolators.len()).map(base_grid).collect()
 }
 
+/// What every modes deck ends with: the base grids fixed, the eigenvalue method, the template.
+fn modes_deck(
+    deck: &Deck,
+    mut w: CardWriter,
+    method: impl FnOnce(&mut CardWriter) -> Result<()>,
+    template: &str,
+    extension: &str,
+) -> Result<Vec<DeckFile>> {
+    spc1(&mut w, 123456, &base_grids(deck.model))?;
+    method(&mut w)?;
+    Ok(vec![assemble(
+        deck,
+        template,
+        None,
+        &[],
+        w.finish(),
+        extension,
+    )?])
+}
+
 /// PARAM,GRDPNT,1: the grid point weight generator prints the deck's mass, CG and inertia about
 /// the CG grid, which the comparison checks against the model.
 fn grid_point_weight(w: &mut CardWriter) -> Result<()> {

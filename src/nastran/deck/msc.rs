@@ -6,7 +6,8 @@ use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, DLOAD_SET, Deck, DeckFile, DeckWriter, EXCITE_SET, LOAD_TABLE, METHOD_SET,
     asd_breakpoints, assemble, base_grids, body_and_isolators, bushes, damping_table, frequencies,
-    grid_point_weight, large_mass_drive, randps, spc1, tabrnd1, unit_load_table, upper_frequency,
+    grid_point_weight, large_mass_drive, modes_deck, randps, spc1, tabrnd1, unit_load_table,
+    upper_frequency,
 };
 use crate::error::{Error, Result};
 use crate::model::Excitation;
@@ -32,16 +33,7 @@ impl DeckWriter for Msc {
                 post_op2(&mut w)?;
                 body_and_isolators(&mut w, m, false, "RBE2")?;
                 bushes(&mut w, m, true, structural)?;
-                spc1(&mut w, 123456, &base_grids(m))?;
-                eigrl(&mut w, 6)?;
-                Ok(vec![assemble(
-                    deck,
-                    MODES_TEMPLATE,
-                    None,
-                    &[],
-                    w.finish(),
-                    "bdf",
-                )?])
+                modes_deck(deck, w, |w| eigrl(w, 6), MODES_TEMPLATE, "bdf")
             }
             Analysis::Random => {
                 if m.excitations.is_empty() {

@@ -3,8 +3,8 @@
 
 use super::field::CardWriter;
 use super::{
-    Analysis, Deck, DeckFile, DeckWriter, assemble, base_grids, body_and_isolators, bushes,
-    eigr_givens, grid_point_weight, spc1,
+    Analysis, Deck, DeckFile, DeckWriter, body_and_isolators, bushes, eigr_givens,
+    grid_point_weight, modes_deck,
 };
 use crate::error::{Error, Result};
 
@@ -36,15 +36,6 @@ impl DeckWriter for Mystran {
         grid_point_weight(&mut w)?;
         body_and_isolators(&mut w, m, false, "RBE2")?;
         bushes(&mut w, m, false, None)?;
-        spc1(&mut w, 123456, &base_grids(m))?;
-        eigr_givens(&mut w, deck, 6)?;
-        Ok(vec![assemble(
-            deck,
-            MODES_TEMPLATE,
-            None,
-            &[],
-            w.finish(),
-            "bdf",
-        )?])
+        modes_deck(deck, w, |w| eigr_givens(w, deck, 6), MODES_TEMPLATE, "bdf")
     }
 }

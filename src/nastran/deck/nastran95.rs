@@ -11,8 +11,8 @@
 use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, Deck, DeckFile, DeckWriter, asd_breakpoints, assemble, base_grid,
-    base_grids, body_and_isolators, body_grid, celas2_id, damping_table, eigr_givens, frequencies,
-    large_mass_drive, randps, spc1, tabrnd1, unit_load_table, upper_frequency,
+    body_and_isolators, body_grid, celas2_id, damping_table, eigr_givens, frequencies,
+    large_mass_drive, modes_deck, randps, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 
@@ -44,16 +44,7 @@ impl DeckWriter for Nastran95 {
             Analysis::Modes => {
                 let mut w = CardWriter::new(deck.options.width);
                 structure(&mut w, deck)?;
-                spc1(&mut w, 123456, &base_grids(m))?;
-                eigr_givens(&mut w, deck, 6)?;
-                Ok(vec![assemble(
-                    deck,
-                    MODES_TEMPLATE,
-                    None,
-                    &[],
-                    w.finish(),
-                    "inp",
-                )?])
+                modes_deck(deck, w, |w| eigr_givens(w, deck, 6), MODES_TEMPLATE, "inp")
             }
             Analysis::Random => {
                 if m.damping.structural.is_some() {
