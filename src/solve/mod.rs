@@ -7,5 +7,6 @@ pub mod random;
 pub use matrices::{isolator_damping_matrix, mass_matrix, rigid_transfer, skew, stiffness_matrix};
 pub use modal::{Mode, Modes, solve_modes};
 pub use random::{
-    MilesEstimate, Output, Quantity, RandomSolution, Response, outputs, solve_random, solve_random_for, solve_random_on,
+    MilesEstimate, Output, Quantity, RandomSolution, Response, outputs, solve_random,
+    solve_random_for, solve_random_on,
 };
