@@ -344,10 +344,7 @@ fn subject(
     quantity: crate::solve::random::Quantity,
     component: &str,
 ) -> String {
-    format!(
-        "{excitation}: {point} {} {component}",
-        format!("{quantity:?}").to_lowercase()
-    )
+    format!("{excitation}: {point} {} {component}", quantity.name())
 }
 
 /// Diagonal ≥ limit per mode and the largest off-diagonal ≤ limit, except inside a repeated

@@ -116,12 +116,12 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
         out.push(Plot {
             file_name: format!(
                 "psd_{}.png",
-                slug(&[&p.excitation, &p.point, &quantity(p), &p.component])
+                slug(&[&p.excitation, &p.point, p.quantity.name(), &p.component])
             ),
             title: format!(
                 "PSD of {} {} {} under {}",
                 p.point,
-                quantity(p),
+                p.quantity.name(),
                 p.component,
                 p.excitation
             ),
@@ -129,10 +129,6 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
         });
     }
     Ok(out)
-}
-
-fn quantity(p: &PsdDelta) -> String {
-    format!("{:?}", p.quantity).to_lowercase()
 }
 
 /// A file-name-safe join of the parts.
@@ -397,7 +393,7 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
                 format!(
                     "{} {} {} — {}",
                     p.point,
-                    quantity(p),
+                    p.quantity.name(),
                     p.component,
                     p.excitation
                 ),
