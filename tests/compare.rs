@@ -276,3 +276,42 @@ fn cg_motion_fitted_from_the_rbe2_grids() {
         }
     }
 }
+
+/// An FE file that misses native modes fails on each missing one rather than passing on the
+/// modes it happens to have.
+#[test]
+fn a_missing_fe_mode_fails() {
+    let text = std::fs::read_to_string(fixture(&format!("vane1958/{MYSTRAN_MODES}"))).unwrap();
+    let kept: Vec<&str> = text
+        .lines()
+        .filter(|l| !(l.starts_with("        5       5") || l.starts_with("        6       6")))
+        .collect();
+    assert_eq!(
+        text.lines().count() - kept.len(),
+        2,
+        "the two eigenvalue rows are in the file"
+    );
+    let dir = temp_dir("missing-mode");
+    let f06 = dir.join("four_modes.F06");
+    std::fs::write(&f06, kept.join("\n")).unwrap();
+    let out = isoverify(&[
+        "compare",
+        &case_file("model.toml"),
+        f06.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 1);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let missing: Vec<&str> = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["kind"] == "pairing" && c["pass"] == false)
+        .map(|c| c["subject"].as_str().unwrap())
+        .collect();
+    assert_eq!(missing.len(), 2, "{missing:?}");
+    assert!(
+        missing[0].contains("native mode 5 (26.1093 Hz)"),
+        "{missing:?}"
+    );
+}

@@ -30,7 +30,7 @@ pub enum Verdict {
 /// One acceptance test: a value against its limit, with the floor the data can resolve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
-    /// frequency, mac, cross-orthogonality, generalized-mass, rms, psd, mass-properties.
+    /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties.
     pub kind: &'static str,
     pub subject: String,
     pub value: f64,
@@ -314,6 +314,22 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
                 Some(print_floor(g)),
             ));
         }
+    }
+    // A native mode the FE file does not have is a failure, not a silent omission.
+    for m in native
+        .modes
+        .iter()
+        .filter(|m| set.pairs.iter().all(|p| p.native_mode != m.number))
+    {
+        checks.push(Check::at_least(
+            "pairing",
+            format!(
+                "{file}: native mode {} ({:.4} Hz) has no FE mode",
+                m.number, m.frequency_hz
+            ),
+            0.0,
+            1.0,
+        ));
     }
     for s in &set.subspaces {
         checks.push(Check::at_least(
