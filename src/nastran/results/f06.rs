@@ -14,10 +14,7 @@ use super::lines::Lines;
 use super::number::{integer_after, value_after};
 use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
-use super::{
-    ComplexVector, Eigenvector, FeResults, FileKind, PointValues, RealVectors, Solver, gpwg,
-    messages,
-};
+use super::{ComplexVector, Eigenvector, FeResults, FileKind, PointValues, Solver, gpwg, messages};
 use std::io::{self, BufRead};
 
 /// The table rows are being read into.
@@ -313,19 +310,7 @@ impl Reader {
                 };
                 self.start_table(Table::Complex(table));
             } else {
-                let same = self
-                    .results
-                    .real_vectors
-                    .last()
-                    .is_some_and(|v| v.quantity == quantity && v.subcase == self.subcase);
-                if !same {
-                    self.results.real_vectors.push(RealVectors {
-                        quantity: quantity.to_string(),
-                        subcase: self.subcase,
-                        points: Vec::new(),
-                    });
-                }
-                let index = self.results.real_vectors.len() - 1;
+                let index = self.results.real_vectors_index(quantity, self.subcase);
                 self.start_table(Table::RealVectors(index));
             }
             return;

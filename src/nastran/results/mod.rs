@@ -256,6 +256,23 @@ impl FeResults {
     pub fn first_fatal(&self) -> Option<&Message> {
         self.messages.iter().find(|m| m.severity == Severity::Fatal)
     }
+
+    /// The index of the real-vector table that rows of `quantity` in `subcase` go to: the last
+    /// one when they continue it (past a page break), else a new one.
+    fn real_vectors_index(&mut self, quantity: &str, subcase: Option<u32>) -> usize {
+        let continues = self
+            .real_vectors
+            .last()
+            .is_some_and(|v| v.quantity == quantity && v.subcase == subcase);
+        if !continues {
+            self.real_vectors.push(RealVectors {
+                quantity: quantity.to_string(),
+                subcase,
+                points: Vec::new(),
+            });
+        }
+        self.real_vectors.len() - 1
+    }
 }
 
 /// Reads an f06 or punch file (the kind is told by its extension and first line).

@@ -15,9 +15,7 @@
 use super::complex::Form;
 use super::lines::Lines;
 use super::number::{all_numbers, fields, integer_after, number, push_numbers, value_after};
-use super::{
-    ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, RealVectors, Solver,
-};
+use super::{ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, Solver};
 use std::io::{self, BufRead};
 
 /// Columns 73–80 hold the sequence number.
@@ -232,26 +230,13 @@ impl Reader<'_> {
                         values,
                     });
                 } else {
-                    let same = self
-                        .results
-                        .real_vectors
-                        .last()
-                        .is_some_and(|v| v.quantity == quantity && v.subcase == self.subcase);
-                    if !same {
-                        self.results.real_vectors.push(RealVectors {
-                            quantity: quantity.to_string(),
-                            subcase: self.subcase,
-                            points: Vec::new(),
-                        });
-                    }
-                    if let Some(vectors) = self.results.real_vectors.last_mut() {
-                        vectors.points.push(PointValues {
-                            grid,
-                            point_type: point.point_type,
-                            coordinate_system: None,
-                            values,
-                        });
-                    }
+                    let index = self.results.real_vectors_index(quantity, self.subcase);
+                    self.results.real_vectors[index].points.push(PointValues {
+                        grid,
+                        point_type: point.point_type,
+                        coordinate_system: None,
+                        values,
+                    });
                 }
             }
             Some(form) => {
