@@ -164,14 +164,9 @@ fn rotated_basis_inside_the_triple_root_passes() {
     );
 }
 
-#[test]
-fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
-    let out = isoverify(&["check", &case_file("")]);
-    assert_exit(&out, 0);
-    assert!(stdout(&out).contains("verdict: PASS"));
-
-    // A copy of the case whose model changed by one comment: refused, naming what changed.
-    let dir = temp_dir("stale");
+/// A copy of the paper's case (the files its manifest lists) in a fresh directory.
+fn copy_case(name: &str) -> std::path::PathBuf {
+    let dir = temp_dir(name);
     for rel in [
         "model.toml",
         "manifest.toml",
@@ -183,6 +178,45 @@ fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
         std::fs::create_dir_all(to.parent().unwrap()).unwrap();
         std::fs::copy(fixture(&format!("vane1958/{rel}")), &to).unwrap();
     }
+    dir
+}
+
+/// A case's own tolerances.toml rules its check: a frequency limit tighter than MYSTRAN's
+/// 7 printed digits can resolve fails, and the check says the limit is below the floor.
+#[test]
+fn check_uses_the_cases_tolerances() {
+    let dir = copy_case("tolerances");
+    std::fs::write(
+        dir.join("tolerances.toml"),
+        "preset = \"identical-model\"\nfrequency_pct = 1e-6\n",
+    )
+    .unwrap();
+    let out = isoverify(&["check", dir.to_str().unwrap()]);
+    assert_exit(&out, 1);
+    assert!(
+        stdout(&out).contains("tolerances.toml (identical-model with overrides)"),
+        "{}",
+        stdout(&out)
+    );
+    assert!(
+        stderr(&out).contains("is below what the FE data can resolve"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::write(dir.join("tolerances.toml"), "frequency_pct = \"tight\"\n").unwrap();
+    let out = isoverify(&["check", dir.to_str().unwrap()]);
+    assert_exit(&out, 2);
+    assert!(stderr(&out).contains("tolerances.toml"), "{}", stderr(&out));
+}
+
+#[test]
+fn check_passes_on_the_stored_case_and_refuses_a_stale_one() {
+    let out = isoverify(&["check", &case_file("")]);
+    assert_exit(&out, 0);
+    assert!(stdout(&out).contains("verdict: PASS"));
+
+    // A copy of the case whose model changed by one comment: refused, naming what changed.
+    let dir = copy_case("stale");
     let out = isoverify(&["check", dir.to_str().unwrap()]);
     assert_eq!(
         out.status.code(),
