@@ -2,10 +2,13 @@
 //! 0.25 Hz steps) for 3 outputs: CG acceleration along the drive, a point's acceleration and an
 //! isolator's deflection. "modal" is the proportional-damping path (modal ratio), "direct" the
 //! complex 6×6 solve that isolator dampers call for. Each solve includes the ASD on the grid, the
-//! PSDs, the grid-rule RMS and N0, and the converged rms_exact.
+//! PSDs, the grid-rule RMS and N0, and the converged rms_exact. "modal-grid" is the modal solve
+//! without rms_exact — the ASD on the grid, the PSDs, the grid-rule RMS and N0 — which is what the
+//! numpy figure of issue 3 (3.45 ms) measures.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use isoverify::model::Model;
+use isoverify::solve::random::solve_random_grid;
 use isoverify::solve::{Output, Quantity, outputs, solve_modes, solve_random_for};
 use std::hint::black_box;
 use std::path::Path;
@@ -105,6 +108,21 @@ fn bench(c: &mut Criterion) {
                 .unwrap()
             })
         });
+        if !dampers {
+            c.bench_function("random/modal-grid", |b| {
+                b.iter(|| {
+                    solve_random_grid(
+                        &model,
+                        &modes,
+                        excitation,
+                        black_box(&grid),
+                        model.rms_rule,
+                        &chosen,
+                    )
+                    .unwrap()
+                })
+            });
+        }
     }
 }
 

@@ -94,10 +94,13 @@ impl Asd {
     }
 
     /// Levels in (length/time²)²/Hz at `frequencies` into `levels`: the values of
-    /// [`Asd::level_model_units`], for many frequencies at once. Each run of frequencies strictly
-    /// inside one table segment shares its log-log slope, worked out once (ascending frequencies
-    /// make long runs), and a flat segment needs no power at all; breakpoints and extrapolated
-    /// ends take [`Asd::level`]. None if a frequency is outside a table that may not be
+    /// [`Asd::level_model_units`] within 1e-14 relative, for many frequencies at once. Each run of
+    /// frequencies strictly inside one table segment shares its log-log slope, worked out once
+    /// (ascending frequencies make long runs), and a flat segment needs no power at all;
+    /// breakpoints and extrapolated ends take [`Asd::level`]. Inside a sloped segment whose levels
+    /// differ by at most e^[`FAST_POWER_SPAN`] the power (f/f0)^slope is exp(slope·ln(f/f0)) by
+    /// branch-free polynomials that vectorise ([`sloped_run`]), instead of libm's `pow` one call at
+    /// a time; steeper segments keep `pow`. None if a frequency is outside a table that may not be
     /// extrapolated.
     pub fn levels_model_units(&self, frequencies: &[f64], levels: &mut [f64]) -> Option<()> {
         let p = &self.points;
@@ -117,11 +120,14 @@ impl Asd {
                 .take_while(|&&f| f > f0 && f < f1)
                 .count();
             let run_levels = &mut levels[i..i + run];
+            let run_frequencies = &frequencies[i..i + run];
             if slope == 0.0 {
                 run_levels.fill(y0 * self.to_model);
+            } else if (y1 / y0).ln().abs() <= FAST_POWER_SPAN {
+                sloped_run(run_frequencies, f0, y0, slope, self.to_model, run_levels);
             } else {
                 // The same operations in the same order as `level`, so the same bits.
-                for (f, y) in frequencies[i..i + run].iter().zip(run_levels) {
+                for (f, y) in run_frequencies.iter().zip(run_levels) {
                     *y = y0 * (f / f0).powf(slope) * self.to_model;
                 }
             }
@@ -139,6 +145,116 @@ impl Asd {
     pub fn range(&self) -> (f64, f64) {
         (self.points[0][0], self.points[self.points.len() - 1][0])
     }
+}
+
+/// The widest |ln(y1/y0)| of a table segment for which [`Asd::levels_model_units`] takes the
+/// polynomial power: the exponent slope·ln(f/f0) then stays within ±8, where the error of
+/// exp(slope·ln(f/f0)) against libm's `pow` is a few units in the last place (below 1e-14
+/// relative, see the tests); beyond it `pow` is kept.
+pub const FAST_POWER_SPAN: f64 = 8.0;
+
+/// y0·(f/f0)^slope·scale at each f of `frequencies` into `levels`, with the power as
+/// exp(slope·ln(f/f0)). Every f/f0 must be a positive normal number and |slope·ln(f/f0)| at
+/// most [`FAST_POWER_SPAN`] (true strictly inside a segment of a valid table).
+fn sloped_run(frequencies: &[f64], f0: f64, y0: f64, slope: f64, scale: f64, levels: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        unsafe { sloped_run_avx2(frequencies, f0, y0, slope, scale, levels) };
+        return;
+    }
+    sloped_run_portable(frequencies, f0, y0, slope, scale, levels);
+}
+
+/// The same code compiled for 4-wide vectors; Rust never fuses a·b + c on its own, so both builds
+/// give the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn sloped_run_avx2(
+    frequencies: &[f64],
+    f0: f64,
+    y0: f64,
+    slope: f64,
+    scale: f64,
+    levels: &mut [f64],
+) {
+    sloped_run_portable(frequencies, f0, y0, slope, scale, levels);
+}
+
+#[inline(always)]
+fn sloped_run_portable(
+    frequencies: &[f64],
+    f0: f64,
+    y0: f64,
+    slope: f64,
+    scale: f64,
+    levels: &mut [f64],
+) {
+    for (f, y) in frequencies.iter().zip(levels) {
+        *y = y0 * exp_small(slope * ln_positive(f / f0)) * scale;
+    }
+}
+
+/// ln 2 split as in fdlibm: the high part has 21 trailing zero bits, so k·LN2_HI is exact for
+/// the small k here.
+const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+
+/// ln x for a positive normal x, branch-free: x = 2^e·m with m in [√½, √2), and
+/// ln m = 2 atanh u = 2(u + u³/3 + … + u²¹/21), u = (m − 1)/(m + 1), |u| ≤ 0.1716 (the first
+/// term left out is below 1e-18 of the sum). m − 1 is exact, so the relative error is a few
+/// units in the last place.
+#[inline(always)]
+fn ln_positive(x: f64) -> f64 {
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
+    let bits = x.to_bits();
+    // The biased exponent as a float, exactly, without an integer-to-float conversion.
+    let biased = f64::from_bits((bits >> 52) | TWO_52.to_bits()) - TWO_52;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 1f64.to_bits());
+    let big = m > std::f64::consts::SQRT_2;
+    let m = if big { 0.5 * m } else { m };
+    let e = biased - 1023.0 + if big { 1.0 } else { 0.0 };
+    let u = (m - 1.0) / (m + 1.0);
+    let u2 = u * u;
+    let mut p = 1.0 / 21.0;
+    for c in [19.0, 17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0] {
+        p = p * u2 + 1.0 / c;
+    }
+    let two_u = 2.0 * u;
+    let ln_m = two_u + two_u * (u2 * p);
+    e * LN2_HI + (ln_m + e * LN2_LO)
+}
+
+/// e^x for |x| ≤ 700, branch-free: x = k ln 2 + r with |r| ≤ ½ ln 2 (Cody–Waite), e^r by its
+/// Taylor series to r¹³ (the first term left out is below 4e-18), and 2^k put into the exponent
+/// bits.
+#[inline(always)]
+fn exp_small(x: f64) -> f64 {
+    // 1.5·2^52: adding it rounds to an integer in the low mantissa bits.
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let t = x * std::f64::consts::LOG2_E + SHIFT;
+    let k = t - SHIFT;
+    let r = (x - k * LN2_HI) - k * LN2_LO;
+    let mut p = 1.0 / 6_227_020_800.0;
+    for c in [
+        479_001_600.0,
+        39_916_800.0,
+        3_628_800.0,
+        362_880.0,
+        40_320.0,
+        5_040.0,
+        720.0,
+        120.0,
+        24.0,
+        6.0,
+        2.0,
+        1.0,
+        1.0,
+    ] {
+        p = p * r + 1.0 / c;
+    }
+    let k_bits = t.to_bits().wrapping_sub(SHIFT.to_bits());
+    p * f64::from_bits(k_bits.wrapping_add(1023) << 52)
 }
 
 /// One piece of the analysis frequency grid; a model's grid is the sorted union of its pieces.
@@ -274,8 +390,17 @@ mod tests {
                 .collect();
             let mut levels = vec![0.0; f.len()];
             asd.levels_model_units(&f, &mut levels).unwrap();
+            // Breakpoints, flat segments and extrapolated ends give the same bits; sloped
+            // segments, by exp(slope·ln(f/f0)) rather than pow, agree within 1e-14 relative.
             for (f, y) in f.iter().zip(&levels) {
-                assert_eq!(Some(*y), asd.level_model_units(*f), "{f} Hz");
+                let reference = asd.level_model_units(*f).unwrap();
+                assert!(
+                    (y - reference).abs() <= 1e-14 * reference,
+                    "{f} Hz: {y} vs {reference}"
+                );
+                if MIL_STD_810G_JET.iter().any(|p| p[0] == *f) || *f < 89.0 {
+                    assert_eq!(*y, reference, "{f} Hz");
+                }
             }
         }
         let mut levels = [0.0; 2];
@@ -283,6 +408,51 @@ mod tests {
             mil_std().levels_model_units(&[20.0, 2001.0], &mut levels),
             None
         );
+    }
+
+    #[test]
+    fn polynomial_power_agrees_with_pow() {
+        // The steepest segments the polynomial power serves, rising and falling, narrow and
+        // wide; the worst relative difference from libm's pow must stay far below 1e-14.
+        let mut worst: f64 = 0.0;
+        for (f1, y1) in [
+            (2000.0, 0.05),
+            (20.0, 0.04 * FAST_POWER_SPAN.exp()),
+            (20.0, 0.04 / FAST_POWER_SPAN.exp()),
+            (15.001, 0.04 * FAST_POWER_SPAN.exp()),
+            (1.5e6, 0.04 * (0.999 * FAST_POWER_SPAN).exp()),
+            (1.5e6, 0.04 / (0.999 * FAST_POWER_SPAN).exp()),
+        ] {
+            let asd = Asd {
+                unit: AsdUnit::GSquaredPerHz,
+                points: vec![[15.0, 0.04], [f1, y1]],
+                extrapolate: Extrapolation::Error,
+                to_model: 9806.65f64.powi(2),
+            };
+            let f: Vec<f64> = (1..4000)
+                .map(|i| 15.0 + (f1 - 15.0) * i as f64 / 4000.0)
+                .collect();
+            let mut levels = vec![0.0; f.len()];
+            asd.levels_model_units(&f, &mut levels).unwrap();
+            for (f, y) in f.iter().zip(&levels) {
+                let reference = asd.level_model_units(*f).unwrap();
+                worst = worst.max((y - reference).abs() / reference);
+            }
+        }
+        assert!(worst <= 4e-15, "worst relative difference {worst:e}");
+        // Wider than the polynomial serves: pow, the same bits as `level`.
+        let asd = Asd {
+            unit: AsdUnit::GSquaredPerHz,
+            points: vec![[15.0, 1e-3], [30.0, 1e2]],
+            extrapolate: Extrapolation::Error,
+            to_model: 1.0,
+        };
+        let mut levels = [0.0; 3];
+        asd.levels_model_units(&[16.0, 20.0, 29.0], &mut levels)
+            .unwrap();
+        for (f, y) in [16.0, 20.0, 29.0].iter().zip(levels) {
+            assert_eq!(Some(y), asd.level(*f));
+        }
     }
 
     #[test]

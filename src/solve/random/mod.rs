@@ -281,34 +281,64 @@ pub fn solve_random_for(
     solve_excitation(model, modes, excitation, frequencies_hz, rule, outputs).map(|(r, _)| r)
 }
 
-/// The responses and the warnings (an exact integral that did not converge).
-fn solve_excitation(
+/// The grid part of one output's response: what follows from the PSD on the analysis grid alone.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridResponse {
+    /// PSD on the analysis grid, in units²/Hz.
+    pub psd: Vec<f64>,
+    /// RMS by the rule over the analysis grid.
+    pub rms: f64,
+    /// Rate of positive zero crossings by the grid's rule.
+    pub n0_hz: f64,
+}
+
+/// One excitation on a given grid for chosen outputs, the grid part only: the ASD on the grid,
+/// the PSDs, the grid-rule RMS and N0 — everything of [`solve_random_for`] but `rms_exact` (the
+/// converged integral, which needs the transfer functions between the grid points).
+pub fn solve_random_grid(
     model: &Model,
     modes: &Modes,
     excitation: &Excitation,
     frequencies_hz: &[f64],
     rule: RmsRule,
     outputs: &[Output],
-) -> Result<(Vec<Response>, Vec<String>)> {
-    let increasing = frequencies_hz.windows(2).all(|w| w[1] > w[0]);
-    if frequencies_hz.len() < 2
-        || !increasing
-        || !frequencies_hz.iter().all(|f| f.is_finite() && *f > 0.0)
-    {
+) -> Result<Vec<GridResponse>> {
+    solve_grid(model, modes, excitation, frequencies_hz, rule, outputs).map(|(g, _)| g)
+}
+
+/// The error for a frequency outside the excitation's ASD table, naming its key.
+fn outside_error(model: &Model, excitation: &Excitation, f: f64) -> Error {
+    Error::model(
+        &model.source.path,
+        format!("excitation.{}.asd", excitation.name),
+        statistics::outside(&excitation.asd, f).to_string(),
+    )
+}
+
+/// The grid part of one excitation, and the transfer functions it used.
+fn solve_grid(
+    model: &Model,
+    modes: &Modes,
+    excitation: &Excitation,
+    frequencies_hz: &[f64],
+    rule: RmsRule,
+    outputs: &[Output],
+) -> Result<(Vec<GridResponse>, Transfer)> {
+    // Folded without short-circuits, so the checks vectorise; NaN fails both.
+    let increasing = frequencies_hz
+        .windows(2)
+        .fold(true, |ok, w| ok & (w[1] > w[0]));
+    let positive = frequencies_hz
+        .iter()
+        .fold(true, |ok, f| ok & f.is_finite() & (*f > 0.0));
+    if frequencies_hz.len() < 2 || !increasing || !positive {
         return Err(Error::Numerics(
             "the random response needs at least two positive, strictly increasing frequencies"
                 .into(),
         ));
     }
-    let key = format!("excitation.{}.asd", excitation.name);
     let asd = &excitation.asd;
-    let outside = |f: f64| {
-        Error::model(
-            &model.source.path,
-            &key,
-            statistics::outside(asd, f).to_string(),
-        )
-    };
+    let outside = |f: f64| outside_error(model, excitation, f);
     // The grid ascends, so only its ends can fall outside the table.
     for f in [frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]] {
         asd.level(f).ok_or_else(|| outside(f))?;
@@ -331,11 +361,39 @@ fn solve_excitation(
             curve.extend(gains.iter().zip(levels.iter()).map(|(g, s)| g * s));
         }
     }
+    let grid = psd
+        .into_iter()
+        .map(|psd| {
+            let (m0, m2) = statistics::moments(frequencies_hz, &psd, rule);
+            let rms = m0.sqrt();
+            let n0_hz = if m0 > 0.0 { (m2 / m0).sqrt() } else { 0.0 };
+            GridResponse { psd, rms, n0_hz }
+        })
+        .collect();
+    Ok((grid, transfer))
+}
 
+/// The responses and the warnings (an exact integral that did not converge): the grid part,
+/// then the converged integral beside it.
+fn solve_excitation(
+    model: &Model,
+    modes: &Modes,
+    excitation: &Excitation,
+    frequencies_hz: &[f64],
+    rule: RmsRule,
+    outputs: &[Output],
+) -> Result<(Vec<Response>, Vec<String>)> {
+    let (grid, transfer) = solve_grid(model, modes, excitation, frequencies_hz, rule, outputs)?;
     let band = (frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]);
     let (exact, converged) =
-        statistics::exact_integrals(&transfer, asd, band, &modes.frequencies_hz())
-            .map_err(|e| Error::model(&model.source.path, &key, e.to_string()))?;
+        statistics::exact_integrals(&transfer, &excitation.asd, band, &modes.frequencies_hz())
+            .map_err(|e| {
+                Error::model(
+                    &model.source.path,
+                    format!("excitation.{}.asd", excitation.name),
+                    e.to_string(),
+                )
+            })?;
     let mut warnings = Vec::new();
     if !converged {
         warnings.push(format!(
@@ -345,27 +403,22 @@ fn solve_excitation(
     }
     let responses = outputs
         .iter()
-        .zip(psd)
+        .zip(grid)
         .zip(exact)
-        .map(|((o, psd), exact)| {
-            let (m0, m2) = statistics::moments(frequencies_hz, &psd, rule);
-            let rms = m0.sqrt();
-            let n0_hz = if m0 > 0.0 { (m2 / m0).sqrt() } else { 0.0 };
-            Response {
-                excitation: excitation.name.clone(),
-                point: o.point.clone(),
-                quantity: o.quantity,
-                component: o.component.clone(),
-                units: o.units.clone(),
-                rms,
-                rms_exact: exact.sqrt(),
-                n0_hz,
-                three_sigma: 3.0 * rms,
-                expected_peak: excitation
-                    .duration_s
-                    .and_then(|t| expected_peak(rms, n0_hz, t)),
-                psd,
-            }
+        .map(|((o, GridResponse { psd, rms, n0_hz }), exact)| Response {
+            excitation: excitation.name.clone(),
+            point: o.point.clone(),
+            quantity: o.quantity,
+            component: o.component.clone(),
+            units: o.units.clone(),
+            rms,
+            rms_exact: exact.sqrt(),
+            n0_hz,
+            three_sigma: 3.0 * rms,
+            expected_peak: excitation
+                .duration_s
+                .and_then(|t| expected_peak(rms, n0_hz, t)),
+            psd,
         })
         .collect();
     Ok((responses, warnings))

@@ -8,6 +8,24 @@ use crate::model::{Asd, RmsRule};
 /// ∫ y df and ∫ f² y df (the spectral moments m0 and m2) over the tabulated points by `rule`;
 /// f²·y is interpolated the same way as y (log-log: f² times a power law is a power law).
 pub fn moments(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        return unsafe { moments_avx2(frequencies, y, rule) };
+    }
+    moments_portable(frequencies, y, rule)
+}
+
+/// The same code compiled for 4-wide vectors: the four running sums are the vector's lanes,
+/// and without FMA contraction the bits are the same as the portable build's.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn moments_avx2(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
+    moments_portable(frequencies, y, rule)
+}
+
+#[inline(always)]
+fn moments_portable(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
     match rule {
         RmsRule::Trapezoid => sum_segments(frequencies, y, trapezoid),
         RmsRule::Loglog => sum_segments(frequencies, y, power_law),
@@ -31,13 +49,27 @@ fn sum_segments(
         &y[..n - 1],
         &y[1..n],
     );
-    // Four running sums in lanes, not one: a single chain of dependent additions is what would
-    // limit the speed.
-    let (mut m0, mut m2) = ([0.0; 4], [0.0; 4]);
-    let mut add = |lane: usize, f0: f64, f1: f64, y0: f64, y1: f64| {
-        m0[lane] += segment(f0, f1, y0, y1);
-        m2[lane] += segment(f0, f1, f0 * f0 * y0, f1 * f1 * y1);
-    };
+    // m0 and m2 in separate passes, each with one kind of running sum, so the four lanes are
+    // what the compiler puts side by side in a vector.
+    let m0 = lane_sums(f0, f1, y0, y1, &segment);
+    let m2 = lane_sums(f0, f1, y0, y1, |f0, f1, y0, y1| {
+        segment(f0, f1, f0 * f0 * y0, f1 * f1 * y1)
+    });
+    (m0, m2)
+}
+
+/// Σ term(f0_k, f1_k, y0_k, y1_k) in four running sums (lanes), not one: a single chain of
+/// dependent additions is what would limit the speed. Segment k goes to lane k mod 4, the tail
+/// past the last full four to lane 0; the lanes are added pairwise at the end.
+#[inline(always)]
+fn lane_sums(
+    f0: &[f64],
+    f1: &[f64],
+    y0: &[f64],
+    y1: &[f64],
+    term: impl Fn(f64, f64, f64, f64) -> f64,
+) -> f64 {
+    let mut sums = [0.0; 4];
     let chunks = f0
         .chunks_exact(4)
         .zip(f1.chunks_exact(4))
@@ -45,19 +77,17 @@ fn sum_segments(
         .zip(y1.chunks_exact(4));
     for (((a, b), c), d) in chunks {
         for lane in 0..4 {
-            add(lane, a[lane], b[lane], c[lane], d[lane]);
+            sums[lane] += term(a[lane], b[lane], c[lane], d[lane]);
         }
     }
-    let tail = (n - 1) / 4 * 4;
-    for k in tail..n - 1 {
-        add(0, f0[k], f1[k], y0[k], y1[k]);
+    let tail = f0.len() / 4 * 4;
+    for k in tail..f0.len() {
+        sums[0] += term(f0[k], f1[k], y0[k], y1[k]);
     }
-    (
-        (m0[0] + m0[1]) + (m0[2] + m0[3]),
-        (m2[0] + m2[1]) + (m2[2] + m2[3]),
-    )
+    (sums[0] + sums[1]) + (sums[2] + sums[3])
 }
 
+#[inline(always)]
 fn trapezoid(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
     0.5 * (y0 + y1) * (f1 - f0)
 }
