@@ -216,10 +216,15 @@ fn ln_positive(x: f64) -> f64 {
     let e = biased - 1023.0 + if big { 1.0 } else { 0.0 };
     let u = (m - 1.0) / (m + 1.0);
     let u2 = u * u;
-    let mut p = 1.0 / 21.0;
-    for c in [19.0, 17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0] {
-        p = p * u2 + 1.0 / c;
-    }
+    // 1/3 + u²/5 + … + u¹⁸/21 by Estrin's scheme: short dependency chains, so the vector
+    // lanes of neighbouring frequencies overlap.
+    let (v, v2) = (u2, u2 * u2);
+    let v4 = v2 * v2;
+    let q = |a: f64, b: f64| 1.0 / a + v * (1.0 / b);
+    let s0 = q(3.0, 5.0) + q(7.0, 9.0) * v2;
+    let s1 = q(11.0, 13.0) + q(15.0, 17.0) * v2;
+    let s2 = q(19.0, 21.0);
+    let p = (s0 + s1 * v4) + s2 * (v4 * v4);
     let two_u = 2.0 * u;
     let ln_m = two_u + two_u * (u2 * p);
     e * LN2_HI + (ln_m + e * LN2_LO)
@@ -235,24 +240,15 @@ fn exp_small(x: f64) -> f64 {
     let t = x * std::f64::consts::LOG2_E + SHIFT;
     let k = t - SHIFT;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let mut p = 1.0 / 6_227_020_800.0;
-    for c in [
-        479_001_600.0,
-        39_916_800.0,
-        3_628_800.0,
-        362_880.0,
-        40_320.0,
-        5_040.0,
-        720.0,
-        120.0,
-        24.0,
-        6.0,
-        2.0,
-        1.0,
-        1.0,
-    ] {
-        p = p * r + 1.0 / c;
-    }
+    // Σ rⁱ/i! for i ≤ 13 by Estrin's scheme (pairs, then powers r², r⁴, r⁸).
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let q = |a: f64, b: f64| 1.0 / a + r * (1.0 / b);
+    let s0 = q(1.0, 1.0) + q(2.0, 6.0) * r2;
+    let s1 = q(24.0, 120.0) + q(720.0, 5_040.0) * r2;
+    let s2 = q(40_320.0, 362_880.0) + q(3_628_800.0, 39_916_800.0) * r2;
+    let s3 = q(479_001_600.0, 6_227_020_800.0);
+    let p = (s0 + s1 * r4) + (s2 + s3 * r4) * (r4 * r4);
     let k_bits = t.to_bits().wrapping_sub(SHIFT.to_bits());
     p * f64::from_bits(k_bits.wrapping_add(1023) << 52)
 }
