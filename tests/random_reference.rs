@@ -155,3 +155,40 @@ fn foreign_grid_refusals() {
     let err = solve(&[10.0]);
     assert!(err.contains("at least two"), "{err}");
 }
+
+/// Under a z drive the paper's T1/T2 responses are pure round-off, whose relative integration
+/// error never shrinks: the exact integral must still converge (through its round-off floor, in
+/// bounded work) and say so, and leave those components negligible beside T3.
+#[test]
+fn round_off_components_converge() {
+    let model = Model::load(&fixture("vane1958/model.toml")).unwrap();
+    let modes = solve_modes(&model).unwrap();
+    let solution = solve_random(&model, &modes).unwrap();
+    assert!(
+        !solution
+            .warnings
+            .iter()
+            .any(|w| w.contains("did not converge")),
+        "{:?}",
+        solution.warnings
+    );
+    for quantity in [
+        Quantity::Displacement,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+    ] {
+        let t3 = cg_z(&solution.responses, quantity).rms_exact;
+        for c in ["T1", "T2"] {
+            let r = solution
+                .responses
+                .iter()
+                .find(|r| r.point == "cg" && r.component == c && r.quantity == quantity)
+                .unwrap();
+            assert!(
+                r.rms_exact.is_finite() && r.rms_exact <= 1e-12 * t3,
+                "{c} {quantity:?}: {}",
+                r.rms_exact
+            );
+        }
+    }
+}

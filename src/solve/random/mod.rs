@@ -385,19 +385,40 @@ fn solve_excitation(
 ) -> Result<(Vec<Response>, Vec<String>)> {
     let (grid, transfer) = solve_grid(model, modes, excitation, frequencies_hz, rule, outputs)?;
     let band = (frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]);
-    let (exact, converged) =
-        statistics::exact_integrals(&transfer, &excitation.asd, band, &modes.frequencies_hz())
-            .map_err(|e| {
-                Error::model(
-                    &model.source.path,
-                    format!("excitation.{}.asd", excitation.name),
-                    e.to_string(),
-                )
-            })?;
+    // Round-off floor per output: 1e-12 of the largest mean square among the outputs of the same
+    // point, quantity and unit (T1–T3 of the CG acceleration, say).
+    let floors: Vec<f64> = outputs
+        .iter()
+        .map(|o| {
+            let same =
+                |p: &Output| p.point == o.point && p.quantity == o.quantity && p.units == o.units;
+            outputs
+                .iter()
+                .zip(&grid)
+                .filter(|(p, _)| same(p))
+                .map(|(_, g)| g.rms * g.rms)
+                .fold(0.0, f64::max)
+                * 1e-12
+        })
+        .collect();
+    let (exact, converged) = statistics::exact_integrals(
+        &transfer,
+        &excitation.asd,
+        band,
+        &modes.frequencies_hz(),
+        &floors,
+    )
+    .map_err(|e| {
+        Error::model(
+            &model.source.path,
+            format!("excitation.{}.asd", excitation.name),
+            e.to_string(),
+        )
+    })?;
     let mut warnings = Vec::new();
     if !converged {
         warnings.push(format!(
-            "excitation {}: the exact integral did not converge to 1e-10; rms_exact is the finest level's value",
+            "excitation {}: the exact integral did not converge to 1e-9; rms_exact is the finest level's value",
             excitation.name
         ));
     }

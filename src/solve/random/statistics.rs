@@ -142,8 +142,10 @@ const GAUSS_7: [f64; 4] = [
 /// are below this fraction of the integral, for every output. The estimate is pessimistic: the
 /// Kronrod value it bounds is far more accurate than that.
 const EXACT_TOLERANCE: f64 = 1e-9;
-/// Bisection rounds before giving up on the tolerance.
+/// Bisection rounds, and panels, before giving up on the tolerance: bounded time and memory
+/// whatever the integrand does.
 const MAX_ROUNDS: usize = 30;
+const MAX_PANELS: usize = 50_000;
 /// The widest starting panel, as a frequency ratio.
 const MAX_PANEL_RATIO: f64 = 1.5;
 /// Starting panel edges around each mode at f_r(1 + mζ_r): the half-power band and its flanks.
@@ -153,12 +155,15 @@ const MODE_EDGES: [f64; 9] = [-10.0, -3.0, -1.0, -0.3, 0.0, 0.3, 1.0, 3.0, 10.0]
 /// breakpoints. Panels start at the ASD breakpoints (where S_a has a kink) and around each mode's
 /// half-power band; each panel is integrated by the 15-point Gauss–Kronrod rule, and the panels
 /// whose error estimate |K15 − G7| is largest are bisected until the estimates sum to less than
-/// [`EXACT_TOLERANCE`] of the integral for every output. The flag says whether they did.
+/// [`EXACT_TOLERANCE`] of the integral, or to less than the output's `floor`, for every output.
+/// The floor lets an output that is pure round-off (a component the drive leaves at zero, whose
+/// relative error never shrinks) count as converged. The flag says whether all did.
 pub fn exact_integrals(
     transfer: &Transfer,
     asd: &Asd,
     (f_lo, f_hi): (f64, f64),
     natural_hz: &[f64],
+    floors: &[f64],
 ) -> Result<(Vec<f64>, bool)> {
     let mut edges = vec![f_lo, f_hi];
     edges.extend(asd.points.iter().map(|p| p[0]));
@@ -191,17 +196,17 @@ pub fn exact_integrals(
     for _ in 0..MAX_ROUNDS {
         let total = column_sums(&values, outputs);
         let error = column_sums(&errors, outputs);
+        let allowed: Vec<f64> = (0..outputs)
+            .map(|o| EXACT_TOLERANCE * total[o].abs() + floors.get(o).copied().unwrap_or(0.0))
+            .collect();
         let worst = |p: usize| {
-            (0..outputs).any(|o| {
-                errors[p * outputs + o] * panels.len() as f64 > EXACT_TOLERANCE * total[o].abs()
-            })
+            (0..outputs).any(|o| errors[p * outputs + o] * panels.len() as f64 > allowed[o])
         };
-        if error
-            .iter()
-            .zip(&total)
-            .all(|(e, t)| *e <= EXACT_TOLERANCE * t.abs())
-        {
+        if error.iter().zip(&allowed).all(|(e, a)| e <= a) {
             return Ok((total, true));
+        }
+        if panels.len() > MAX_PANELS {
+            break;
         }
         // Bisect every panel whose error exceeds its share of the tolerance.
         let (mut next_panels, mut next_values, mut next_errors) =
