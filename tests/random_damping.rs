@@ -228,7 +228,7 @@ fn coarse_grid_warns_per_mode() {
         .collect();
     assert_eq!(half_power.len(), 6, "{half_power:?}");
     assert!(
-        half_power[0].contains("only 1 analysis frequencies"),
+        half_power[0].contains("only 1 analysis frequency inside"),
         "{}",
         half_power[0]
     );

@@ -477,11 +477,12 @@ fn half_power_warnings(modes: &Modes, zeta: &[f64; 6], grid: &[f64]) -> Vec<Stri
             let inside = grid.iter().filter(|&&f| f >= a && f <= b).count();
             (inside < MIN_POINTS_PER_HALF_POWER_BAND).then(|| {
                 format!(
-                    "mode {} ({:.4} Hz): only {inside} analysis frequencies inside its half-power band \
+                    "mode {} ({:.4} Hz): only {inside} analysis {} inside its half-power band \
                      2ζf = {:.4} Hz (want ≥ {MIN_POINTS_PER_HALF_POWER_BAND}); the grid-rule RMS cannot be \
                      trusted there, compare rms_exact",
                     m.number,
                     m.frequency_hz,
+                    if inside == 1 { "frequency" } else { "frequencies" },
                     b - a
                 )
             })
