@@ -8,6 +8,7 @@
 
 use super::{ModelSummary, Outcome, summary, to_json};
 use crate::error::{Error, Result};
+use crate::files::write_atomic;
 use crate::model::{Model, RmsRule};
 use crate::report::console;
 use crate::solve::{MilesEstimate, RandomSolution, Response, solve_modes, solve_random};
@@ -112,16 +113,10 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
             }
             text.push('\n');
         }
-        let path = dir.join(format!("{}.csv", excitation.name));
-        let temporary = dir.join(format!(".{}.csv.partial", excitation.name));
-        std::fs::write(&temporary, text).map_err(|e| {
-            let _ = std::fs::remove_file(&temporary);
-            Error::io(&temporary, e)
-        })?;
-        std::fs::rename(&temporary, &path).map_err(|e| {
-            let _ = std::fs::remove_file(&temporary);
-            Error::io(&path, e)
-        })?;
+        write_atomic(
+            &dir.join(format!("{}.csv", excitation.name)),
+            text.as_bytes(),
+        )?;
     }
     Ok(())
 }

@@ -4,9 +4,10 @@
 
 use super::Outcome;
 use super::compare::Compared;
-use crate::compare::case::{MANIFEST, MODEL, Manifest, StoredResult, relative, write_atomic};
+use crate::compare::case::{MANIFEST, MODEL, Manifest, StoredResult, relative};
 use crate::compare::{FeFile, Request, Tolerances, compare};
 use crate::error::{Error, Result};
+use crate::files::write_atomic;
 use crate::model::{Model, sha256_hex};
 use crate::nastran::deck::field::FieldWidth;
 use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
@@ -107,8 +108,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let case = &args.output;
 
     // Validate before touching the case directory.
-    let source = Model::load(&args.model)?;
-    solve_modes(&source)?;
+    Model::load(&args.model)?;
     std::fs::create_dir_all(case).map_err(|e| Error::io(case, e))?;
     let case_model = case.join(MODEL);
     let bytes = std::fs::read(&args.model).map_err(|e| Error::io(&args.model, e))?;

@@ -9,8 +9,8 @@ pub mod plots;
 pub mod tables;
 
 use crate::compare::Comparison;
-use crate::compare::case::write_atomic;
 use crate::error::{Error, Result};
+use crate::files::write_atomic;
 use crate::model::Model;
 use crate::solve::Modes;
 use plots::Plot;

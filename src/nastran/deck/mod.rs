@@ -24,6 +24,7 @@ mod mystran;
 mod nastran95;
 
 use crate::error::{Error, Result};
+use crate::files::write_atomic;
 use crate::model::{Excitation, Model, frequency_grid};
 use crate::solve::Modes;
 use field::{Card, CardWriter, Field, FieldWidth};
@@ -175,15 +176,7 @@ pub fn save(dir: &Path, decks: &[DeckFile]) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     for d in decks {
         let path = dir.join(&d.file_name);
-        let temp = dir.join(format!(".{}.tmp", d.file_name));
-        let result = std::fs::write(&temp, &d.text)
-            .map_err(|e| Error::io(&temp, e))
-            .and_then(|()| std::fs::rename(&temp, &path).map_err(|e| Error::io(&path, e)));
-        if let Err(e) = result {
-            // A partly written temporary file is not a deck; do not leave it behind.
-            let _ = std::fs::remove_file(&temp);
-            return Err(e);
-        }
+        write_atomic(&path, d.text.as_bytes())?;
         written.push(path);
     }
     Ok(written)
