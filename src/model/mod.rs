@@ -112,6 +112,10 @@ pub struct Model {
     pub excitations: Vec<Excitation>,
     pub frequencies: Vec<FrequencySpec>,
     pub rms_rule: RmsRule,
+    /// The `[uncertainty]` section as written, checked for unknown keys; `isoverify
+    /// uncertainty` validates the rest.
+    #[serde(skip)]
+    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
     /// Where the model came from, for provenance.
     pub source: Source,
 }
@@ -316,6 +320,7 @@ impl Builder<'_> {
             excitations,
             frequencies,
             rms_rule,
+            uncertainty: raw.uncertainty,
             source: Source {
                 path: self.file.to_path_buf(),
                 sha256,

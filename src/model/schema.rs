@@ -25,6 +25,9 @@ pub struct ModelFile {
     pub frequencies: Option<OneOrMany<FrequenciesFile>>,
     #[serde(default)]
     pub random: Option<RandomFile>,
+    /// Checked for unknown keys here; validated and used by `isoverify uncertainty`.
+    #[serde(default)]
+    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
 }
 
 #[derive(Debug, Deserialize)]

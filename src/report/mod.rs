@@ -7,6 +7,7 @@ pub mod json;
 mod markdown;
 pub mod plots;
 pub mod tables;
+pub mod uncertainty;
 
 use crate::compare::Comparison;
 use crate::error::{Error, Result};

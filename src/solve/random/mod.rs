@@ -13,6 +13,7 @@
 //!   mass-normalised shapes; isolator dampers make C non-proportional and the complex 6×6 system
 //!   is solved at each frequency, with modal-ratio and Rayleigh damping added into C.
 
+pub mod repeated;
 mod statistics;
 mod transfer;
 
@@ -71,6 +72,16 @@ pub struct Output {
     spring: [f64; 2],
 }
 
+impl Output {
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            quantity: self.quantity,
+            row: self.row,
+            spring: self.spring,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Response {
     pub excitation: String,
@@ -118,80 +129,131 @@ pub struct RandomSolution {
     pub warnings: Vec<String>,
 }
 
+/// What the transfer functions need of an output: its quantity, r (the output's relative
+/// displacement is r·Y) and, for forces, the spring rate and damper coefficient along it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    pub quantity: Quantity,
+    pub row: [f64; 6],
+    pub spring: [f64; 2],
+}
+
+/// Where an output sits: the CG, a named point or an isolator (indices into the model).
+#[derive(Debug, Clone, Copy)]
+enum Site {
+    Cg,
+    Point(usize),
+    Isolator(usize),
+}
+
+const ABSOLUTE: [Quantity; 3] = [
+    Quantity::Displacement,
+    Quantity::Velocity,
+    Quantity::Acceleration,
+];
+const CG_COMPONENTS: [&str; 6] = ["T1", "T2", "T3", "R1", "R2", "R3"];
+const ISOLATOR_COMPONENTS: [&str; 3] = ["p", "q", "r"];
+
+/// The fixed order of the outputs: the CG, then each named point (displacement, velocity,
+/// acceleration), then each isolator (deflection, then force); `emit` gets each output's site,
+/// component index and kinematics. One layout serves the named outputs and the bare numbers.
+fn layout(model: &Model, mut emit: impl FnMut(Site, usize, Kinematics)) {
+    let cg = &model.body.cg;
+    for quantity in ABSOLUTE {
+        for i in 0..6 {
+            let row = std::array::from_fn(|j| if i == j { 1.0 } else { 0.0 });
+            let spring = [0.0; 2];
+            emit(
+                Site::Cg,
+                i,
+                Kinematics {
+                    quantity,
+                    row,
+                    spring,
+                },
+            );
+        }
+    }
+    for (p, point) in model.points.iter().enumerate() {
+        let b = rigid_transfer(&point.position, cg);
+        for quantity in ABSOLUTE {
+            for i in 0..3 {
+                let row = std::array::from_fn(|j| b[(i, j)]);
+                let spring = [0.0; 2];
+                emit(
+                    Site::Point(p),
+                    i,
+                    Kinematics {
+                        quantity,
+                        row,
+                        spring,
+                    },
+                );
+            }
+        }
+    }
+    for (n, iso) in model.isolators.iter().enumerate() {
+        let local = iso.axes.transpose() * rigid_transfer(&iso.position, cg);
+        let dampers = iso.damping.unwrap_or([0.0; 3]);
+        for quantity in [Quantity::Deflection, Quantity::Force] {
+            for i in 0..3 {
+                let row = std::array::from_fn(|j| local[(i, j)]);
+                let spring = [iso.stiffness[i], dampers[i]];
+                emit(
+                    Site::Isolator(n),
+                    i,
+                    Kinematics {
+                        quantity,
+                        row,
+                        spring,
+                    },
+                );
+            }
+        }
+    }
+}
+
+/// Every output's kinematics in the order of [`outputs`], into a reused buffer: what a perturbed
+/// copy of a model needs, without the names.
+pub fn kinematics_into(model: &Model, all: &mut Vec<Kinematics>) {
+    all.clear();
+    layout(model, |_, _, k| all.push(k));
+}
+
 /// Every output of the model, in a fixed order: the CG, then each named point (displacement,
 /// velocity, acceleration), then each isolator (deflection, then force).
 pub fn outputs(model: &Model) -> Vec<Output> {
     let u = &model.units;
-    let cg = &model.body.cg;
-    let absolute = [
-        (
-            Quantity::Displacement,
-            u.length_symbol().to_string(),
-            u.angle_symbol().to_string(),
-        ),
-        (
-            Quantity::Velocity,
-            u.velocity_symbol(),
-            format!("{}/{}", u.angle_symbol(), u.time),
-        ),
-        (
-            Quantity::Acceleration,
-            u.acceleration_symbol(),
-            format!("{}/{}^2", u.angle_symbol(), u.time),
-        ),
-    ];
-    let output = |point: &str, quantity, component: &str, units: &str, row, spring| Output {
-        point: point.to_string(),
-        quantity,
-        component: component.to_string(),
-        units: units.to_string(),
-        row,
-        spring,
+    let units = |quantity: Quantity, rotation: bool| match (quantity, rotation) {
+        (Quantity::Displacement, false) | (Quantity::Deflection, _) => {
+            u.length_symbol().to_string()
+        }
+        (Quantity::Displacement, true) => u.angle_symbol().to_string(),
+        (Quantity::Velocity, false) => u.velocity_symbol(),
+        (Quantity::Velocity, true) => format!("{}/{}", u.angle_symbol(), u.time),
+        (Quantity::Acceleration, false) => u.acceleration_symbol(),
+        (Quantity::Acceleration, true) => format!("{}/{}^2", u.angle_symbol(), u.time),
+        (Quantity::Force, _) => u.force_symbol(),
     };
     let mut out = Vec::new();
-    for (quantity, translation, rotation) in &absolute {
-        for (i, c) in ["T1", "T2", "T3", "R1", "R2", "R3"].iter().enumerate() {
-            let units = if i < 3 { translation } else { rotation };
-            let row = std::array::from_fn(|j| if i == j { 1.0 } else { 0.0 });
-            out.push(output("cg", *quantity, c, units, row, [0.0; 2]));
-        }
-    }
-    for p in &model.points {
-        let b = rigid_transfer(&p.position, cg);
-        for (quantity, translation, _) in &absolute {
-            for (i, c) in ["T1", "T2", "T3"].iter().enumerate() {
-                out.push(output(
-                    &p.name,
-                    *quantity,
-                    c,
-                    translation,
-                    std::array::from_fn(|j| b[(i, j)]),
-                    [0.0; 2],
-                ));
-            }
-        }
-    }
-    for iso in &model.isolators {
-        let name = format!("isolator:{}", iso.name);
-        let local = iso.axes.transpose() * rigid_transfer(&iso.position, cg);
-        let dampers = iso.damping.unwrap_or([0.0; 3]);
-        for (quantity, units) in [
-            (Quantity::Deflection, u.length_symbol().to_string()),
-            (Quantity::Force, u.force_symbol()),
-        ] {
-            for (i, c) in ["p", "q", "r"].iter().enumerate() {
-                let row = std::array::from_fn(|j| local[(i, j)]);
-                out.push(output(
-                    &name,
-                    quantity,
-                    c,
-                    &units,
-                    row,
-                    [iso.stiffness[i], dampers[i]],
-                ));
-            }
-        }
-    }
+    layout(model, |site, i, k| {
+        let (point, component) = match site {
+            Site::Cg => ("cg".to_string(), CG_COMPONENTS[i]),
+            Site::Point(p) => (model.points[p].name.clone(), CG_COMPONENTS[i]),
+            Site::Isolator(n) => (
+                format!("isolator:{}", model.isolators[n].name),
+                ISOLATOR_COMPONENTS[i],
+            ),
+        };
+        out.push(Output {
+            point,
+            quantity: k.quantity,
+            component: component.to_string(),
+            units: units(k.quantity, matches!(site, Site::Cg) && i >= 3),
+            row: k.row,
+            spring: k.spring,
+        });
+    });
     out
 }
 
@@ -343,7 +405,12 @@ fn solve_grid(
     for f in [frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]] {
         asd.level(f).ok_or_else(|| outside(f))?;
     }
-    let transfer = Transfer::new(model, modes, &excitation.direction, outputs);
+    let transfer = Transfer::new(
+        model,
+        modes,
+        &excitation.direction,
+        outputs.iter().map(Output::kinematics),
+    );
     refuse_undamped(model, modes, &transfer.modal_damping)?;
 
     let mut psd: Vec<Vec<f64>> = outputs

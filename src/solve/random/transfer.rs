@@ -1,7 +1,7 @@
 //! Frequency response of every requested output to a unit base acceleration, by the modal sum when
 //! the damping is proportional and by the complex 6×6 solve when isolator dampers make it not.
 
-use super::{Output, Quantity};
+use super::{Kinematics, Quantity};
 use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_matrix};
@@ -67,7 +67,7 @@ impl Transfer {
         model: &Model,
         modes: &Modes,
         direction: &nalgebra::Vector3<f64>,
-        outputs: &[Output],
+        outputs: impl IntoIterator<Item = Kinematics>,
     ) -> Transfer {
         let m = mass_matrix(model);
         let k = stiffness_matrix(model);
@@ -84,7 +84,7 @@ impl Transfer {
         let modal_damping = modal_damping(model, modes);
 
         let outputs = outputs
-            .iter()
+            .into_iter()
             .map(|o| {
                 let row = Vector6::from(o.row);
                 let gain = match o.quantity {

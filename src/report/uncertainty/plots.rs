@@ -1,0 +1,208 @@
+//! Histograms of the key outputs (nominal, p05 and p95 marked) and tornado charts of the total
+//! Sobol indices, drawn with plotters on the report's embedded font (same pixels everywhere).
+
+use crate::error::{Error, Result};
+use crate::report::plots::{FONT, Plot};
+use crate::uncertainty::{Results, Study};
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+const WIDTH: u32 = 960;
+const HEIGHT: u32 = 540;
+const BINS: usize = 40;
+
+fn render_error<E: std::fmt::Debug>(e: E) -> Error {
+    Error::Render(format!("{e:?}"))
+}
+
+/// Draws on an RGB buffer with `draw` and encodes it as PNG. (The report's own `plots::png` is
+/// private to that file, which another change is reworking; fold the two when it lands.)
+fn png(
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
+    // Registering the embedded font again is harmless; a failure would only lose the labels.
+    let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(render_error)?;
+        draw(&root)?;
+        root.present().map_err(render_error)?;
+    }
+    let mut out = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &buffer,
+        WIDTH,
+        HEIGHT,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(render_error)?;
+    Ok(out)
+}
+
+/// A file name from an output name: letters, digits and dashes.
+fn slug(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+pub fn plots(study: &Study, r: &Results, keys: &[usize]) -> Result<Vec<Plot>> {
+    let mut plots = Vec::new();
+    let outputs = r.outputs.len();
+    for &o in keys {
+        let values: Vec<f64> = r.values.chunks(outputs).map(|row| row[o]).collect();
+        let name = &r.outputs[o].name;
+        plots.push(Plot {
+            file_name: format!("histogram_{}.png", slug(name)),
+            title: format!("Histogram of {name}"),
+            png: histogram(name, &values, r.outputs[o].nominal, &r.summaries[o])?,
+        });
+    }
+    if !r.sensitivity.is_empty() {
+        for &o in keys.iter().take(4) {
+            let name = &r.outputs[o].name;
+            plots.push(Plot {
+                file_name: format!("tornado_{}.png", slug(name)),
+                title: format!("Total Sobol indices of {name}"),
+                png: tornado(name, study, &r.sensitivity[o])?,
+            });
+        }
+    }
+    Ok(plots)
+}
+
+fn histogram(
+    name: &str,
+    values: &[f64],
+    nominal: f64,
+    s: &crate::uncertainty::statistics::Summary,
+) -> Result<Vec<u8>> {
+    let (lo, hi) = (s.min.min(nominal), s.max.max(nominal));
+    let width = if hi > lo {
+        (hi - lo) / BINS as f64
+    } else {
+        1.0
+    };
+    let mut counts = [0usize; BINS];
+    for v in values {
+        let b = (((v - lo) / width) as usize).min(BINS - 1);
+        counts[b] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(1) as f64 * 1.15;
+    png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(name, (FONT, 22))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(lo..lo + width * BINS as f64, 0.0..top)
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("value")
+            .y_desc("samples")
+            .label_style((FONT, 15))
+            .draw()
+            .map_err(render_error)?;
+        chart
+            .draw_series(counts.iter().enumerate().map(|(i, &c)| {
+                let x0 = lo + i as f64 * width;
+                Rectangle::new([(x0, 0.0), (x0 + width, c as f64)], BLUE.mix(0.5).filled())
+            }))
+            .map_err(render_error)?;
+        for (x, label, colour) in [
+            (nominal, "nominal", BLACK),
+            (s.p05, "p05", RED),
+            (s.p95, "p95", RED),
+        ] {
+            chart
+                .draw_series(LineSeries::new(
+                    [(x, 0.0), (x, top)],
+                    colour.stroke_width(2),
+                ))
+                .map_err(render_error)?
+                .label(format!("{label} {x:.4e}"))
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+        }
+        chart
+            .configure_series_labels()
+            .label_font((FONT, 15))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(render_error)?;
+        Ok(())
+    })
+}
+
+/// Horizontal bars of the total index per variable, largest on top, with the bootstrap
+/// interval as a whisker.
+fn tornado(
+    name: &str,
+    study: &Study,
+    indices: &[crate::uncertainty::sobol::Index],
+) -> Result<Vec<u8>> {
+    let mut order: Vec<usize> = (0..indices.len()).collect();
+    order.sort_by(|&a, &b| indices[b].total.total_cmp(&indices[a].total));
+    let n = order.len();
+    let right = indices
+        .iter()
+        .map(|i| i.total_ci[1].max(i.total))
+        .fold(0.0, f64::max)
+        .max(0.05)
+        * 1.1;
+    png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(format!("Total Sobol indices: {name}"), (FONT, 22))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(260)
+            .build_cartesian_2d(0.0..right, (0..n).into_segmented())
+            .map_err(render_error)?;
+        let labels: Vec<String> = order
+            .iter()
+            .rev()
+            .map(|&i| study.variables[i].parameter.clone())
+            .collect();
+        chart
+            .configure_mesh()
+            .x_desc("total index S_T")
+            .y_labels(n)
+            .y_label_formatter(&|v| match v {
+                SegmentValue::CenterOf(i) => labels.get(*i).cloned().unwrap_or_default(),
+                _ => String::new(),
+            })
+            .label_style((FONT, 15))
+            .draw()
+            .map_err(render_error)?;
+        for (row, &i) in order.iter().rev().enumerate() {
+            let index = &indices[i];
+            let (y0, y1) = (SegmentValue::Exact(row), SegmentValue::Exact(row + 1));
+            chart
+                .draw_series([Rectangle::new(
+                    [(0.0, y0), (index.total.max(0.0), y1)],
+                    BLUE.mix(0.6).filled(),
+                )])
+                .map_err(render_error)?;
+            let mid = SegmentValue::CenterOf(row);
+            chart
+                .draw_series(LineSeries::new(
+                    [
+                        (index.total_ci[0].max(0.0), mid.clone()),
+                        (index.total_ci[1], mid),
+                    ],
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(render_error)?;
+        }
+        Ok(())
+    })
+}
