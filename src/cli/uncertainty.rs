@@ -6,7 +6,7 @@
 //! tolerances. The same seed gives the same bytes on any number of threads.
 
 use super::{ModelSummary, Outcome, summary, to_json};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::Model;
 use crate::uncertainty::distribution::NORMAL_TRUNCATION_SIGMAS;
@@ -46,7 +46,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let model = Model::load(&args.model)?;
     let mut study = Study::of(&model)?;
     if let Some(n) = args.samples {
-        study.samples = n.max(2);
+        if n < 2 {
+            return Err(Error::Unsupported(format!(
+                "--samples: expected at least 2, found {n}"
+            )));
+        }
+        study.samples = n;
     }
     if let Some(s) = args.seed {
         study.seed = s;

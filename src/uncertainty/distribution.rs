@@ -98,6 +98,39 @@ impl Distribution {
                 )),
             }
         };
+        if !["normal", "lognormal", "uniform", "triangular"].contains(&name) {
+            return Err((
+                "distribution",
+                format!("expected normal, lognormal, uniform or triangular, found \"{name}\""),
+            ));
+        }
+        // The key the distribution takes on this kind of target; any other spread key is refused
+        // first, so that `cov` on a position is named rather than a missing `std`.
+        let takes = match (name, scale) {
+            ("normal", false) => "std",
+            ("normal" | "lognormal", _) => "cov",
+            _ if s.bounds.is_some() => "bounds",
+            _ => "tolerance",
+        };
+        let what = if scale {
+            "factor"
+        } else {
+            "position (a shift in length units)"
+        };
+        if let Some((k, _)) = [
+            ("cov", s.cov.is_some()),
+            ("std", s.std.is_some()),
+            ("tolerance", s.tolerance.is_some() && s.bounds.is_none()),
+            ("bounds", s.bounds.is_some() && s.tolerance.is_none()),
+        ]
+        .into_iter()
+        .find(|(k, given)| *given && *k != takes)
+        {
+            return Err((
+                k,
+                format!("not used by a {name} distribution on a {what} target (it takes {takes})"),
+            ));
+        }
         let (shape, default_truncation, key) = match name {
             "normal" => {
                 let (std, key) = if scale {
@@ -137,7 +170,8 @@ impl Distribution {
                 let (low, high, key) = range()?;
                 (Shape::Uniform { low, high }, None, key)
             }
-            "triangular" => {
+            // "triangular", the last of the names checked above.
+            _ => {
                 let (low, high, key) = range()?;
                 let mode = if key == "tolerance" {
                     centre
@@ -146,30 +180,7 @@ impl Distribution {
                 };
                 (Shape::Triangular { low, mode, high }, None, key)
             }
-            other => {
-                return Err((
-                    "distribution",
-                    format!("expected normal, lognormal, uniform or triangular, found \"{other}\""),
-                ));
-            }
         };
-        let unused: Vec<&str> = [
-            ("cov", s.cov.is_some()),
-            ("std", s.std.is_some()),
-            ("tolerance", s.tolerance.is_some()),
-            ("bounds", s.bounds.is_some()),
-        ]
-        .into_iter()
-        .filter(|(k, given)| *given && *k != key)
-        .map(|(k, _)| k)
-        .collect();
-        if let Some(k) = unused.first() {
-            let what = if scale { "scale" } else { "position" };
-            return Err((
-                k,
-                format!("not used by a {name} distribution on a {what} target (it takes {key})"),
-            ));
-        }
         let truncation = match s.truncate {
             Some([a, b]) if a < b && a.is_finite() && b.is_finite() => Some([a, b]),
             Some([a, b]) => {

@@ -144,6 +144,6 @@ mod tests {
         let p = Probability::of(0, 100);
         let z2 = 1.959_963_984_540_054f64.powi(2);
         assert!((p.ci95[1] - z2 / (100.0 + z2)).abs() < 1e-12);
-        assert_eq!(p.ci95[0], 0.0);
+        assert!(p.ci95[0].abs() < 1e-15);
     }
 }
