@@ -205,7 +205,8 @@ impl Distribution {
                 format!("[{low}, {high}] leaves no probability to draw from"),
             ));
         }
-        if scale {
+        // A lognormal factor is positive whatever its bounds; the others must stay above 0.
+        if scale && !matches!(shape, Shape::Lognormal { .. }) {
             let (low, _) = distribution.support();
             if low <= 0.0 {
                 let (k, fix) = if s.truncate.is_some() {

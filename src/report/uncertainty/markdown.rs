@@ -21,12 +21,15 @@ pub fn markdown(s: &Section) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "# Uncertainty: {}\n", s.model.title);
     let method = match study.method {
-        Method::MonteCarlo => "Monte Carlo",
-        Method::Sobol => "Sobol (Saltelli design)",
+        Method::MonteCarlo => format!("Monte Carlo: {n} samples"),
+        Method::Sobol => format!(
+            "Sobol (Saltelli design): N = {} rows, statistics over their {n} A and B samples",
+            study.samples
+        ),
     };
     let _ = writeln!(
         md,
-        "{method}: {n} samples, seed {}, {} model runs. Model `{}` (sha256 `{}`).\n",
+        "{method}, seed {}, {} model runs. Model `{}` (sha256 `{}`).\n",
         study.seed,
         r.runs,
         s.model.source.path.display(),

@@ -159,48 +159,47 @@ fn tornado(
         .fold(0.0, f64::max)
         .max(0.05)
         * 1.1;
+    // Room on the right for the names, written after each bar's whisker.
+    let right = right * 1.6;
     png(|root| {
         let mut chart = ChartBuilder::on(root)
             .caption(format!("Total Sobol indices: {name}"), (FONT, 22))
             .margin(16)
             .x_label_area_size(48)
-            .y_label_area_size(260)
-            .build_cartesian_2d(0.0..right, (0..n).into_segmented())
+            .y_label_area_size(12)
+            .build_cartesian_2d(0.0..right, 0.0..n as f64)
             .map_err(render_error)?;
-        let labels: Vec<String> = order
-            .iter()
-            .rev()
-            .map(|&i| study.variables[i].parameter.clone())
-            .collect();
         chart
             .configure_mesh()
-            .x_desc("total index S_T")
-            .y_labels(n)
-            .y_label_formatter(&|v| match v {
-                SegmentValue::CenterOf(i) => labels.get(*i).cloned().unwrap_or_default(),
-                _ => String::new(),
-            })
+            .x_desc("total index S_T (bar) with its 95 % bootstrap interval")
+            .disable_y_mesh()
+            .y_labels(0)
             .label_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
-        for (row, &i) in order.iter().rev().enumerate() {
+        // Largest on top: row n − 1 is the first of `order`.
+        for (rank, &i) in order.iter().enumerate() {
             let index = &indices[i];
-            let (y0, y1) = (SegmentValue::Exact(row), SegmentValue::Exact(row + 1));
+            let y = (n - 1 - rank) as f64;
             chart
                 .draw_series([Rectangle::new(
-                    [(0.0, y0), (index.total.max(0.0), y1)],
+                    [(0.0, y + 0.2), (index.total.max(0.0), y + 0.8)],
                     BLUE.mix(0.6).filled(),
                 )])
                 .map_err(render_error)?;
-            let mid = SegmentValue::CenterOf(row);
             chart
                 .draw_series(LineSeries::new(
                     [
-                        (index.total_ci[0].max(0.0), mid.clone()),
-                        (index.total_ci[1], mid),
+                        (index.total_ci[0].max(0.0), y + 0.5),
+                        (index.total_ci[1], y + 0.5),
                     ],
                     BLACK.stroke_width(2),
                 ))
+                .map_err(render_error)?;
+            let label = format!("{}  {:.3}", study.variables[i].parameter, index.total);
+            let at = index.total_ci[1].max(index.total) + right * 0.01;
+            chart
+                .draw_series([Text::new(label, (at, y + 0.6), (FONT, 15))])
                 .map_err(render_error)?;
         }
         Ok(())
