@@ -4,7 +4,7 @@
 //! frequency's integration weight times its level, so that a sample's mean square is a dot product
 //! of |H|² with fixed weights and no PSD is stored.
 
-use super::transfer::{BLOCK, Transfer};
+use super::transfer::{BLOCK, Transfer, WeightedGrid};
 use super::{Kinematics, Output, kinematics_into, outputs, refuse_undamped, solve_random_grid};
 use crate::error::Result;
 use crate::model::{FrequencySpec, Model, RmsRule, frequency_grid};
@@ -24,6 +24,8 @@ pub struct RepeatedGrid {
     excitations: Vec<ExcitationPart>,
     /// The fixed grid, or None when it follows the modes.
     grid: Option<Vec<f64>>,
+    /// The fixed grid for the fused trapezoid kernel.
+    weighted: Option<WeightedGrid>,
     rule: RmsRule,
 }
 
@@ -31,7 +33,8 @@ struct ExcitationPart {
     excitation: usize,
     /// (position in the caller's list, index into [`outputs`]).
     outputs: Vec<(usize, usize)>,
-    /// Trapezoid: w_k·S(f_k); log-log: S(f_k). Empty when the grid follows the modes.
+    /// Trapezoid: w_k·S(f_k) (padded for the fused kernel); log-log: S(f_k). Empty when the
+    /// grid follows the modes.
     weights: Vec<f64>,
 }
 
@@ -68,6 +71,10 @@ impl RepeatedGrid {
             }
         }
         let all = outputs(model);
+        let weighted = grid
+            .as_deref()
+            .filter(|_| model.rms_rule == RmsRule::Trapezoid)
+            .map(WeightedGrid::new);
         for part in &mut excitations {
             let excitation = &model.excitations[part.excitation];
             // The nominal solve checks the grid and the ASD table once, with the usual messages.
@@ -94,11 +101,15 @@ impl RepeatedGrid {
                         .collect(),
                     RmsRule::Loglog => levels,
                 };
+                if let Some(w) = &weighted {
+                    w.pad(&mut part.weights);
+                }
             }
         }
         Ok(RepeatedGrid {
             excitations,
             grid,
+            weighted,
             rule: model.rms_rule,
         })
     }
@@ -126,9 +137,19 @@ impl RepeatedGrid {
             );
             refuse_undamped(model, modes, &transfer.modal_damping)?;
             let count = part.outputs.len();
-            scratch.gains.resize(count, [0.0; BLOCK]);
             scratch.sums.clear();
             scratch.sums.resize(count, 0.0);
+            let fused = self
+                .weighted
+                .as_ref()
+                .is_some_and(|w| transfer.weighted_sums(w, &part.weights, &mut scratch.sums));
+            if fused {
+                for (o, &(position, _)) in part.outputs.iter().enumerate() {
+                    out[position] = scratch.sums[o];
+                }
+                continue;
+            }
+            scratch.gains.resize(count, [0.0; BLOCK]);
             if self.rule == RmsRule::Loglog {
                 scratch.psd.resize_with(count, Vec::new);
                 scratch.psd.iter_mut().for_each(Vec::clear);
@@ -138,7 +159,9 @@ impl RepeatedGrid {
                 for (o, gains) in scratch.gains.iter().enumerate() {
                     let gains = &gains[..frequencies.len()];
                     match self.rule {
-                        RmsRule::Trapezoid => scratch.sums[o] += dot(gains, weights),
+                        RmsRule::Trapezoid => {
+                            scratch.sums[o] += dot(gains, &weights[..gains.len()])
+                        }
                         RmsRule::Loglog => {
                             scratch.psd[o].extend(gains.iter().zip(weights).map(|(g, s)| g * s))
                         }
@@ -204,4 +227,70 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         sums[0] += x * y;
     }
     (sums[0] + sums[1]) + (sums[2] + sums[3])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::solve_modes;
+    use std::path::Path;
+
+    /// The paper's case made asymmetric (so no response is pure round-off), with variants for
+    /// the direct path (isolator dampers) and the log-log rule.
+    fn model(extra: &str, rule: &str) -> Model {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/vane1958/model.toml");
+        let text = std::fs::read_to_string(&path)
+            .unwrap()
+            .replace("cg = [635.0, 406.4, 254.0]", "cg = [600.0, 420.0, 300.0]")
+            .replace("direction = [0.0, 0.0, 1.0]", "direction = [0.2, 0.1, 1.0]")
+            .replacen(
+                "stiffness = { axial = 4027.92, radial = 4027.92 }",
+                &format!("stiffness = {{ axial = 5000.0, radial = 3000.0 }}\n{extra}"),
+                1,
+            );
+        Model::from_toml(
+            &format!("{text}\n[random]\nrms_rule = \"{rule}\"\n"),
+            &path,
+            String::new(),
+        )
+        .unwrap()
+    }
+
+    /// Every output's repeated mean square against the ordinary grid solve's RMS², to round-off.
+    #[test]
+    fn repeated_mean_squares_match_the_grid_solve() {
+        for (extra, rule) in [
+            ("", "trapezoid"),
+            ("damping = { p = 2.0, q = 1.0, r = 1.0 }", "trapezoid"),
+            ("", "loglog"),
+        ] {
+            let m = model(extra, rule);
+            let modes = solve_modes(&m).unwrap();
+            let all = outputs(&m);
+            let wanted: Vec<Wanted> = (0..all.len())
+                .map(|output| Wanted {
+                    excitation: 0,
+                    output,
+                })
+                .collect();
+            let repeated = RepeatedGrid::new(&m, &modes, &wanted).unwrap();
+            let mut got = vec![0.0; wanted.len()];
+            repeated
+                .mean_squares(&m, &modes, &mut Scratch::default(), &mut got)
+                .unwrap();
+            let grid = frequency_grid(&m.frequencies, &modes.frequencies_hz());
+            let reference =
+                solve_random_grid(&m, &modes, &m.excitations[0], &grid, m.rms_rule, &all).unwrap();
+            for ((o, r), g) in all.iter().zip(&reference).zip(&got) {
+                let expected = r.rms * r.rms;
+                assert!(
+                    (g - expected).abs() <= 1e-12 * expected,
+                    "{extra} {rule} {} {} {}: {g} vs {expected}",
+                    o.point,
+                    o.quantity.name(),
+                    o.component
+                );
+            }
+        }
+    }
 }

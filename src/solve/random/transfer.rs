@@ -8,6 +8,9 @@ use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_mat
 use crate::solve::modal::rows;
 use nalgebra::{Complex, Vector6};
 
+mod weighted;
+pub use weighted::WeightedGrid;
+
 /// How |H|² of an output follows from the relative response r·Y at ω.
 #[derive(Debug, Clone, Copy)]
 enum Gain {
