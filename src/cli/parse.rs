@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// An f06 (or NASTRAN-95 output) or punch file
+    /// An f06 (or NASTRAN-95 output), punch or OP2 file
     pub file: PathBuf,
     /// Print JSON instead of a summary
     #[arg(long)]
@@ -48,6 +48,7 @@ fn summary(r: &FeResults) -> String {
     let kind = match r.kind {
         crate::nastran::results::FileKind::F06 => "f06",
         crate::nastran::results::FileKind::Punch => "punch",
+        crate::nastran::results::FileKind::Op2 => "op2",
     };
     let _ = writeln!(
         s,

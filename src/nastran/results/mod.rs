@@ -1,5 +1,5 @@
 //! Reading solver results: f06 (and NASTRAN-95's printed output) and punch files from
-//! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95.
+//! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95, and MSC/NX OP2 files.
 //!
 //! Files are read line by line through a bounded buffer, so memory holds the results, never the
 //! file. Each printed table has a small reader (eigenvalues, grid-point tables, XY curves,
@@ -13,6 +13,7 @@ mod gpwg;
 mod lines;
 mod messages;
 mod number;
+pub mod op2;
 mod punch;
 mod table;
 mod xy;
@@ -62,6 +63,8 @@ pub enum FileKind {
     F06,
     #[serde(rename = "punch")]
     Punch,
+    #[serde(rename = "op2")]
+    Op2,
 }
 
 /// One row of the REAL EIGENVALUES table.
@@ -275,7 +278,7 @@ impl FeResults {
     }
 }
 
-/// Reads an f06 or punch file (the kind is told by its extension and first line).
+/// Reads an f06, punch or OP2 file (the kind is told by its first bytes and extension).
 pub fn parse_file(path: &Path, options: &ParseOptions) -> Result<FeResults> {
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
     parse_reader(
@@ -288,10 +291,13 @@ pub fn parse_file(path: &Path, options: &ParseOptions) -> Result<FeResults> {
 /// As [`parse_file`], from any buffered reader; `name` is used in messages and to tell a
 /// punch file by its extension.
 pub fn parse_reader<R: BufRead>(
-    reader: R,
+    mut reader: R,
     name: &Path,
     options: &ParseOptions,
 ) -> Result<FeResults> {
+    if op2::looks_like_op2(reader.fill_buf().map_err(|e| Error::io(name, e))?) {
+        return op2::parse(reader, name);
+    }
     let mut lines = lines::Lines::new(reader);
     let punch_by_name = name
         .extension()

@@ -1,0 +1,195 @@
+//! Nastran OP2 (PARAM,POST,-1 with its header, or -2 without), 32- or 64-bit words, either
+//! byte order, read as a stream of records (SPEC §15).
+//!
+//! The file header gives the solver and version; then each table is framed the same way
+//! (`table.rs`), and the tables the result model holds are decoded as they pass: LAMA, the
+//! OUG/OVG/OAG families (mode shapes, static and complex vectors, random tables) and MSC's PSDF.
+//! Every other table is skipped. A file that stops making sense keeps what was read before,
+//! with a warning; memory holds the results and one record, never the file.
+
+mod lama;
+mod random;
+mod records;
+mod table;
+mod table3;
+mod vectors;
+
+use super::{FeResults, FileKind, Solver};
+use crate::error::{Error, Result};
+use random::{RandomCurves, Statistic};
+use records::{Records, Step, Stop};
+use std::collections::BTreeMap;
+use std::io::Read;
+use std::path::Path;
+use table::Table;
+use table3::Table3;
+use vectors::Skipped;
+
+pub use records::Layout;
+
+/// Whether a file starting with `head` is an OP2 (its first record a marker of 2 or 3).
+pub fn looks_like_op2(head: &[u8]) -> bool {
+    head.len() >= 12 && Layout::detect(head).is_some()
+}
+
+/// Reads an OP2 stream; `name` is used in messages.
+pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
+    let parse_error = |message: String| Error::Parse {
+        file: name.to_path_buf(),
+        message,
+    };
+    let stopped = |stop: Stop| match stop {
+        Stop::Io(e) => Error::io(name, e),
+        other => parse_error(format!("not a readable OP2: {other}")),
+    };
+    let mut records = Records::new(source).map_err(stopped)?.ok_or_else(|| {
+        parse_error("not an OP2 file: it does not start with a 2 or 3 marker".into())
+    })?;
+    let mut out = FeResults::new(Solver::Msc, FileKind::Op2);
+    file_header(&mut records, &mut out).map_err(stopped)?;
+    let mut reader = Reader::default();
+    let end = loop {
+        match table::table_name(&mut records) {
+            Ok(None) => break None,
+            Ok(Some(table_name)) => {
+                if let Err(stop) = reader.table(&table_name, &mut records, &mut out) {
+                    break Some((stop, Some(table_name)));
+                }
+            }
+            Err(stop) => break Some((stop, None)),
+        }
+    };
+    let read_anything = !(out.eigenvalues.is_empty()
+        && out.eigenvectors.is_empty()
+        && out.real_vectors.is_empty()
+        && out.complex_vectors.is_empty()
+        && reader.curves_read == 0);
+    reader.finish(&mut out);
+    if let Some((stop, table_name)) = end {
+        let place = table_name
+            .map(|t| format!(" in table {t}"))
+            .unwrap_or_default();
+        match stop {
+            Stop::Io(e) => return Err(Error::io(name, e)),
+            _ if !read_anything => {
+                return Err(parse_error(format!("{stop}{place}; no results before it")));
+            }
+            _ => out
+                .warnings
+                .push(format!("{stop}{place}: the results before it are kept")),
+        }
+    }
+    Ok(out)
+}
+
+/// POST,-1's header: `[3]` date (month, day, 2-digit year), `[7]` `NASTRAN FORT TAPE ID CODE - `,
+/// `[2]` the version (`NX10.1`, `XXXXXXXX` for MSC), then `[-1][0]`. POST,-2 has none.
+fn file_header<R: Read>(records: &mut Records<R>, out: &mut FeResults) -> Step<()> {
+    if records.peek_marker()? != Some(3) {
+        out.warnings.push(
+            "no OP2 header (PARAM,POST,-2): the solver is taken to be MSC, version unknown".into(),
+        );
+        return Ok(());
+    }
+    let date = records.single()?;
+    let (a, b, year) = (date.int(0), date.int(1), date.int(2));
+    // Two-digit years come as (month, day, year); four-digit ones as (day, month, year).
+    let (month, day, year) = if year > 2000 {
+        (b, a, year)
+    } else {
+        (a, b, year + 2000)
+    };
+    out.run_date = super::detect::MONTHS
+        .get(usize::try_from(month - 1).unwrap_or(usize::MAX))
+        .map(|m| format!("{m} {day}, {year}"));
+    records.single()?;
+    let version = records.single()?.text(0, 2);
+    if let Some(nx) = version.strip_prefix("NX") {
+        out.solver = Solver::Nx;
+        out.version = Some(nx.to_string());
+    } else if !version.is_empty() && version.chars().any(|c| c != 'X') {
+        out.version = Some(version);
+    }
+    records.expect_marker(-1)?;
+    records.expect_marker(0)
+}
+
+/// What the tables read so far left to finish.
+#[derive(Default)]
+struct Reader {
+    random: RandomCurves,
+    curves_read: usize,
+    skipped: BTreeMap<(String, Skipped), usize>,
+}
+
+impl Reader {
+    fn table<R: Read>(
+        &mut self,
+        name: &str,
+        records: &mut Records<R>,
+        out: &mut FeResults,
+    ) -> Step<()> {
+        let mut table = table::open(records)?;
+        let family = ["OUG", "OVG", "OAG", "BOUG"]
+            .iter()
+            .any(|p| name.starts_with(p));
+        let sort2 = name.ends_with('2');
+        if name == "LAMA" {
+            blocks(&mut table, |_, data| lama::rows(data, &mut out.eigenvalues))
+        } else if name == "PSDF" {
+            blocks(&mut table, |t3, data| {
+                random::psdf_block(t3, data, &mut out.curves);
+                self.curves_read += 1;
+            })
+        } else if family {
+            blocks(&mut table, |t3, data| match Statistic::of(name, t3) {
+                Some(statistic) => {
+                    self.random
+                        .block(statistic, t3, data, sort2, &mut out.curves);
+                    self.curves_read += 1;
+                }
+                None => {
+                    if let Some(why) = vectors::block(t3, data, sort2, out) {
+                        *self.skipped.entry((name.to_string(), why)).or_default() += 1;
+                    }
+                }
+            })
+        } else {
+            table.skip()
+        }
+    }
+
+    fn finish(self, out: &mut FeResults) {
+        self.random.finish(&mut out.curves);
+        vectors::set_frequencies(out);
+        for ((table, why), n) in self.skipped {
+            out.warnings.push(match why {
+                Skipped::RealOfAnalysis(a) => format!(
+                    "{table}: {n} block(s) of real rows from analysis code {a} (not statics or modes) skipped"
+                ),
+                Skipped::Width(w) => {
+                    format!("{table}: {n} block(s) of {w}-word rows (not 8 or 14) skipped")
+                }
+            });
+        }
+    }
+}
+
+/// Calls `f` with each (table 3, table 4) pair of a results table.
+fn blocks<R: Read>(
+    table: &mut Table<'_, R>,
+    mut f: impl FnMut(&Table3, records::Words),
+) -> Step<()> {
+    let mut header = None;
+    while let Some((position, words)) = table.next()? {
+        if position < 3 {
+            continue;
+        }
+        if position % 2 == 1 {
+            header = Some(Table3::read(&words));
+        } else if let Some(t3) = &header {
+            f(t3, words);
+        }
+    }
+    Ok(())
+}

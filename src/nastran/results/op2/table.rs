@@ -1,0 +1,73 @@
+//! Table framing. A table is its name record, `[-1]` and a 7-word header, then records each
+//! behind three markers `[-k][1][x]` (k = 2, 3, …: the subtable name, then table 3 / table 4
+//! pairs for results, columns for matrices); a `[0]` where the next record would start ends it.
+//! One framing covers every table, so an unknown one is skipped without knowing what it holds.
+
+use super::records::{Records, Step, Stop, Words};
+use std::io::Read;
+
+/// The next table's name; `None` at the end of the file (a `[0]` marker, or no more bytes).
+pub fn table_name<R: Read>(records: &mut Records<R>) -> Step<Option<String>> {
+    match records.peek_marker()? {
+        None | Some(0) => {
+            // The closing `[0]`, and anything a writer left after it, ends the results.
+            return Ok(None);
+        }
+        Some(_) => {}
+    }
+    let words = records.data()?;
+    // Names are 8 characters (two words); some writers add a date or a second copy after them.
+    Ok(Some(words.text(0, 2)))
+}
+
+/// Reads a table's `[-1]` header record and returns a cursor over its records.
+pub fn open<R: Read>(records: &mut Records<R>) -> Step<Table<'_, R>> {
+    records.expect_marker(-1)?;
+    records.data()?;
+    Ok(Table {
+        records,
+        next: -2,
+        done: false,
+    })
+}
+
+/// The records of one table after its header.
+pub struct Table<'a, R> {
+    records: &'a mut Records<R>,
+    next: i64,
+    done: bool,
+}
+
+impl<R: Read> Table<'_, R> {
+    /// The next record with its position (2 = the subtable name, 3 = the first table 3, …);
+    /// `None` after the table's closing `[0]`.
+    pub fn next(&mut self) -> Step<Option<(u32, Words<'_>)>> {
+        if self.done {
+            return Ok(None);
+        }
+        let at = self.records.offset();
+        let k = self.records.marker()?;
+        if k != self.next {
+            return Err(Stop::Corrupt {
+                at,
+                what: format!("table marker {} expected, found {k}", self.next),
+            });
+        }
+        self.records.expect_marker(1)?;
+        self.records.marker()?;
+        if self.records.peek_marker()? == Some(0) {
+            self.records.marker()?;
+            self.done = true;
+            return Ok(None);
+        }
+        self.next -= 1;
+        let position = (-k) as u32;
+        Ok(Some((position, self.records.data()?)))
+    }
+
+    /// Reads to the end of the table.
+    pub fn skip(&mut self) -> Step<()> {
+        while self.next()?.is_some() {}
+        Ok(())
+    }
+}

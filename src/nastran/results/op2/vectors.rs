@@ -1,0 +1,120 @@
+//! Grid-point result blocks of the OUG/OVG/OAG tables that are not random: real eigenvectors,
+//! static displacements, velocities and accelerations, and complex vectors (frequency response
+//! and complex modes).
+//!
+//! Rows are `(node·10 + device, grid type, T1..R3)`, and complex rows add six imaginary (or
+//! phase) words; SORT2 rows start with the frequency instead, the node being in table 3. Real or
+//! complex is told by the words per row, not the format code (NX SOL 108 says format 1 for
+//! complex rows).
+
+use super::records::Words;
+use super::table3::{Table3, node, point_type};
+use crate::nastran::results::complex::Form;
+use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointValues};
+
+pub const REAL_ROW: usize = 8;
+pub const COMPLEX_ROW: usize = 14;
+
+/// Why a block was left out, for the warnings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Skipped {
+    /// Real rows of a transient (or other) analysis the result model has no place for.
+    RealOfAnalysis(i64),
+    /// Rows whose width is neither real (8) nor complex (14).
+    Width(usize),
+}
+
+/// Reads one block into `out`; `sort2` from the table name.
+pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Option<Skipped> {
+    let quantity = t3.quantity()?;
+    match t3.num_wide {
+        COMPLEX_ROW => {
+            complex(t3, quantity, data, sort2, &mut out.complex_vectors);
+            None
+        }
+        REAL_ROW if t3.table_code == 7 => {
+            out.eigenvectors.push(Eigenvector {
+                mode: u32::try_from(t3.word5).unwrap_or(0),
+                frequency_hz: None,
+                eigenvalue: Some(t3.word6_real),
+                subcase: t3.subcase_id(),
+                points: real_points(data),
+            });
+            None
+        }
+        REAL_ROW if t3.analysis == 1 && !sort2 => {
+            let i = out.real_vectors_index(quantity, t3.subcase_id());
+            out.real_vectors[i].points.extend(real_points(data));
+            None
+        }
+        REAL_ROW => Some(Skipped::RealOfAnalysis(t3.analysis)),
+        n => Some(Skipped::Width(n)),
+    }
+}
+
+fn real_points(data: Words) -> Vec<PointValues> {
+    data.rows(REAL_ROW)
+        .filter_map(|r| {
+            Some(PointValues {
+                grid: node(r.int(0))?,
+                point_type: point_type(r.int(1)),
+                coordinate_system: None,
+                values: std::array::from_fn(|c| r.real(2 + c)),
+            })
+        })
+        .collect()
+}
+
+fn complex(t3: &Table3, quantity: &str, data: Words, sort2: bool, out: &mut Vec<ComplexVector>) {
+    let form = if t3.format_code == 3 {
+        Form::MagnitudePhase
+    } else {
+        Form::RealImaginary
+    };
+    let complex_mode = t3.analysis == 9;
+    let sort2_grid = if sort2 { node(t3.word5) } else { None };
+    if sort2 && sort2_grid.is_none() {
+        return;
+    }
+    for r in data.rows(COMPLEX_ROW) {
+        let (grid, frequency) = match sort2_grid {
+            Some(g) => (g, r.real(0)),
+            None => match node(r.int(0)) {
+                Some(g) => (g, t3.word5_real),
+                None => continue,
+            },
+        };
+        let (re, im) = form.re_im(
+            std::array::from_fn(|c| r.real(2 + c)),
+            std::array::from_fn(|c| r.real(8 + c)),
+        );
+        out.push(ComplexVector {
+            quantity: quantity.to_string(),
+            printed_as: form.name().to_string(),
+            subcase: t3.subcase_id(),
+            frequency_hz: (!complex_mode).then_some(frequency),
+            mode: complex_mode.then(|| u32::try_from(t3.word5).unwrap_or(0)),
+            eigenvalue: complex_mode.then_some([t3.word6_real, t3.word7_real]),
+            grid,
+            point_type: point_type(r.int(1)),
+            re,
+            im,
+        });
+    }
+}
+
+/// Mode shapes take the frequency of their LAMA row, else √λ/2π of the table-3 eigenvalue.
+pub fn set_frequencies(out: &mut FeResults) {
+    for v in &mut out.eigenvectors {
+        v.frequency_hz = out
+            .eigenvalues
+            .iter()
+            .find(|e| e.mode == v.mode)
+            .map(|e| e.frequency_hz)
+            .or_else(|| {
+                v.eigenvalue
+                    .filter(|&l| l >= 0.0)
+                    .map(|l| l.sqrt() / std::f64::consts::TAU)
+            });
+    }
+}
