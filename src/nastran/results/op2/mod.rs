@@ -3,10 +3,12 @@
 //!
 //! The file header gives the solver and version; then each table is framed the same way
 //! (`table.rs`), and the tables the result model holds are decoded as they pass: LAMA, the
-//! OUG/OVG/OAG families (mode shapes, static and complex vectors, random tables) and MSC's PSDF.
+//! OUG/OVG/OAG families (mode shapes, static and complex vectors, random tables), MSC's PSDF and
+//! the grid point weight (OGPWG).
 //! Every other table is skipped. A file that stops making sense keeps what was read before,
 //! with a warning; memory holds the results and one record, never the file.
 
+mod gpwg;
 mod lama;
 mod random;
 mod records;
@@ -136,6 +138,11 @@ impl Reader {
         let sort2 = name.ends_with('2');
         if name == "LAMA" {
             blocks(&mut table, |_, data| lama::rows(data, &mut out.eigenvalues))
+        } else if name == "OGPWG" {
+            blocks(&mut table, |t3, data| {
+                out.grid_point_weight =
+                    gpwg::block(t3.word3, data).or(out.grid_point_weight.take());
+            })
         } else if name == "PSDF" {
             blocks(&mut table, |t3, data| {
                 random::psdf_block(t3, data, &mut out.curves);

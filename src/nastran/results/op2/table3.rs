@@ -9,6 +9,8 @@ pub struct Table3 {
     pub analysis: i64,
     /// 1 displacement, 7 eigenvector, 10 velocity, 11 acceleration; NX random 5xx/6xx/8xx/9xx.
     pub table_code: i64,
+    /// Word 3: the reference point of OGPWG.
+    pub word3: i64,
     pub subcase: i64,
     /// Word 5 as an integer: the mode, or node·10 + device in SORT2.
     pub word5: i64,
@@ -38,6 +40,7 @@ impl Table3 {
         Table3 {
             analysis: w.int(0) / 10,
             table_code: w.int(1).rem_euclid(1000),
+            word3: w.int(2),
             subcase: w.int(3),
             word5: w.int(4),
             word5_real: w.real(4),
