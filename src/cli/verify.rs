@@ -151,17 +151,16 @@ pub fn run(args: &Args) -> Result<Outcome> {
             rfdir.as_deref(),
             timeout,
         )?;
-        let result_bytes =
-            std::fs::read(&output.output).map_err(|e| Error::io(&output.output, e))?;
+        let (results, mut file) = results_of(&output, analysis, &mut warnings)?;
+        let result_bytes = std::fs::read(&results).map_err(|e| Error::io(&results, e))?;
         stored.push(StoredResult {
-            file: relative(&output.output, case)?,
+            file: relative(&results, case)?,
             sha256: sha256_hex(&result_bytes),
             model_sha256: model_sha.clone(),
             solver: solver.name().into(),
             analysis: analysis.name().into(),
             excitation: excitation.clone(),
         });
-        let mut file = FeFile::load(&output.output)?;
         file.excitation = excitation;
         files.push(file);
     }
@@ -184,6 +183,32 @@ pub fn run(args: &Args) -> Result<Outcome> {
     .outcome(Some(&work.join("report")), &command)?;
     outcome.warnings.extend(warnings);
     Ok(outcome)
+}
+
+/// The results of a run: the OP2 when the solver wrote one that holds what the analysis
+/// compares (eigenvalues, or PSD curves), else the printed output.
+fn results_of(
+    output: &RunOutput,
+    analysis: Analysis,
+    warnings: &mut Vec<String>,
+) -> Result<(PathBuf, FeFile)> {
+    if let Some(op2) = &output.op2 {
+        let file = FeFile::load(op2)?;
+        let holds = match analysis {
+            Analysis::Modes => !file.results.eigenvalues.is_empty(),
+            Analysis::Random => file.results.curves.iter().any(|c| c.kind == "PSDF"),
+        };
+        if holds {
+            return Ok((op2.clone(), file));
+        }
+        warnings.push(format!(
+            "{} holds no {} results: {} read instead",
+            op2.display(),
+            analysis.name(),
+            output.output.display()
+        ));
+    }
+    Ok((output.output.clone(), FeFile::load(&output.output)?))
 }
 
 /// Writes one deck (a random deck holds one excitation) into `work`, runs the solver on it and

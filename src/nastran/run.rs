@@ -17,6 +17,8 @@ pub struct RunOutput {
     pub output: PathBuf,
     /// The punch file, for a solver that writes one.
     pub punch: Option<PathBuf>,
+    /// The OP2 (MSC/NX with PARAM,POST,-1), when the run wrote one.
+    pub op2: Option<PathBuf>,
 }
 
 /// Runs MYSTRAN on `deck`; its output is `<deck stem>.F06` beside the deck.
@@ -26,16 +28,22 @@ pub fn run_mystran(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutp
 
 /// Runs MSC or NX Nastran — the site's `nastran` command — on `deck` in its directory, in the
 /// foreground (`batch=no`) with scratch removed afterwards (`scr=yes`); its output is
-/// `<deck stem>.f06` beside the deck.
+/// `<deck stem>.f06` beside the deck, and `<deck stem>.op2` for a deck with PARAM,POST,-1.
 pub fn run_msc(exe: &Path, deck: &Path, timeout: Duration) -> Result<RunOutput> {
-    run_beside_deck(
+    let (dir, stem) = deck_parts(deck)?;
+    let op2 = dir.join(format!("{stem}.op2"));
+    // A stale OP2 from an earlier run must not pass for this run's.
+    remove_if_present(&op2)?;
+    let mut output = run_beside_deck(
         "MSC/NX Nastran",
         exe,
         deck,
         &["batch=no", "scr=yes"],
         "f06",
         timeout,
-    )
+    )?;
+    output.op2 = op2.is_file().then_some(op2);
+    Ok(output)
 }
 
 /// Runs `exe DECK ARGS…` in the deck's directory; the solver writes `<stem>.<extension>` there.
@@ -83,6 +91,7 @@ fn run_beside_deck(
     Ok(RunOutput {
         output,
         punch: None,
+        op2: None,
     })
 }
 
@@ -168,6 +177,7 @@ pub fn run_nastran95(
     Ok(RunOutput {
         output,
         punch: punch.is_file().then_some(punch),
+        op2: None,
     })
 }
 

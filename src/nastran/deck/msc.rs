@@ -85,7 +85,7 @@ impl DeckWriter for Msc {
     }
 }
 
-/// PARAM,POST,-1: results also in an OP2, which the users' post-processors read.
+/// PARAM,POST,-1: results also in an OP2, which `verify` and the users' post-processors read.
 fn post_op2(w: &mut CardWriter) -> Result<()> {
     w.card(&Card::new("PARAM", vec!["POST".into(), Field::Int(-1)]))
 }
