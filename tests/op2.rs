@@ -249,9 +249,12 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
             .iter()
             .find(|x| i64::from(x.mode) == e["mode"].as_i64().unwrap())
             .unwrap();
-        assert_eq!(
-            (ours.eigenvalue, ours.frequency_hz, ours.generalized_mass),
-            (num(&e["eigenvalue"]), num(&e["cycles"]), num(&e["mass"]))
+        assert!(
+            same_row(
+                &[ours.eigenvalue, ours.frequency_hz, ours.generalized_mass],
+                &[num(&e["eigenvalue"]), num(&e["cycles"]), num(&e["mass"])]
+            ),
+            "{ours:?} {e}"
         );
         compared += 1;
     }
@@ -271,7 +274,12 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
             // `old_msc_random_tables` instead.
             continue;
         }
-        let x: Vec<f64> = res["x"].as_array().unwrap().iter().map(num).collect();
+        let x: Vec<f64> = res["x"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap_or(f64::NAN))
+            .collect();
         let re = res["re"].as_array().unwrap();
         let im = res.get("im").map(|v| v.as_array().unwrap());
         let subcase = res["subcase"].as_u64().unwrap() as u32;
@@ -305,7 +313,7 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
                             .find(|v| {
                                 v.quantity == quantity
                                     && v.grid == grid
-                                    && (v.frequency_hz == Some(*at)
+                                    && (v.frequency_hz.is_some_and(|f| same(f, *at))
                                         || v.mode.map(f64::from) == Some(*at))
                                     && (v.subcase.unwrap_or(0) == subcase)
                             })
@@ -333,15 +341,12 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
                         };
                         for c in 0..6 {
                             let ours = curve(r, curve_kind, quantity, grid, c as u32 + 1);
-                            match s {
-                                "rms" => assert_eq!(ours.rms, Some(re_row[c])),
-                                "no" => assert_eq!(ours.zero_crossings_hz, Some(re_row[c])),
-                                _ => assert_eq!(
-                                    ours.points[k],
-                                    [*at, re_row[c]],
-                                    "{s} {quantity} {grid} c{c}"
-                                ),
-                            }
+                            let (a, b) = match s {
+                                "rms" => ([ours.rms.unwrap(), 0.0], [re_row[c], 0.0]),
+                                "no" => ([ours.zero_crossings_hz.unwrap(), 0.0], [re_row[c], 0.0]),
+                                _ => (ours.points[k], [*at, re_row[c]]),
+                            };
+                            assert!(same_row(&a, &b), "{s} {quantity} {grid} c{c}: {a:?} {b:?}");
                         }
                     }
                 }

@@ -27,7 +27,8 @@ def dump(kind: str, key, obj) -> dict:
         "kind": kind,
         "table": obj.table_name_str if hasattr(obj, "table_name_str") else str(obj.table_name),
         "subcase": int(key[0]) if isinstance(key, tuple) else int(key),
-        "x": [float(t) for t in np.asarray(obj._times).ravel()],
+        # A static table has no time (NaN, which JSON cannot hold).
+        "x": [float(t) if np.isfinite(t) else None for t in np.asarray(obj._times).ravel()],
         "nodes": [int(n) for n in obj.node_gridtype[:, 0]],
         "types": [int(t) for t in obj.node_gridtype[:, 1]],
         "re": data.real.astype(float).tolist(),
