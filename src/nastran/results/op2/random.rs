@@ -106,7 +106,7 @@ impl RandomCurves {
                         subcase: t3.subcase,
                         grid,
                         scalar: point_type(r.int(1)) == Some('S'),
-                        values: std::array::from_fn(|c| r.real(2 + c)),
+                        values: r.reals(2),
                     });
                 }
             }
@@ -121,8 +121,9 @@ impl RandomCurves {
             }
             for r in data.rows(REAL_ROW) {
                 let f = r.real(0);
-                for (c, curve) in curves[first..first + n].iter_mut().enumerate() {
-                    curve.points.push([f, r.real(2 + c)]);
+                let values: [f64; 6] = r.reals(2);
+                for (curve, v) in curves[first..first + n].iter_mut().zip(values) {
+                    curve.points.push([f, v]);
                 }
             }
         } else {
@@ -148,8 +149,9 @@ impl RandomCurves {
                         curves_at
                     }
                 };
-                for (c, curve) in curves[first..first + n].iter_mut().enumerate() {
-                    curve.points.push([f, r.real(2 + c)]);
+                let values: [f64; 6] = r.reals(2);
+                for (curve, v) in curves[first..first + n].iter_mut().zip(values) {
+                    curve.points.push([f, v]);
                 }
             }
         }

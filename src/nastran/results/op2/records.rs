@@ -71,6 +71,7 @@ impl Layout {
         }
     }
 
+    #[inline]
     fn u32_at(self, b: &[u8]) -> u32 {
         let w = [b[0], b[1], b[2], b[3]];
         if self.big_endian {
@@ -80,6 +81,7 @@ impl Layout {
         }
     }
 
+    #[inline]
     fn u64_at(self, b: &[u8]) -> u64 {
         let w = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]];
         if self.big_endian {
@@ -95,6 +97,7 @@ impl Layout {
     }
 
     /// An integer word (`b` holds at least one word).
+    #[inline]
     pub fn int(self, b: &[u8]) -> i64 {
         if self.word == 8 {
             self.u64_at(b) as i64
@@ -104,6 +107,7 @@ impl Layout {
     }
 
     /// A real word.
+    #[inline]
     pub fn real(self, b: &[u8]) -> f64 {
         if self.word == 8 {
             f64::from_bits(self.u64_at(b))
@@ -142,11 +146,13 @@ pub struct Words<'a> {
 }
 
 impl<'a> Words<'a> {
+    #[inline]
     pub fn len(&self) -> usize {
         self.bytes.len() / self.layout.word
     }
 
     /// Word `i` (0-based) as an integer; 0 past the end.
+    #[inline]
     pub fn int(&self, i: usize) -> i64 {
         let w = self.layout.word;
         self.bytes
@@ -155,11 +161,34 @@ impl<'a> Words<'a> {
     }
 
     /// Word `i` (0-based) as a real; 0 past the end.
+    #[inline]
     pub fn real(&self, i: usize) -> f64 {
         let w = self.layout.word;
         self.bytes
             .get(i * w..(i + 1) * w)
             .map_or(0.0, |b| self.layout.real(b))
+    }
+
+    /// `N` reals from word `from` (0-based); zeros past the end. One layout decision for the
+    /// lot, which is what makes row decoding fast.
+    #[inline]
+    pub fn reals<const N: usize>(&self, from: usize) -> [f64; N] {
+        let layout = self.layout;
+        let w = layout.word;
+        let Some(b) = self.bytes.get(from * w..(from + N) * w) else {
+            return std::array::from_fn(|i| self.real(from + i));
+        };
+        match (w, layout.big_endian) {
+            (4, false) => std::array::from_fn(|i| {
+                let q = [b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]];
+                f64::from(f32::from_le_bytes(q))
+            }),
+            (4, true) => std::array::from_fn(|i| {
+                let q = [b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]];
+                f64::from(f32::from_be_bytes(q))
+            }),
+            _ => std::array::from_fn(|i| layout.real(&b[w * i..])),
+        }
     }
 
     /// Words `from..to` (0-based) as text.
@@ -171,6 +200,7 @@ impl<'a> Words<'a> {
     }
 
     /// Consecutive rows of `width` words; a partial last row is left out.
+    #[inline]
     pub fn rows(&self, width: usize) -> impl Iterator<Item = Words<'a>> + use<'a> {
         let layout = self.layout;
         self.bytes

@@ -53,16 +53,16 @@ pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Opti
 }
 
 fn real_points(data: Words) -> Vec<PointValues> {
-    data.rows(REAL_ROW)
-        .filter_map(|r| {
-            Some(PointValues {
-                grid: node(r.int(0))?,
-                point_type: point_type(r.int(1)),
-                coordinate_system: None,
-                values: std::array::from_fn(|c| r.real(2 + c)),
-            })
+    let mut points = Vec::with_capacity(data.len() / REAL_ROW);
+    points.extend(data.rows(REAL_ROW).filter_map(|r| {
+        Some(PointValues {
+            grid: node(r.int(0))?,
+            point_type: point_type(r.int(1)),
+            coordinate_system: None,
+            values: r.reals(2),
         })
-        .collect()
+    }));
+    points
 }
 
 fn complex(t3: &Table3, quantity: &str, data: Words, sort2: bool, out: &mut Vec<ComplexVector>) {
@@ -84,10 +84,7 @@ fn complex(t3: &Table3, quantity: &str, data: Words, sort2: bool, out: &mut Vec<
                 None => continue,
             },
         };
-        let (re, im) = form.re_im(
-            std::array::from_fn(|c| r.real(2 + c)),
-            std::array::from_fn(|c| r.real(8 + c)),
-        );
+        let (re, im) = form.re_im(r.reals(2), r.reals(8));
         out.push(ComplexVector {
             quantity: quantity.to_string(),
             printed_as: form.name().to_string(),

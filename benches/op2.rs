@@ -1,0 +1,162 @@
+//! OP2 reading speed on a synthetic file of about 520 MB written by the test-only writer:
+//! 100 000 grids × 100 real modes (LAMA and OUGV1), and a long NX-style random SORT2 table
+//! (OUGPSD2, acceleration PSD of 5 000 grids at 1 200 frequencies) with its OUGRMS1. The file
+//! is read from the page cache (it was just written) and stays at the printed path so that
+//! pyNastran's `read_op2` can be timed on the same bytes. Also times the largest sample file,
+//! `fe-corpus/op2/random_test_nx.op2` (3.2 MB). Reports GB/s.
+
+#[path = "../tests/common/op2_writer.rs"]
+mod op2_writer;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use isoverify::nastran::results::{ParseOptions, parse_file};
+use op2_writer::{Op2Writer, W, table3};
+use std::hint::black_box;
+use std::io::BufWriter;
+use std::path::Path;
+
+const GRIDS: i64 = 100_000;
+const MODES: i64 = 100;
+const RANDOM_GRIDS: i64 = 5_000;
+const FREQUENCIES: i64 = 1_200;
+
+fn write_synthetic(path: &Path) -> std::io::Result<u64> {
+    let file = std::fs::File::create(path)?;
+    let mut w = Op2Writer::new(BufWriter::with_capacity(1 << 20, file), false, 4);
+    w.header("NX2019.2");
+    let frequency = |mode: i64| 5.0 * mode as f64;
+    let lambda = |mode: i64| (frequency(mode) * std::f64::consts::TAU).powi(2);
+    w.begin_table("LAMA");
+    w.block(&table3(21, 6, 0, W::I(0), W::I(0), 0, 0, 7, "SYNTHETIC"));
+    let mut rows = Vec::new();
+    for m in 1..=MODES {
+        let l = lambda(m);
+        rows.extend([
+            W::I(m),
+            W::I(m),
+            W::F(l),
+            W::F(l.sqrt()),
+            W::F(frequency(m)),
+        ]);
+        rows.extend([W::F(1.0), W::F(l)]);
+    }
+    w.block(&rows);
+    w.end_table();
+    let mut bytes = Vec::new();
+    w.begin_table("OUGV1");
+    for m in 1..=MODES {
+        w.block(&table3(
+            21,
+            7,
+            1,
+            W::I(m),
+            W::F(lambda(m)),
+            0,
+            1,
+            8,
+            "SYNTHETIC",
+        ));
+        bytes.clear();
+        for g in 1..=GRIDS {
+            let x = g as f64 / GRIDS as f64;
+            let mut row = vec![W::I(g * 10), W::I(1)];
+            row.extend((0..6).map(|c| W::F(((x + c as f64) * m as f64).sin())));
+            w.encode(&row, &mut bytes);
+        }
+        w.block_bytes(&bytes);
+    }
+    w.end_table();
+    w.begin_table("OUGPSD2");
+    for g in 1..=RANDOM_GRIDS {
+        w.block(&table3(
+            50,
+            6611,
+            1,
+            W::I(g * 10),
+            W::I(0),
+            0,
+            1,
+            8,
+            "SYNTHETIC",
+        ));
+        bytes.clear();
+        for k in 0..FREQUENCIES {
+            let f = 10.0 + k as f64;
+            let mut row = vec![W::F(f), W::I(1)];
+            row.extend((0..6).map(|c| W::F(1e-3 * (1.0 + c as f64) / (1.0 + f * 1e-2))));
+            w.encode(&row, &mut bytes);
+        }
+        w.block_bytes(&bytes);
+    }
+    w.end_table();
+    w.begin_table("OUGRMS1");
+    w.block(&table3(50, 4811, 1, W::I(0), W::I(0), 0, 1, 8, "SYNTHETIC"));
+    bytes.clear();
+    for g in 1..=RANDOM_GRIDS {
+        let mut row = vec![W::I(g * 10), W::I(1)];
+        row.extend((0..6).map(|c| W::F(1.0 + c as f64)));
+        w.encode(&row, &mut bytes);
+    }
+    w.block_bytes(&bytes);
+    w.end_table();
+    w.finish();
+    drop(w);
+    Ok(std::fs::metadata(path)?.len())
+}
+
+fn bench(c: &mut Criterion) {
+    let path = std::env::temp_dir().join("isoverify-bench-synthetic.op2");
+    let size = match write_synthetic(&path) {
+        Ok(n) => n,
+        Err(e) => {
+            eprintln!("cannot write {}: {e}", path.display());
+            return;
+        }
+    };
+    eprintln!(
+        "synthetic OP2: {} ({:.1} MB); compare: time python -c \"from pyNastran.op2.op2 import read_op2; read_op2('{}')\"",
+        path.display(),
+        size as f64 / 1e6,
+        path.display()
+    );
+    let mut group = c.benchmark_group("op2");
+    group.sample_size(10);
+    group.throughput(Throughput::Bytes(size));
+    group.bench_function("modes_100k_grids_100_modes_and_sort2_psd_page_cache", |b| {
+        b.iter(|| {
+            let r = parse_file(&path, &ParseOptions::default());
+            black_box(
+                r.map(|r| r.eigenvectors.len() + r.curves.len())
+                    .unwrap_or(0),
+            )
+        })
+    });
+    group.finish();
+    // The largest sample file, when the corpus is at hand.
+    let Some(corpus) = std::env::var_os("ISOVERIFY_FE_CORPUS") else {
+        eprintln!("ISOVERIFY_FE_CORPUS unset: the corpus file is not timed");
+        return;
+    };
+    let sample = Path::new(&corpus).join("op2/random_test_nx.op2");
+    let Ok(size) = std::fs::metadata(&sample).map(|m| m.len()) else {
+        eprintln!("{} missing", sample.display());
+        return;
+    };
+    let mut group = c.benchmark_group("op2");
+    group.throughput(Throughput::Bytes(size));
+    group.bench_function("random_test_nx_page_cache", |b| {
+        b.iter(|| {
+            let r = parse_file(&sample, &ParseOptions::default());
+            black_box(r.map(|r| r.curves.len()).unwrap_or(0))
+        })
+    });
+    group.finish();
+}
+
+// No plots, as in benches/parse.rs.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
+criterion_main!(benches);
