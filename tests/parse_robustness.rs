@@ -313,3 +313,67 @@ fn truncations_of_real_files_never_panic() {
         }
     }
 }
+
+/// OP2: truncations and byte flips of every sample file, and record-shaped noise, give results
+/// (with a warning) or an error, never a panic or an allocation a damaged length asks for.
+#[test]
+fn damaged_op2_files_never_panic() {
+    let Some(dir) = std::env::var_os("ISOVERIFY_FE_CORPUS")
+        .map(PathBuf::from)
+        .filter(|d| d.is_dir())
+    else {
+        eprintln!("SKIPPED: OP2 truncations: ISOVERIFY_FE_CORPUS is unset or not a folder");
+        return;
+    };
+    let mut noise = Noise(7);
+    for name in [
+        "beam_modes_m1.op2",
+        "beam_modes_m2.op2",
+        "cbush.op2",
+        "good_sine.op2",
+        "ofprand1.op2",
+        "random_test_nx.op2",
+        "rms_tri_oesrmx1.op2",
+        "units_mass_spring_damper.op2",
+    ] {
+        let path = dir.join("op2").join(name);
+        let Ok(bytes) = std::fs::read(&path) else {
+            panic!("{} unreadable", path.display())
+        };
+        for _ in 0..40 {
+            let cut = noise.below(bytes.len() + 1);
+            if let Ok(r) = parse_bytes(&bytes[..cut], name) {
+                assert!(
+                    cut == bytes.len() || !r.warnings.is_empty() || cut < 16,
+                    "{name} cut at {cut}"
+                );
+            }
+            let mut damaged = bytes.clone();
+            for _ in 0..1 + noise.below(4) {
+                let at = noise.below(bytes.len());
+                damaged[at] ^= (noise.next() as u8) | 1;
+            }
+            if let Ok(r) = parse_bytes(&damaged, name) {
+                let _ = serde_json::to_string(&r);
+            }
+        }
+    }
+    // Noise made of plausible records: markers, lengths, table names, floats.
+    for _ in 0..2000 {
+        let mut bytes = vec![4, 0, 0, 0, 3, 0, 0, 0, 4, 0, 0, 0];
+        for _ in 0..noise.below(300) {
+            let word: i32 = match noise.below(6) {
+                0 => 4,
+                1 => -(noise.below(8) as i32),
+                2 => noise.below(200) as i32,
+                3 => i32::from_le_bytes(*b"OUGV"),
+                4 => 146 * 4,
+                _ => noise.next() as i32,
+            };
+            bytes.extend_from_slice(&word.to_le_bytes());
+        }
+        if let Ok(r) = parse_bytes(&bytes, "noise.op2") {
+            let _ = serde_json::to_string(&r);
+        }
+    }
+}

@@ -337,6 +337,11 @@ impl<R: Read> Records<R> {
         Ok(Some(self.layout.int(&self.buf[self.start + 4..])))
     }
 
+    /// Whether every byte has been read.
+    pub fn at_end(&mut self) -> Step<bool> {
+        Ok(self.next_length()?.is_none())
+    }
+
     /// A marker record; the end of the file here is a truncation.
     pub fn marker(&mut self) -> Step<i64> {
         let at = self.offset;

@@ -6,14 +6,17 @@
 use super::records::{Records, Step, Stop, Words};
 use std::io::Read;
 
-/// The next table's name; `None` at the end of the file (a `[0]` marker, or no more bytes).
+/// The next table's name; `None` at the closing `[0]` marker (whatever follows it is not read).
+/// The bytes ending before that marker is a truncation.
 pub fn table_name<R: Read>(records: &mut Records<R>) -> Step<Option<String>> {
     match records.peek_marker()? {
-        None | Some(0) => {
-            // The closing `[0]`, and anything a writer left after it, ends the results.
-            return Ok(None);
+        Some(0) => return Ok(None),
+        None if records.at_end()? => {
+            return Err(Stop::Truncated {
+                at: records.offset(),
+            });
         }
-        Some(_) => {}
+        _ => {}
     }
     let words = records.data()?;
     // Names are 8 characters (two words); some writers add a date or a second copy after them.
