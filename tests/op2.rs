@@ -320,8 +320,8 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
                             .unwrap_or_else(|| {
                                 panic!("{quantity} {grid} at {at} subcase {subcase}")
                             });
-                        for c in 0..6 {
-                            let (pr, pi) = (re_row[c], value(im, c));
+                        for (c, &pr) in re_row.iter().enumerate() {
+                            let pi = value(im, c);
                             // pyNastran turns magnitude/phase into real/imaginary in f32.
                             let tol = 1e-6 * pr.hypot(pi) + 1e-30;
                             assert!(
@@ -339,12 +339,12 @@ fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
                             "ato" => "AUTO",
                             other => panic!("{other}"),
                         };
-                        for c in 0..6 {
+                        for (c, &py) in re_row.iter().enumerate() {
                             let ours = curve(r, curve_kind, quantity, grid, c as u32 + 1);
                             let (a, b) = match s {
-                                "rms" => ([ours.rms.unwrap(), 0.0], [re_row[c], 0.0]),
-                                "no" => ([ours.zero_crossings_hz.unwrap(), 0.0], [re_row[c], 0.0]),
-                                _ => (ours.points[k], [*at, re_row[c]]),
+                                "rms" => ([ours.rms.unwrap(), 0.0], [py, 0.0]),
+                                "no" => ([ours.zero_crossings_hz.unwrap(), 0.0], [py, 0.0]),
+                                _ => (ours.points[k], [*at, py]),
                             };
                             assert!(same_row(&a, &b), "{s} {quantity} {grid} c{c}: {a:?} {b:?}");
                         }
