@@ -390,6 +390,15 @@ fn old_msc_random_tables() {
     };
     let r = parsed(&path);
     // OUGRMS2 and OUGNO2 hold node rows: grid 3306's T3 RMS and N0 land on its PSD curve.
+    let h = r.heading.as_ref().unwrap();
+    assert_eq!(
+        (h.title.as_str(), h.label.as_str()),
+        ("RANDOM OFP FORMAT, OFPRAND1", "SUBCASE 1")
+    );
+    assert_eq!(
+        h.subtitle,
+        "DATA PRINTED IN F06 FILE, UNCOUPLED EXCITATIONS"
+    );
     let c = curve(&r, "PSDF", "DISPLACEMENT", 3306, 3);
     assert_eq!(
         c.points.iter().map(|p| p[0]).collect::<Vec<_>>(),

@@ -214,12 +214,22 @@ impl std::fmt::Display for Message {
     }
 }
 
-/// Everything read from one f06 or punch file.
+/// TITLE, SUBTITLE and LABEL of a run, where the file holds them (an OP2's table 3).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Heading {
+    pub title: String,
+    pub subtitle: String,
+    pub label: String,
+}
+
+/// Everything read from one f06, punch or OP2 file.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FeResults {
     pub solver: Solver,
     pub version: Option<String>,
     pub run_date: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub heading: Option<Heading>,
     pub kind: FileKind,
     pub eigenvalues: Vec<Eigenvalue>,
     pub eigenvectors: Vec<Eigenvector>,
@@ -238,6 +248,7 @@ impl FeResults {
             solver,
             version: None,
             run_date: None,
+            heading: None,
             kind,
             eigenvalues: Vec::new(),
             eigenvectors: Vec::new(),

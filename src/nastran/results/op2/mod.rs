@@ -16,7 +16,7 @@ mod table;
 mod table3;
 mod vectors;
 
-use super::{FeResults, FileKind, Solver};
+use super::{FeResults, FileKind, Heading, Solver};
 use crate::error::{Error, Result};
 use random::{RandomCurves, Statistic};
 use records::{Records, Step, Stop};
@@ -136,7 +136,7 @@ impl Reader {
             .iter()
             .any(|p| name.starts_with(p));
         let sort2 = name.ends_with('2');
-        if name == "LAMA" {
+        let heading = if name == "LAMA" {
             blocks(&mut table, |_, data| lama::rows(data, &mut out.eigenvalues))
         } else if name == "OGPWG" {
             blocks(&mut table, |t3, data| {
@@ -162,8 +162,12 @@ impl Reader {
                 }
             })
         } else {
-            table.skip()
+            table.skip().map(|_| None)
+        }?;
+        if out.heading.is_none() {
+            out.heading = heading;
         }
+        Ok(())
     }
 
     fn finish(self, out: &mut FeResults) {
@@ -182,21 +186,33 @@ impl Reader {
     }
 }
 
-/// Calls `f` with each (table 3, table 4) pair of a results table.
+/// Calls `f` with each (table 3, table 4) pair of a results table; returns the first title,
+/// subtitle and label.
 fn blocks<R: Read>(
     table: &mut Table<'_, R>,
     mut f: impl FnMut(&Table3, records::Words),
-) -> Step<()> {
+) -> Step<Option<Heading>> {
     let mut header = None;
+    let mut heading = None;
     while let Some((position, words)) = table.next()? {
         if position < 3 {
             continue;
         }
         if position % 2 == 1 {
-            header = Some(Table3::read(&words));
+            let t3 = Table3::read(&words);
+            if heading.is_none()
+                && !(t3.title.is_empty() && t3.subtitle.is_empty() && t3.label.is_empty())
+            {
+                heading = Some(Heading {
+                    title: t3.title.clone(),
+                    subtitle: t3.subtitle.clone(),
+                    label: t3.label.clone(),
+                });
+            }
+            header = Some(t3);
         } else if let Some(t3) = &header {
             f(t3, words);
         }
     }
-    Ok(())
+    Ok(heading)
 }

@@ -30,6 +30,7 @@ pub struct Table3 {
     pub format_code: i64,
     /// Words per row.
     pub num_wide: usize,
+    /// Words 51–82, 83–114 and the first half of 115–146 (MSC and NX write 128 characters each).
     pub title: String,
     pub subtitle: String,
     pub label: String,
@@ -53,7 +54,8 @@ impl Table3 {
             num_wide: usize::try_from(w.int(9)).unwrap_or(0),
             title: w.text(50, 82),
             subtitle: w.text(82, 114),
-            label: w.text(114, 146),
+            // The label's second half holds the subcase name again (or a p-value step).
+            label: w.text(114, 130),
         }
     }
 
