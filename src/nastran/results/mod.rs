@@ -1,5 +1,5 @@
 //! Reading solver results: f06 (and NASTRAN-95's printed output) and punch files from
-//! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95.
+//! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95, and MSC/NX OP2 files.
 //!
 //! Files are read line by line through a bounded buffer, so memory holds the results, never the
 //! file. Each printed table has a small reader (eigenvalues, grid-point tables, XY curves,
@@ -13,6 +13,7 @@ mod gpwg;
 mod lines;
 mod messages;
 mod number;
+pub mod op2;
 mod punch;
 mod table;
 mod xy;
@@ -62,6 +63,8 @@ pub enum FileKind {
     F06,
     #[serde(rename = "punch")]
     Punch,
+    #[serde(rename = "op2")]
+    Op2,
 }
 
 /// One row of the REAL EIGENVALUES table.
@@ -211,12 +214,22 @@ impl std::fmt::Display for Message {
     }
 }
 
-/// Everything read from one f06 or punch file.
+/// TITLE, SUBTITLE and LABEL of a run, where the file holds them (an OP2's table 3).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Heading {
+    pub title: String,
+    pub subtitle: String,
+    pub label: String,
+}
+
+/// Everything read from one f06, punch or OP2 file.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FeResults {
     pub solver: Solver,
     pub version: Option<String>,
     pub run_date: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub heading: Option<Heading>,
     pub kind: FileKind,
     pub eigenvalues: Vec<Eigenvalue>,
     pub eigenvectors: Vec<Eigenvector>,
@@ -235,6 +248,7 @@ impl FeResults {
             solver,
             version: None,
             run_date: None,
+            heading: None,
             kind,
             eigenvalues: Vec::new(),
             eigenvectors: Vec::new(),
@@ -275,7 +289,7 @@ impl FeResults {
     }
 }
 
-/// Reads an f06 or punch file (the kind is told by its extension and first line).
+/// Reads an f06, punch or OP2 file (the kind is told by its first bytes and extension).
 pub fn parse_file(path: &Path, options: &ParseOptions) -> Result<FeResults> {
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
     parse_reader(
@@ -288,10 +302,13 @@ pub fn parse_file(path: &Path, options: &ParseOptions) -> Result<FeResults> {
 /// As [`parse_file`], from any buffered reader; `name` is used in messages and to tell a
 /// punch file by its extension.
 pub fn parse_reader<R: BufRead>(
-    reader: R,
+    mut reader: R,
     name: &Path,
     options: &ParseOptions,
 ) -> Result<FeResults> {
+    if op2::looks_like_op2(reader.fill_buf().map_err(|e| Error::io(name, e))?) {
+        return op2::parse(reader, name);
+    }
     let mut lines = lines::Lines::new(reader);
     let punch_by_name = name
         .extension()
