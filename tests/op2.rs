@@ -15,13 +15,12 @@ use op2_writer::{Op2Writer, W, real_row, table3};
 use std::path::{Path, PathBuf};
 
 fn corpus(rel: &str) -> Option<PathBuf> {
-    match std::env::var_os("ISOVERIFY_FE_CORPUS").map(PathBuf::from) {
-        Some(dir) if dir.is_dir() => Some(dir.join(rel)),
-        _ => {
-            eprintln!("SKIPPED: ISOVERIFY_FE_CORPUS is unset or not a folder (.ci/run sets it)");
-            None
-        }
-    }
+    skip::env_path(
+        "ISOVERIFY_FE_CORPUS",
+        &format!("op2 test of {rel}"),
+        "point it at the shared fe-corpus folder, as `.ci/run` does",
+    )
+    .map(|dir| dir.join(rel))
 }
 
 fn parsed(path: &Path) -> FeResults {
@@ -194,15 +193,11 @@ fn static_displacement_matches_the_punch() {
 
 /// What tests/pynastran_op2.py prints for `op2`.
 fn pynastran(op2: &Path) -> Option<serde_json::Value> {
-    let python = match std::env::var_os("ISOVERIFY_PYTHON") {
-        Some(p) if Path::new(&p).exists() => PathBuf::from(p),
-        _ => {
-            eprintln!(
-                "SKIPPED: ISOVERIFY_PYTHON is not set to a Python with pyNastran (.ci/run installs it)"
-            );
-            return None;
-        }
-    };
+    let python = skip::env_path(
+        "ISOVERIFY_PYTHON",
+        &format!("pyNastran reading {}", op2.display()),
+        "a Python with pyNastran; `.ci/run` installs it",
+    )?;
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pynastran_op2.py");
     let out = std::process::Command::new(python)
         .arg(script)

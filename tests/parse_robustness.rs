@@ -319,11 +319,11 @@ fn truncations_of_real_files_never_panic() {
 /// (with a warning) or an error, never a panic or an allocation a damaged length asks for.
 #[test]
 fn damaged_op2_files_never_panic() {
-    let Some(dir) = std::env::var_os("ISOVERIFY_FE_CORPUS")
-        .map(PathBuf::from)
-        .filter(|d| d.is_dir())
-    else {
-        eprintln!("SKIPPED: OP2 truncations: ISOVERIFY_FE_CORPUS is unset or not a folder");
+    let Some(dir) = common::skip::env_path(
+        "ISOVERIFY_FE_CORPUS",
+        "OP2 truncations",
+        "point it at the shared fe-corpus folder, as `.ci/run` does",
+    ) else {
         return;
     };
     let mut noise = Noise(7);
