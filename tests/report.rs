@@ -158,15 +158,7 @@ fn bad_paths_leave_no_partial_report() {
 /// Opens report.html in headless Chromium and checks that the page renders with its plots.
 #[test]
 fn report_renders_in_chromium() {
-    let chromium = std::env::var_os("ISOVERIFY_CHROMIUM")
-        .map(PathBuf::from)
-        .or_else(|| {
-            ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
-                .iter()
-                .map(PathBuf::from)
-                .find(|p| p.exists())
-        });
-    let Some(chromium) = chromium else {
+    let Some(chromium) = chromium() else {
         eprintln!(
             "SKIPPED: report_renders_in_chromium: no Chromium (install Debian's chromium or set ISOVERIFY_CHROMIUM)"
         );
@@ -177,16 +169,7 @@ fn report_renders_in_chromium() {
     let html = dir.join("report.html");
     let profile = dir.join("profile");
     let shot = dir.join("shot.png");
-    let flags = [
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        "--hide-scrollbars",
-    ];
+    let flags = CHROMIUM_FLAGS;
     let url = format!("file://{}", html.display());
     let dom = Command::new(&chromium)
         .args(flags)

@@ -84,15 +84,7 @@ fn report_has_tables_histograms_and_tornados_and_the_same_bytes_twice() {
 /// Opens report.html in headless Chromium: the page renders, every plot is embedded and drawn.
 #[test]
 fn report_renders_in_chromium() {
-    let chromium = std::env::var_os("ISOVERIFY_CHROMIUM")
-        .map(PathBuf::from)
-        .or_else(|| {
-            ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
-                .iter()
-                .map(PathBuf::from)
-                .find(|p| p.exists())
-        });
-    let Some(chromium) = chromium else {
+    let Some(chromium) = chromium() else {
         eprintln!(
             "SKIPPED: report_renders_in_chromium: no Chromium (install Debian's chromium or set ISOVERIFY_CHROMIUM)"
         );
@@ -101,16 +93,7 @@ fn report_renders_in_chromium() {
     let dir = temp_dir("uncertainty-browser");
     let files = report(&dir);
     let html = dir.join("report/report.html");
-    let flags = [
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        "--hide-scrollbars",
-    ];
+    let flags = CHROMIUM_FLAGS;
     let profile = format!("--user-data-dir={}", dir.join("profile").display());
     let url = format!("file://{}", html.display());
     let dom = Command::new(&chromium)

@@ -79,6 +79,12 @@ pub fn write_report(
             .iter()
             .map(|p| (p.file_name.clone(), p.png.clone())),
     );
+    write_files(dir, files)
+}
+
+/// Writes rendered files into `dir` (created if need be); an error while writing removes what
+/// this call wrote, so no report is left half-written.
+fn write_files(dir: &Path, files: Vec<(String, Vec<u8>)>) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let mut written = Vec::new();
     for (name, bytes) in files {

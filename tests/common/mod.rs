@@ -60,3 +60,28 @@ pub fn assert_exit(out: &Output, code: i32) {
         stderr(out)
     );
 }
+
+/// Headless Chromium: `ISOVERIFY_CHROMIUM`, else Debian's usual paths; None when absent (the
+/// caller prints SKIPPED).
+pub fn chromium() -> Option<PathBuf> {
+    std::env::var_os("ISOVERIFY_CHROMIUM")
+        .map(PathBuf::from)
+        .or_else(|| {
+            ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
+                .iter()
+                .map(PathBuf::from)
+                .find(|p| p.exists())
+        })
+}
+
+/// Chromium's flags for a quiet headless run in a container.
+pub const CHROMIUM_FLAGS: [&str; 8] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--hide-scrollbars",
+];

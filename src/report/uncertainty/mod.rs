@@ -7,8 +7,7 @@ mod plots;
 
 use super::html::page;
 use super::plots::Plot;
-use crate::error::{Error, Result};
-use crate::files::write_atomic;
+use crate::error::Result;
 use crate::model::Model;
 use crate::uncertainty::{Results, Study};
 use std::path::{Path, PathBuf};
@@ -92,12 +91,5 @@ pub fn write(dir: &Path, model: &Model, study: &Study, results: &Results) -> Res
             .iter()
             .map(|p| (p.file_name.clone(), p.png.clone())),
     );
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let mut written = Vec::new();
-    for (name, bytes) in files {
-        let path = dir.join(name);
-        write_atomic(&path, &bytes)?;
-        written.push(path);
-    }
-    Ok(written)
+    super::write_files(dir, files)
 }
