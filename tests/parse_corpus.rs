@@ -1,20 +1,20 @@
 //! The parsers on real solver output (`ISOVERIFY_FE_CORPUS`, third-party files kept outside the
 //! repository). Every expected number below was read off the printed file.
 
+mod common;
+
 use isoverify::nastran::results::{
     FeResults, FileKind, ParseOptions, Severity, Solver, parse_file,
 };
 use std::path::PathBuf;
 
-/// The corpus folder, or `None` (with a loud line) when it is not there.
+/// The corpus folder, or `None` after a recorded skip.
 fn corpus(test: &str) -> Option<PathBuf> {
-    match std::env::var_os("ISOVERIFY_FE_CORPUS").map(PathBuf::from) {
-        Some(dir) if dir.is_dir() => Some(dir),
-        _ => {
-            eprintln!("SKIPPED: {test}: ISOVERIFY_FE_CORPUS is unset or not a folder");
-            None
-        }
-    }
+    common::skip::env_path(
+        "ISOVERIFY_FE_CORPUS",
+        test,
+        "point it at the shared fe-corpus folder, as `.ci/run` does",
+    )
 }
 
 fn parse(dir: &std::path::Path, rel: &str) -> FeResults {

@@ -2,6 +2,8 @@
 //! Fortran fields, CRLF) and on damaged input: random bytes and truncated files must give
 //! results or an error, never a panic.
 
+mod common;
+
 use isoverify::nastran::results::{
     FeResults, ParseOptions, Severity, Solver, parse_file, parse_reader,
 };
@@ -278,22 +280,21 @@ fn truncations_of_real_files_never_panic() {
         fixture("eigenvectors.pch"),
         fixture("n95_fatal.out"),
     ];
-    match std::env::var_os("ISOVERIFY_FE_CORPUS").map(PathBuf::from) {
-        Some(dir) if dir.is_dir() => {
-            for rel in [
-                "msc/beam_modes.f06",
-                "msc/actuator_tf_modeling.f06",
-                "msc/fsi.pch",
-                "mystran/vane1958_sol103.F06",
-                "nastran95/d03011a.out",
-                "nastran95/d11011a.out",
-            ] {
-                files.push(dir.join(rel));
-            }
+    if let Some(dir) = common::skip::env_path(
+        "ISOVERIFY_FE_CORPUS",
+        "truncations of corpus files",
+        "point it at the shared fe-corpus folder, as `.ci/run` does",
+    ) {
+        for rel in [
+            "msc/beam_modes.f06",
+            "msc/actuator_tf_modeling.f06",
+            "msc/fsi.pch",
+            "mystran/vane1958_sol103.F06",
+            "nastran95/d03011a.out",
+            "nastran95/d11011a.out",
+        ] {
+            files.push(dir.join(rel));
         }
-        _ => eprintln!(
-            "SKIPPED: truncations of corpus files: ISOVERIFY_FE_CORPUS is unset or not a folder"
-        ),
     }
     let mut noise = Noise(42);
     for path in files {

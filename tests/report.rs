@@ -167,8 +167,10 @@ fn report_renders_in_chromium() {
                 .find(|p| p.exists())
         });
     let Some(chromium) = chromium else {
-        eprintln!(
-            "SKIPPED: report_renders_in_chromium: no Chromium (install Debian's chromium or set ISOVERIFY_CHROMIUM)"
+        skip::skip(
+            "report_renders_in_chromium",
+            "no Chromium",
+            "install Debian's chromium or set ISOVERIFY_CHROMIUM",
         );
         return;
     };

@@ -6,23 +6,26 @@ mod common;
 use common::*;
 use std::path::PathBuf;
 
-fn solver(variable: &str) -> Option<PathBuf> {
-    match std::env::var_os(variable) {
-        Some(p) if PathBuf::from(&p).exists() => Some(PathBuf::from(p)),
-        _ => {
-            eprintln!(
-                "SKIPPED: {variable} is not set to a solver executable (.ci/run installs it)"
-            );
-            None
-        }
-    }
+fn solver(variable: &str, test: &str) -> Option<PathBuf> {
+    skip::env_path(
+        variable,
+        test,
+        "`.ci/run` installs it and sets the variable",
+    )
 }
 
 #[test]
 fn verify_inclined_with_both_solvers_then_check() {
-    let (Some(mystran), Some(nastran95)) =
-        (solver("ISOVERIFY_MYSTRAN"), solver("ISOVERIFY_NASTRAN95"))
-    else {
+    let (Some(mystran), Some(nastran95)) = (
+        solver(
+            "ISOVERIFY_MYSTRAN",
+            "verify_inclined_with_both_solvers_then_check",
+        ),
+        solver(
+            "ISOVERIFY_NASTRAN95",
+            "verify_inclined_with_both_solvers_then_check",
+        ),
+    ) else {
         return;
     };
     let case = temp_dir("verify-inclined");
@@ -133,7 +136,10 @@ fn solver_failures_exit_2_with_the_solvers_words() {
 /// the xy term of the grid point weight generator's inertia, while the right deck passes.
 #[test]
 fn a_conm2_product_of_inertia_sign_slip_is_caught() {
-    let Some(mystran) = solver("ISOVERIFY_MYSTRAN") else {
+    let Some(mystran) = solver(
+        "ISOVERIFY_MYSTRAN",
+        "a_conm2_product_of_inertia_sign_slip_is_caught",
+    ) else {
         return;
     };
     let dir = temp_dir("conm2-slip");

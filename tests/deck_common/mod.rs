@@ -12,15 +12,12 @@ use std::time::Duration;
 
 pub const TIMEOUT: Duration = Duration::from_secs(300);
 
-/// The executable named by environment variable `var`, or None after a loud note on stderr.
+#[path = "../common/skip.rs"]
+pub mod skip;
+
+/// The executable named by environment variable `var`, or None after a recorded skip.
 pub fn solver(var: &str, test: &str) -> Option<PathBuf> {
-    match std::env::var_os(var) {
-        Some(p) if !p.is_empty() => Some(PathBuf::from(p)),
-        _ => {
-            eprintln!("SKIPPED: {test}: {var} is not set (.ci/run sets it)");
-            None
-        }
-    }
+    skip::env_path(var, test, "`.ci/run` installs it and sets the variable")
 }
 
 pub fn fixture(case: &str) -> Model {
