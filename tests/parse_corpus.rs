@@ -64,7 +64,7 @@ fn every_corpus_file_parses() {
         return;
     };
     let mut count = 0;
-    for solver in ["msc", "mystran", "nastran95"] {
+    for solver in ["msc", "mystran", "nastran95", "nastran95-demos"] {
         let Ok(entries) = std::fs::read_dir(dir.join(solver)) else {
             panic!("{solver} folder missing")
         };
@@ -77,12 +77,20 @@ fn every_corpus_file_parses() {
                 .to_ascii_lowercase();
             if ["f06", "out", "pch"].contains(&ext.as_str()) {
                 let r = parse_file(&path, &ParseOptions::default());
-                assert!(r.is_ok(), "{}: {:?}", path.display(), r.err());
+                let Ok(r) = r else {
+                    panic!("{}: {:?}", path.display(), r.err())
+                };
+                // A run that printed END OF JOB and no FATAL message did not stop.
+                let text =
+                    String::from_utf8_lossy(&std::fs::read(&path).unwrap_or_default()).into_owned();
+                if text.contains("END OF JOB") && !r.has_fatal() {
+                    assert_eq!(r.stopped, None, "{}", path.display());
+                }
                 count += 1;
             }
         }
     }
-    assert_eq!(count, 12);
+    assert_eq!(count, 14);
 }
 
 #[test]
@@ -596,4 +604,101 @@ fn nastran95_bare_xypunch_named_from_the_f06() {
     }
     assert_eq!(named.curves[2].points[1999], [2.000000E+03, 5.438780E-01]);
     assert!(named.warnings.is_empty(), "{:?}", named.warnings);
+}
+
+/// NASTRAN-95's substructuring demonstration: two POTENTIALLY FATAL messages from the DMAP
+/// compiler, a run to END OF JOB, and mode 1 printed once per component.
+#[test]
+fn nastran95_demo_potentially_fatal_substructure_modes() {
+    let Some(dir) = corpus("nastran95_demo_potentially_fatal_substructure_modes") else {
+        return;
+    };
+    let r = parse(&dir, "nastran95-demos/d02027a.out");
+    assert_eq!(r.stopped, None);
+    let potentially: Vec<_> = r
+        .messages
+        .iter()
+        .filter(|m| m.severity == Severity::PotentiallyFatal)
+        .map(|m| (m.number, m.text.as_str()))
+        .collect();
+    assert_eq!(
+        potentially,
+        [
+            (
+                Some(22),
+                "POSSIBLE ERROR IN DMAP INSTRUCTION TA1        INSTRUCTION NO.  22"
+            ),
+            (
+                Some(22),
+                "POSSIBLE ERROR IN DMAP INSTRUCTION GP4        INSTRUCTION NO.  45"
+            ),
+        ]
+    );
+    assert_eq!(r.eigenvalues.len(), 1);
+    assert_close(r.eigenvalues[0].frequency_hz, 2.883316E+02);
+    assert_close(r.eigenvalues[0].generalized_mass, 1.257053E-02);
+    let parts: Vec<_> = r
+        .eigenvectors
+        .iter()
+        .map(|v| (v.mode, v.part.as_deref().unwrap_or(""), v.points.len()))
+        .collect();
+    assert_eq!(parts.len(), 17);
+    assert_eq!(parts[0], (1, "DHUB", 32));
+    assert_eq!(parts[1], (1, "DVANE1", 8));
+    assert_eq!(parts[16], (1, "DRVANE2", 8));
+    for v in &r.eigenvectors {
+        let mut grids: Vec<u32> = v.points.iter().map(|p| p.grid).collect();
+        grids.sort_unstable();
+        grids.dedup();
+        assert_eq!(grids.len(), v.points.len(), "{:?}: a grid twice", v.part);
+    }
+    // DHUB prints grid 5's T2 and T1 on two rows.
+    assert_values(
+        point(&r, 0, 5),
+        [-1.466363E-01, 7.825273E-06, 0.0, 0.0, 0.0, 0.0],
+    );
+    assert_values(
+        point(&r, 0, 108),
+        [-1.452955E-02, 1.558556E-01, 0.0, 0.0, 0.0, 0.0],
+    );
+    assert_values(
+        point(&r, 2, 2),
+        [1.000000E+00, 1.441494E-01, 0.0, 0.0, 0.0, 0.0],
+    );
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+/// A differential-stiffness test problem: 29 POTENTIALLY FATAL messages 45, then 30 modes with
+/// their eigenvectors, to END OF JOB.
+#[test]
+fn nastran95_demo_potentially_fatal_thirty_modes() {
+    let Some(dir) = corpus("nastran95_demo_potentially_fatal_thirty_modes") else {
+        return;
+    };
+    let r = parse(&dir, "nastran95-demos/t13022a.out");
+    assert_eq!(r.stopped, None);
+    let potentially: Vec<_> = r
+        .messages
+        .iter()
+        .filter(|m| m.severity == Severity::PotentiallyFatal)
+        .collect();
+    assert_eq!(potentially.len(), 29);
+    assert!(potentially.iter().all(|m| m.number == Some(45)));
+    assert_eq!(r.eigenvalues.len(), 30);
+    assert_close(r.eigenvalues[0].eigenvalue, -5.200633E-04);
+    assert_close(r.eigenvalues[11].generalized_mass, 2.079408E+00);
+    assert_close(r.eigenvalues[29].frequency_hz, 5.971198E+02);
+    assert_eq!(r.eigenvectors.len(), 30);
+    assert_eq!(
+        (r.eigenvectors[0].subcase, r.eigenvectors[0].points.len()),
+        (Some(3), 18)
+    );
+    assert_values(
+        point(&r, 0, 3),
+        [-1.908410E-01, 9.816075E-01, 0.0, 0.0, 0.0, 2.000407E-01],
+    );
+    assert_values(
+        point(&r, 29, 4),
+        [-7.426060E-02, 5.191436E-01, 0.0, 0.0, 0.0, 1.000000E+00],
+    );
 }

@@ -152,6 +152,123 @@ fn fatal_message_is_reported_with_its_number_and_text() {
     assert_eq!(r.run_date.as_deref(), Some("DEC 13, 26"));
 }
 
+/// Parses `text` as an f06.
+fn parsed_text(text: &str) -> FeResults {
+    match parse_reader(
+        text.as_bytes(),
+        Path::new("edited.out"),
+        &ParseOptions::default(),
+    ) {
+        Ok(r) => r,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// NASTRAN-95's DMAP compiler prints POTENTIALLY FATAL and the run goes on to END OF JOB: a
+/// warning, not a stop. Without END OF JOB, or with a JOB TERMINATED line, the run stopped.
+#[test]
+fn potentially_fatal_stops_nothing_when_the_run_reaches_end_of_job() {
+    let r = parsed("n95_potentially_fatal.out");
+    assert_eq!(r.stopped, None);
+    assert!(!r.has_fatal());
+    assert_eq!(
+        (r.messages[0].severity, r.messages[0].number),
+        (Severity::PotentiallyFatal, Some(22))
+    );
+    assert_eq!(
+        r.messages[0].text,
+        "POSSIBLE ERROR IN DMAP INSTRUCTION TA1        INSTRUCTION NO.  22"
+    );
+    assert_eq!(r.eigenvalues.len(), 2);
+
+    let Ok(text) = std::fs::read_to_string(fixture("n95_potentially_fatal.out")) else {
+        panic!("fixture missing")
+    };
+    let cut = text.replace("* * * END OF JOB * * *", "");
+    assert_eq!(
+        parsed_text(&cut).stopped.as_deref(),
+        Some(
+            "USER POTENTIALLY FATAL MESSAGE 22: POSSIBLE ERROR IN DMAP INSTRUCTION TA1        \
+             INSTRUCTION NO.  22, and no END OF JOB"
+        )
+    );
+    let terminated = text.replace(
+        "0          **NO ERRORS FOUND",
+        " *** JOB TERMINATED DUE TO PREVIOUS ERRORS\n0          **NO ERRORS FOUND",
+    );
+    assert_eq!(
+        parsed_text(&terminated).stopped.as_deref(),
+        Some("*** JOB TERMINATED DUE TO PREVIOUS ERRORS")
+    );
+    assert_eq!(
+        parsed("n95_fatal.out").stopped.as_deref(),
+        Some("USER FATAL MESSAGE 3019: MAXIMUM LINES EXCEEDED (MAXLINES = 20000)")
+    );
+}
+
+/// A mode printed once per part (the page heading's COMPONENT), or printed twice, gives one
+/// vector per print, each with every grid once.
+#[test]
+fn a_mode_printed_per_part_or_twice_is_kept_apart() {
+    let r = parsed("n95_potentially_fatal.out");
+    let shape = |v: &isoverify::nastran::results::Eigenvector| {
+        let parts: Vec<(u32, [f64; 6])> = v.points.iter().map(|p| (p.grid, p.values)).collect();
+        (v.mode, v.part.clone(), parts)
+    };
+    let vectors: Vec<_> = r.eigenvectors.iter().map(shape).collect();
+    let z = 0.0;
+    assert_eq!(
+        vectors,
+        [
+            (
+                1,
+                Some("PARTA".to_string()),
+                vec![
+                    (1, [1.0, z, z, z, z, z]),
+                    // Grid 2's T2 and T1 on two rows: one point.
+                    (2, [0.25, 0.5, z, z, z, z]),
+                    (3, [0.75, z, z, z, z, z]),
+                ]
+            ),
+            (
+                1,
+                Some("PARTB".to_string()),
+                vec![(1, [-1.0, z, z, z, z, z]), (2, [-0.25, -0.5, z, z, z, z])]
+            ),
+            (
+                2,
+                None,
+                vec![(1, [0.2, z, z, z, z, z]), (2, [z, -0.4, z, z, z, z])]
+            ),
+            (
+                2,
+                None,
+                vec![(1, [0.2, z, z, z, z, z]), (2, [z, -0.4, z, z, z, z])]
+            ),
+        ]
+    );
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+
+    // Two rows of one grid that both print T2: the first stands, and the parser says so.
+    let Ok(text) = std::fs::read_to_string(fixture("n95_potentially_fatal.out")) else {
+        panic!("fixture missing")
+    };
+    let clash = text.replace(
+        "2      G     2.500000E-01   0.0 ",
+        "2      G     2.500000E-01   9.000000E-01",
+    );
+    let r = parsed_text(&clash);
+    assert_eq!(r.eigenvectors[0].points[1].values[..2], [0.0, 0.5]);
+    assert_eq!(r.eigenvectors[0].points.len(), 3);
+    assert_eq!(
+        r.warnings,
+        [
+            "1 eigenvector row(s) of a grid already printed in the same vector, with different \
+          values, were dropped (the first row stands)"
+        ]
+    );
+}
+
 #[test]
 fn truncated_f06_gives_partial_results_and_a_warning() {
     let Ok(text) = std::fs::read_to_string(fixture("msc_pages.f06")) else {

@@ -27,10 +27,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let results = parse_file(&args.file, &options)?;
     if !args.allow_fatal
-        && let Some(fatal) = results.first_fatal()
+        && let Some(why) = &results.stopped
     {
         return Err(Error::Solver(format!(
-            "{}: the run stopped with {fatal} (use --allow-fatal to read what it printed anyway)",
+            "{}: the run stopped: {why} (use --allow-fatal to read what it printed anyway)",
             args.file.display()
         )));
     }
@@ -117,8 +117,9 @@ fn summary(r: &FeResults) -> String {
     use crate::nastran::results::Severity;
     let _ = writeln!(
         s,
-        "\n  messages: {} fatal, {} warning, {} information",
+        "\n  messages: {} fatal, {} potentially fatal, {} warning, {} information",
         count(Severity::Fatal),
+        count(Severity::PotentiallyFatal),
         count(Severity::Warning),
         count(Severity::Information)
     );

@@ -30,14 +30,14 @@ pub struct FeFile {
 }
 
 impl FeFile {
-    /// Reads and parses a file; a file whose solver stopped with a FATAL message is refused.
+    /// Reads and parses a file; a file whose output shows the run stopped is refused.
     pub fn load(path: &Path) -> Result<FeFile> {
         let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
         let results = parse_file(path, &ParseOptions::default())?;
-        if let Some(fatal) = results.first_fatal() {
+        if let Some(why) = &results.stopped {
             return Err(Error::Parse {
                 file: path.to_path_buf(),
-                message: format!("the solver stopped: {fatal}"),
+                message: format!("the solver stopped: {why}"),
             });
         }
         Ok(FeFile {

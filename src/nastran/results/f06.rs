@@ -14,15 +14,18 @@ use super::lines::Lines;
 use super::number::{integer_after, value_after};
 use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
-use super::{ComplexVector, Eigenvector, FeResults, FileKind, PointValues, Solver, gpwg, messages};
+use super::{
+    ComplexVector, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver, gpwg, messages,
+};
 use std::io::{self, BufRead};
 
 /// The table rows are being read into.
 enum Table {
     None,
     Eigenvalues,
-    /// Index into `eigenvectors`.
-    Eigenvector(usize),
+    /// Index into `eigenvectors`; whether the heading continued that vector and no row has
+    /// been read under it yet.
+    Eigenvector(usize, bool),
     /// Index into `real_vectors`.
     RealVectors(usize),
     Complex(ComplexTable),
@@ -54,6 +57,8 @@ struct Reader {
     columns: Columns,
     scratch: Vec<(usize, f64)>,
     subcase: Option<u32>,
+    /// `COMPONENT name` at the right of this page's title line.
+    part: Option<String>,
     /// `EIGENVALUE =`, `CYCLIC FREQUENCY =` above a real eigenvector heading.
     eigenvalue_above: Option<f64>,
     frequency_above: Option<f64>,
@@ -63,6 +68,10 @@ struct Reader {
     /// A message whose text is on the next line (index into `messages`).
     message_text_below: Option<usize>,
     end_of_job: bool,
+    /// A `JOB TERMINATED` line.
+    terminated: Option<String>,
+    /// Eigenvector rows of a grid already in the vector, that disagree with the first row.
+    repeated_grid_rows: u64,
     mystran_layout: bool,
     unpaired_complex_rows: u64,
     gpwg_count: u32,
@@ -77,12 +86,15 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         columns: Columns::default(),
         scratch: Vec::with_capacity(8),
         subcase: None,
+        part: None,
         eigenvalue_above: None,
         frequency_above: None,
         point_above: None,
         complex_eigenvalue_above: None,
         message_text_below: None,
         end_of_job: false,
+        terminated: None,
+        repeated_grid_rows: 0,
         mystran_layout: false,
         unpaired_complex_rows: 0,
         gpwg_count: 0,
@@ -107,6 +119,7 @@ impl Reader {
             self.end_table();
             self.end_of_job |= is_end_of_job(body);
             // What a page said above its headings does not carry to the next page.
+            self.part = None;
             self.eigenvalue_above = None;
             self.frequency_above = None;
             self.point_above = None;
@@ -145,16 +158,33 @@ impl Reader {
                 }
                 None => false,
             },
-            Table::Eigenvector(index) => {
-                let index = *index;
+            Table::Eigenvector(index, continued) => {
                 match grid_row(body, &self.columns, &mut self.scratch) {
-                    Some(row) => match self.results.eigenvectors.get_mut(index) {
-                        Some(vector) => {
-                            push_points(&row, &mut vector.points);
-                            true
+                    Some(row) => {
+                        // A continued heading whose first grid the vector already holds prints
+                        // the mode again (another part, or a repeat): a vector of its own.
+                        if std::mem::take(continued)
+                            && let Some(vector) = self.results.eigenvectors.get(*index)
+                            && row
+                                .points()
+                                .any(|(grid, _)| vector.points.iter().any(|p| p.grid == grid))
+                        {
+                            let again = Eigenvector {
+                                points: Vec::new(),
+                                ..vector.clone()
+                            };
+                            self.results.eigenvectors.push(again);
+                            *index = self.results.eigenvectors.len() - 1;
                         }
-                        None => false,
-                    },
+                        match self.results.eigenvectors.get_mut(*index) {
+                            Some(vector) => {
+                                self.repeated_grid_rows +=
+                                    push_shape_points(&row, &mut vector.points);
+                                true
+                            }
+                            None => false,
+                        }
+                    }
                     None => false,
                 }
             }
@@ -259,6 +289,11 @@ impl Reader {
             self.end_of_job = true;
             return;
         }
+        if body.contains("JOB TERMINATED") {
+            self.terminated
+                .get_or_insert_with(|| body.trim().to_string());
+            return;
+        }
         if let Some((message, text_below)) = messages::message(cc, body) {
             self.results.messages.push(message);
             if text_below {
@@ -274,8 +309,12 @@ impl Reader {
             self.mystran_layout |= heading.mystran;
             let frequency_hz = heading.cycles.or(self.frequency_above.take());
             let eigenvalue = self.eigenvalue_above.take();
+            // The same mode, subcase and part past a page break continue the vector.
             let same = self.results.eigenvectors.last().is_some_and(|v| {
-                v.mode == heading.mode && v.subcase == self.subcase && !heading.mystran
+                v.mode == heading.mode
+                    && v.subcase == self.subcase
+                    && v.part == self.part
+                    && !heading.mystran
             });
             if !same {
                 self.results.eigenvectors.push(Eigenvector {
@@ -283,11 +322,12 @@ impl Reader {
                     frequency_hz,
                     eigenvalue,
                     subcase: self.subcase,
+                    part: self.part.clone(),
                     points: Vec::new(),
                 });
             }
             let index = self.results.eigenvectors.len() - 1;
-            self.start_table(Table::Eigenvector(index));
+            self.start_table(Table::Eigenvector(index, same));
             return;
         }
         if let Some((quantity, complex)) = vector_heading(body) {
@@ -363,8 +403,10 @@ impl Reader {
             self.point_above = Some(point);
         } else if text.starts_with("FREQUENCY =") {
             self.frequency_above = value_after(text, "FREQUENCY =");
-        } else if let Some(subcase) = integer_after(body, "SUBCASE ").filter(|_| cc_title(body)) {
+        } else if let Some(subcase) = title_right(body, "SUBCASE ").and_then(|n| n.parse().ok()) {
             self.subcase = Some(subcase);
+        } else if let Some(part) = title_right(body, "COMPONENT ") {
+            self.part = Some(part.to_string());
         }
     }
 
@@ -423,6 +465,25 @@ impl Reader {
                 self.unpaired_complex_rows
             ));
         }
+        if self.repeated_grid_rows > 0 {
+            r.warnings.push(format!(
+                "{} eigenvector row(s) of a grid already printed in the same vector, with \
+                 different values, were dropped (the first row stands)",
+                self.repeated_grid_rows
+            ));
+        }
+        let potentially_fatal = r
+            .messages
+            .iter()
+            .find(|m| m.severity == Severity::PotentiallyFatal);
+        r.stopped = match (r.first_fatal(), self.terminated, potentially_fatal) {
+            (Some(fatal), _, _) => Some(fatal.to_string()),
+            (None, Some(line), _) => Some(line),
+            (None, None, Some(message)) if !self.end_of_job => {
+                Some(format!("{message}, and no END OF JOB"))
+            }
+            _ => None,
+        };
         if !self.end_of_job {
             r.warnings.push(
                 "the file ends before the solver's end-of-job line: it is truncated or the run was cut short, \
@@ -440,16 +501,13 @@ fn is_end_of_job(body: &str) -> bool {
     body.contains("* * * END OF JOB * * *") || body.trim_start().starts_with(">> MYSTRAN END")
 }
 
-/// `SUBCASE n` at the right of the line under a page header (not in the case control echo,
-/// where the line starts with its command count).
-fn cc_title(body: &str) -> bool {
-    body.trim_end()
-        .rsplit_once("SUBCASE ")
-        .is_some_and(|(before, after)| {
-            before.ends_with(' ')
-                && after.trim().bytes().all(|b| b.is_ascii_digit())
-                && before.len() > 60
-        })
+/// The word after `key` (`SUBCASE 3`, `COMPONENT DHUB`) at the right of the title line under a
+/// page header — not in the case control echo, where the line starts with its command count.
+fn title_right<'a>(body: &'a str, key: &str) -> Option<&'a str> {
+    let (before, after) = body.trim_end().rsplit_once(key)?;
+    let word = after.trim();
+    let one_word = !word.is_empty() && !word.contains(' ');
+    (before.ends_with(' ') && before.len() > 60 && one_word).then_some(word)
 }
 
 fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
@@ -461,6 +519,35 @@ fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
             values: values_of_point(&row.values, column),
         });
     }
+}
+
+/// Adds a row to a mode shape. A grid already in it takes the row's components when the two
+/// rows print no component both (NASTRAN-95 substructuring splits a grid's degrees of freedom
+/// over two rows); otherwise the first row stands. Returns the rows not taken.
+fn push_shape_points(row: &GridRow, out: &mut Vec<PointValues>) -> u64 {
+    let mut rejected = 0;
+    for (grid, column) in row.points() {
+        let values = values_of_point(&row.values, column);
+        match out.iter_mut().find(|p| p.grid == grid) {
+            None => out.push(PointValues {
+                grid,
+                point_type: row.point_type(),
+                coordinate_system: row.coordinate_system(),
+                values,
+            }),
+            Some(first) => {
+                let overlap = (0..6).any(|i| first.values[i] != 0.0 && values[i] != 0.0);
+                if overlap {
+                    rejected += 1;
+                } else {
+                    for (a, b) in first.values.iter_mut().zip(values) {
+                        *a += b;
+                    }
+                }
+            }
+        }
+    }
+    rejected
 }
 
 fn push_complex(

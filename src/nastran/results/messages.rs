@@ -2,7 +2,8 @@
 //!
 //! - MSC/NX/Simcenter: ` *** USER WARNING MESSAGE 324 (XSORSO)` with the text on the next line;
 //!   `^^^ USER   WARNING MESSAGE 9247 (AUTOSUP)`; `*** USER INFORMATION MESSAGE - SINGULARITIES …`.
-//! - NASTRAN-95: `0*** USER FATAL MESSAGE 3019, …` and, inside boxes, `+ NASTRAN INFORMATION MESSAGE 3307, …`.
+//! - NASTRAN-95: `0*** USER FATAL MESSAGE 3019, …` and, inside boxes, `+ NASTRAN INFORMATION MESSAGE 3307, …`;
+//!   its DMAP compiler's ` *** USER POTENTIALLY FATAL MESSAGE  22,` does not stop a run by itself.
 //! - MYSTRAN: ` *INFORMATION: AUTOSPC …`, ` *WARNING    : …`, ` *ERROR   1234: …` (errors stop the run).
 
 use super::{Message, Severity};
@@ -22,14 +23,15 @@ pub fn message(cc: u8, body: &str) -> Option<(Message, bool)> {
     }
     let words: Vec<&str> = text.split_whitespace().collect();
     let at = words.iter().position(|w| *w == "MESSAGE")?;
-    let severity = match *words.get(at.checked_sub(1)?)? {
-        "FATAL" => Severity::Fatal,
-        "WARNING" => Severity::Warning,
-        "INFORMATION" => Severity::Information,
+    let (severity, severity_words) = match *words.get(at.checked_sub(1)?)? {
+        "FATAL" if at >= 2 && words[at - 2] == "POTENTIALLY" => (Severity::PotentiallyFatal, 2),
+        "FATAL" => (Severity::Fatal, 1),
+        "WARNING" => (Severity::Warning, 1),
+        "INFORMATION" => (Severity::Information, 1),
         _ => return None,
     };
     let origin = at
-        .checked_sub(2)
+        .checked_sub(severity_words + 1)
         .and_then(|i| words.get(i))
         .filter(|w| w.chars().all(|c| c.is_ascii_uppercase()))
         .map(|w| w.to_string());
@@ -139,6 +141,19 @@ mod tests {
         assert_eq!(m.number, Some(3019));
         assert_eq!(m.text, "MAXLINES EXCEEDED");
         assert!(!needs_text);
+    }
+
+    #[test]
+    fn nastran95_potentially_fatal_is_not_fatal() {
+        let Some((m, needs_text)) = message(b' ', "*** USER POTENTIALLY FATAL MESSAGE  22,") else {
+            panic!("not read");
+        };
+        assert_eq!(
+            (m.severity, m.number, m.origin.as_deref()),
+            (Severity::PotentiallyFatal, Some(22), Some("USER"))
+        );
+        assert!(needs_text);
+        assert_eq!(m.to_string(), "USER POTENTIALLY FATAL MESSAGE 22");
     }
 
     #[test]

@@ -99,6 +99,11 @@ pub struct Eigenvector {
     pub eigenvalue: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub subcase: Option<u32>,
+    /// The part of the model the page heading names (NASTRAN-95 substructuring's `COMPONENT`):
+    /// the same mode is printed once per part.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub part: Option<String>,
+    /// One row per grid: a grid is never repeated in one vector.
     pub points: Vec<PointValues>,
 }
 
@@ -173,6 +178,9 @@ pub struct GridPointWeight {
 #[serde(rename_all = "UPPERCASE")]
 pub enum Severity {
     Fatal,
+    /// NASTRAN-95's DMAP compiler: a possible error; the run goes on.
+    #[serde(rename = "POTENTIALLY FATAL")]
+    PotentiallyFatal,
     Warning,
     Information,
 }
@@ -194,6 +202,7 @@ impl std::fmt::Display for Message {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let severity = match self.severity {
             Severity::Fatal => "FATAL",
+            Severity::PotentiallyFatal => "POTENTIALLY FATAL",
             Severity::Warning => "WARNING",
             Severity::Information => "INFORMATION",
         };
@@ -225,6 +234,11 @@ pub struct FeResults {
     pub complex_vectors: Vec<ComplexVector>,
     pub grid_point_weight: Option<GridPointWeight>,
     pub messages: Vec<Message>,
+    /// Why the output shows the run stopped: a FATAL message (not POTENTIALLY FATAL), a
+    /// `JOB TERMINATED` line, or a POTENTIALLY FATAL message and no END OF JOB. Tables printed
+    /// before that are not results.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped: Option<String>,
     /// The parser's own warnings (truncated file, unreadable rows, assumptions made).
     pub warnings: Vec<String>,
 }
@@ -243,11 +257,13 @@ impl FeResults {
             complex_vectors: Vec::new(),
             grid_point_weight: None,
             messages: Vec::new(),
+            stopped: None,
             warnings: Vec::new(),
         }
     }
 
-    /// A FATAL message means the solver stopped: whatever tables precede it are not results.
+    /// Whether the solver printed a FATAL message (POTENTIALLY FATAL ones are not); see
+    /// [`FeResults::stopped`] for whether the run stopped.
     pub fn has_fatal(&self) -> bool {
         self.messages.iter().any(|m| m.severity == Severity::Fatal)
     }

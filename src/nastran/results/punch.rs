@@ -283,6 +283,7 @@ impl Reader<'_> {
                     .map(|l| l.sqrt() / std::f64::consts::TAU),
                 eigenvalue,
                 subcase: self.subcase,
+                part: None,
                 points: Vec::new(),
             });
         }
