@@ -6,6 +6,7 @@
 pub mod case;
 mod fe;
 mod modes;
+pub mod psd;
 mod random;
 mod tolerances;
 
@@ -193,6 +194,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         default_excitation.as_deref(),
         files,
         large_mass,
+        &tol,
         &mut warnings,
     )?;
     for r in &rms {
@@ -204,14 +206,31 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
             Some(r.floor_pct),
         ));
     }
-    for p in &psd {
+    // A curve at round-off is judged by its RMS check alone.
+    for p in psd.iter().filter(|p| !p.round_off) {
+        let subject = subject(&p.excitation, &p.point, p.quantity, &p.component);
         checks.push(Check::at_most(
             "psd",
-            subject(&p.excitation, &p.point, p.quantity, &p.component),
+            format!(
+                "{subject} (within {} dB of its peak; worst at {:.1} Hz)",
+                p.dynamic_range_db, p.max_at_hz
+            ),
             p.max_db,
             tol.psd_db,
             Some(p.floor_db),
         ));
+        if p.bands > 0 {
+            checks.push(Check::at_most(
+                "psd-band",
+                format!(
+                    "{subject} (1/3-octave mean square; worst band {:.0} Hz, holding {:.1} % of it)",
+                    p.band_hz, p.band_share_pct
+                ),
+                p.band_db,
+                tol.psd_db,
+                Some(p.floor_db),
+            ));
+        }
     }
 
     if has_curves && rms.is_empty() {

@@ -1,8 +1,10 @@
 //! Random response: RMS and PSD of each FE curve against the native response evaluated on the
 //! curve's own frequencies with the model's integration rule.
 
+use super::Tolerances;
 use super::fe::FeFile;
 use super::modes::print_floor;
+use super::psd::{band_differences, db_difference};
 use crate::error::{Error, Result};
 use crate::model::{Excitation, Model};
 use crate::nastran::deck::{CG_GRID, point_grid};
@@ -41,14 +43,34 @@ pub struct PsdDelta {
     pub quantity: Quantity,
     pub component: String,
     pub units: String,
-    /// Largest |10·log10(PSD_FE / PSD_native)| over the curve.
+    /// Largest |10·log10(PSD_FE / PSD_native)| where either curve is within the dynamic range
+    /// of its peak.
     pub max_db: f64,
-    /// RMS over the curve of the dB difference.
+    /// Frequency of `max_db`.
+    pub max_at_hz: f64,
+    /// RMS of the dB difference over the same frequencies.
     pub rms_db: f64,
+    /// The dynamic range the dB difference was taken over.
+    pub dynamic_range_db: f64,
+    /// Share of the printed frequencies left out as below the range, in per cent.
+    pub excluded_pct: f64,
+    /// The 1/3-octave band of the largest |dB| difference of mean square, among the bands
+    /// holding at least the tolerance's share of the native mean square.
+    pub band_db: f64,
+    pub band_hz: f64,
+    /// That band's share of the native mean square, in per cent.
+    pub band_share_pct: f64,
+    /// Bands compared.
+    pub bands: usize,
+    /// The whole curve lies below the dynamic range of the largest component at the point (a
+    /// component the drive leaves at round-off): judged by its RMS against that component, not
+    /// dB by dB.
+    pub round_off: bool,
     /// Frequency response assurance criterion of the two curves.
     pub frac: f64,
     /// dB equivalent of the floor.
     pub floor_db: f64,
+    /// Frequencies compared dB by dB.
     pub points: usize,
     /// Frequencies, native PSD and FE PSD, for plots.
     #[serde(skip)]
@@ -90,6 +112,7 @@ pub fn compare_curves(
     default_excitation: Option<&str>,
     files: &[FeFile],
     large_mass: bool,
+    tolerances: &Tolerances,
     warnings: &mut Vec<String>,
 ) -> Result<(Vec<RmsDelta>, Vec<PsdDelta>)> {
     let mut rms = Vec::new();
@@ -190,9 +213,23 @@ pub fn compare_curves(
                 fe_file: file.path.display().to_string(),
                 grid: curve.grid,
             });
-            let delta = psd_delta(curve, n, point, component, floor);
+            // The largest PSD of the same quantity and units at the point, to tell a component
+            // the drive leaves at round-off.
+            let largest_peak = responses
+                .iter()
+                .filter(|r| r.point == n.point && r.quantity == quantity && r.units == n.units)
+                .flat_map(|r| r.psd.iter().copied())
+                .fold(0.0, f64::max);
+            let delta = psd_delta(
+                curve,
+                n,
+                (point, component),
+                floor,
+                largest_peak,
+                tolerances,
+            );
             // A response the drive leaves at zero has no PSD to compare in dB.
-            if delta.points > 0 {
+            if delta.points > 0 || delta.round_off {
                 psd.push(delta);
             }
         }
@@ -238,53 +275,62 @@ fn trapezoid_rms(curve: &Curve) -> f64 {
 fn psd_delta(
     curve: &Curve,
     native: &Response,
-    point: String,
-    component: String,
+    (point, component): (String, String),
     floor: f64,
+    largest_peak: f64,
+    tolerances: &Tolerances,
 ) -> PsdDelta {
-    let mut max_db: f64 = 0.0;
-    let mut sum_db2 = 0.0;
-    let mut counted = 0usize;
+    let range = tolerances.psd_dynamic_range_db;
+    let n = curve.points.len().min(native.psd.len());
+    let frequencies: Vec<f64> = curve.points[..n].iter().map(|p| p[0]).collect();
+    let fe: Vec<f64> = curve.points[..n].iter().map(|p| p[1]).collect();
+    let reference = &native.psd[..n];
     let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
-    let mut data = Vec::with_capacity(curve.points.len());
-    for (p, &n) in curve.points.iter().zip(&native.psd) {
-        let fe = p[1];
-        data.push([p[0], n, fe]);
-        ab += fe * n;
-        aa += fe * fe;
-        bb += n * n;
-        if fe > 0.0 && n > 0.0 {
-            let db = 10.0 * (fe / n).log10();
-            max_db = max_db.max(db.abs());
-            sum_db2 += db * db;
-            counted += 1;
-        }
+    for (&f, &r) in fe.iter().zip(reference) {
+        ab += f * r;
+        aa += f * f;
+        bb += r * r;
     }
-    // The curve's printed digits bound each PSD value, on top of the RMS floor (in power: ×2).
-    let point_floor = curve
-        .points
+    let own_peak = reference.iter().chain(&fe).copied().fold(0.0, f64::max);
+    let round_off = own_peak < largest_peak * 10f64.powf(-range / 10.0);
+    let db = db_difference(&frequencies, reference, &fe, range);
+    let bands = if round_off {
+        Vec::new()
+    } else {
+        band_differences(&frequencies, reference, &fe, tolerances.psd_band_share)
+    };
+    let worst_band = bands
         .iter()
-        .map(|p| print_floor(p[1]))
-        .fold(0.0, f64::max);
+        .max_by(|a, b| a.db.abs().total_cmp(&b.db.abs()));
+    // The curve's printed digits bound each PSD value, on top of the RMS floor (in power: ×2).
+    let point_floor = fe.iter().map(|&v| print_floor(v)).fold(0.0, f64::max);
     PsdDelta {
         excitation: native.excitation.clone(),
         point,
         quantity: native.quantity,
         component,
         units: format!("({})^2/Hz", native.units),
-        max_db,
-        rms_db: if counted > 0 {
-            (sum_db2 / counted as f64).sqrt()
-        } else {
-            0.0
-        },
+        max_db: db.max_db,
+        max_at_hz: db.max_at_hz,
+        rms_db: db.rms_db,
+        dynamic_range_db: range,
+        excluded_pct: db.excluded_share * 100.0,
+        band_db: worst_band.map_or(0.0, |b| b.db),
+        band_hz: worst_band.map_or(0.0, |b| b.band.centre_hz),
+        band_share_pct: worst_band.map_or(0.0, |b| b.share * 100.0),
+        bands: bands.len(),
+        round_off,
         frac: if aa > 0.0 && bb > 0.0 {
             ab * ab / (aa * bb)
         } else {
             0.0
         },
         floor_db: 10.0 * (1.0 + 2.0 * floor + point_floor).log10(),
-        points: counted,
-        curve: data,
+        points: db.compared,
+        curve: frequencies
+            .iter()
+            .zip(reference.iter().zip(&fe))
+            .map(|(&f, (&r, &e))| [f, r, e])
+            .collect(),
     }
 }

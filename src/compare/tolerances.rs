@@ -19,8 +19,14 @@ pub struct Tolerances {
     pub cross_orthogonality_off_diagonal_max: f64,
     /// |RMS_FE − RMS_native| / RMS_native, in per cent.
     pub rms_pct: f64,
-    /// Maximum |10·log10(PSD_FE / PSD_native)| over the curve, in dB.
+    /// Maximum |10·log10(PSD_FE / PSD_native)|, in dB, over the frequencies where the curve is
+    /// within `psd_dynamic_range_db` of its peak; and of the mean square of each 1/3-octave band
+    /// holding at least `psd_band_share` of the whole.
     pub psd_db: f64,
+    /// How far below its own peak a PSD is compared dB by dB; lower values are round-off.
+    pub psd_dynamic_range_db: f64,
+    /// The share of the mean square (0…1) a 1/3-octave band must hold to be compared.
+    pub psd_band_share: f64,
     /// |generalised mass − 1| for mass-normalised FE shapes.
     pub generalized_mass: f64,
     /// Relative difference of the grid point weight generator's mass and inertia to the model's.
@@ -39,6 +45,8 @@ impl Tolerances {
             cross_orthogonality_off_diagonal_max: 1e-3,
             rms_pct: 1e-2,
             psd_db: 0.01,
+            psd_dynamic_range_db: 60.0,
+            psd_band_share: 0.01,
             generalized_mass: 1e-4,
             mass_properties: 1e-5,
         }
@@ -53,6 +61,8 @@ impl Tolerances {
             cross_orthogonality_off_diagonal_max: 0.1,
             rms_pct: 10.0,
             psd_db: 3.0,
+            psd_dynamic_range_db: 40.0,
+            psd_band_share: 0.01,
             generalized_mass: 0.1,
             mass_properties: 0.05,
         }
@@ -94,6 +104,8 @@ impl Tolerances {
             cross_orthogonality_off_diagonal_max: Option<f64>,
             rms_pct: Option<f64>,
             psd_db: Option<f64>,
+            psd_dynamic_range_db: Option<f64>,
+            psd_band_share: Option<f64>,
             generalized_mass: Option<f64>,
             mass_properties: Option<f64>,
         }
@@ -127,6 +139,12 @@ impl Tolerances {
             ("rms_pct", f.rms_pct, &mut t.rms_pct),
             ("psd_db", f.psd_db, &mut t.psd_db),
             (
+                "psd_dynamic_range_db",
+                f.psd_dynamic_range_db,
+                &mut t.psd_dynamic_range_db,
+            ),
+            ("psd_band_share", f.psd_band_share, &mut t.psd_band_share),
+            (
                 "generalized_mass",
                 f.generalized_mass,
                 &mut t.generalized_mass,
@@ -145,6 +163,16 @@ impl Tolerances {
                 *slot = v;
             }
         }
+        if t.psd_band_share > 1.0 {
+            return Err(Error::model(
+                path,
+                "psd_band_share",
+                format!(
+                    "expected a share of the mean square between 0 and 1, found {}",
+                    t.psd_band_share
+                ),
+            ));
+        }
         Ok(t)
     }
 }
@@ -160,8 +188,10 @@ mod tests {
             (t.frequency_pct, t.mac_min, t.rms_pct, t.psd_db),
             (1e-3, 0.9999, 1e-2, 0.01)
         );
+        assert_eq!((t.psd_dynamic_range_db, t.psd_band_share), (60.0, 0.01));
         let t = Tolerances::resolve(Some("test-analysis")).unwrap();
         assert_eq!((t.frequency_pct, t.mac_min), (5.0, 0.9));
+        assert_eq!(t.psd_dynamic_range_db, 40.0);
         assert_eq!(
             (
                 t.cross_orthogonality_diagonal_min,
@@ -177,6 +207,8 @@ mod tests {
         assert_eq!((t.frequency_pct, t.mac_min), (5.0, 0.95));
         let e = Tolerances::from_toml("mac_minimum = 0.95\n", Path::new("t.toml")).unwrap_err();
         assert!(e.to_string().contains("mac_minimum"), "{e}");
+        let e = Tolerances::from_toml("psd_band_share = 10\n", Path::new("t.toml")).unwrap_err();
+        assert!(e.to_string().contains("t.toml: psd_band_share"), "{e}");
         let e = Tolerances::from_toml("rms_pct = -1.0\n", Path::new("t.toml")).unwrap_err();
         assert!(e.to_string().contains("t.toml: rms_pct"), "{e}");
     }

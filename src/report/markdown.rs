@@ -85,7 +85,7 @@ pub fn markdown(r: &Report) -> String {
     let t = &c.tolerances;
     let _ = writeln!(
         s,
-        "| tolerances | `{}`: frequency ≤ {} %, MAC ≥ {}, cross-orthogonality diagonal ≥ {} and off-diagonal ≤ {}, RMS ≤ {} %, PSD ≤ {} dB, generalised mass ±{}, mass properties ±{} |\n",
+        "| tolerances | `{}`: frequency ≤ {} %, MAC ≥ {}, cross-orthogonality diagonal ≥ {} and off-diagonal ≤ {}, RMS ≤ {} %, PSD ≤ {} dB within {} dB of the curve's peak and per 1/3-octave band holding ≥ {} % of the mean square, generalised mass ±{}, mass properties ±{} |\n",
         t.name,
         t.frequency_pct,
         t.mac_min,
@@ -93,6 +93,8 @@ pub fn markdown(r: &Report) -> String {
         t.cross_orthogonality_off_diagonal_max,
         t.rms_pct,
         t.psd_db,
+        t.psd_dynamic_range_db,
+        t.psd_band_share * 100.0,
         t.generalized_mass,
         t.mass_properties
     );

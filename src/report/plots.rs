@@ -112,7 +112,8 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
             });
         }
     }
-    for p in &c.psd {
+    // A round-off curve has no shape to show; its RMS judges it.
+    for p in c.psd.iter().filter(|p| !p.round_off) {
         out.push(Plot {
             file_name: format!(
                 "psd_{}.png",

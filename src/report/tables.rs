@@ -119,24 +119,47 @@ pub fn rms_table(c: &Comparison) -> String {
     s
 }
 
+/// Per curve: the dB difference over the frequencies within the dynamic range of its peak
+/// (where, and how much of the curve lies below), the worst 1/3-octave band of mean square,
+/// FRAC and the floor. A component at round-off is named as such: its RMS judges it.
 pub fn psd_table(c: &Comparison) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| excitation | point | quantity | component | points | max diff [dB] | RMS diff [dB] | FRAC | floor [dB] |"
+        "| excitation | point | quantity | component | points compared | below range [%] | max diff [dB] | at [Hz] | RMS diff [dB] | worst band [Hz] | band share [%] | band diff [dB] | FRAC | floor [dB] |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        s,
+        "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     for p in &c.psd {
-        let _ = writeln!(
+        let _ = write!(
             s,
-            "| {} | {} | {} | {} | {} | {:.2e} | {:.2e} | {:.9} | {:.1e} |",
+            "| {} | {} | {} | {} |",
             p.excitation,
             p.point,
             p.quantity.name(),
             p.component,
+        );
+        if p.round_off {
+            let _ = writeln!(
+                s,
+                " round-off: below {} dB of the largest component everywhere, judged by its RMS |||||||||",
+                p.dynamic_range_db
+            );
+            continue;
+        }
+        let _ = writeln!(
+            s,
+            " {} | {:.1} | {:.2e} | {:.1} | {:.2e} | {:.0} | {:.1} | {:+.2e} | {:.9} | {:.1e} |",
             p.points,
+            p.excluded_pct,
             p.max_db,
+            p.max_at_hz,
             p.rms_db,
+            p.band_hz,
+            p.band_share_pct,
+            p.band_db,
             p.frac,
             p.floor_db
         );
