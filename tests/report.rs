@@ -235,3 +235,49 @@ fn report_renders_in_chromium() {
         "the screenshot shows the plots ({blue} blue pixels)"
     );
 }
+
+/// Into a log (stdout is a pipe here) `check` prints the summary: the verdict, one line per
+/// check kind with its worst value and limit, the failing checks; `--full` prints the tables.
+#[test]
+fn check_summarises_into_a_log_and_prints_tables_with_full() {
+    let case = fixture("vane1958").display().to_string();
+    let out = isoverify(&["check", &case]);
+    assert_exit(&out, 0);
+    let text = stdout(&out);
+    assert!(
+        text.contains("verdict: PASS (86 checks, 0 failed)"),
+        "{text}"
+    );
+    let kinds: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("check "))
+        .skip(1)
+        .take_while(|l| !l.is_empty())
+        .map(|l| l.split_whitespace().next().unwrap_or(""))
+        .collect();
+    assert_eq!(
+        kinds,
+        [
+            "frequency",
+            "mac",
+            "generalized-mass",
+            "cross-orthogonality",
+            "mass-properties",
+            "rms",
+            "psd",
+            "psd-band"
+        ]
+    );
+    // The RMS row names the worst: NASTRAN-95's CG acceleration, −6.5e-4 % against ≤ 0.01.
+    assert!(
+        text.contains("-6.537863e-4       ≤ 0.01  flat-z: cg acceleration T3"),
+        "{text}"
+    );
+    assert!(text.lines().count() < 20, "{text}");
+    assert!(!text.contains("| native mode |"));
+    let full = stdout(&isoverify(&["check", "--full", &case]));
+    assert!(full.contains("| native mode | FE mode |"), "{full}");
+    assert!(full.lines().count() > 100);
+    let out = isoverify(&["check", "--summary", "--full", &case]);
+    assert_exit(&out, 2);
+}

@@ -57,7 +57,7 @@ fn verify_inclined_with_both_solvers_then_check() {
     assert_eq!(manifest.matches("[[result]]").count(), 4, "{manifest}");
     assert!(manifest.contains("excitation = \"jet-oblique\""));
 
-    let out = isoverify(&["check", case.to_str().unwrap()]);
+    let out = isoverify(&["check", "--full", case.to_str().unwrap()]);
     assert_exit(&out, 0);
     let text = stdout(&out);
     // Both drives' RMS: T1–T3 of displacement, velocity and acceleration at the CG and both points.

@@ -79,7 +79,17 @@ impl Compared {
     /// The comparison's tables for the terminal, the report written into `report_dir` when
     /// given (its files listed after the tables), the warnings, and the verdict's exit code.
     pub fn outcome(&self, report_dir: Option<&Path>, command: &str) -> Result<Outcome> {
-        let mut stdout = comparison_text(&self.model, &self.native, &self.comparison);
+        let tables = comparison_text(&self.model, &self.native, &self.comparison);
+        self.outcome_with(tables, report_dir, command)
+    }
+
+    /// As [`Compared::outcome`], with `stdout` in place of the tables.
+    pub fn outcome_with(
+        &self,
+        mut stdout: String,
+        report_dir: Option<&Path>,
+        command: &str,
+    ) -> Result<Outcome> {
         if let Some(dir) = report_dir {
             for p in write_report(dir, &self.model, &self.native, &self.comparison, command)? {
                 stdout.push_str(&format!("wrote {}\n", p.display()));

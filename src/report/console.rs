@@ -1,5 +1,7 @@
 //! Plain-text tables for the terminal, laid out like the paper's tables.
 
+use super::tables::{limit_text, verdict_line, worst_per_kind};
+use crate::compare::Comparison;
 use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::modal::DOF_NAMES;
@@ -159,5 +161,47 @@ pub fn random_table(model: &Model, solution: &crate::solve::RandomSolution) -> S
             );
         }
     }
+    s
+}
+
+/// What a CI log needs from a comparison: the verdict, the worst value of each check kind
+/// against its limit, and every failing check. `check --full` prints the tables instead.
+pub fn comparison_summary(model: &Model, c: &Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{}", model.title);
+    let _ = writeln!(s, "tolerances: {}", c.tolerances.name);
+    let _ = writeln!(s, "{}\n", verdict_line(c));
+    let _ = writeln!(
+        s,
+        "{:<20} {:>6} {:>6} {:>14} {:>12}  worst",
+        "check", "count", "failed", "worst value", "limit"
+    );
+    for k in worst_per_kind(c) {
+        let _ = writeln!(
+            s,
+            "{:<20} {:>6} {:>6} {:>14.6e} {:>12}  {}",
+            k.kind,
+            k.checks,
+            k.failed,
+            k.worst.value,
+            limit_text(k.worst),
+            k.worst.subject
+        );
+    }
+    let failing: Vec<_> = c.checks.iter().filter(|k| !k.pass).collect();
+    if !failing.is_empty() {
+        let _ = writeln!(s, "\nFailing checks:");
+        for k in failing {
+            let _ = writeln!(
+                s,
+                "  FAIL {} {}: {:.6e} (limit {})",
+                k.kind,
+                k.subject,
+                k.value,
+                limit_text(k)
+            );
+        }
+    }
+    let _ = writeln!(s, "\n(--full prints every table)");
     s
 }

@@ -7,6 +7,7 @@ pub mod json;
 mod markdown;
 pub mod plots;
 pub mod tables;
+mod ticks;
 
 use crate::compare::Comparison;
 use crate::error::{Error, Result};

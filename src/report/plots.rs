@@ -1,6 +1,8 @@
 //! PNG evidence drawn with plotters on an embedded font (DejaVu Sans), so that the same inputs
 //! give the same pixels on any machine: no system font is ever looked up.
 
+use super::ticks;
+use crate::compare::psd::range_floor;
 use crate::compare::{Comparison, ModeComparison, PsdDelta, file_label};
 use crate::error::{Error, Result};
 use crate::model::{Model, ShapeKind};
@@ -126,7 +128,7 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
                 p.component,
                 p.excitation
             ),
-            png: psd(model, p)?,
+            png: psd(model, p, c.tolerances.psd_db)?,
         });
     }
     Ok(out)
@@ -161,17 +163,21 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .map(|p| p.native_hz.max(p.fe_hz))
             .fold(0.0, f64::max)
             * 1.1;
+        let f_max = f_max.max(1e-9);
         let mut chart = ChartBuilder::on(&top)
             .caption("Natural frequencies", (FONT, 22))
             .margin(12)
-            .x_label_area_size(30)
+            .x_label_area_size(50)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.5..n + 0.5, 0.0..f_max.max(1e-9))
+            .build_cartesian_2d(0.5..n + 0.5, 0.0..f_max)
             .map_err(render_error)?;
         chart
             .configure_mesh()
             .x_desc("pair (native mode order)")
             .y_desc("frequency [Hz]")
+            .x_labels(set.pairs.len() + 1)
+            .x_label_formatter(&|v| ticks::integer(*v))
+            .y_label_formatter(&|v| ticks::linear(*v, f_max))
             .label_style((FONT, 14))
             .draw()
             .map_err(render_error)?;
@@ -226,12 +232,13 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
         let mut chart = ChartBuilder::on(&bottom)
             .caption(
                 format!(
-                    "Difference FE − native [%] (bars), print floor (green), tolerance ±{limit} %"
+                    "Difference FE − native [%] (bars), print floor (green), {}",
+                    tolerance_note(limit, worst, "%")
                 ),
                 (FONT, 18),
             )
             .margin(12)
-            .x_label_area_size(35)
+            .x_label_area_size(50)
             .y_label_area_size(70)
             .build_cartesian_2d(0.5..n + 0.5, -worst..worst)
             .map_err(render_error)?;
@@ -239,7 +246,9 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .configure_mesh()
             .x_desc("pair")
             .y_desc("difference [%]")
-            .y_label_formatter(&|v| format!("{v:.1e}"))
+            .x_labels(set.pairs.len() + 1)
+            .x_label_formatter(&|v| ticks::integer(*v))
+            .y_label_formatter(&|v| ticks::linear(*v, 2.0 * worst))
             .label_style((FONT, 14))
             .draw()
             .map_err(render_error)?;
@@ -280,6 +289,19 @@ fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8>> {
             .map_err(render_error)?;
         Ok(())
     })
+}
+
+/// The caption's word on a ± tolerance: drawn (red lines) when inside the scale, else said to be
+/// off it, so a reader never looks for a line that is not there.
+fn tolerance_note(limit: f64, scale: f64, unit: &str) -> String {
+    if limit < scale {
+        format!("tolerance ±{limit} {unit} (red)")
+    } else {
+        format!(
+            "tolerance ±{limit} {unit} off scale (scale ±{} {unit})",
+            ticks::linear(scale, scale)
+        )
+    }
 }
 
 /// A matrix of values in [0, 1] as white-to-blue cells with the value written in each.
@@ -354,9 +376,10 @@ fn heat_map(caption: &str, values: &[Vec<f64>], columns: &[String]) -> Result<Ve
     })
 }
 
-/// Native and FE PSD on log-log axes (with the input ASD on acceleration plots), and below it
-/// the dB difference along frequency.
-fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
+/// Native and FE PSD on log-log axes (with the input ASD on acceleration plots, and the level
+/// below which the curve is not compared dB by dB), and below it the dB difference along
+/// frequency: blue where compared, grey (clipped to the scale) below the dynamic range.
+fn psd(model: &Model, p: &PsdDelta, limit_db: f64) -> Result<Vec<u8>> {
     let points: Vec<[f64; 3]> = p
         .curve
         .iter()
@@ -373,6 +396,10 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .collect(),
         _ => Vec::new(),
     };
+    let native: Vec<f64> = points.iter().map(|q| q[1]).collect();
+    let fe: Vec<f64> = points.iter().map(|q| q[2]).collect();
+    let native_floor = range_floor(&native, p.dynamic_range_db);
+    let fe_floor = range_floor(&fe, p.dynamic_range_db);
     png(|root| {
         let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
         let f0 = points.first().map_or(1.0, |q| q[0]);
@@ -403,25 +430,33 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .margin(12)
             .x_label_area_size(30)
             .y_label_area_size(80)
-            .build_cartesian_2d((f0..f1).log_scale(), (lo..hi).log_scale())
+            // The PSD axis is drawn as log10 on a linear scale: plotters' own log axis drops
+            // the labels and lines of the lowest decades of a 16-decade span.
+            .build_cartesian_2d((f0..f1).log_scale(), lo.log10()..hi.log10())
             .map_err(render_error)?;
         chart
             .configure_mesh()
             .y_desc(format!("PSD [{}]", p.units))
             .label_style((FONT, 13))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .x_labels(ticks::decades(f0, f1) * 9)
+            .x_label_formatter(&|v| frequency_label(*v))
+            .y_labels(ticks::decades(lo, hi) + 1)
+            .y_label_formatter(&|v| ticks::decade(10f64.powf(*v)))
             .draw()
             .map_err(render_error)?;
         if !asd.is_empty() {
             chart
-                .draw_series(LineSeries::new(asd.iter().copied(), GREEN.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    asd.iter().map(|&(f, a)| (f, a.log10())),
+                    GREEN.stroke_width(2),
+                ))
                 .map_err(render_error)?
                 .label("input ASD")
                 .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], GREEN.stroke_width(2)));
         }
         chart
             .draw_series(LineSeries::new(
-                points.iter().map(|q| (q[0], q[1])),
+                points.iter().map(|q| (q[0], q[1].log10())),
                 BLUE.stroke_width(3),
             ))
             .map_err(render_error)?
@@ -429,12 +464,22 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(3)));
         chart
             .draw_series(LineSeries::new(
-                points.iter().map(|q| (q[0], q[2])),
+                points.iter().map(|q| (q[0], q[2].log10())),
                 RED.stroke_width(1),
             ))
             .map_err(render_error)?
             .label("FE")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
+        if native_floor > lo {
+            chart
+                .draw_series(LineSeries::new(
+                    [(f0, native_floor.log10()), (f1, native_floor.log10())],
+                    BLACK.mix(0.5).stroke_width(1),
+                ))
+                .map_err(render_error)?
+                .label(format!("peak − {} dB: compared above", p.dynamic_range_db))
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.mix(0.5)));
+        }
         chart
             .configure_series_labels()
             .label_font((FONT, 14))
@@ -443,19 +488,31 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .draw()
             .map_err(render_error)?;
 
-        let db: Vec<(f64, f64)> = points
+        // (frequency, dB, compared)
+        let db: Vec<(f64, f64, bool)> = points
             .iter()
-            .map(|q| (q[0], 10.0 * (q[2] / q[1]).log10()))
+            .map(|q| {
+                let compared = q[1] >= native_floor || q[2] >= fe_floor;
+                (q[0], 10.0 * (q[2] / q[1]).log10(), compared)
+            })
             .collect();
         let span = db
             .iter()
+            .filter(|d| d.2)
             .map(|d| d.1.abs())
             .fold(p.floor_db, f64::max)
             .max(1e-9)
             * 1.2;
         let mut chart = ChartBuilder::on(&bottom)
+            .caption(
+                format!(
+                    "FE − native [dB]: blue compared, grey below the range (clipped), {}",
+                    tolerance_note(limit_db, span, "dB")
+                ),
+                (FONT, 15),
+            )
             .margin(12)
-            .x_label_area_size(35)
+            .x_label_area_size(50)
             .y_label_area_size(80)
             .build_cartesian_2d((f0..f1).log_scale(), -span..span)
             .map_err(render_error)?;
@@ -464,14 +521,45 @@ fn psd(model: &Model, p: &PsdDelta) -> Result<Vec<u8>> {
             .x_desc("frequency [Hz]")
             .y_desc("FE − native [dB]")
             .label_style((FONT, 13))
-            .y_label_formatter(&|v| format!("{v:.1e}"))
+            .x_labels(ticks::decades(f0, f1) * 9)
+            .x_label_formatter(&|v| frequency_label(*v))
+            .y_label_formatter(&|v| ticks::linear(*v, 2.0 * span))
             .draw()
             .map_err(render_error)?;
+        for sign in [-1.0, 1.0].into_iter().filter(|_| limit_db < span) {
+            chart
+                .draw_series(LineSeries::new(
+                    [(f0, sign * limit_db), (f1, sign * limit_db)],
+                    RED.stroke_width(1),
+                ))
+                .map_err(render_error)?;
+        }
         chart
-            .draw_series(LineSeries::new(db, BLUE))
+            .draw_series(
+                db.iter()
+                    .filter(|d| !d.2)
+                    .map(|d| Circle::new((d.0, d.1.clamp(-span, span)), 1, BLACK.mix(0.3))),
+            )
+            .map_err(render_error)?;
+        chart
+            .draw_series(
+                db.iter()
+                    .filter(|d| d.2)
+                    .map(|d| Circle::new((d.0, d.1), 2, BLUE.filled())),
+            )
             .map_err(render_error)?;
         Ok(())
     })
+}
+
+/// Frequencies at the decades: 10, 100, 1000 Hz.
+fn frequency_label(hz: f64) -> String {
+    let label = ticks::decade(hz);
+    if label.is_empty() || hz < 1.0 {
+        label
+    } else {
+        format!("{}", hz.round())
+    }
 }
 
 /// The box's eight corners: the model's prism or cube when it gives one, else the bounding box

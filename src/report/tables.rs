@@ -167,6 +167,64 @@ pub fn psd_table(c: &Comparison) -> String {
     s
 }
 
+/// The checks of one kind: how many, how many failed, and the one nearest its limit.
+pub struct KindSummary<'a> {
+    pub kind: &'static str,
+    pub checks: usize,
+    pub failed: usize,
+    pub worst: &'a Check,
+}
+
+/// One row per check kind, in the order the kinds first appear: the value that comes nearest to
+/// (or furthest past) its limit — the largest |value| of a ≤ check, the smallest of a ≥ check.
+pub fn worst_per_kind(c: &Comparison) -> Vec<KindSummary<'_>> {
+    let mut out: Vec<KindSummary> = Vec::new();
+    for k in &c.checks {
+        let closer = |w: &Check| {
+            if k.at_least {
+                k.value < w.value
+            } else {
+                k.value.abs() > w.value.abs()
+            }
+        };
+        match out.iter_mut().find(|s| s.kind == k.kind) {
+            Some(s) => {
+                s.checks += 1;
+                s.failed += usize::from(!k.pass);
+                // A failure outranks a pass when choosing what to show.
+                if (!k.pass && s.worst.pass) || (k.pass == s.worst.pass && closer(s.worst)) {
+                    s.worst = k;
+                }
+            }
+            None => out.push(KindSummary {
+                kind: k.kind,
+                checks: 1,
+                failed: usize::from(!k.pass),
+                worst: k,
+            }),
+        }
+    }
+    out
+}
+
+/// The verdict line: `verdict: PASS (91 checks, 0 failed)`.
+pub fn verdict_line(c: &Comparison) -> String {
+    format!(
+        "verdict: {} ({} checks, {} failed)",
+        match c.verdict {
+            Verdict::Pass => "PASS",
+            Verdict::Fail => "FAIL",
+        },
+        c.checks.len(),
+        c.checks.iter().filter(|k| !k.pass).count()
+    )
+}
+
+/// The limit as written in tables: `≤ 0.01`, `≥ 0.9999`.
+pub fn limit_text(k: &Check) -> String {
+    format!("{} {}", if k.at_least { "≥" } else { "≤" }, k.limit)
+}
+
 /// Every check with its limit and floor; failures first so a reviewer sees them.
 pub fn checks_table(c: &Comparison) -> String {
     let mut s = String::new();
@@ -177,13 +235,12 @@ pub fn checks_table(c: &Comparison) -> String {
     for k in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.6e} | {} {} | {} |",
+            "| {} | {} | {} | {:.6e} | {} | {} |",
             if k.pass { "pass" } else { "**FAIL**" },
             k.kind,
             k.subject,
             k.value,
-            if k.at_least { "≥" } else { "≤" },
-            k.limit,
+            limit_text(k),
             k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
         );
     }
@@ -261,17 +318,7 @@ pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String 
         let _ = writeln!(s, "\nRMS\n\n{}", rms_table(c));
         let _ = writeln!(s, "PSD curves\n\n{}", psd_table(c));
     }
-    let failed = c.checks.iter().filter(|k| !k.pass).count();
     let _ = writeln!(s, "\nChecks\n\n{}", checks_table(c));
-    let _ = writeln!(
-        s,
-        "verdict: {} ({} checks, {} failed)",
-        match c.verdict {
-            Verdict::Pass => "PASS",
-            Verdict::Fail => "FAIL",
-        },
-        c.checks.len(),
-        failed
-    );
+    let _ = writeln!(s, "{}", verdict_line(c));
     s
 }
