@@ -208,7 +208,8 @@ fn report_renders_in_chromium() {
         .filter(|p| p.extension().is_some_and(|e| e == "png"))
         .count();
     assert!(plots >= 7);
-    assert_eq!(images, plots, "every plot embedded");
+    // Every plot, and again in the summary the first frequency plot and the worst PSD.
+    assert_eq!(images, plots + 2, "every plot embedded");
     let status = Command::new(&chromium)
         .args(flags)
         .arg(format!("--user-data-dir={}", profile.display()))

@@ -1,6 +1,7 @@
 //! `report.md`: what a certification reviewer reads — provenance, the model, the paper's tables
 //! with differences, the verdict per tolerance with its floor, and the plots.
 
+use super::plots::psd_file_name;
 use super::{Report, ReportFormat, tables};
 use crate::compare::Verdict;
 use crate::error::Result;
@@ -35,6 +36,105 @@ fn vec3(v: &[f64]) -> String {
     )
 }
 
+/// The sections of the report, in order (their anchors are GitHub's and `report.html`'s).
+const PROVENANCE: &str = "Provenance";
+const MODEL: &str = "Model";
+const MODES: &str = "Normal modes (cf. the paper's Tables 6 and 7)";
+const RANDOM: &str = "Random response (cf. the paper's Table 8)";
+const CHECKS: &str = "Checks";
+const WARNINGS: &str = "Warnings";
+const PLOTS: &str = "Plots";
+
+/// A heading's anchor as GitHub and `report.html` make it: lower case, spaces to hyphens, other
+/// punctuation dropped.
+pub fn anchor(heading: &str) -> String {
+    heading
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c.to_ascii_lowercase()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// One screen for the reviewer: the verdict, the worst value of each check kind against its
+/// limit, every failure, and the plots that carry the most: the first frequency comparison and
+/// the PSD with the largest difference.
+fn summary(s: &mut String, r: &Report) {
+    let c = r.comparison;
+    let _ = writeln!(
+        s,
+        "## Summary\n\n| check | count | failed | worst value | limit | where |\n|---|---:|---:|---:|---:|---|"
+    );
+    for k in tables::worst_per_kind(c) {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.3e} | {} | {} |",
+            k.kind,
+            k.checks,
+            k.failed,
+            k.worst.value,
+            tables::limit_text(k.worst),
+            k.worst.subject
+        );
+    }
+    let failing: Vec<_> = c.checks.iter().filter(|k| !k.pass).collect();
+    if failing.is_empty() {
+        let _ = writeln!(s, "\nNo check failed.\n");
+    } else {
+        let _ = writeln!(s, "\nFailing checks:\n");
+        for k in failing {
+            let _ = writeln!(
+                s,
+                "- **{}** {}: {:.6e} (limit {})",
+                k.kind,
+                k.subject,
+                k.value,
+                tables::limit_text(k)
+            );
+        }
+        let _ = writeln!(s);
+    }
+    let worst_psd = c
+        .psd
+        .iter()
+        .filter(|p| !p.round_off)
+        .max_by(|a, b| a.max_db.total_cmp(&b.max_db))
+        .map(psd_file_name);
+    let first_frequencies = r
+        .plots
+        .iter()
+        .find(|p| p.file_name.starts_with("frequencies_"));
+    let worst = r
+        .plots
+        .iter()
+        .find(|p| Some(&p.file_name) == worst_psd.as_ref());
+    for p in first_frequencies.into_iter().chain(worst) {
+        let _ = writeln!(s, "![{}]({})\n", p.title, p.file_name);
+    }
+}
+
+/// The list of sections, linked.
+fn contents(s: &mut String, c: &crate::compare::Comparison, plots: bool) {
+    let _ = writeln!(s, "## Contents\n");
+    let sections = [
+        (PROVENANCE, true),
+        (MODEL, true),
+        (MODES, !c.mode_sets.is_empty()),
+        (RANDOM, !c.rms.is_empty()),
+        (CHECKS, true),
+        (WARNINGS, !c.warnings.is_empty()),
+        (PLOTS, plots),
+    ];
+    for (title, present) in sections {
+        if present {
+            let _ = writeln!(s, "- [{title}](#{})", anchor(title));
+        }
+    }
+    let _ = writeln!(s);
+}
+
 pub fn markdown(r: &Report) -> String {
     let (m, c) = (r.model, r.comparison);
     let u = &m.units;
@@ -50,7 +150,9 @@ pub fn markdown(r: &Report) -> String {
         c.tolerances.name
     );
 
-    let _ = writeln!(s, "## Provenance\n\n| item | value |\n|---|---|");
+    summary(&mut s, r);
+    contents(&mut s, c, !r.plots.is_empty());
+    let _ = writeln!(s, "## {PROVENANCE}\n\n| item | value |\n|---|---|");
     let _ = writeln!(
         s,
         "| isoverify | {} (commit {}) |",
@@ -99,7 +201,7 @@ pub fn markdown(r: &Report) -> String {
         t.mass_properties
     );
 
-    let _ = writeln!(s, "## Model\n");
+    let _ = writeln!(s, "## {MODEL}\n");
     let b = &m.body;
     let _ = writeln!(
         s,
@@ -176,33 +278,29 @@ pub fn markdown(r: &Report) -> String {
     let _ = writeln!(s);
 
     if !c.mode_sets.is_empty() {
-        let _ = writeln!(s, "## Normal modes (cf. the paper's Tables 6 and 7)");
+        let _ = writeln!(s, "## {MODES}");
         for set in &c.mode_sets {
             let _ = writeln!(s, "{}", tables::mode_set_text(set, r.native));
         }
     }
     if !c.rms.is_empty() {
-        let _ = writeln!(
-            s,
-            "## Random response (cf. the paper's Table 8)\n\n{}",
-            tables::rms_table(c)
-        );
+        let _ = writeln!(s, "## {RANDOM}\n\n{}", tables::rms_table(c));
         let _ = writeln!(s, "### PSD curves\n\n{}", tables::psd_table(c));
     }
     let _ = writeln!(
         s,
-        "## Checks\n\nEach value beside its limit and the floor the FE data can resolve.\n\n{}",
+        "## {CHECKS}\n\nEach value beside its limit and the floor the FE data can resolve.\n\n{}",
         tables::checks_table(c)
     );
     if !c.warnings.is_empty() {
-        let _ = writeln!(s, "## Warnings\n");
+        let _ = writeln!(s, "## {WARNINGS}\n");
         for w in &c.warnings {
             let _ = writeln!(s, "- {w}");
         }
         let _ = writeln!(s);
     }
     if !r.plots.is_empty() {
-        let _ = writeln!(s, "## Plots\n");
+        let _ = writeln!(s, "## {PLOTS}\n");
         for p in &r.plots {
             let _ = writeln!(s, "### {}\n\n![{}]({})\n", p.title, p.title, p.file_name);
         }

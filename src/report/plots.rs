@@ -117,10 +117,7 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
     // A round-off curve has no shape to show; its RMS judges it.
     for p in c.psd.iter().filter(|p| !p.round_off) {
         out.push(Plot {
-            file_name: format!(
-                "psd_{}.png",
-                slug(&[&p.excitation, &p.point, p.quantity.name(), &p.component])
-            ),
+            file_name: psd_file_name(p),
             title: format!(
                 "PSD of {} {} {} under {}",
                 p.point,
@@ -132,6 +129,14 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
         });
     }
     Ok(out)
+}
+
+/// The PNG of one PSD comparison.
+pub fn psd_file_name(p: &PsdDelta) -> String {
+    format!(
+        "psd_{}.png",
+        slug(&[&p.excitation, &p.point, p.quantity.name(), &p.component])
+    )
 }
 
 /// A file-name-safe join of the parts.

@@ -68,9 +68,10 @@ pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
             let _ = writeln!(s);
             if let Some(m) = p.subspace_mac {
                 // Any basis of a repeated root is right; vector differences mean nothing there.
+                // In the text column, so the numeric columns keep their width.
                 let _ = writeln!(
                     s,
-                    "| | | repeated root | compared as a subspace (subspace MAC {m:.9}) |||||"
+                    "| | | repeated root: compared as a subspace, subspace MAC {m:.9} | – | – | – | – | – | – |"
                 );
             } else {
                 let _ = write!(s, "| | | difference |");
@@ -142,11 +143,7 @@ pub fn psd_table(c: &Comparison) -> String {
             p.component,
         );
         if p.round_off {
-            let _ = writeln!(
-                s,
-                " round-off: below {} dB of the largest component everywhere, judged by its RMS |||||||||",
-                p.dynamic_range_db
-            );
+            let _ = writeln!(s, " round-off |{}", " – |".repeat(9));
             continue;
         }
         let _ = writeln!(
@@ -162,6 +159,13 @@ pub fn psd_table(c: &Comparison) -> String {
             p.band_db,
             p.frac,
             p.floor_db
+        );
+    }
+    if let Some(p) = c.psd.iter().find(|p| p.round_off) {
+        let _ = writeln!(
+            s,
+            "\nround-off: the curve lies below {} dB of the largest component at the point at every frequency (a component the drive leaves at round-off); its RMS check judges it.",
+            p.dynamic_range_db
         );
     }
     s

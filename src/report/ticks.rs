@@ -88,7 +88,8 @@ mod tests {
         assert_eq!(decade(1e-6), "1e-6");
         assert_eq!(decade(1.0000001e3), "1e3");
         assert_eq!(decade(3e-6), "");
-        assert_eq!(decades(3e-17, 2e-1), 17);
+        // 1e-16 … 1e-1.
+        assert_eq!(decades(3e-17, 2e-1), 16);
         assert_eq!(decades(0.0, 1.0), 1);
     }
 }
