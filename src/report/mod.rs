@@ -7,6 +7,7 @@ pub mod json;
 mod markdown;
 pub mod plots;
 pub mod tables;
+mod ticks;
 pub mod uncertainty;
 
 use crate::compare::Comparison;

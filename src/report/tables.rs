@@ -68,9 +68,10 @@ pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
             let _ = writeln!(s);
             if let Some(m) = p.subspace_mac {
                 // Any basis of a repeated root is right; vector differences mean nothing there.
+                // In the text column, so the numeric columns keep their width.
                 let _ = writeln!(
                     s,
-                    "| | | repeated root | compared as a subspace (subspace MAC {m:.9}) |||||"
+                    "| | | repeated root: compared as a subspace, subspace MAC {m:.9} | – | – | – | – | – | – |"
                 );
             } else {
                 let _ = write!(s, "| | | difference |");
@@ -119,29 +120,113 @@ pub fn rms_table(c: &Comparison) -> String {
     s
 }
 
+/// Per curve: the dB difference over the frequencies within the dynamic range of its peak
+/// (where, and how much of the curve lies below), the worst 1/3-octave band of mean square,
+/// FRAC and the floor. A component at round-off is named as such: its RMS judges it.
 pub fn psd_table(c: &Comparison) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| excitation | point | quantity | component | points | max diff [dB] | RMS diff [dB] | FRAC | floor [dB] |"
+        "| excitation | point | quantity | component | points compared | below range [%] | max diff [dB] | at [Hz] | RMS diff [dB] | worst band [Hz] | band share [%] | band diff [dB] | FRAC | floor [dB] |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        s,
+        "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     for p in &c.psd {
-        let _ = writeln!(
+        let _ = write!(
             s,
-            "| {} | {} | {} | {} | {} | {:.2e} | {:.2e} | {:.9} | {:.1e} |",
+            "| {} | {} | {} | {} |",
             p.excitation,
             p.point,
             p.quantity.name(),
             p.component,
+        );
+        if p.round_off {
+            let _ = writeln!(s, " round-off |{}", " – |".repeat(9));
+            continue;
+        }
+        let _ = writeln!(
+            s,
+            " {} | {:.1} | {:.2e} | {:.1} | {:.2e} | {:.0} | {:.1} | {:+.2e} | {:.9} | {:.1e} |",
             p.points,
+            p.excluded_pct,
             p.max_db,
+            p.max_at_hz,
             p.rms_db,
+            p.band_hz,
+            p.band_share_pct,
+            p.band_db,
             p.frac,
             p.floor_db
         );
     }
+    if let Some(p) = c.psd.iter().find(|p| p.round_off) {
+        let _ = writeln!(
+            s,
+            "\nround-off: the curve lies below {} dB of the largest component at the point at every frequency (a component the drive leaves at round-off); its RMS check judges it.",
+            p.dynamic_range_db
+        );
+    }
     s
+}
+
+/// The checks of one kind: how many, how many failed, and the one nearest its limit.
+pub struct KindSummary<'a> {
+    pub kind: &'static str,
+    pub checks: usize,
+    pub failed: usize,
+    pub worst: &'a Check,
+}
+
+/// One row per check kind, in the order the kinds first appear: the value that comes nearest to
+/// (or furthest past) its limit — the largest |value| of a ≤ check, the smallest of a ≥ check.
+pub fn worst_per_kind(c: &Comparison) -> Vec<KindSummary<'_>> {
+    let mut out: Vec<KindSummary> = Vec::new();
+    for k in &c.checks {
+        let closer = |w: &Check| {
+            if k.at_least {
+                k.value < w.value
+            } else {
+                k.value.abs() > w.value.abs()
+            }
+        };
+        match out.iter_mut().find(|s| s.kind == k.kind) {
+            Some(s) => {
+                s.checks += 1;
+                s.failed += usize::from(!k.pass);
+                // A failure outranks a pass when choosing what to show.
+                if (!k.pass && s.worst.pass) || (k.pass == s.worst.pass && closer(s.worst)) {
+                    s.worst = k;
+                }
+            }
+            None => out.push(KindSummary {
+                kind: k.kind,
+                checks: 1,
+                failed: usize::from(!k.pass),
+                worst: k,
+            }),
+        }
+    }
+    out
+}
+
+/// The verdict line: `verdict: PASS (91 checks, 0 failed)`.
+pub fn verdict_line(c: &Comparison) -> String {
+    format!(
+        "verdict: {} ({} checks, {} failed)",
+        match c.verdict {
+            Verdict::Pass => "PASS",
+            Verdict::Fail => "FAIL",
+        },
+        c.checks.len(),
+        c.checks.iter().filter(|k| !k.pass).count()
+    )
+}
+
+/// The limit as written in tables: `≤ 0.01`, `≥ 0.9999`.
+pub fn limit_text(k: &Check) -> String {
+    format!("{} {}", if k.at_least { "≥" } else { "≤" }, k.limit)
 }
 
 /// Every check with its limit and floor; failures first so a reviewer sees them.
@@ -154,13 +239,12 @@ pub fn checks_table(c: &Comparison) -> String {
     for k in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.6e} | {} {} | {} |",
+            "| {} | {} | {} | {:.6e} | {} | {} |",
             if k.pass { "pass" } else { "**FAIL**" },
             k.kind,
             k.subject,
             k.value,
-            if k.at_least { "≥" } else { "≤" },
-            k.limit,
+            limit_text(k),
             k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
         );
     }
@@ -238,17 +322,7 @@ pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String 
         let _ = writeln!(s, "\nRMS\n\n{}", rms_table(c));
         let _ = writeln!(s, "PSD curves\n\n{}", psd_table(c));
     }
-    let failed = c.checks.iter().filter(|k| !k.pass).count();
     let _ = writeln!(s, "\nChecks\n\n{}", checks_table(c));
-    let _ = writeln!(
-        s,
-        "verdict: {} ({} checks, {} failed)",
-        match c.verdict {
-            Verdict::Pass => "PASS",
-            Verdict::Fail => "FAIL",
-        },
-        c.checks.len(),
-        failed
-    );
+    let _ = writeln!(s, "{}", verdict_line(c));
     s
 }
