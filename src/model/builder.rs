@@ -379,33 +379,41 @@ impl Builder<'_> {
                 ));
             }
         };
+        let rotational = [s.rp, s.rq, s.rr].map(|k| k.unwrap_or(0.0));
         let damping = iso.damping.as_ref().map(|d| [d.p, d.q, d.r]);
         self.isolator_from_parts(
             &name,
             &key,
-            iso.position,
-            iso.axial,
-            iso.radial,
-            stiffness,
-            damping,
+            Springs {
+                position: iso.position,
+                axial: iso.axial,
+                radial: iso.radial,
+                stiffness,
+                rotational,
+                damping,
+            },
         )
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn isolator_from_parts(
         &self,
         name: &str,
         key: &dyn Fn(&str) -> String,
-        position: [f64; 3],
-        axial: [f64; 3],
-        radial: Option<[f64; 3]>,
-        stiffness: [f64; 3],
-        damping: Option<[f64; 3]>,
+        springs: Springs,
     ) -> Result<Isolator> {
+        let Springs {
+            position,
+            axial,
+            radial,
+            stiffness,
+            rotational,
+            damping,
+        } = springs;
         let position = self.vector(&key("position"), position)?;
         let p = self.unit_vector(&key("axial"), axial)?;
         for (i, k) in ["p", "q", "r"].iter().enumerate() {
             self.non_negative(&key(&format!("stiffness.{k}")), stiffness[i])?;
+            self.non_negative(&key(&format!("stiffness.r{k}")), rotational[i])?;
         }
         if let Some(c) = damping {
             for (i, k) in ["p", "q", "r"].iter().enumerate() {
@@ -438,6 +446,7 @@ impl Builder<'_> {
             position,
             axes: Matrix3::from_columns(&[p, q, r]),
             stiffness,
+            rotational,
             damping,
         })
     }
@@ -464,7 +473,8 @@ impl Builder<'_> {
             .map_err(|e| csv_err(1, e.to_string()))?
             .clone();
         let required = ["name", "x", "y", "z", "px", "py", "pz", "kp", "kq", "kr"];
-        let known = [&required[..], &["qx", "qy", "qz", "cp", "cq", "cr"]].concat();
+        let optional = ["qx", "qy", "qz", "krp", "krq", "krr", "cp", "cq", "cr"];
+        let known = [&required[..], &optional[..]].concat();
         for h in headers.iter() {
             if !known.contains(&h) {
                 return Err(csv_err(
@@ -523,15 +533,15 @@ impl Builder<'_> {
                 field("name").ok_or_else(|| csv_err(line, "column name: missing value".into()))?;
             let name = self.name(&format!("{} line {line}: name", path.display()), name)?;
             let key = |k: &str| format!("isolator.{name}.{k} ({} line {line})", path.display());
-            out.push(self.isolator_from_parts(
-                &name,
-                &key,
-                [need("x")?, need("y")?, need("z")?],
-                [need("px")?, need("py")?, need("pz")?],
-                triple(["qx", "qy", "qz"])?,
-                [need("kp")?, need("kq")?, need("kr")?],
-                triple(["cp", "cq", "cr"])?,
-            )?);
+            let springs = Springs {
+                position: [need("x")?, need("y")?, need("z")?],
+                axial: [need("px")?, need("py")?, need("pz")?],
+                radial: triple(["qx", "qy", "qz"])?,
+                stiffness: [need("kp")?, need("kq")?, need("kr")?],
+                rotational: triple(["krp", "krq", "krr"])?.unwrap_or([0.0; 3]),
+                damping: triple(["cp", "cq", "cr"])?,
+            };
+            out.push(self.isolator_from_parts(&name, &key, springs)?);
         }
         Ok(out)
     }
@@ -810,6 +820,16 @@ impl Builder<'_> {
         }
         Ok(())
     }
+}
+
+/// An isolator as the file gives it, before validation.
+struct Springs {
+    position: [f64; 3],
+    axial: [f64; 3],
+    radial: Option<[f64; 3]>,
+    stiffness: [f64; 3],
+    rotational: [f64; 3],
+    damping: Option<[f64; 3]>,
 }
 
 /// The q axis when the model leaves it free: the basic axis least aligned with p, made

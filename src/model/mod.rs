@@ -63,6 +63,8 @@ pub struct Isolator {
     pub axes: Matrix3<f64>,
     /// kp, kq, kr.
     pub stiffness: [f64; 3],
+    /// Rotational stiffness about p, q, r (torque per radian), zero where the model gives none.
+    pub rotational: [f64; 3],
     /// Viscous dampers cp, cq, cr, if any.
     pub damping: Option<[f64; 3]>,
 }

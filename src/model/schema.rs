@@ -142,6 +142,13 @@ pub struct StiffnessFile {
     pub q: Option<f64>,
     #[serde(default)]
     pub r: Option<f64>,
+    /// Rotational stiffness about p, q and r (torque per radian; CBUSH K4–K6).
+    #[serde(default)]
+    pub rp: Option<f64>,
+    #[serde(default)]
+    pub rq: Option<f64>,
+    #[serde(default)]
+    pub rr: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

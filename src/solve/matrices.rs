@@ -43,12 +43,18 @@ fn at_point(k: &Matrix3<f64>, point: &Vector3<f64>, cg: &Vector3<f64>) -> Matrix
     b.transpose() * k * b
 }
 
-/// K = Σ Bᵢᵀ kᵢ Bᵢ (paper eq. 12).
+/// K = Σ Bᵢᵀ kᵢ Bᵢ (paper eq. 12), plus each isolator's rotational springs λ·diag(k_rp, k_rq,
+/// k_rr)·λᵀ on the rotations (SPEC §2: a rigid body rotates alike everywhere, so no lever arm).
 pub fn stiffness_matrix(model: &Model) -> Matrix6<f64> {
     model
         .isolators
         .iter()
-        .map(|i| at_point(&translational(i, i.stiffness), &i.position, &model.body.cg))
+        .map(|i| {
+            let mut k = at_point(&translational(i, i.stiffness), &i.position, &model.body.cg);
+            let mut rotations = k.fixed_view_mut::<3, 3>(3, 3);
+            rotations += translational(i, i.rotational);
+            k
+        })
         .sum()
 }
 

@@ -11,6 +11,11 @@ pub fn fixture(rel: &str) -> PathBuf {
         .join(rel)
 }
 
+/// The text of a fixture file.
+pub fn fixture_text(rel: &str) -> String {
+    std::fs::read_to_string(fixture(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
+
 pub fn vane_text() -> String {
     std::fs::read_to_string(fixture("vane1958/model.toml")).expect("vane1958 fixture")
 }

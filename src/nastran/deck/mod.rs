@@ -12,7 +12,7 @@
 //! | GRID 400      | large-mass base drive: master of the base grids (RBE2 4), CONM2 2     |
 //! | CORD2R 400    | the drive system: x = the excitation direction                        |
 //! | CBUSH 100+i   | isolator i, base -> body grid in CORD2R i, PBUSH 100+i (MSC, MYSTRAN)  |
-//! | CELAS2 1000+10i+a | isolator i along its axis a = 1, 2, 3 (p, q, r) (NASTRAN-95)      |
+//! | CELAS2 1000+10i+a | isolator i along (a = 1, 2, 3) or about (4, 5, 6) p, q, r (NASTRAN-95) |
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
 //! SDAMPING 40, RANDOM 50 (the templates refer to them); the base drive's SPCD or DAREA is set 31,
@@ -215,7 +215,7 @@ pub fn isolator_cord(i: usize) -> i64 {
 fn bush_id(i: usize) -> i64 {
     101 + i as i64
 }
-/// Spring (CELAS2) of isolator `i` along axis `a` (0, 1, 2 = p, q, r).
+/// Spring (CELAS2) of isolator `i` on component `a` (0, 1, 2 along p, q, r; 3, 4, 5 about them).
 fn celas2_id(i: usize, a: usize) -> i64 {
     1000 + 10 * (i as i64 + 1) + a as i64 + 1
 }
@@ -554,8 +554,9 @@ fn spc1(w: &mut CardWriter, components: i64, grids: &[i64]) -> Result<()> {
     w.card(&Card::new("SPC1", f))
 }
 
-/// CBUSH from base to body grid in the isolator's CORD2R, and its PBUSH: K = kp, kq, kr (no
-/// torsional stiffness, SPEC §2), B for viscous dampers, GE for structural damping.
+/// CBUSH from base to body grid in the isolator's CORD2R, and its PBUSH: K1–K3 = kp, kq, kr,
+/// K4–K6 = the rotational stiffness about p, q, r (SPEC §2), B for viscous dampers, GE for
+/// structural damping.
 fn bushes(w: &mut CardWriter, model: &Model, dampers: bool, structural: Option<f64>) -> Result<()> {
     w.comment("isolators: CBUSH base -> body in CORD2R i; PBUSH K1..K3 = kp, kq, kr");
     for (i, iso) in model.isolators.iter().enumerate() {
@@ -572,9 +573,9 @@ fn bushes(w: &mut CardWriter, model: &Model, dampers: bool, structural: Option<f
             Field::Int(isolator_cord(i)),
         ]);
         w.card(&Card::new("CBUSH", f))?;
-        let [kp, kq, kr] = iso.stiffness;
+        let ([kp, kq, kr], [krp, krq, krr]) = (iso.stiffness, iso.rotational);
         let mut f = vec![Field::Int(bush_id(i)), "K".into()];
-        f.extend([kp, kq, kr, 0.0, 0.0, 0.0].map(Field::Real));
+        f.extend([kp, kq, kr, krp, krq, krr].map(Field::Real));
         if let (true, Some([cp, cq, cr])) = (dampers, iso.damping) {
             f.extend([Field::Blank, "B".into()]);
             f.extend([cp, cq, cr, 0.0, 0.0, 0.0].map(Field::Real));

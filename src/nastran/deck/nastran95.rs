@@ -1,6 +1,6 @@
 //! NASTRAN-95 (COSMIC): SOL 3 normal modes and SOL 11 modal frequency response with RANDOM.
 //! It has no CBUSH, so each isolator is three CELAS2 between body and base grids that both carry
-//! the isolator's CORD2R as CD; RBE2 is spelled CRBE2; the base is driven by a large mass; TABDMP1
+//! the isolator's CORD2R as CD (and three more on components 4–6 for rotational stiffness); RBE2 is spelled CRBE2; the base is driven by a large mass; TABDMP1
 //! holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is densified.
 //!
 //! Viscous isolator dampers are refused for random decks: rigid format 11 builds no element
@@ -112,11 +112,13 @@ fn structure(w: &mut CardWriter, deck: &Deck) -> Result<()> {
     body_and_isolators(w, m, true, "CRBE2")?;
     w.comment("isolators: CELAS2 1000+10i+a body -> base along CORD2R i axis a");
     for (i, iso) in m.isolators.iter().enumerate() {
-        for a in 0..3 {
+        // Along p, q, r always; about them only where the isolator has rotational stiffness.
+        let springs = iso.stiffness.iter().chain(&iso.rotational).enumerate();
+        for (a, &k) in springs.filter(|&(a, &k)| a < 3 || k != 0.0) {
             let c = a as i64 + 1;
             let f = vec![
                 Field::Int(celas2_id(i, a)),
-                Field::Real(iso.stiffness[a]),
+                Field::Real(k),
                 Field::Int(body_grid(i)),
                 Field::Int(c),
                 Field::Int(base_grid(i)),
