@@ -8,6 +8,7 @@ pub mod cli;
 pub mod compare;
 pub mod error;
 pub mod files;
+pub mod import;
 pub mod model;
 pub mod nastran;
 pub mod report;

@@ -4,6 +4,7 @@
 pub mod check;
 pub mod compare;
 pub mod deck;
+pub mod import;
 pub mod modes;
 pub mod parse;
 pub mod random;

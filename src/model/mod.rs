@@ -118,6 +118,41 @@ pub struct Model {
     pub rms_rule: RmsRule,
     /// Where the model came from, for provenance.
     pub source: Source,
+    /// The numbering of the deck the model was imported from, which pairs that deck's FE output
+    /// with the native solution; None for a model written by hand.
+    pub numbering: Option<Numbering>,
+}
+
+/// An imported deck's ids: the body's grids, each isolator's grids, each point's grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Numbering {
+    pub deck: String,
+    pub sha256: String,
+    pub grids: Vec<NumberedGrid>,
+    pub isolators: Vec<NumberedIsolator>,
+    pub points: Vec<NumberedPoint>,
+}
+
+/// A grid of the rigid body: its position and the axes (columns, basic) its output is printed in.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NumberedGrid {
+    pub id: u32,
+    pub position: Vector3<f64>,
+    pub axes: Matrix3<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NumberedIsolator {
+    pub name: String,
+    pub body_grid: u32,
+    pub ground_grid: Option<u32>,
+    pub elements: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NumberedPoint {
+    pub name: String,
+    pub grid: u32,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -25,6 +25,9 @@ pub struct ModelFile {
     pub frequencies: Option<OneOrMany<FrequenciesFile>>,
     #[serde(default)]
     pub random: Option<RandomFile>,
+    /// The numbering of the deck the model was imported from.
+    #[serde(default)]
+    pub numbering: Option<NumberingFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -223,4 +226,49 @@ pub struct RandomFile {
     /// "trapezoid" (default, Nastran's and the paper's rule) or "loglog" (PARAM,RMSINT,LOGLOG).
     #[serde(default)]
     pub rms_rule: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NumberingFile {
+    /// The deck the model was imported from, as given to `import`.
+    pub deck: String,
+    pub sha256: String,
+    /// The grids of the rigid body, with the axes their displacements are printed in.
+    #[serde(default)]
+    pub grid: Vec<NumberedGridFile>,
+    #[serde(default)]
+    pub isolator: Vec<NumberedIsolatorFile>,
+    #[serde(default)]
+    pub point: Vec<NumberedPointFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NumberedGridFile {
+    pub id: u32,
+    pub position: [f64; 3],
+    /// The x, y, z axes of the grid's displacement system in basic axes (default: basic).
+    #[serde(default)]
+    pub axes: Option<[[f64; 3]; 3]>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NumberedIsolatorFile {
+    pub name: String,
+    pub body_grid: u32,
+    /// Absent when the deck grounds the isolator directly (a blank G2).
+    #[serde(default)]
+    pub ground_grid: Option<u32>,
+    /// The deck's elements that make up the isolator, e.g. "CBUSH 7".
+    #[serde(default)]
+    pub elements: Vec<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NumberedPointFile {
+    pub name: String,
+    pub grid: u32,
 }

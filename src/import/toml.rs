@@ -1,0 +1,208 @@
+//! The model file of an imported deck, written as TOML text section by section with the deck's
+//! numbering at the end. Numbers are written with Rust's shortest round-trip digits, so reading
+//! the file back gives the very doubles the import computed.
+
+use super::Assembled;
+use nalgebra::{Matrix3, Vector3};
+use std::fmt::Write;
+
+/// A finite f64 as a TOML float that reads back to the same double.
+pub fn number(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn vector(v: &Vector3<f64>) -> String {
+    format!("[{}, {}, {}]", number(v.x), number(v.y), number(v.z))
+}
+
+/// A TOML basic string.
+pub fn string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn axes_rows(a: &Matrix3<f64>) -> String {
+    let rows: Vec<String> = (0..3).map(|k| vector(&a.column(k).into_owned())).collect();
+    format!("[{}]", rows.join(", "))
+}
+
+/// `modal_ratio`: the damping of the model as ζ, one value or one per mode.
+pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Imported by isoverify {} from {} (sha256 {}).",
+        env!("CARGO_PKG_VERSION"),
+        a.deck_name,
+        a.sha256
+    );
+    for note in &a.notes {
+        let _ = writeln!(s, "# note: {}", note.replace('\n', " "));
+    }
+    let _ = writeln!(s, "title = {}", string(&a.title));
+    if !a.frequencies.is_empty() {
+        let _ = writeln!(s, "frequencies = [\n  {},\n]", a.frequencies.join(",\n  "));
+    }
+    s.push('\n');
+    let _ = writeln!(
+        s,
+        "[units]\nlength = {}\nmass = {}\ntime = {}\n",
+        string(&a.units[0]),
+        string(&a.units[1]),
+        string(&a.units[2])
+    );
+    let i = &a.inertia;
+    let _ = writeln!(
+        s,
+        "[body]\nmass = {}\ncg = {}\ninertia = {{ xx = {}, yy = {}, zz = {}, xy = {}, xz = {}, yz = {} }}\n",
+        number(a.mass),
+        vector(&a.cg),
+        number(i.xx),
+        number(i.yy),
+        number(i.zz),
+        number(i.xy),
+        number(i.xz),
+        number(i.yz)
+    );
+    if modal_ratio.is_some() || a.structural.is_some() {
+        s.push_str("[damping]\n");
+        match modal_ratio {
+            Some([z]) => {
+                let _ = writeln!(s, "modal_ratio = {}", number(*z));
+            }
+            Some(z) => {
+                let list: Vec<String> = z.iter().map(|v| number(*v)).collect();
+                let _ = writeln!(s, "modal_ratio = [{}]", list.join(", "));
+            }
+            None => {}
+        }
+        if let Some(g) = a.structural {
+            let _ = writeln!(s, "structural = {}", number(g));
+        }
+        s.push('\n');
+    }
+    for iso in &a.isolators {
+        let (p, q) = (
+            iso.axes.column(0).into_owned(),
+            iso.axes.column(1).into_owned(),
+        );
+        let [kp, kq, kr] = iso.stiffness;
+        let [rp, rq, rr] = iso.rotational;
+        let _ = writeln!(
+            s,
+            "[[isolator]]\nname = {}\nposition = {}\naxial = {}\nradial = {}",
+            string(&iso.name),
+            vector(&iso.position),
+            vector(&p),
+            vector(&q)
+        );
+        let _ = write!(
+            s,
+            "stiffness = {{ p = {}, q = {}, r = {}",
+            number(kp),
+            number(kq),
+            number(kr)
+        );
+        if iso.rotational != [0.0; 3] {
+            let _ = write!(
+                s,
+                ", rp = {}, rq = {}, rr = {}",
+                number(rp),
+                number(rq),
+                number(rr)
+            );
+        }
+        s.push_str(" }\n");
+        if let Some([cp, cq, cr]) = iso.damping {
+            let _ = writeln!(
+                s,
+                "damping = {{ p = {}, q = {}, r = {} }}",
+                number(cp),
+                number(cq),
+                number(cr)
+            );
+        }
+        s.push('\n');
+    }
+    for p in &a.points {
+        let _ = writeln!(
+            s,
+            "[[point]]\nname = {}\nposition = {}\n",
+            string(&p.name),
+            vector(&p.position)
+        );
+    }
+    for e in &a.excitations {
+        let points: Vec<String> = e
+            .points
+            .iter()
+            .map(|(f, y)| format!("[{}, {}]", number(*f), number(*y)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "[[excitation]]\nname = {}\ndirection = {}\nasd = {{ unit = \"accel2/Hz\", points = [{}]{} }}\n",
+            string(&e.name),
+            vector(&e.direction),
+            points.join(", "),
+            if e.hold {
+                ", extrapolate = \"hold\""
+            } else {
+                ""
+            }
+        );
+    }
+    s.push_str(
+        "# The deck's own numbering: compare and report pair its FE output with the model.\n",
+    );
+    let _ = writeln!(
+        s,
+        "[numbering]\ndeck = {}\nsha256 = {}\n",
+        string(&a.deck_name),
+        string(&a.sha256)
+    );
+    for g in &a.grids {
+        let _ = write!(
+            s,
+            "[[numbering.grid]]\nid = {}\nposition = {}\n",
+            g.id,
+            vector(&g.position)
+        );
+        if g.axes != Matrix3::identity() {
+            let _ = writeln!(s, "axes = {}", axes_rows(&g.axes));
+        }
+        s.push('\n');
+    }
+    for iso in &a.isolators {
+        let elements: Vec<String> = iso.elements.iter().map(|e| string(e)).collect();
+        let _ = write!(
+            s,
+            "[[numbering.isolator]]\nname = {}\nbody_grid = {}\n",
+            string(&iso.name),
+            iso.body_grid
+        );
+        if let Some(g) = iso.ground_grid {
+            let _ = writeln!(s, "ground_grid = {g}");
+        }
+        let _ = writeln!(s, "elements = [{}]\n", elements.join(", "));
+    }
+    for p in &a.points {
+        let _ = writeln!(
+            s,
+            "[[numbering.point]]\nname = {}\ngrid = {}\n",
+            string(&p.name),
+            p.grid
+        );
+    }
+    s.trim_end().to_string() + "\n"
+}
