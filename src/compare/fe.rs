@@ -52,7 +52,9 @@ impl FeFile {
     }
 }
 
-/// The FE modes of one file, with CG shapes where it prints eigenvectors.
+/// The FE modes of one file, with CG shapes where it prints eigenvectors. A model imported from a
+/// deck fits the CG motion to that deck's body grids (its numbering); any other model reads it
+/// from `cg_grid` or fits it to the harness's numbering.
 pub fn fe_modes(
     model: &Model,
     file: &FeFile,
@@ -70,15 +72,23 @@ pub fn fe_modes(
                 .eigenvectors
                 .iter()
                 .find(|ev| ev.mode == e.mode)
-                .and_then(
-                    |vector| match vector.points.iter().find(|p| p.grid == cg_grid) {
+                .and_then(|vector| {
+                    let cg = &model.body.cg;
+                    // The imported deck's own grids first; a deck the harness wrote from the
+                    // model prints none of them and has its CG grid.
+                    let deck = imported_grids(model);
+                    if let Some(x) = fit_rigid_motion(&deck, cg, &vector.points) {
+                        return Some(x);
+                    }
+                    match vector.points.iter().find(|p| p.grid == cg_grid) {
                         Some(p) => Some(p.values),
                         None => {
                             fitted = true;
-                            fit_rigid_motion(model, file.solver, &vector.points)
+                            let grids = harness_grids(model, file.solver);
+                            fit_rigid_motion(&grids, cg, &vector.points)
                         }
-                    },
-                );
+                    }
+                });
             FeMode {
                 mode: e.mode as usize,
                 frequency_hz: e.frequency_hz,
@@ -99,10 +109,16 @@ pub fn fe_modes(
 /// A grid rigidly tied to the CG: id, position, and the axes its output is printed in.
 type BodyGrid = (u32, Vector3<f64>, Matrix3<f64>);
 
-/// Least-squares CG motion X from the six components of body grids (isolator body grids and
-/// named points, all rigidly tied to the CG): each grid moves by [B; 0 I]·X.
-fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Option<[f64; 6]> {
-    let cg = model.body.cg;
+/// The body grids of the deck the model was imported from (none for a model written by hand).
+fn imported_grids(model: &Model) -> Vec<BodyGrid> {
+    model.numbering.as_ref().map_or(Vec::new(), |n| {
+        n.grids.iter().map(|g| (g.id, g.position, g.axes)).collect()
+    })
+}
+
+/// The grids the harness's decks tie rigidly to the CG: isolator body grids, named points, the
+/// CG grid.
+fn harness_grids(model: &Model, solver: Solver) -> Vec<BodyGrid> {
     let mut known: Vec<BodyGrid> = model
         .isolators
         .iter()
@@ -124,7 +140,17 @@ fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Op
             .enumerate()
             .map(|(j, p)| (point_grid(j) as u32, p.position, Matrix3::identity())),
     );
-    known.push((CG_GRID as u32, cg, Matrix3::identity()));
+    known.push((CG_GRID as u32, model.body.cg, Matrix3::identity()));
+    known
+}
+
+/// Least-squares CG motion X from the six components of the body grids the file prints: each
+/// grid moves by [B; 0 I]·X. None unless at least two of `known` are printed.
+fn fit_rigid_motion(
+    known: &[BodyGrid],
+    cg: &Vector3<f64>,
+    points: &[PointValues],
+) -> Option<[f64; 6]> {
     let rows: Vec<(&PointValues, &BodyGrid)> = points
         .iter()
         .filter_map(|p| known.iter().find(|k| k.0 == p.grid).map(|k| (p, k)))
@@ -139,7 +165,7 @@ fn fit_rigid_motion(model: &Model, solver: Solver, points: &[PointValues]) -> Op
         // Values are in the grid's output axes: basic = axes · values.
         let t = axes * Vector3::new(p.values[0], p.values[1], p.values[2]);
         let rot = axes * Vector3::new(p.values[3], p.values[4], p.values[5]);
-        let transfer = rigid_transfer(position, &cg);
+        let transfer = rigid_transfer(position, cg);
         for k in 0..3 {
             for c in 0..6 {
                 a[(6 * r + k, c)] = transfer[(k, c)];
