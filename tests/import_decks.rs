@@ -30,6 +30,12 @@ fn imported(deck: &str, units: [&str; 3]) -> Model {
         .model
 }
 
+/// `isoverify import DECK -o TOML --units UNITS`.
+fn import_cli(deck: &Path, toml: &Path, units: &str) -> std::process::Output {
+    let (deck, toml) = (deck.to_str().unwrap(), toml.to_str().unwrap());
+    isoverify(&["import", deck, "-o", toml, "--units", units])
+}
+
 /// |a − b| within half a unit of the 7th significant digit MYSTRAN prints.
 fn within_print_precision(fe: f64, native: f64) -> bool {
     let unit = 10f64.powf(fe.abs().log10().floor() - 6.0);
@@ -60,17 +66,8 @@ fn box_on_four_mounts_equals_its_mystran_run() {
 
 #[test]
 fn compare_with_the_analysts_f06_passes_without_flags() {
-    let dir = temp_dir("import-compare");
-    let toml = dir.join("box.toml");
-    let deck = fixture("import/box_four_mounts.bdf");
-    let out = isoverify(&[
-        "import",
-        deck.to_str().unwrap(),
-        "-o",
-        toml.to_str().unwrap(),
-        "--units",
-        "mm,Mg,s",
-    ]);
+    let toml = temp_dir("import-compare").join("box.toml");
+    let out = import_cli(&fixture("import/box_four_mounts.bdf"), &toml, "mm,Mg,s");
     assert_exit(&out, 0);
     assert!(
         stdout(&out).contains("cbush-11 (GRID 5010: CBUSH 11)"),
@@ -243,14 +240,7 @@ fn refused(name: &str, text: &str) -> String {
     let deck = dir.join("deck.bdf");
     std::fs::write(&deck, text).unwrap();
     let toml: PathBuf = dir.join("model.toml");
-    let out = isoverify(&[
-        "import",
-        deck.to_str().unwrap(),
-        "-o",
-        toml.to_str().unwrap(),
-        "--units",
-        "mm,Mg,s",
-    ]);
+    let out = import_cli(&deck, &toml, "mm,Mg,s");
     assert_exit(&out, 2);
     assert!(!toml.exists(), "{name}: a model was written");
     let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
@@ -356,16 +346,8 @@ fn refusals_name_the_card_its_id_and_its_line() {
 
 #[test]
 fn units_are_checked_before_anything_is_read() {
-    let deck = fixture("import/box_four_mounts.bdf");
     let toml = temp_dir("import-units").join("m.toml");
-    let out = isoverify(&[
-        "import",
-        deck.to_str().unwrap(),
-        "-o",
-        toml.to_str().unwrap(),
-        "--units",
-        "mm,tonne,s",
-    ]);
+    let out = import_cli(&fixture("import/box_four_mounts.bdf"), &toml, "mm,tonne,s");
     assert_exit(&out, 2);
     assert!(stderr(&out).contains("mass \"tonne\": expected Mg, kg or lbf-s2/in"));
     assert!(!Path::new(&toml).exists());

@@ -55,7 +55,7 @@ pub fn constraints(cards: &[Card], case: &CaseControl) -> Result<BTreeMap<i64, B
             while k < card.fields.len() {
                 if card.text(k + 1) == "THRU" {
                     let (a, b) = (card.int(k)?, card.int(k + 2)?);
-                    if b < a || b - a > 1_000_000 {
+                    if b.checked_sub(a).is_none_or(|d| !(0..=1_000_000).contains(&d)) {
                         return Err(card.error(format!("{a} THRU {b}: not an ascending range")));
                     }
                     for g in a..=b {
@@ -241,7 +241,7 @@ pub fn frequencies(cards: &[Card], case: &CaseControl) -> Result<(Vec<String>, O
                         "{{ spacing = \"log\", start = {}, stop = {}, points = {} }}",
                         super::toml::number(f1),
                         super::toml::number(f2),
-                        n + 1
+                        n.saturating_add(1)
                     ),
                     f1,
                     f2,

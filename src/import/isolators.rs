@@ -30,6 +30,24 @@ pub struct Ends<'a> {
     pub ground: &'a BTreeSet<i64>,
 }
 
+/// Stiffness and damping in basic axes: translational (t) and rotational (r) 3×3 blocks.
+#[derive(Default, Clone, Copy)]
+struct Springs {
+    k_t: Matrix3<f64>,
+    k_r: Matrix3<f64>,
+    c_t: Matrix3<f64>,
+    c_r: Matrix3<f64>,
+}
+
+impl std::ops::AddAssign for Springs {
+    fn add_assign(&mut self, o: Springs) {
+        self.k_t += o.k_t;
+        self.k_r += o.k_r;
+        self.c_t += o.c_t;
+        self.c_r += o.c_r;
+    }
+}
+
 /// One element's contribution, before the isolator is assembled.
 #[derive(Default)]
 struct Parts {
@@ -37,10 +55,7 @@ struct Parts {
     elements: Vec<String>,
     position: Option<Vector3<f64>>,
     axes: Option<Matrix3<f64>>,
-    k_t: Matrix3<f64>,
-    k_r: Matrix3<f64>,
-    c_t: Matrix3<f64>,
-    c_r: Matrix3<f64>,
+    m: Springs,
     ge: BTreeSet<u64>,
     /// K1–K6 and B1–B3 summed as given, while every element acts in the first one's axes: the
     /// deck's own numbers, without the round-off of a rotation to basic and back.
@@ -101,17 +116,14 @@ pub fn isolators(
             }
             Some(_) => p.exact = None,
         }
-        p.k_t += element.k_t;
-        p.k_r += element.k_r;
-        p.c_t += element.c_t;
-        p.c_r += element.c_r;
+        p.m += element.m;
         p.ge.extend(element.ge.iter().map(|g| g.to_bits()));
         p.elements.push(card.label());
     }
     let mut out: Vec<(usize, DeckIsolator)> = Vec::new();
     for ((body, ground), p) in parts {
         let card = &cards[p.first_card];
-        if p.c_r.amax() > 0.0 {
+        if p.m.c_r.amax() > 0.0 {
             return Err(card.error(
                 "rotational dampers (CBUSH B4–B6, CDAMP on components 4–6) are not represented",
             ));
@@ -124,7 +136,7 @@ pub fn isolators(
                 [d[(0, 0)], d[(1, 1)], d[(2, 2)]]
             }
         };
-        let c = diag(&p.c_t, 6);
+        let c = diag(&p.m.c_t, 6);
         let structural = match p.ge.len() {
             0 => None,
             1 => p.ge.first().map(|&b| f64::from_bits(b)),
@@ -142,8 +154,8 @@ pub fn isolators(
                 elements: p.elements.clone(),
                 position: p.position.unwrap_or_default(),
                 axes,
-                stiffness: diag(&p.k_t, 0),
-                rotational: diag(&p.k_r, 3),
+                stiffness: diag(&p.m.k_t, 0),
+                rotational: diag(&p.m.k_r, 3),
                 damping: (c.iter().any(|&v| v != 0.0)).then_some(c),
                 structural,
             },
@@ -156,7 +168,10 @@ pub fn isolators(
 /// Axes in which every matrix of the isolator is diagonal: the first element's own axes when
 /// they do, otherwise the principal axes of the translational stiffness.
 fn principal_axes(p: &Parts, card: &Card) -> Result<Matrix3<f64>> {
-    let all = [&p.k_t, &p.k_r, &p.c_t];
+    let all = [&p.m.k_t, &p.m.k_r, &p.m.c_t];
+    if all.iter().any(|m| m.iter().any(|v| !v.is_finite())) {
+        return Err(card.error("the isolator's stiffness or damping is not finite"));
+    }
     let diagonal_in = |a: &Matrix3<f64>| {
         all.iter().all(|m| {
             let d = a.transpose() * *m * a;
@@ -169,7 +184,7 @@ fn principal_axes(p: &Parts, card: &Card) -> Result<Matrix3<f64>> {
     {
         return Ok(a);
     }
-    let eig = SymmetricEigen::new(p.k_t);
+    let eig = SymmetricEigen::new(p.m.k_t);
     let mut a = eig.eigenvectors;
     if a.determinant() < 0.0 {
         let flipped = -a.column(2);
@@ -189,10 +204,7 @@ struct Element {
     grids: [Option<i64>; 2],
     position: Option<Vector3<f64>>,
     axes: Option<Matrix3<f64>>,
-    k_t: Matrix3<f64>,
-    k_r: Matrix3<f64>,
-    c_t: Matrix3<f64>,
-    c_r: Matrix3<f64>,
+    m: Springs,
     ge: Vec<f64>,
     /// K1–K6, B1–B3 in the element's own axes.
     local: [f64; 9],
@@ -376,10 +388,12 @@ fn bush(card: &Card, geometry: &mut Geometry, properties: &Properties) -> Result
         grids: [Some(ga), gb],
         position: Some(position),
         axes: Some(axes),
-        k_t: rotate(&k[..3]),
-        k_r: rotate(&k[3..]),
-        c_t: rotate(&c[..3]),
-        c_r: rotate(&c[3..]),
+        m: Springs {
+            k_t: rotate(&k[..3]),
+            k_r: rotate(&k[3..]),
+            c_t: rotate(&c[..3]),
+            c_r: rotate(&c[3..]),
+        },
         ge: ge.into_iter().filter(|&g| g != 0.0).collect(),
         local: [k[0], k[1], k[2], k[3], k[4], k[5], c[0], c[1], c[2]],
     })
@@ -448,10 +462,10 @@ fn scalar(card: &Card, geometry: &mut Geometry, properties: &Properties) -> Resu
         ..Element::default()
     };
     match (damper, rotational) {
-        (false, false) => el.k_t = m,
-        (false, true) => el.k_r = m,
-        (true, false) => el.c_t = m,
-        (true, true) => el.c_r = m,
+        (false, false) => el.m.k_t = m,
+        (false, true) => el.m.k_r = m,
+        (true, false) => el.m.c_t = m,
+        (true, true) => el.m.c_r = m,
     }
     if ge != 0.0 {
         el.ge.push(ge);

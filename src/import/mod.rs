@@ -77,17 +77,10 @@ impl Options {
     }
 }
 
-/// A named isolator of the assembled model.
+/// An isolator of the assembled model: its name and what the deck defines.
 pub struct NamedIsolator {
     pub name: String,
-    pub body_grid: i64,
-    pub ground_grid: Option<i64>,
-    pub elements: Vec<String>,
-    pub position: Vector3<f64>,
-    pub axes: Matrix3<f64>,
-    pub stiffness: [f64; 3],
-    pub rotational: [f64; 3],
-    pub damping: Option<[f64; 3]>,
+    pub deck: DeckIsolator,
 }
 
 pub struct PointOnBody {
@@ -302,8 +295,8 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
                 format!(
                     "{} (GRID {}: {})",
                     i.name,
-                    i.body_grid,
-                    i.elements.join(", ")
+                    i.deck.body_grid,
+                    i.deck.elements.join(", ")
                 )
             })
             .collect(),
@@ -421,14 +414,7 @@ fn name_isolators(deck: Vec<DeckIsolator>) -> Vec<NamedIsolator> {
     deck.into_iter()
         .map(|i| NamedIsolator {
             name: i.elements[0].replace(' ', "-").to_ascii_lowercase(),
-            body_grid: i.body_grid,
-            ground_grid: i.ground_grid,
-            elements: i.elements,
-            position: i.position,
-            axes: i.axes,
-            stiffness: i.stiffness,
-            rotational: i.rotational,
-            damping: i.damping,
+            deck: i,
         })
         .collect()
 }
@@ -505,7 +491,7 @@ fn note_ignored(
     if !rest.is_empty() {
         notes.push(format!("cards not used by the model: {}", rest.join(", ")));
     }
-    let used: BTreeSet<i64> = isolators.iter().filter_map(|i| i.ground_grid).collect();
+    let used: BTreeSet<i64> = isolators.iter().filter_map(|i| i.deck.ground_grid).collect();
     let loose: Vec<i64> = geometry
         .grid_ids()
         .filter(|g| !ends.body.contains(g) && !ends.ground.contains(g) && !used.contains(g))

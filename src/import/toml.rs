@@ -94,16 +94,16 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
     }
     for iso in &a.isolators {
         let (p, q) = (
-            iso.axes.column(0).into_owned(),
-            iso.axes.column(1).into_owned(),
+            iso.deck.axes.column(0).into_owned(),
+            iso.deck.axes.column(1).into_owned(),
         );
-        let [kp, kq, kr] = iso.stiffness;
-        let [rp, rq, rr] = iso.rotational;
+        let [kp, kq, kr] = iso.deck.stiffness;
+        let [rp, rq, rr] = iso.deck.rotational;
         let _ = writeln!(
             s,
             "[[isolator]]\nname = {}\nposition = {}\naxial = {}\nradial = {}",
             string(&iso.name),
-            vector(&iso.position),
+            vector(&iso.deck.position),
             vector(&p),
             vector(&q)
         );
@@ -114,7 +114,7 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
             number(kq),
             number(kr)
         );
-        if iso.rotational != [0.0; 3] {
+        if iso.deck.rotational != [0.0; 3] {
             let _ = write!(
                 s,
                 ", rp = {}, rq = {}, rr = {}",
@@ -124,7 +124,7 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
             );
         }
         s.push_str(" }\n");
-        if let Some([cp, cq, cr]) = iso.damping {
+        if let Some([cp, cq, cr]) = iso.deck.damping {
             let _ = writeln!(
                 s,
                 "damping = {{ p = {}, q = {}, r = {} }}",
@@ -184,14 +184,14 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
         s.push('\n');
     }
     for iso in &a.isolators {
-        let elements: Vec<String> = iso.elements.iter().map(|e| string(e)).collect();
+        let elements: Vec<String> = iso.deck.elements.iter().map(|e| string(e)).collect();
         let _ = write!(
             s,
             "[[numbering.isolator]]\nname = {}\nbody_grid = {}\n",
             string(&iso.name),
-            iso.body_grid
+            iso.deck.body_grid
         );
-        if let Some(g) = iso.ground_grid {
+        if let Some(g) = iso.deck.ground_grid {
             let _ = writeln!(s, "ground_grid = {g}");
         }
         let _ = writeln!(s, "elements = [{}]\n", elements.join(", "));
