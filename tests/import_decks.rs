@@ -5,11 +5,11 @@
 //! refusal with its card, id and line and nothing written.
 
 mod common;
-mod deck_common;
 
 use common::{assert_exit, fixture, isoverify, stderr, stdout, temp_dir};
 use isoverify::import::{Options, import};
 use isoverify::model::Model;
+use isoverify::nastran::results::{ParseOptions, parse_file};
 use isoverify::nastran::run::run_mystran;
 use isoverify::solve::solve_modes;
 use nalgebra::{Matrix3, Vector3};
@@ -30,6 +30,17 @@ fn imported(deck: &str, units: [&str; 3]) -> Model {
         .model
 }
 
+/// The natural frequencies of a solver's output, read by the harness's parser.
+fn eigen_frequencies(path: &Path) -> Vec<f64> {
+    let r = parse_file(path, &ParseOptions::default()).unwrap();
+    assert!(!r.has_fatal(), "{}", path.display());
+    r.eigenvalues.iter().map(|e| e.frequency_hz).collect()
+}
+
+fn executable(var: &str, test: &str) -> Option<PathBuf> {
+    common::skip::env_path(var, test, "`.ci/run` installs it and sets the variable")
+}
+
 /// `isoverify import DECK -o TOML --units UNITS`.
 fn import_cli(deck: &Path, toml: &Path, units: &str) -> std::process::Output {
     let (deck, toml) = (deck.to_str().unwrap(), toml.to_str().unwrap());
@@ -46,7 +57,7 @@ fn within_print_precision(fe: f64, native: f64) -> bool {
 fn box_on_four_mounts_equals_its_mystran_run() {
     let model = imported("box_four_mounts.bdf", ["mm", "Mg", "s"]);
     let native = solve_modes(&model).unwrap().frequencies_hz();
-    let fe = deck_common::eigen_frequencies(&fixture("import/box_four_mounts.F06"));
+    let fe = eigen_frequencies(&fixture("import/box_four_mounts.F06"));
     assert_eq!(fe.len(), 6);
     for (f, n) in fe.iter().zip(&native) {
         assert!(within_print_precision(*f, *n), "MYSTRAN {f} vs native {n}");
@@ -82,15 +93,15 @@ fn compare_with_the_analysts_f06_passes_without_flags() {
 
 #[test]
 fn mystran_rerun_gives_the_stored_frequencies() {
-    let Some(exe) = deck_common::solver("ISOVERIFY_MYSTRAN", "import: MYSTRAN re-run") else {
+    let Some(exe) = executable("ISOVERIFY_MYSTRAN", "import: MYSTRAN re-run") else {
         return;
     };
-    let dir = deck_common::scratch("import-mystran-rerun");
+    let dir = temp_dir("import-mystran-rerun");
     let deck = dir.join("box_four_mounts.bdf");
     std::fs::copy(fixture("import/box_four_mounts.bdf"), &deck).unwrap();
-    let run = run_mystran(&exe, &deck, deck_common::TIMEOUT).unwrap();
-    let now = deck_common::eigen_frequencies(&run.output);
-    let stored = deck_common::eigen_frequencies(&fixture("import/box_four_mounts.F06"));
+    let run = run_mystran(&exe, &deck, std::time::Duration::from_secs(300)).unwrap();
+    let now = eigen_frequencies(&run.output);
+    let stored = eigen_frequencies(&fixture("import/box_four_mounts.F06"));
     assert_eq!(now, stored);
 }
 
@@ -109,10 +120,10 @@ fn regenerated_decks_verify_with_mystran_and_nastran95() {
         ("mystran", "ISOVERIFY_MYSTRAN"),
         ("nastran95", "ISOVERIFY_NASTRAN95"),
     ] {
-        let Some(exe) = deck_common::solver(var, &format!("import: verify {solver}")) else {
+        let Some(exe) = executable(var, &format!("import: verify {solver}")) else {
             continue;
         };
-        let case = deck_common::scratch(&format!("import-verify-{solver}"));
+        let case = temp_dir(&format!("import-verify-{solver}"));
         let out = isoverify(&[
             "verify",
             toml.to_str().unwrap(),

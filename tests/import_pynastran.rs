@@ -7,13 +7,16 @@
 //! QRG's −5.99654 = −(4.49654 + 1.5)), so products are not compared there.
 
 mod common;
-mod deck_common;
 
 use isoverify::import::{Options, import};
 use serde_json::Value;
 
 fn pynastran(deck: &str) -> Option<Value> {
-    let python = deck_common::solver("ISOVERIFY_PYTHON", &format!("pyNastran reads {deck}"))?;
+    let python = common::skip::env_path(
+        "ISOVERIFY_PYTHON",
+        &format!("pyNastran reads {deck}"),
+        "`.ci/run` installs pyNastran and sets the variable",
+    )?;
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/pynastran_import.py");
     let out = std::process::Command::new(python)
         .arg(script)

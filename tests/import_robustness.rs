@@ -4,8 +4,13 @@
 mod common;
 
 use isoverify::import::{Options, import};
-use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::{Rng, SeedableRng};
+
+/// A number below `n`.
+fn below(rng: &mut ChaCha8Rng, n: usize) -> usize {
+    (rng.next_u64() % n as u64) as usize
+}
 
 fn options() -> Options {
     Options {
@@ -32,8 +37,8 @@ fn random_bytes_and_truncations() {
     let dir = common::temp_dir("import-robust-truncated");
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     for _ in 0..200 {
-        let n = rng.random_range(0..2000);
-        let bytes: Vec<u8> = (0..n).map(|_| rng.random()).collect();
+        let n = below(&mut rng, 2000);
+        let bytes: Vec<u8> = (0..n).map(|_| rng.next_u64() as u8).collect();
         survives(&bytes, &dir);
     }
     for deck in decks() {
@@ -51,9 +56,9 @@ fn flipped_bytes_and_extreme_numbers() {
     for deck in decks() {
         for _ in 0..300 {
             let mut bytes = deck.clone();
-            for _ in 0..rng.random_range(1..6) {
-                let at = rng.random_range(0..bytes.len());
-                bytes[at] = alphabet[rng.random_range(0..alphabet.len())];
+            for _ in 0..1 + below(&mut rng, 5) {
+                let at = below(&mut rng, bytes.len());
+                bytes[at] = alphabet[below(&mut rng, alphabet.len())];
             }
             survives(&bytes, &dir);
         }

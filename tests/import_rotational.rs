@@ -2,7 +2,6 @@
 //! 4–6): the native K against the strain energy written out with dot products, and the decks of
 //! every dialect run by MYSTRAN and NASTRAN-95 against the native frequencies.
 
-mod common;
 mod deck_common;
 
 use deck_common::*;
@@ -14,20 +13,25 @@ use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// The inclined fixture with torsional and rocking stiffness on three of its four isolators.
 fn rotational_model(name: &str) -> Model {
-    let text = common::fixture_text("inclined/model.toml")
-        .replace(
-            "stiffness = { p = 520.0, q = 260.0, r = 180.0 }",
-            "stiffness = { p = 520.0, q = 260.0, r = 180.0, rp = 2.5e6, rq = 1.2e6, rr = 0.8e6 }",
-        )
-        .replace(
-            "stiffness = { axial = 500.0, radial = 230.0 }",
-            "stiffness = { axial = 500.0, radial = 230.0, rp = 3.0e6 }",
-        )
-        .replace(
-            "stiffness = { p = 610.0, q = 200.0, r = 275.0 }",
-            "stiffness = { p = 610.0, q = 200.0, r = 275.0, rq = 1.5e6, rr = 2.0e6 }",
-        );
-    let path = common::temp_model(&format!("rotational-{name}"), &text);
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/fixtures/inclined/model.toml"
+    ))
+    .unwrap()
+    .replace(
+        "stiffness = { p = 520.0, q = 260.0, r = 180.0 }",
+        "stiffness = { p = 520.0, q = 260.0, r = 180.0, rp = 2.5e6, rq = 1.2e6, rr = 0.8e6 }",
+    )
+    .replace(
+        "stiffness = { axial = 500.0, radial = 230.0 }",
+        "stiffness = { axial = 500.0, radial = 230.0, rp = 3.0e6 }",
+    )
+    .replace(
+        "stiffness = { p = 610.0, q = 200.0, r = 275.0 }",
+        "stiffness = { p = 610.0, q = 200.0, r = 275.0, rq = 1.5e6, rr = 2.0e6 }",
+    );
+    let path = scratch(&format!("rotational-{name}")).join("model.toml");
+    std::fs::write(&path, text).unwrap();
     Model::load(&path).unwrap()
 }
 

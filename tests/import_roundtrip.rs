@@ -2,7 +2,6 @@
 //! damping matrices (within 1e-12 of their largest entry), the same modal damping, analysis grid
 //! and base ASD on that grid, and the isolator and point grids recorded in the numbering.
 
-mod common;
 mod deck_common;
 
 use deck_common::*;
@@ -154,12 +153,14 @@ fn inclined_decks_import_back() {
 /// damping that differs per mode.
 #[test]
 fn inclined_with_dampers_and_rotational_springs_imports_back() {
-    let text = common::fixture_text("inclined/model.toml")
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/inclined/model.toml"))
+        .unwrap()
         .replace("modal_ratio = 0.04", "modal_ratio = [0.02, 0.03, 0.04, 0.05, 0.06, 0.07]\nstructural = 0.06")
         .replace(
             "stiffness = { p = 520.0, q = 260.0, r = 180.0 }",
             "stiffness = { p = 520.0, q = 260.0, r = 180.0, rp = 2.5e6, rq = 1.2e6, rr = 0.8e6 }\ndamping = { p = 0.5, q = 0.25, r = 0.125 }",
         );
-    let path = common::temp_model("roundtrip-dampers", &text);
+    let path = scratch("roundtrip-dampers").join("model.toml");
+    std::fs::write(&path, text).unwrap();
     round_trip("dampers", &Model::load(&path).unwrap());
 }

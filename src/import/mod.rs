@@ -491,7 +491,10 @@ fn note_ignored(
     if !rest.is_empty() {
         notes.push(format!("cards not used by the model: {}", rest.join(", ")));
     }
-    let used: BTreeSet<i64> = isolators.iter().filter_map(|i| i.deck.ground_grid).collect();
+    let used: BTreeSet<i64> = isolators
+        .iter()
+        .filter_map(|i| i.deck.ground_grid)
+        .collect();
     let loose: Vec<i64> = geometry
         .grid_ids()
         .filter(|g| !ends.body.contains(g) && !ends.ground.contains(g) && !used.contains(g))

@@ -147,6 +147,7 @@ impl Builder<'_> {
             excitations,
             frequencies,
             rms_rule,
+            uncertainty: raw.uncertainty,
             numbering,
             source: Source {
                 path: self.file.to_path_buf(),

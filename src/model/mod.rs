@@ -116,6 +116,10 @@ pub struct Model {
     pub excitations: Vec<Excitation>,
     pub frequencies: Vec<FrequencySpec>,
     pub rms_rule: RmsRule,
+    /// The `[uncertainty]` section as written, checked for unknown keys; `isoverify
+    /// uncertainty` validates the rest.
+    #[serde(skip)]
+    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
     /// Where the model came from, for provenance.
     pub source: Source,
     /// The numbering of the deck the model was imported from, which pairs that deck's FE output

@@ -28,6 +28,9 @@ pub struct ModelFile {
     /// The numbering of the deck the model was imported from.
     #[serde(default)]
     pub numbering: Option<NumberingFile>,
+    /// Checked for unknown keys here; validated and used by `isoverify uncertainty`.
+    #[serde(default)]
+    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
 }
 
 #[derive(Debug, Deserialize)]

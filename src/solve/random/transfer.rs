@@ -1,12 +1,15 @@
 //! Frequency response of every requested output to a unit base acceleration, by the modal sum when
 //! the damping is proportional and by the complex 6×6 solve when isolator dampers make it not.
 
-use super::{Output, Quantity};
+use super::{Kinematics, Quantity};
 use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_matrix};
 use crate::solve::modal::rows;
 use nalgebra::{Complex, Vector6};
+
+mod weighted;
+pub use weighted::WeightedGrid;
 
 /// How |H|² of an output follows from the relative response r·Y at ω.
 #[derive(Debug, Clone, Copy)]
@@ -67,7 +70,7 @@ impl Transfer {
         model: &Model,
         modes: &Modes,
         direction: &nalgebra::Vector3<f64>,
-        outputs: &[Output],
+        outputs: impl IntoIterator<Item = Kinematics>,
     ) -> Transfer {
         let m = mass_matrix(model);
         let k = stiffness_matrix(model);
@@ -84,7 +87,7 @@ impl Transfer {
         let modal_damping = modal_damping(model, modes);
 
         let outputs = outputs
-            .iter()
+            .into_iter()
             .map(|o| {
                 let row = Vector6::from(o.row);
                 let gain = match o.quantity {
