@@ -38,6 +38,7 @@ pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Opti
                 frequency_hz: None,
                 eigenvalue: Some(t3.word6_real),
                 subcase: t3.subcase_id(),
+                part: None,
                 points: real_points(data),
             });
             None
