@@ -86,7 +86,18 @@ fn quantity_of(name: &str) -> Option<Quantity> {
     }
 }
 
+/// The response point an FE curve's grid stands for: an imported deck's own point grids first,
+/// then the harness's numbering (which decks regenerated from the model use).
 fn point_of(model: &Model, grid: u32) -> Option<String> {
+    let imported = model.numbering.as_ref().and_then(|n| {
+        n.points
+            .iter()
+            .find(|p| p.grid == grid)
+            .map(|p| p.name.clone())
+    });
+    if imported.is_some() {
+        return imported;
+    }
     if grid as i64 == CG_GRID {
         return Some("cg".into());
     }

@@ -1,7 +1,7 @@
 //! What a parameter varies: the target names of `[[uncertainty.parameter]]`, their expansion into
 //! independent random variables, and the application of one draw to a copy of the model.
 //!
-//! - `isolator.NAME|*.stiffness[.p|.q|.r]` — a factor on kp, kq, kr (or one of them);
+//! - `isolator.NAME|*.stiffness[.p|.q|.r]` — a factor on kp, kq, kr and rp, rq, rr (or one axis);
 //! - `isolator.NAME|*.position.x|y|z` — a shift of the elastic centre, model length units;
 //! - `isolator.NAME|*.damping` — a factor on the isolator's dampers cp, cq, cr;
 //! - `body.mass` — a factor on the mass and, alike, the inertia (a density uncertainty);
@@ -191,6 +191,7 @@ pub fn reset(sample: &mut Model, nominal: &Model) {
     for (s, n) in sample.isolators.iter_mut().zip(&nominal.isolators) {
         s.position = n.position;
         s.stiffness = n.stiffness;
+        s.rotational = n.rotational;
         s.damping = n.damping;
     }
     sample.body.mass = nominal.body.mass;
@@ -208,9 +209,12 @@ pub fn apply(sample: &mut Model, variable: &Variable, x: f64) {
         let iso = &mut sample.isolators[i];
         match variable.field {
             Field::IsolatorStiffness(axes) => {
-                for (k, on) in iso.stiffness.iter_mut().zip(axes) {
+                // One mount's rubber: its rotational rates about an axis scale with the
+                // translational rate along it.
+                for ((k, r), on) in iso.stiffness.iter_mut().zip(&mut iso.rotational).zip(axes) {
                     if on {
                         *k *= x;
+                        *r *= x;
                     }
                 }
             }
