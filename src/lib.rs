@@ -6,11 +6,13 @@
 
 pub mod cli;
 pub mod compare;
+pub mod correlate;
 pub mod error;
 pub mod files;
 pub mod model;
 pub mod nastran;
 pub mod report;
 pub mod solve;
+pub mod testdata;
 
 pub use error::{Error, Result};

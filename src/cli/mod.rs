@@ -3,7 +3,9 @@
 
 pub mod check;
 pub mod compare;
+pub mod correlate;
 pub mod deck;
+mod measured;
 pub mod modes;
 pub mod parse;
 pub mod random;

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// An f06 (or NASTRAN-95 output) or punch file
+    /// An f06 (or NASTRAN-95 output) or punch file, or measured data (UFF 58/58b)
     pub file: PathBuf,
     /// Print JSON instead of a summary
     #[arg(long)]
@@ -22,6 +22,9 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
+    if crate::testdata::is_measured_file(&args.file) {
+        return super::measured::run(&args.file, args.json);
+    }
     let options = ParseOptions {
         curves_from: args.curves_from.clone(),
     };

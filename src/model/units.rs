@@ -53,6 +53,15 @@ impl Length {
         }
     }
 
+    /// One of this length unit in metres.
+    pub fn metres(self) -> f64 {
+        match self {
+            Length::Millimetre => 1e-3,
+            Length::Metre => 1.0,
+            Length::Inch => 0.0254,
+        }
+    }
+
     /// Standard gravity in this length unit per s².
     pub fn standard_gravity(self) -> f64 {
         match self {

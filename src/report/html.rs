@@ -1,7 +1,7 @@
 //! `report.html`: the Markdown report rendered to one self-contained page, the plots embedded as
 //! data URIs so it opens from disk anywhere.
 
-use super::{Report, ReportFormat, markdown::markdown};
+use super::{Report, ReportFormat, markdown::markdown, plots::Plot};
 use crate::error::Result;
 use base64::Engine;
 
@@ -18,23 +18,32 @@ impl ReportFormat for Html {
     }
 
     fn render(&self, r: &Report) -> Result<Vec<u8>> {
-        let md = markdown(r);
-        let mut body = String::new();
-        let options = pulldown_cmark::Options::ENABLE_TABLES;
-        pulldown_cmark::html::push_html(&mut body, pulldown_cmark::Parser::new_ext(&md, options));
-        for p in &r.plots {
-            let data = base64::engine::general_purpose::STANDARD.encode(&p.png);
-            body = body.replace(
-                &format!("src=\"{}\"", p.file_name),
-                &format!("src=\"data:image/png;base64,{data}\""),
-            );
-        }
-        let title = html_escape(&r.model.title);
-        Ok(format!(
-            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Verification report: {title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
-        )
-        .into_bytes())
+        Ok(page(
+            &format!("Verification report: {}", r.model.title),
+            &markdown(r),
+            &r.plots,
+        ))
     }
+}
+
+/// A Markdown report as one self-contained HTML page, each plot embedded where the Markdown
+/// links its file name.
+pub(crate) fn page(title: &str, md: &str, plots: &[Plot]) -> Vec<u8> {
+    let mut body = String::new();
+    let options = pulldown_cmark::Options::ENABLE_TABLES;
+    pulldown_cmark::html::push_html(&mut body, pulldown_cmark::Parser::new_ext(md, options));
+    for p in plots {
+        let data = base64::engine::general_purpose::STANDARD.encode(&p.png);
+        body = body.replace(
+            &format!("src=\"{}\"", p.file_name),
+            &format!("src=\"data:image/png;base64,{data}\""),
+        );
+    }
+    let title = html_escape(title);
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
+    )
+    .into_bytes()
 }
 
 fn html_escape(s: &str) -> String {

@@ -2,7 +2,7 @@
 //! follow one small trait, one file each, chosen by [`Format`], so a new format is one new file.
 
 pub mod console;
-mod html;
+pub(crate) mod html;
 pub mod json;
 mod markdown;
 pub mod plots;
@@ -78,6 +78,12 @@ pub fn write_report(
             .iter()
             .map(|p| (p.file_name.clone(), p.png.clone())),
     );
+    write_files(dir, files)
+}
+
+/// Writes named files into `dir` (created if needed), each atomically; an error while writing
+/// removes what this call wrote. Returns the paths written.
+pub(crate) fn write_files(dir: &Path, files: Vec<(String, Vec<u8>)>) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let mut written = Vec::new();
     for (name, bytes) in files {

@@ -1,0 +1,163 @@
+//! The small pure functions of a test–analysis curve comparison: trapezoid integrals, decibels,
+//! 1/3-octave bands, the measurement's noise floor and dynamic range, FRAC and peak picking.
+//! Each works on plain slices of frequency and value, so they can serve any comparison.
+
+/// ∫y dx by the trapezoid rule over the given lines (the rule Nastran and the paper use).
+pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
+    x.windows(2)
+        .zip(y.windows(2))
+        .map(|(x, y)| 0.5 * (y[0] + y[1]) * (x[1] - x[0]))
+        .sum()
+}
+
+/// 10·log10(a/b), the dB difference of two powers (PSDs, mean squares).
+pub fn power_db(a: f64, b: f64) -> f64 {
+    10.0 * (a / b).log10()
+}
+
+/// One 1/3-octave band: base-10 centre 10^(n/10) Hz, edges at the centre × 10^(∓1/20)
+/// (IEC 61260 / ANSI S1.11).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    pub centre_hz: f64,
+    pub lower_hz: f64,
+    pub upper_hz: f64,
+}
+
+/// The 1/3-octave bands that lie wholly inside [f_lo, f_hi].
+pub fn third_octave_bands(f_lo: f64, f_hi: f64) -> Vec<Band> {
+    if !(f_lo > 0.0 && f_hi > f_lo && f_hi.is_finite()) {
+        return Vec::new();
+    }
+    let first = (10.0 * f_lo.log10()).floor() as i64 - 1;
+    let last = (10.0 * f_hi.log10()).ceil() as i64 + 1;
+    (first..=last)
+        .map(|n| {
+            let centre_hz = 10f64.powf(n as f64 / 10.0);
+            let half = 10f64.powf(1.0 / 20.0);
+            Band {
+                centre_hz,
+                lower_hz: centre_hz / half,
+                upper_hz: centre_hz * half,
+            }
+        })
+        .filter(|b| b.lower_hz >= f_lo * (1.0 - 1e-12) && b.upper_hz <= f_hi * (1.0 + 1e-12))
+        .collect()
+}
+
+/// ∫y df over [lo, hi] by the trapezoid rule, the curve interpolated linearly at the edges.
+pub fn band_power(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
+    let mut sum = 0.0;
+    for (x, y) in x.windows(2).zip(y.windows(2)) {
+        let (a, b) = (x[0].max(lo), x[1].min(hi));
+        if b <= a {
+            continue;
+        }
+        let at = |f: f64| y[0] + (y[1] - y[0]) * (f - x[0]) / (x[1] - x[0]);
+        sum += 0.5 * (at(a) + at(b)) * (b - a);
+    }
+    sum
+}
+
+/// The measurement's noise floor: the median of the lowest tenth of its positive levels. A
+/// response PSD falls to its floor well away from the isolation modes (above the last mode the
+/// response rolls off at 40 dB/decade or more until the instrument's floor holds it up), and the
+/// lowest tenth of the lines sample that floor without reaching its lowest outliers.
+pub fn noise_floor(y: &[f64]) -> Option<f64> {
+    let mut levels: Vec<f64> = y.iter().copied().filter(|v| *v > 0.0 && v.is_finite()).collect();
+    if levels.is_empty() {
+        return None;
+    }
+    levels.sort_by(f64::total_cmp);
+    let tenth = (levels.len() / 10).max(1);
+    Some(levels[tenth / 2])
+}
+
+/// Which lines of a measured PSD are inside its dynamic range: at least `margin_db` above its
+/// noise floor and no more than `range_db` below its peak.
+pub fn in_dynamic_range(y: &[f64], floor: f64, margin_db: f64, range_db: f64) -> Vec<bool> {
+    let peak = y.iter().copied().fold(0.0, f64::max);
+    let low = (floor * 10f64.powf(margin_db / 10.0)).max(peak * 10f64.powf(-range_db / 10.0));
+    y.iter().map(|v| *v >= low && *v > 0.0).collect()
+}
+
+/// FRAC of two real curves over the chosen lines: (Σab)² / (Σa²·Σb²), 1 for proportional curves.
+pub fn frac(a: &[f64], b: &[f64], keep: &[bool]) -> f64 {
+    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+    for ((a, b), k) in a.iter().zip(b).zip(keep) {
+        if *k {
+            ab += a * b;
+            aa += a * a;
+            bb += b * b;
+        }
+    }
+    if aa > 0.0 && bb > 0.0 {
+        ab * ab / (aa * bb)
+    } else {
+        0.0
+    }
+}
+
+/// The largest value of `y` and its frequency, refined by a parabola through the three lines
+/// around it (on the log of the level, the shape of a resonance peak), so a peak between lines
+/// is not moved to the nearest line.
+pub fn peak(x: &[f64], y: &[f64]) -> Option<(f64, f64)> {
+    let (i, _) = y
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.is_finite())
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    if i == 0 || i + 1 >= y.len() || y[i - 1] <= 0.0 || y[i + 1] <= 0.0 {
+        return Some((x[i], y[i]));
+    }
+    let (l0, l1, l2) = (y[i - 1].ln(), y[i].ln(), y[i + 1].ln());
+    let (x0, x1, x2) = (x[i - 1], x[i], x[i + 1]);
+    // Vertex of the parabola through the three points (uneven spacing allowed).
+    let d0 = (l1 - l0) / (x1 - x0);
+    let d1 = (l2 - l1) / (x2 - x1);
+    let curvature = (d1 - d0) / (x2 - x0);
+    if curvature >= 0.0 {
+        return Some((x1, y[i]));
+    }
+    let xv = 0.5 * (x0 + x1) - d0 / (2.0 * curvature);
+    let xv = xv.clamp(x0, x2);
+    let lv = l1 + d0 * (xv - x1) + curvature * (xv - x0) * (xv - x1);
+    Some((xv, lv.exp().max(y[i])))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trapezoid_and_bands() {
+        // ∫ 2 df from 0 to 10 = 20.
+        assert!((trapezoid(&[0.0, 5.0, 10.0], &[2.0, 2.0, 2.0]) - 20.0).abs() < 1e-12);
+        let bands = third_octave_bands(10.0, 2000.0);
+        // 12.5 Hz (lower edge 11.1) through 1600 Hz (upper edge 1796): 22 bands.
+        assert_eq!(bands.len(), 22);
+        assert!((bands[0].centre_hz - 12.589).abs() < 1e-3);
+        assert!((band_power(&[0.0, 10.0], &[1.0, 1.0], 2.5, 7.5) - 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn frac_and_peak() {
+        let keep = [true; 3];
+        assert!((frac(&[1.0, 2.0, 3.0], &[2.0, 4.0, 6.0], &keep) - 1.0).abs() < 1e-15);
+        assert!(frac(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &keep).abs() < 1e-15);
+        // A Gaussian in ln is a parabola: exp(-(f-10.3)²) on lines 9, 10, 11, 12 peaks at 10.3.
+        let x = [9.0, 10.0, 11.0, 12.0];
+        let y: Vec<f64> = x.iter().map(|f: &f64| (-(f - 10.3f64).powi(2)).exp()).collect();
+        let (f, v) = peak(&x, &y).unwrap();
+        assert!((f - 10.3).abs() < 1e-12 && (v - 1.0).abs() < 1e-12, "{f} {v}");
+    }
+
+    #[test]
+    fn floor_and_range() {
+        let mut y = vec![1e-6; 90];
+        y.extend([1.0; 10]);
+        assert_eq!(noise_floor(&y), Some(1e-6));
+        let keep = in_dynamic_range(&y, 1e-6, 10.0, 60.0);
+        assert_eq!(keep.iter().filter(|k| **k).count(), 10);
+    }
+}

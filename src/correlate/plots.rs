@@ -1,0 +1,167 @@
+//! One overlay per channel: the measured and the analysis curve with the band the tolerance
+//! allows around the analysis and the measurement's noise floor, and below it the dB
+//! difference per line against its limits. Drawn on the embedded font like `report::plots`.
+
+use super::{ChannelResult, Correlation, Kind};
+use crate::error::{Error, Result};
+use crate::report::plots::{FONT, Plot};
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+const WIDTH: u32 = 960;
+const HEIGHT: u32 = 640;
+
+fn render_error<E: std::fmt::Debug>(e: E) -> Error {
+    Error::Render(format!("{e:?}"))
+}
+
+/// Draws on an RGB buffer and encodes it as PNG, the font registered first.
+fn png(
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
+    // The embedded font is valid by construction; registering it again is harmless.
+    let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(render_error)?;
+        draw(&root)?;
+        root.present().map_err(render_error)?;
+    }
+    let mut out = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &buffer,
+        WIDTH,
+        HEIGHT,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(render_error)?;
+    Ok(out)
+}
+
+/// A file-name-safe slug of the channel.
+fn slug(c: &ChannelResult, index: usize) -> String {
+    let s: String = format!("{}-{}-{}", c.point, c.quantity, c.component)
+        .chars()
+        .map(|ch| if ch.is_ascii_alphanumeric() { ch.to_ascii_lowercase() } else { '-' })
+        .collect();
+    format!("correlate-{:02}-{s}.png", index + 1)
+}
+
+pub fn plots(c: &Correlation) -> Result<Vec<Plot>> {
+    c.channels
+        .iter()
+        .enumerate()
+        .map(|(i, ch)| {
+            Ok(Plot {
+                file_name: slug(ch, i),
+                title: format!("{} — {} {} {}", ch.name, ch.point, ch.quantity, ch.component),
+                png: overlay(ch, c.tolerances.band_psd_db)?,
+            })
+        })
+        .collect()
+}
+
+fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
+    let k = &ch.curves;
+    let positive = |v: f64| v > 0.0 && v.is_finite();
+    let test: Vec<(f64, f64)> = k.frequencies.iter().zip(&k.test).filter(|(_, v)| positive(**v)).map(|(f, v)| (*f, *v)).collect();
+    let analysis: Vec<(f64, f64)> = k.frequencies.iter().zip(&k.analysis).filter(|(_, v)| positive(**v)).map(|(f, v)| (*f, *v)).collect();
+    let width = 10f64.powf(band_db / 10.0);
+    let (f0, f1) = (k.frequencies[0].max(1e-3), k.frequencies[k.frequencies.len() - 1]);
+    let f1 = f1.max(f0 * 1.001);
+    let (lo, hi) = test.iter().chain(&analysis).fold((f64::INFINITY, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (lo, hi) = if lo.is_finite() && hi > 0.0 { (lo / 2.0, hi * 2.0 * width) } else { (1e-12, 1.0) };
+    png(|root| {
+        let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
+        let mut chart = ChartBuilder::on(&top)
+            .caption(format!("{} — {} {} {} ({})", ch.name, ch.point, ch.quantity, ch.component, ch.excitation), (FONT, 20))
+            .margin(12)
+            .x_label_area_size(30)
+            .y_label_area_size(80)
+            .build_cartesian_2d((f0..f1).log_scale(), (lo..hi).log_scale())
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .y_desc(&ch.curve_units)
+            .label_style((FONT, 13))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .draw()
+            .map_err(render_error)?;
+        // The tolerance band: the analysis × 10^(±limit/10), drawn as its two edges.
+        for (i, factor) in [width, 1.0 / width].into_iter().enumerate() {
+            let edge = chart
+                .draw_series(LineSeries::new(
+                    analysis.iter().map(|(f, v)| (*f, v * factor)),
+                    GREEN.stroke_width(1),
+                ))
+                .map_err(render_error)?;
+            if i == 0 {
+                edge.label(format!("analysis ±{band_db} dB"))
+                    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], GREEN));
+            }
+        }
+        chart
+            .draw_series(LineSeries::new(test.iter().copied(), RED.stroke_width(2)))
+            .map_err(render_error)?
+            .label("test")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(analysis.iter().copied(), BLUE.stroke_width(2)))
+            .map_err(render_error)?
+            .label("analysis (measured input)")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+        if ch.kind == Kind::Psd {
+            let floor = ch.noise_floor;
+            if floor > lo {
+                chart
+                    .draw_series(LineSeries::new([(f0, floor), (f1, floor)], BLACK.mix(0.6)))
+                    .map_err(render_error)?
+                    .label("test noise floor")
+                    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.mix(0.6)));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .label_font((FONT, 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(render_error)?;
+
+        let db: Vec<(f64, f64)> = k
+            .frequencies
+            .iter()
+            .zip(k.test.iter().zip(&k.analysis))
+            .zip(&k.in_range)
+            .filter(|(_, inside)| **inside)
+            .map(|((f, (t, a)), _)| (*f, 10.0 * (a / t).log10()))
+            .filter(|p| p.1.is_finite())
+            .collect();
+        let span = db.iter().map(|d| d.1.abs()).fold(band_db, f64::max) * 1.2;
+        let mut chart = ChartBuilder::on(&bottom)
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(80)
+            .build_cartesian_2d((f0..f1).log_scale(), -span..span)
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency [Hz]")
+            .y_desc("analysis − test [dB]")
+            .label_style((FONT, 13))
+            .draw()
+            .map_err(render_error)?;
+        for limit in [band_db, -band_db] {
+            chart
+                .draw_series(LineSeries::new([(f0, limit), (f1, limit)], GREEN.stroke_width(1)))
+                .map_err(render_error)?;
+        }
+        chart
+            .draw_series(db.iter().map(|p| Circle::new(*p, 2, BLUE.filled())))
+            .map_err(render_error)?;
+        Ok(())
+    })
+}
