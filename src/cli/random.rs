@@ -1,10 +1,15 @@
-//! `isoverify random MODEL [--json] [--psd-csv DIR]`
+//! `isoverify random MODEL [--json] [--psd-csv DIR] [--uff DIR]`
 //!
 //! `--psd-csv DIR` writes one file per excitation, `DIR/<excitation>.csv`: a header row
 //! `frequency_hz,<point>/<quantity>/<component> [<units>^2/Hz],…` (compound units bracketed,
 //! `(mm/s^2)^2/Hz`; the responses in the order of the JSON), then one row per analysis
 //! frequency, numbers in the shortest exponent form that reads back to the same double. Each file is written under a temporary name in DIR and renamed into place,
 //! so an error never leaves a half-written curve file.
+//!
+//! `--uff DIR` writes the same curves as `DIR/<excitation>.uff`, one ASCII dataset 58 (function
+//! type 9, PSD) per response in the same order. Response node 1 is the CG, 1 + i the i-th
+//! `[[point]]`, 100 + i the i-th isolator; direction 1–3 is T1–T3 (an isolator's p, q, r),
+//! 4–6 R1–R3. ID line 1 names the curve as the CSV header does.
 
 use super::{ModelSummary, Outcome, summary, to_json};
 use crate::error::{Error, Result};
@@ -26,6 +31,10 @@ pub struct Args {
     /// Write every PSD curve as CSV into this directory (one file per excitation)
     #[arg(long, value_name = "DIR")]
     pub psd_csv: Option<PathBuf>,
+    /// Write every PSD curve as UFF dataset 58 into this directory (one file per excitation),
+    /// for a test lab's software
+    #[arg(long, value_name = "DIR")]
+    pub uff: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -34,6 +43,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let solution = solve_random(&model, &modes)?;
     if let Some(dir) = &args.psd_csv {
         write_psd_csv(dir, &model, &solution)?;
+    }
+    if let Some(dir) = &args.uff {
+        write_psd_uff(dir, &model, &solution)?;
     }
     let stdout = if args.json {
         to_json(&Out {
@@ -128,4 +140,74 @@ fn psd_units(units: &str) -> String {
     } else {
         format!("{units}^2/Hz")
     }
+}
+
+/// The UFF response node and direction of an output (see the module header).
+fn uff_node(model: &Model, r: &Response) -> (i64, i64) {
+    let node = if r.point == "cg" {
+        1
+    } else if let Some(i) = model.points.iter().position(|p| p.name == r.point) {
+        2 + i as i64
+    } else {
+        let name = r.point.strip_prefix("isolator:").unwrap_or(&r.point);
+        101 + model.isolators.iter().position(|i| i.name == name).unwrap_or(0) as i64
+    };
+    let direction = match r.component.as_str() {
+        "T1" | "p" => 1,
+        "T2" | "q" => 2,
+        "T3" | "r" => 3,
+        "R1" => 4,
+        "R2" => 5,
+        "R3" => 6,
+        _ => 0,
+    };
+    (node, direction)
+}
+
+fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
+    use crate::solve::Quantity;
+    use crate::testdata::write::{Record, write_58};
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    for excitation in &model.excitations {
+        let curves: Vec<&Response> = solution
+            .responses
+            .iter()
+            .filter(|r| r.excitation == excitation.name)
+            .collect();
+        let names: Vec<String> = curves
+            .iter()
+            .map(|r| format!("{}/{}/{}", r.point, r.quantity.name(), r.component))
+            .collect();
+        let units: Vec<String> = curves.iter().map(|r| psd_units(&r.units)).collect();
+        let records: Vec<Record> = curves
+            .iter()
+            .zip(names.iter().zip(&units))
+            .map(|(r, (name, unit))| {
+                let (node, direction) = uff_node(model, r);
+                Record {
+                    name,
+                    description: &excitation.name,
+                    function_type: 9,
+                    response_entity: &r.point,
+                    response_node: node,
+                    response_direction: direction,
+                    ordinate_type: match r.quantity {
+                        Quantity::Acceleration => 12,
+                        Quantity::Velocity => 11,
+                        Quantity::Displacement | Quantity::Deflection => 8,
+                        Quantity::Force => 13,
+                    },
+                    ordinate_label: r.quantity.name(),
+                    ordinate_unit: unit,
+                    frequencies: &solution.frequencies_hz,
+                    values: &r.psd,
+                }
+            })
+            .collect();
+        write_atomic(
+            &dir.join(format!("{}.uff", excitation.name)),
+            write_58(&records).as_bytes(),
+        )?;
+    }
+    Ok(())
 }

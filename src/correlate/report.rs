@@ -55,7 +55,7 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
             sig(ch.frac), ch.lines_compared, ch.lines
         );
     }
-    for (i, (ch, plot)) in c.channels.iter().zip(plots).enumerate() {
+    for (i, ch) in c.channels.iter().enumerate() {
         let _ = writeln!(s, "\n### {}. {} — {} {} {}\n", i + 1, ch.name, ch.point, ch.quantity, ch.component);
         let _ = writeln!(
             s,
@@ -73,7 +73,9 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
                 let _ = writeln!(s, "| {} | {} | {} | {} |", sig(b.centre_hz), sig(b.test), sig(b.analysis), sig(b.db));
             }
         }
-        let _ = writeln!(s, "\n![{}]({})", plot.title, plot.file_name);
+        if let Some(plot) = plots.get(i) {
+            let _ = writeln!(s, "\n![{}]({})", plot.title, plot.file_name);
+        }
     }
     let t = &c.tolerances;
     let _ = writeln!(
