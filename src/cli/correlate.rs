@@ -35,12 +35,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let plan = LoadedPlan::load(&args.plan)?;
     let modes = solve_modes(&model)?;
     let c = correlate(&model, &modes, &plan, &tolerances)?;
-    let mut command = format!("isoverify correlate {} {}", args.model.display(), args.plan.display());
+    let mut command = format!(
+        "isoverify correlate {} {}",
+        args.model.display(),
+        args.plan.display()
+    );
     if let Some(t) = &args.tolerances {
         command.push_str(&format!(" --tolerances {t}"));
     }
     let mut stdout = if args.json {
-        to_json(&Json { model: summary(&model), correlation: &c })
+        to_json(&Json {
+            model: summary(&model),
+            correlation: &c,
+        })
     } else {
         markdown(&model, &c, &command, &[])
     };

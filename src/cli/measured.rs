@@ -26,7 +26,11 @@ pub fn run(file: &Path, json: bool) -> Result<Outcome> {
             warnings: &m.warnings,
         })
     } else {
-        let mut s = format!("{}: {} curve(s)\n\n  record  function          node  dir   ref  dir  points  ordinate unit         RMS\n", file.display(), m.curves.len());
+        let mut s = format!(
+            "{}: {} curve(s)\n\n  record  function          node  dir   ref  dir  points  ordinate unit         RMS\n",
+            file.display(),
+            m.curves.len()
+        );
         for c in &m.curves {
             let _ = writeln!(
                 s,
@@ -43,7 +47,11 @@ pub fn run(file: &Path, json: bool) -> Result<Outcome> {
             );
         }
         if !m.qualifiers.is_empty() {
-            let _ = writeln!(s, "\n  {} dataset(s) 1858 without a dataset 58 after them", m.qualifiers.len());
+            let _ = writeln!(
+                s,
+                "\n  {} dataset(s) 1858 without a dataset 58 after them",
+                m.qualifiers.len()
+            );
         }
         s
     };

@@ -150,7 +150,11 @@ fn uff_node(model: &Model, r: &Response) -> (i64, i64) {
         2 + i as i64
     } else {
         let name = r.point.strip_prefix("isolator:").unwrap_or(&r.point);
-        101 + model.isolators.iter().position(|i| i.name == name).unwrap_or(0) as i64
+        101 + model
+            .isolators
+            .iter()
+            .position(|i| i.name == name)
+            .unwrap_or(0) as i64
     };
     let direction = match r.component.as_str() {
         "T1" | "p" => 1,

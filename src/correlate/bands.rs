@@ -64,7 +64,11 @@ pub fn band_power(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
 /// response rolls off at 40 dB/decade or more until the instrument's floor holds it up), and the
 /// lowest tenth of the lines sample that floor without reaching its lowest outliers.
 pub fn noise_floor(y: &[f64]) -> Option<f64> {
-    let mut levels: Vec<f64> = y.iter().copied().filter(|v| *v > 0.0 && v.is_finite()).collect();
+    let mut levels: Vec<f64> = y
+        .iter()
+        .copied()
+        .filter(|v| *v > 0.0 && v.is_finite())
+        .collect();
     if levels.is_empty() {
         return None;
     }
@@ -147,9 +151,15 @@ mod tests {
         assert!(frac(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &keep).abs() < 1e-15);
         // A Gaussian in ln is a parabola: exp(-(f-10.3)²) on lines 9, 10, 11, 12 peaks at 10.3.
         let x = [9.0, 10.0, 11.0, 12.0];
-        let y: Vec<f64> = x.iter().map(|f: &f64| (-(f - 10.3f64).powi(2)).exp()).collect();
+        let y: Vec<f64> = x
+            .iter()
+            .map(|f: &f64| (-(f - 10.3f64).powi(2)).exp())
+            .collect();
         let (f, v) = peak(&x, &y).unwrap();
-        assert!((f - 10.3).abs() < 1e-12 && (v - 1.0).abs() < 1e-12, "{f} {v}");
+        assert!(
+            (f - 10.3).abs() < 1e-12 && (v - 1.0).abs() < 1e-12,
+            "{f} {v}"
+        );
     }
 
     #[test]

@@ -139,7 +139,11 @@ fn control_asd(model: &Model, curve: &Curve, key: &str, plan: &LoadedPlan) -> Re
             ))
         })?;
     if !curve.is_psd() {
-        return Err(err(format!("the control record `{}` is a {}, expected a PSD", curve.name, curve.function())));
+        return Err(err(format!(
+            "the control record `{}` is a {}, expected a PSD",
+            curve.name,
+            curve.function()
+        )));
     }
     let factor = scale.value_factor();
     let points: Vec<[f64; 2]> = curve
@@ -164,12 +168,21 @@ fn control_asd(model: &Model, curve: &Curve, key: &str, plan: &LoadedPlan) -> Re
 }
 
 /// Correlates every channel of the plan with the model.
-pub fn correlate(model: &Model, modes: &Modes, plan: &LoadedPlan, tolerances: &Tolerances) -> Result<Correlation> {
+pub fn correlate(
+    model: &Model,
+    modes: &Modes,
+    plan: &LoadedPlan,
+    tolerances: &Tolerances,
+) -> Result<Correlation> {
     let mut controls = Vec::new();
     for (i, c) in plan.plan.control.iter().enumerate() {
         let key = format!("control[{}]", i + 1);
         if !model.excitations.iter().any(|e| e.name == c.excitation) {
-            return Err(Error::model(&plan.path, format!("{key}.excitation"), format!("the model has no excitation `{}`", c.excitation)));
+            return Err(Error::model(
+                &plan.path,
+                format!("{key}.excitation"),
+                format!("the model has no excitation `{}`", c.excitation),
+            ));
         }
         let curve = plan.curve(&c.select, &key)?;
         let asd = control_asd(model, curve, &key, plan)?;
@@ -192,9 +205,17 @@ pub fn correlate(model: &Model, modes: &Modes, plan: &LoadedPlan, tolerances: &T
         let control = controls
             .iter()
             .find(|c| c.excitation == ch.excitation)
-            .ok_or_else(|| Error::model(&plan.path, format!("{key}.excitation"), format!("no [[control]] for excitation `{}`", ch.excitation)))?;
+            .ok_or_else(|| {
+                Error::model(
+                    &plan.path,
+                    format!("{key}.excitation"),
+                    format!("no [[control]] for excitation `{}`", ch.excitation),
+                )
+            })?;
         let curve = plan.curve(&ch.select, &key)?;
-        channels.push(channel(model, modes, plan, &key, ch, curve, control, tolerances)?);
+        channels.push(channel(
+            model, modes, plan, &key, ch, curve, control, tolerances,
+        )?);
     }
     let pass = channels.iter().all(|c| c.checks.iter().all(|k| k.pass));
     let warnings = plan
@@ -229,36 +250,56 @@ fn channel(
     let all = outputs(model);
     let output = all
         .iter()
-        .find(|o| o.point == ch.point && o.quantity.name() == ch.quantity && o.component == ch.component)
+        .find(|o| {
+            o.point == ch.point && o.quantity.name() == ch.quantity && o.component == ch.component
+        })
         .ok_or_else(|| {
-            err("", format!(
-                "the model has no output {} {} {} (points: {})",
-                ch.point,
-                ch.quantity,
-                ch.component,
-                model.response_point_names().join(", ")
-            ))
+            err(
+                "",
+                format!(
+                    "the model has no output {} {} {} (points: {})",
+                    ch.point,
+                    ch.quantity,
+                    ch.component,
+                    model.response_point_names().join(", ")
+                ),
+            )
         })?;
     let scale = units::scale(&curve.ordinate_unit, &model.units);
     let (factor, expect) = match ch.kind {
         Kind::Psd => (
-            scale.filter(|s| s.spectral_density && s.quantity == Some(output.quantity)).map(|s| s.value_factor()),
+            scale
+                .filter(|s| s.spectral_density && s.quantity == Some(output.quantity))
+                .map(|s| s.value_factor()),
             format!("a {} PSD", ch.quantity),
         ),
         Kind::Transmissibility | Kind::Frf => (
-            scale.filter(|s| !s.spectral_density && s.quantity.is_none()).map(|_| 1.0),
+            scale
+                .filter(|s| !s.spectral_density && s.quantity.is_none())
+                .map(|_| 1.0),
             "a ratio (g/g, NONE)".to_string(),
         ),
     };
     let factor = factor.ok_or_else(|| {
-        err(".kind", format!("record `{}` has units `{}`: expected {expect}", curve.name, curve.ordinate_unit))
+        err(
+            ".kind",
+            format!(
+                "record `{}` has units `{}`: expected {expect}",
+                curve.name, curve.ordinate_unit
+            ),
+        )
     })?;
     if ch.kind != Kind::Psd && output.quantity != crate::solve::Quantity::Acceleration {
-        return Err(err(".quantity", "a transmissibility is of acceleration".into()));
+        return Err(err(
+            ".quantity",
+            "a transmissibility is of acceleration".into(),
+        ));
     }
     let measured: Vec<f64> = match ch.kind {
         Kind::Psd => curve.values.real_parts(),
-        Kind::Transmissibility | Kind::Frf => curve.values.magnitudes().iter().map(|m| m * m).collect(),
+        Kind::Transmissibility | Kind::Frf => {
+            curve.values.magnitudes().iter().map(|m| m * m).collect()
+        }
     };
     // The test's own lines inside the measured input's span.
     let (lo, hi) = (control.start_hz, control.stop_hz);
@@ -270,10 +311,13 @@ fn channel(
         .map(|(f, v)| (*f, v * factor))
         .unzip();
     if frequencies.len() < 3 || frequencies.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(err("", format!(
-            "record `{}` has fewer than three increasing lines inside the control's {lo}–{hi} Hz",
-            curve.name
-        )));
+        return Err(err(
+            "",
+            format!(
+                "record `{}` has fewer than three increasing lines inside the control's {lo}–{hi} Hz",
+                curve.name
+            ),
+        ));
     }
     let excitation = model
         .excitations
@@ -285,10 +329,25 @@ fn channel(
             asd: control.asd.clone(),
             duration_s: None,
         })
-        .ok_or_else(|| err(".excitation", format!("the model has no excitation `{}`", ch.excitation)))?;
-    let grid = solve_random_grid(model, modes, &excitation, &frequencies, RmsRule::Trapezoid, std::slice::from_ref(output))?;
+        .ok_or_else(|| {
+            err(
+                ".excitation",
+                format!("the model has no excitation `{}`", ch.excitation),
+            )
+        })?;
+    let grid = solve_random_grid(
+        model,
+        modes,
+        &excitation,
+        &frequencies,
+        RmsRule::Trapezoid,
+        std::slice::from_ref(output),
+    )?;
     let psd = grid.into_iter().next().map(|g| g.psd).unwrap_or_default();
-    let input: Vec<f64> = frequencies.iter().map(|f| control.asd.level_model_units(*f).unwrap_or(f64::NAN)).collect();
+    let input: Vec<f64> = frequencies
+        .iter()
+        .map(|f| control.asd.level_model_units(*f).unwrap_or(f64::NAN))
+        .collect();
     let analysis: Vec<f64> = match ch.kind {
         Kind::Psd => psd,
         Kind::Transmissibility | Kind::Frf => psd.iter().zip(&input).map(|(s, c)| s / c).collect(),
@@ -306,14 +365,22 @@ fn channel(
             })
             .collect()
     };
-    let (peak_hz_test, q_test) = peak(&frequencies, &transmissibility(&test)).unwrap_or((f64::NAN, f64::NAN));
-    let (peak_hz_analysis, q_analysis) = peak(&frequencies, &transmissibility(&analysis)).unwrap_or((f64::NAN, f64::NAN));
+    let (peak_hz_test, q_test) =
+        peak(&frequencies, &transmissibility(&test)).unwrap_or((f64::NAN, f64::NAN));
+    let (peak_hz_analysis, q_analysis) =
+        peak(&frequencies, &transmissibility(&analysis)).unwrap_or((f64::NAN, f64::NAN));
     let peak_pct = (peak_hz_analysis - peak_hz_test) / peak_hz_test * 100.0;
     let amplification_db = 20.0 * (q_analysis / q_test).log10();
     let subject = format!("{} {} {}", ch.point, ch.quantity, ch.component);
     let mut checks = vec![
         check("peak-frequency", &subject, peak_pct, t.frequency_pct, false),
-        check("amplification", &subject, amplification_db, t.amplification_db, false),
+        check(
+            "amplification",
+            &subject,
+            amplification_db,
+            t.amplification_db,
+            false,
+        ),
     ];
     let frac_value = frac(&test, &analysis, &in_range);
     let max_line_db = test
@@ -324,7 +391,11 @@ fn channel(
         .map(|((t, a), _)| power_db(*a, *t).abs())
         .fold(0.0, f64::max);
     let is_acceleration = output.quantity == crate::solve::Quantity::Acceleration;
-    let rms_scale = if is_acceleration { model.units.gravity } else { 1.0 };
+    let rms_scale = if is_acceleration {
+        model.units.gravity
+    } else {
+        1.0
+    };
     // PSDs are shown in g²/Hz for acceleration, in the model's units²/Hz otherwise.
     let (square, curve_units) = match ch.kind {
         Kind::Psd if is_acceleration => (rms_scale * rms_scale, "g^2/Hz".to_string()),
@@ -334,7 +405,10 @@ fn channel(
     let mut bands = Vec::new();
     let (mut grms_test, mut grms_analysis, mut grms_db, mut grms_pct) = (None, None, None, None);
     if ch.kind == Kind::Psd {
-        let (gt, ga) = (trapezoid(&frequencies, &test).sqrt(), trapezoid(&frequencies, &analysis).sqrt());
+        let (gt, ga) = (
+            trapezoid(&frequencies, &test).sqrt(),
+            trapezoid(&frequencies, &analysis).sqrt(),
+        );
         grms_test = Some(gt / rms_scale);
         grms_analysis = Some(ga / rms_scale);
         let db = 20.0 * (ga / gt).log10();
@@ -342,18 +416,33 @@ fn channel(
         grms_pct = Some((ga - gt) / gt * 100.0);
         checks.push(check("grms", &subject, db, t.grms_db, false));
         for b in third_octave_bands(frequencies[0], frequencies[frequencies.len() - 1]) {
-            let inside: Vec<bool> = frequencies.iter().map(|f| *f >= b.lower_hz && *f <= b.upper_hz).collect();
+            let inside: Vec<bool> = frequencies
+                .iter()
+                .map(|f| *f >= b.lower_hz && *f <= b.upper_hz)
+                .collect();
             let lines = inside.iter().filter(|i| **i).count();
-            let compared = inside.iter().zip(&in_range).filter(|(i, k)| **i && **k).count();
+            let compared = inside
+                .iter()
+                .zip(&in_range)
+                .filter(|(i, k)| **i && **k)
+                .count();
             // A band counts when most of its lines are above the floor.
             if lines == 0 || 2 * compared < lines {
                 continue;
             }
             let pt = band_power(&frequencies, &test, b.lower_hz, b.upper_hz);
             let pa = band_power(&frequencies, &analysis, b.lower_hz, b.upper_hz);
-            bands.push(BandResult { centre_hz: b.centre_hz, test: pt / square, analysis: pa / square, db: power_db(pa, pt) });
+            bands.push(BandResult {
+                centre_hz: b.centre_hz,
+                test: pt / square,
+                analysis: pa / square,
+                db: power_db(pa, pt),
+            });
         }
-        let worst = bands.iter().map(|b| b.db).max_by(|a, b| a.abs().total_cmp(&b.abs()));
+        let worst = bands
+            .iter()
+            .map(|b| b.db)
+            .max_by(|a, b| a.abs().total_cmp(&b.abs()));
         if let Some(w) = worst {
             checks.push(check("band-psd", &subject, w, t.band_psd_db, false));
         }
@@ -368,7 +457,11 @@ fn channel(
         excitation: ch.excitation.clone(),
         file: ch.select.file.clone(),
         record: curve.record,
-        units: if is_acceleration { "g".into() } else { output.units.clone() },
+        units: if is_acceleration {
+            "g".into()
+        } else {
+            output.units.clone()
+        },
         peak_hz_test,
         peak_hz_analysis,
         peak_pct,

@@ -91,14 +91,26 @@ impl LoadedPlan {
         let plan: Plan = toml::from_str(&text)
             .map_err(|e| Error::model(path, "(test plan)", e.to_string().trim().to_string()))?;
         if plan.control.is_empty() {
-            return Err(Error::model(path, "control", "missing: the plan needs at least one [[control]] (the measured table input)"));
+            return Err(Error::model(
+                path,
+                "control",
+                "missing: the plan needs at least one [[control]] (the measured table input)",
+            ));
         }
         if plan.channel.is_empty() {
-            return Err(Error::model(path, "channel", "missing: the plan needs at least one [[channel]]"));
+            return Err(Error::model(
+                path,
+                "channel",
+                "missing: the plan needs at least one [[channel]]",
+            ));
         }
         let dir = path.parent().unwrap_or(Path::new("."));
         let mut files = BTreeMap::new();
-        let names = plan.control.iter().map(|c| &c.select.file).chain(plan.channel.iter().map(|c| &c.select.file));
+        let names = plan
+            .control
+            .iter()
+            .map(|c| &c.select.file)
+            .chain(plan.channel.iter().map(|c| &c.select.file));
         for name in names {
             if files.contains_key(name) {
                 continue;
@@ -133,7 +145,11 @@ impl LoadedPlan {
             .unwrap_or_default();
         if let Some(r) = select.record {
             return curves.get(r.wrapping_sub(1)).ok_or_else(|| {
-                err(format!("record {r}: {} holds {} record(s)", select.file, curves.len()))
+                err(format!(
+                    "record {r}: {} holds {} record(s)",
+                    select.file,
+                    curves.len()
+                ))
             });
         }
         let matching: Vec<&Curve> = curves

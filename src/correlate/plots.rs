@@ -44,7 +44,13 @@ fn png(
 fn slug(c: &ChannelResult, index: usize) -> String {
     let s: String = format!("{}-{}-{}", c.point, c.quantity, c.component)
         .chars()
-        .map(|ch| if ch.is_ascii_alphanumeric() { ch.to_ascii_lowercase() } else { '-' })
+        .map(|ch| {
+            if ch.is_ascii_alphanumeric() {
+                ch.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
         .collect();
     format!("correlate-{:02}-{s}.png", index + 1)
 }
@@ -56,7 +62,10 @@ pub fn plots(c: &Correlation) -> Result<Vec<Plot>> {
         .map(|(i, ch)| {
             Ok(Plot {
                 file_name: slug(ch, i),
-                title: format!("{} — {} {} {}", ch.name, ch.point, ch.quantity, ch.component),
+                title: format!(
+                    "{} — {} {} {}",
+                    ch.name, ch.point, ch.quantity, ch.component
+                ),
                 png: overlay(ch, c.tolerances.band_psd_db)?,
             })
         })
@@ -66,17 +75,47 @@ pub fn plots(c: &Correlation) -> Result<Vec<Plot>> {
 fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
     let k = &ch.curves;
     let positive = |v: f64| v > 0.0 && v.is_finite();
-    let test: Vec<(f64, f64)> = k.frequencies.iter().zip(&k.test).filter(|(_, v)| positive(**v)).map(|(f, v)| (*f, *v)).collect();
-    let analysis: Vec<(f64, f64)> = k.frequencies.iter().zip(&k.analysis).filter(|(_, v)| positive(**v)).map(|(f, v)| (*f, *v)).collect();
+    let test: Vec<(f64, f64)> = k
+        .frequencies
+        .iter()
+        .zip(&k.test)
+        .filter(|(_, v)| positive(**v))
+        .map(|(f, v)| (*f, *v))
+        .collect();
+    let analysis: Vec<(f64, f64)> = k
+        .frequencies
+        .iter()
+        .zip(&k.analysis)
+        .filter(|(_, v)| positive(**v))
+        .map(|(f, v)| (*f, *v))
+        .collect();
     let width = 10f64.powf(band_db / 10.0);
-    let (f0, f1) = (k.frequencies[0].max(1e-3), k.frequencies[k.frequencies.len() - 1]);
+    let (f0, f1) = (
+        k.frequencies[0].max(1e-3),
+        k.frequencies[k.frequencies.len() - 1],
+    );
     let f1 = f1.max(f0 * 1.001);
-    let (lo, hi) = test.iter().chain(&analysis).fold((f64::INFINITY, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
-    let (lo, hi) = if lo.is_finite() && hi > 0.0 { (lo / 2.0, hi * 2.0 * width) } else { (1e-12, 1.0) };
+    let (lo, hi) = test
+        .iter()
+        .chain(&analysis)
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        });
+    let (lo, hi) = if lo.is_finite() && hi > 0.0 {
+        (lo / 2.0, hi * 2.0 * width)
+    } else {
+        (1e-12, 1.0)
+    };
     png(|root| {
         let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
         let mut chart = ChartBuilder::on(&top)
-            .caption(format!("{} — {} {} {} ({})", ch.name, ch.point, ch.quantity, ch.component, ch.excitation), (FONT, 20))
+            .caption(
+                format!(
+                    "{} — {} {} {} ({})",
+                    ch.name, ch.point, ch.quantity, ch.component, ch.excitation
+                ),
+                (FONT, 20),
+            )
             .margin(12)
             .x_label_area_size(30)
             .y_label_area_size(80)
@@ -108,7 +147,10 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .label("test")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
         chart
-            .draw_series(LineSeries::new(analysis.iter().copied(), BLUE.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                analysis.iter().copied(),
+                BLUE.stroke_width(2),
+            ))
             .map_err(render_error)?
             .label("analysis (measured input)")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
@@ -156,7 +198,10 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .map_err(render_error)?;
         for limit in [band_db, -band_db] {
             chart
-                .draw_series(LineSeries::new([(f0, limit), (f1, limit)], GREEN.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    [(f0, limit), (f1, limit)],
+                    GREEN.stroke_width(1),
+                ))
                 .map_err(render_error)?;
         }
         chart

@@ -7,9 +7,9 @@ use crate::compare::Verdict;
 use crate::error::Result;
 use crate::model::Model;
 use crate::report::html::page;
+use crate::report::json::{summary, to_json};
 use crate::report::plots::Plot;
 use crate::report::write_files;
-use crate::report::json::{summary, to_json};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -36,41 +36,114 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
         Verdict::Pass => "PASS",
         Verdict::Fail => "FAIL",
     };
-    let _ = writeln!(s, "# Test–analysis correlation: {}\n", c.title.as_deref().unwrap_or(&model.title));
-    let _ = writeln!(s, "**Verdict: {verdict}** against `{}` tolerances.\n", c.tolerances.name);
-    let _ = writeln!(s, "The analysis is driven by the measured control PSD on the test's own frequency lines (trapezoid rule over those lines for every RMS).\n");
-    let _ = writeln!(s, "## Measured input\n\n| excitation | file | record | lines | band [Hz] | Grms [g] |\n|---|---|---:|---:|---|---:|");
+    let _ = writeln!(
+        s,
+        "# Test–analysis correlation: {}\n",
+        c.title.as_deref().unwrap_or(&model.title)
+    );
+    let _ = writeln!(
+        s,
+        "**Verdict: {verdict}** against `{}` tolerances.\n",
+        c.tolerances.name
+    );
+    let _ = writeln!(
+        s,
+        "The analysis is driven by the measured control PSD on the test's own frequency lines (trapezoid rule over those lines for every RMS).\n"
+    );
+    let _ = writeln!(
+        s,
+        "## Measured input\n\n| excitation | file | record | lines | band [Hz] | Grms [g] |\n|---|---|---:|---:|---|---:|"
+    );
     for k in &c.controls {
-        let _ = writeln!(s, "| {} | `{}` | {} | {} | {}–{} | {} |", k.excitation, k.file, k.record, k.lines, sig(k.start_hz), sig(k.stop_hz), sig(k.grms));
+        let _ = writeln!(
+            s,
+            "| {} | `{}` | {} | {} | {}–{} | {} |",
+            k.excitation,
+            k.file,
+            k.record,
+            k.lines,
+            sig(k.start_hz),
+            sig(k.stop_hz),
+            sig(k.grms)
+        );
     }
-    let _ = writeln!(s, "\n## Channels\n\n| channel | point | kind | peak test [Hz] | peak analysis [Hz] | Δf [%] | Q test | Q analysis | ΔQ [dB] | RMS test | RMS analysis | ΔRMS [dB] | FRAC | lines compared |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        s,
+        "\n## Channels\n\n| channel | point | kind | peak test [Hz] | peak analysis [Hz] | Δf [%] | Q test | Q analysis | ΔQ [dB] | RMS test | RMS analysis | ΔRMS [dB] | FRAC | lines compared |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     for ch in &c.channels {
         let _ = writeln!(
             s,
             "| {} | {} {} {} | {:?} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {}/{} |",
-            ch.name, ch.point, ch.quantity, ch.component, ch.kind,
-            sig(ch.peak_hz_test), sig(ch.peak_hz_analysis), sig(ch.peak_pct),
-            sig(ch.q_test), sig(ch.q_analysis), sig(ch.amplification_db),
-            opt(ch.grms_test), opt(ch.grms_analysis), opt(ch.grms_db),
-            sig(ch.frac), ch.lines_compared, ch.lines
+            ch.name,
+            ch.point,
+            ch.quantity,
+            ch.component,
+            ch.kind,
+            sig(ch.peak_hz_test),
+            sig(ch.peak_hz_analysis),
+            sig(ch.peak_pct),
+            sig(ch.q_test),
+            sig(ch.q_analysis),
+            sig(ch.amplification_db),
+            opt(ch.grms_test),
+            opt(ch.grms_analysis),
+            opt(ch.grms_db),
+            sig(ch.frac),
+            ch.lines_compared,
+            ch.lines
         );
     }
     for (i, ch) in c.channels.iter().enumerate() {
-        let _ = writeln!(s, "\n### {}. {} — {} {} {}\n", i + 1, ch.name, ch.point, ch.quantity, ch.component);
+        let _ = writeln!(
+            s,
+            "\n### {}. {} — {} {} {}\n",
+            i + 1,
+            ch.name,
+            ch.point,
+            ch.quantity,
+            ch.component
+        );
         let _ = writeln!(
             s,
             "`{}` record {}, {} lines; noise floor {} {}; largest line difference {} dB inside the dynamic range; RMS in {}.\n",
-            ch.file, ch.record, ch.lines, sig(ch.noise_floor), ch.curve_units, sig(ch.max_line_db), ch.units
+            ch.file,
+            ch.record,
+            ch.lines,
+            sig(ch.noise_floor),
+            ch.curve_units,
+            sig(ch.max_line_db),
+            ch.units
         );
         let _ = writeln!(s, "| check | value | limit | result |\n|---|---:|---:|---|");
         for k in &ch.checks {
-            let limit = if k.at_least { format!("≥ {}", sig(k.limit)) } else { format!("± {}", sig(k.limit)) };
-            let _ = writeln!(s, "| {} | {} | {limit} | {} |", k.kind, sig(k.value), if k.pass { "pass" } else { "**FAIL**" });
+            let limit = if k.at_least {
+                format!("≥ {}", sig(k.limit))
+            } else {
+                format!("± {}", sig(k.limit))
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {limit} | {} |",
+                k.kind,
+                sig(k.value),
+                if k.pass { "pass" } else { "**FAIL**" }
+            );
         }
         if !ch.bands.is_empty() {
-            let _ = writeln!(s, "\n| 1/3-octave band [Hz] | test | analysis | Δ [dB] |\n|---:|---:|---:|---:|");
+            let _ = writeln!(
+                s,
+                "\n| 1/3-octave band [Hz] | test | analysis | Δ [dB] |\n|---:|---:|---:|---:|"
+            );
             for b in &ch.bands {
-                let _ = writeln!(s, "| {} | {} | {} | {} |", sig(b.centre_hz), sig(b.test), sig(b.analysis), sig(b.db));
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {} |",
+                    sig(b.centre_hz),
+                    sig(b.test),
+                    sig(b.analysis),
+                    sig(b.db)
+                );
             }
         }
         if let Some(plot) = plots.get(i) {
@@ -81,9 +154,21 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
     let _ = writeln!(
         s,
         "\n## Tolerances\n\nfrequency ± {} %, amplification ± {} dB, Grms ± {} dB, band PSD ± {} dB, FRAC ≥ {}; lines compared: {} dB above the noise floor and within {} dB of the peak. Sources: `src/correlate/tolerances.rs`.",
-        t.frequency_pct, t.amplification_db, t.grms_db, t.band_psd_db, t.frac_min, t.floor_margin_db, t.dynamic_range_db
+        t.frequency_pct,
+        t.amplification_db,
+        t.grms_db,
+        t.band_psd_db,
+        t.frac_min,
+        t.floor_margin_db,
+        t.dynamic_range_db
     );
-    let _ = writeln!(s, "\n## Provenance\n\n- command: `{command}`\n- model: `{}` sha256 `{}`\n- test plan: `{}`", model.source.path.display(), model.source.sha256, c.plan);
+    let _ = writeln!(
+        s,
+        "\n## Provenance\n\n- command: `{command}`\n- model: `{}` sha256 `{}`\n- test plan: `{}`",
+        model.source.path.display(),
+        model.source.sha256,
+        c.plan
+    );
     for f in &c.files {
         let _ = writeln!(s, "- test file `{}` sha256 `{}`", f.file, f.sha256);
     }
@@ -99,7 +184,10 @@ pub fn write(dir: &Path, model: &Model, c: &Correlation, command: &str) -> Resul
     let plots = plots::plots(c)?;
     let md = markdown(model, c, command, &plots);
     let title = format!("Test–analysis correlation: {}", model.title);
-    let json = to_json(&Json { model: summary(model), correlation: c });
+    let json = to_json(&Json {
+        model: summary(model),
+        correlation: c,
+    });
     let mut files: Vec<(String, Vec<u8>)> = vec![
         ("correlation.md".into(), md.clone().into_bytes()),
         ("correlation.html".into(), page(&title, &md, &plots)),

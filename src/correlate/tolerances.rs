@@ -70,22 +70,38 @@ impl Tolerances {
         let f: File = toml::from_str(text)
             .map_err(|e| Error::model(path, "(tolerances)", e.to_string().trim().to_string()))?;
         if let Some(p) = f.preset.as_deref().filter(|p| *p != "test-analysis") {
-            return Err(Error::model(path, "preset", format!("expected \"test-analysis\", found \"{p}\"")));
+            return Err(Error::model(
+                path,
+                "preset",
+                format!("expected \"test-analysis\", found \"{p}\""),
+            ));
         }
         let mut t = Self::test_analysis();
         t.name = format!("{} (test-analysis with overrides)", path.display());
         for (key, value, slot) in [
             ("frequency_pct", f.frequency_pct, &mut t.frequency_pct),
-            ("amplification_db", f.amplification_db, &mut t.amplification_db),
+            (
+                "amplification_db",
+                f.amplification_db,
+                &mut t.amplification_db,
+            ),
             ("grms_db", f.grms_db, &mut t.grms_db),
             ("band_psd_db", f.band_psd_db, &mut t.band_psd_db),
             ("frac_min", f.frac_min, &mut t.frac_min),
             ("floor_margin_db", f.floor_margin_db, &mut t.floor_margin_db),
-            ("dynamic_range_db", f.dynamic_range_db, &mut t.dynamic_range_db),
+            (
+                "dynamic_range_db",
+                f.dynamic_range_db,
+                &mut t.dynamic_range_db,
+            ),
         ] {
             if let Some(v) = value {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(Error::model(path, key, format!("expected a finite number ≥ 0, found {v}")));
+                    return Err(Error::model(
+                        path,
+                        key,
+                        format!("expected a finite number ≥ 0, found {v}"),
+                    ));
                 }
                 *slot = v;
             }
@@ -101,7 +117,16 @@ mod tests {
     #[test]
     fn preset_and_overrides() {
         let t = Tolerances::resolve(None).unwrap();
-        assert_eq!((t.frequency_pct, t.amplification_db, t.grms_db, t.band_psd_db, t.frac_min), (5.0, 3.0, 1.5, 3.0, 0.9));
+        assert_eq!(
+            (
+                t.frequency_pct,
+                t.amplification_db,
+                t.grms_db,
+                t.band_psd_db,
+                t.frac_min
+            ),
+            (5.0, 3.0, 1.5, 3.0, 0.9)
+        );
         let t = Tolerances::from_toml("grms_db = 1.0\n", Path::new("t.toml")).unwrap();
         assert_eq!((t.grms_db, t.frequency_pct), (1.0, 5.0));
         let e = Tolerances::from_toml("grms = 1.0\n", Path::new("t.toml")).unwrap_err();

@@ -56,7 +56,9 @@ pub fn parse(bytes: &[u8], file: &Path) -> Result<MeasuredFile> {
             )
         })?;
     if columns.len() < 2 {
-        return Err(error("line 1: expected at least one value column beside the frequency".into()));
+        return Err(error(
+            "line 1: expected at least one value column beside the frequency".into(),
+        ));
     }
     let mut data: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
     for (row, record) in reader.records().enumerate() {
@@ -105,7 +107,11 @@ pub fn parse(bytes: &[u8], file: &Path) -> Result<MeasuredFile> {
             ordinate_data_type: 4,
             points: frequencies.len(),
             abscissa_type: 18,
-            abscissa_unit: if abscissa_unit.is_empty() { "Hz".into() } else { abscissa_unit.clone() },
+            abscissa_unit: if abscissa_unit.is_empty() {
+                "Hz".into()
+            } else {
+                abscissa_unit.clone()
+            },
             ordinate_unit: unit.clone(),
             abscissa: frequencies.clone(),
             values: Values::Real(std::mem::take(&mut data[i])),

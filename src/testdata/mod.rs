@@ -126,7 +126,11 @@ impl Curve {
     }
 
     fn word_size(&self) -> usize {
-        if matches!(self.ordinate_data_type, 2 | 5) { 4 } else { 8 }
+        if matches!(self.ordinate_data_type, 2 | 5) {
+            4
+        } else {
+            8
+        }
     }
 
     /// Splits record 12's words into abscissa and values; fewer than N points is a warning.
@@ -160,7 +164,11 @@ impl Curve {
     /// A power spectral density: type 9, or an auto spectrum/spectrum normalised to units²/Hz
     /// (dataset 1858, or a `/Hz` units label when there is no 1858).
     pub fn is_psd(&self) -> bool {
-        let per_hz = self.ordinate_unit.trim().to_ascii_lowercase().ends_with("/hz");
+        let per_hz = self
+            .ordinate_unit
+            .trim()
+            .to_ascii_lowercase()
+            .ends_with("/hz");
         match self.function_type {
             9 => true,
             2 | 12 => match &self.qualifiers {

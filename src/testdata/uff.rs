@@ -22,11 +22,17 @@ pub fn looks_like_uff(bytes: &[u8]) -> bool {
 /// Every dataset 58/58b/1858 of a UFF file; other dataset types are skipped with a warning.
 pub fn parse(bytes: &[u8], file: &Path) -> Result<MeasuredFile> {
     let mut out = MeasuredFile::default();
-    let mut reader = Reader { bytes, pos: 0, line: 0, file };
+    let mut reader = Reader {
+        bytes,
+        pos: 0,
+        line: 0,
+        file,
+    };
     let mut pending: Option<Qualifiers> = None;
     while let Some(start_line) = reader.next_delimiter() {
         let Some(id) = reader.next_line() else {
-            out.warnings.push(format!("line {start_line}: a `-1` with nothing after it"));
+            out.warnings
+                .push(format!("line {start_line}: a `-1` with nothing after it"));
             break;
         };
         let id_text = text(id);
@@ -107,7 +113,10 @@ fn real(s: &str) -> Option<f64> {
     if s.is_empty() {
         return None;
     }
-    s.replace(['D', 'd'], "E").parse().ok().filter(|v: &f64| !v.is_nan() || s.contains("NaN"))
+    s.replace(['D', 'd'], "E")
+        .parse()
+        .ok()
+        .filter(|v: &f64| !v.is_nan() || s.contains("NaN"))
 }
 
 /// Fixed-width fields of `widths`, or whitespace-separated tokens when a fixed field does not read.
@@ -178,7 +187,11 @@ impl<'a> Reader<'a> {
         let mut curve = Curve::default();
         let mut ids = Vec::new();
         for i in 1..=5 {
-            ids.push(self.header_line(&format!("record {i} (ID line {i})"))?.trim_end().to_string());
+            ids.push(
+                self.header_line(&format!("record {i} (ID line {i})"))?
+                    .trim_end()
+                    .to_string(),
+            );
         }
         curve.name = ids[0].clone();
         curve.ids = ids;
@@ -188,8 +201,11 @@ impl<'a> Reader<'a> {
             if s.is_empty() {
                 return Ok(0);
             }
-            s.parse()
-                .map_err(|_| reader.error(format!("record 6: {what}: expected an integer, found `{s}`")))
+            s.parse().map_err(|_| {
+                reader.error(format!(
+                    "record 6: {what}: expected an integer, found `{s}`"
+                ))
+            })
         };
         curve.function_type = int(&f[0], "function type", self)?;
         curve.response_entity = f[4].clone();
@@ -225,7 +241,11 @@ impl<'a> Reader<'a> {
         curve.even = match as_int(number(2, "abscissa spacing")?, "abscissa spacing")? {
             0 => false,
             1 => true,
-            s => return Err(self.error(format!("record 7: abscissa spacing: expected 0 (uneven) or 1 (even), found {s}"))),
+            s => {
+                return Err(self.error(format!(
+                    "record 7: abscissa spacing: expected 0 (uneven) or 1 (even), found {s}"
+                )));
+            }
         };
         curve.abscissa_min = number(3, "abscissa minimum").unwrap_or(0.0);
         curve.abscissa_increment = number(4, "abscissa increment").unwrap_or(0.0);
@@ -236,7 +256,12 @@ impl<'a> Reader<'a> {
             )));
         }
         let mut units = Vec::new();
-        for (record, axis) in [(8, "abscissa"), (9, "ordinate numerator"), (10, "ordinate denominator"), (11, "z axis")] {
+        for (record, axis) in [
+            (8, "abscissa"),
+            (9, "ordinate numerator"),
+            (10, "ordinate denominator"),
+            (11, "z axis"),
+        ] {
             let r = self.header_line(&format!("record {record} ({axis})"))?;
             let f = split_fixed(&r, &[10, 5, 5, 5, 21, 21]);
             units.push((f[0].parse::<i64>().unwrap_or(0), f[4].clone(), f[5].clone()));
@@ -269,7 +294,11 @@ impl<'a> Reader<'a> {
             }
             let line = text(line);
             let fixed: Vec<String> = split_fixed(&line, widths);
-            let mut values: Vec<f64> = fixed.iter().filter(|s| !s.is_empty()).filter_map(|s| real(s)).collect();
+            let mut values: Vec<f64> = fixed
+                .iter()
+                .filter(|s| !s.is_empty())
+                .filter_map(|s| real(s))
+                .collect();
             if values.len() != fixed.iter().filter(|s| !s.is_empty()).count()
                 || line.chars().count() > widths.iter().sum::<usize>() + 1
             {
@@ -280,7 +309,9 @@ impl<'a> Reader<'a> {
                     match real(t) {
                         Some(v) => values.push(v),
                         None => {
-                            return Err(self.error(format!("record 12: expected a number, found `{t}`")));
+                            return Err(
+                                self.error(format!("record 12: expected a number, found `{t}`"))
+                            );
                         }
                     }
                 }
@@ -308,11 +339,15 @@ impl<'a> Reader<'a> {
         let f = split_fixed(id, &[6, 1, 6, 6, 12, 12]);
         let byte_order = f[2].parse::<i64>().unwrap_or(1);
         if !matches!(byte_order, 1 | 2) {
-            return Err(self.error(format!("58b byte order: expected 1 (little endian) or 2 (big endian), found {byte_order}")));
+            return Err(self.error(format!(
+                "58b byte order: expected 1 (little endian) or 2 (big endian), found {byte_order}"
+            )));
         }
         let float_format = f[3].parse::<i64>().unwrap_or(2);
         if float_format != 2 {
-            return Err(self.error(format!("58b floating-point format {float_format}: only 2 (IEEE 754) is read")));
+            return Err(self.error(format!(
+                "58b floating-point format {float_format}: only 2 (IEEE 754) is read"
+            )));
         }
         let header_lines = f[4].parse::<usize>().unwrap_or(11);
         let stated_bytes = f[5].parse::<usize>().ok();
@@ -353,10 +388,20 @@ impl<'a> Reader<'a> {
         } else {
             // The closing `-1`, possibly after a CR/LF some exporters put first.
             let rest = &self.bytes[self.pos..];
-            let skip = rest.iter().take_while(|b| matches!(b, b'\r' | b'\n')).count();
+            let skip = rest
+                .iter()
+                .take_while(|b| matches!(b, b'\r' | b'\n'))
+                .count();
             let after = &rest[skip..];
-            let line_len = after.iter().position(|b| *b == b'\n').unwrap_or(after.len());
-            if is_delimiter(after[..line_len].strip_suffix(b"\r").unwrap_or(&after[..line_len])) {
+            let line_len = after
+                .iter()
+                .position(|b| *b == b'\n')
+                .unwrap_or(after.len());
+            if is_delimiter(
+                after[..line_len]
+                    .strip_suffix(b"\r")
+                    .unwrap_or(&after[..line_len]),
+            ) {
                 self.line += rest[..skip].iter().filter(|b| **b == b'\n').count();
                 self.pos += skip;
                 let _ = self.next_line();
@@ -376,7 +421,11 @@ impl<'a> Reader<'a> {
     fn dataset_1858(&mut self) -> Result<Qualifiers> {
         let r1 = self.header_line("record 1 of dataset 1858")?;
         let r2 = self.header_line("record 2 of dataset 1858")?;
-        let ints = |s: &str| -> Vec<i64> { s.split_whitespace().map(|t| t.parse().unwrap_or(0)).collect() };
+        let ints = |s: &str| -> Vec<i64> {
+            s.split_whitespace()
+                .map(|t| t.parse().unwrap_or(0))
+                .collect()
+        };
         let (r1, r2) = (ints(&r1), ints(&r2));
         let at = |v: &[i64], i: usize| v.get(i).copied().unwrap_or(0);
         let mut reals = Vec::new();

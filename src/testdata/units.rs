@@ -151,7 +151,9 @@ mod tests {
         assert_eq!(g2.quantity, Some(Quantity::Acceleration));
         assert!((g2.value_factor() - 9806.65f64.powi(2)).abs() < 1e-6);
         assert!((scale("m/s^2", &u).unwrap().amplitude_factor - 1000.0).abs() < 1e-9);
-        assert!((scale("(in/s^2)^2/Hz", &u).unwrap().value_factor() - 25.4f64.powi(2)).abs() < 1e-9);
+        assert!(
+            (scale("(in/s^2)^2/Hz", &u).unwrap().value_factor() - 25.4f64.powi(2)).abs() < 1e-9
+        );
         assert!((scale("(mm/s^2)^2/Hz", &u).unwrap().value_factor() - 1.0).abs() < 1e-15);
         assert_eq!(scale("g/g", &u).unwrap().quantity, None);
         assert_eq!(scale("Pa", &u), None);

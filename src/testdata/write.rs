@@ -47,7 +47,8 @@ fn is_even(x: &[f64]) -> bool {
     match x {
         [a, b, ..] => {
             let step = b - a;
-            x.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs())
+            x.windows(2)
+                .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs())
         }
         _ => true,
     }
@@ -113,7 +114,12 @@ pub fn write_58(records: &[Record]) -> String {
                 let _ = writeln!(s, "{line}");
             }
         } else {
-            let pairs: Vec<(f64, f64)> = r.frequencies.iter().copied().zip(r.values.iter().copied()).collect();
+            let pairs: Vec<(f64, f64)> = r
+                .frequencies
+                .iter()
+                .copied()
+                .zip(r.values.iter().copied())
+                .collect();
             for chunk in pairs.chunks(2) {
                 let line: String = chunk
                     .iter()

@@ -1,0 +1,235 @@
+//! `correlate` on shaker runs synthesised from the model itself: the paper's case (Vane 1958)
+//! driven along z, the response written as UFF 58 with pyuff (tests/synth_shaker.py) with 0.5 dB
+//! of scatter and a 1e-7 g²/Hz floor. The noise-only run must pass; a run of a box whose
+//! isolators are 25 % stiffer axially must fail on the right channel and check.
+
+mod common;
+
+use common::{assert_exit, fixture, isoverify, stdout, temp_dir};
+use serde_json::Value;
+use std::path::Path;
+
+fn correlate(plan: &Path, extra: &[&str]) -> (std::process::Output, Value) {
+    let model = fixture("vane1958/model.toml");
+    let mut args = vec![
+        "correlate",
+        model.to_str().unwrap(),
+        plan.to_str().unwrap(),
+        "--json",
+    ];
+    args.extend(extra);
+    let out = isoverify(&args);
+    let json = serde_json::from_str(&stdout(&out)).unwrap_or(Value::Null);
+    (out, json)
+}
+
+fn failing(j: &Value) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for ch in j["channels"].as_array().unwrap() {
+        for k in ch["checks"].as_array().unwrap() {
+            if k["pass"] == false {
+                out.push((
+                    ch["name"].as_str().unwrap().to_string(),
+                    k["kind"].as_str().unwrap().to_string(),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The stored worked example (fixtures/shaker-test, made by tests/synth_shaker.py): the
+/// noise-only run passes with figures close to the model's own.
+#[test]
+fn worked_example_noise_only_passes() {
+    let (out, j) = correlate(&fixture("shaker-test/plan.toml"), &[]);
+    assert_exit(&out, 0);
+    assert_eq!(j["verdict"], "pass");
+    let ch = &j["channels"][0];
+    for key in [
+        "point",
+        "component",
+        "quantity",
+        "kind",
+        "peak_hz_test",
+        "peak_hz_analysis",
+        "grms_test",
+        "grms_analysis",
+        "frac",
+        "checks",
+    ] {
+        assert!(!ch[key].is_null(), "{key} missing");
+    }
+    // Absolute acceleration transmissibility of a 14.998 Hz mode at ζ = 0.05 peaks at
+    // r = f/fn = sqrt(sqrt(1 + 8ζ²) − 1)/(2ζ) with T² = (1 + (2ζr)²)/((1 − r²)² + (2ζr)²).
+    let zeta: f64 = 0.05;
+    let r = ((1.0 + 8.0 * zeta * zeta).sqrt() - 1.0).sqrt() / (2.0 * zeta);
+    let t = ((1.0 + (2.0 * zeta * r).powi(2)) / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)))
+        .sqrt();
+    let fp = ch["peak_hz_analysis"].as_f64().unwrap();
+    let q = ch["q_analysis"].as_f64().unwrap();
+    // On 1 Hz lines the parabola finds the peak within 0.3 % and its height within 1 %.
+    assert!(
+        (fp / (14.99768 * r) - 1.0).abs() < 3e-3,
+        "{fp} vs {}",
+        14.99768 * r
+    );
+    assert!((q / t - 1.0).abs() < 0.01, "{q} vs {t}");
+    // The measured input: 0.01 g²/Hz over 10–2000 Hz is sqrt(0.01 · 1990) = 4.461 g; its
+    // 0.5 dB scatter moves it by well under 1 %.
+    let grms_input = j["controls"][0]["grms"].as_f64().unwrap();
+    assert!(
+        (grms_input / (0.01f64 * 1990.0).sqrt() - 1.0).abs() < 0.01,
+        "{grms_input}"
+    );
+    // Noise only: the RMS within 0.2 dB, FRAC near 1, the 1e-7 g²/Hz floor found.
+    assert!(
+        ch["grms_db"].as_f64().unwrap().abs() < 0.2,
+        "{}",
+        ch["grms_db"]
+    );
+    assert!(ch["frac"].as_f64().unwrap() > 0.99);
+    let floor = ch["noise_floor"].as_f64().unwrap();
+    assert!((0.9e-7..1.3e-7).contains(&floor), "{floor}");
+}
+
+#[test]
+fn worked_example_stiffer_isolators_fail_on_frequency() {
+    let (out, j) = correlate(&fixture("shaker-test/plan-stiff.toml"), &[]);
+    assert_exit(&out, 1);
+    let failed = failing(&j);
+    assert!(
+        failed.contains(&(
+            "accelerometer on the box, z".into(),
+            "peak-frequency".into()
+        )),
+        "{failed:?}"
+    );
+    // 25 % stiffer: the test's peak is sqrt(1.25) = 1.118 times the model's, so the model sits
+    // 1 − 1/1.118 = 10.6 % low.
+    let pct = j["channels"][0]["peak_pct"].as_f64().unwrap();
+    assert!(
+        (pct - (1.0 / 1.25f64.sqrt() - 1.0) * 100.0).abs() < 1.0,
+        "{pct}"
+    );
+    // The same isolators, the same damping: the amplification still agrees.
+    assert!(
+        !failed.iter().any(|(_, k)| k == "amplification"),
+        "{failed:?}"
+    );
+}
+
+/// The same from scratch in CI: the harness predicts, pyuff writes the run, correlate judges it.
+#[test]
+fn synthesised_with_pyuff() {
+    let Some(python) = std::env::var_os("ISOVERIFY_PYTHON") else {
+        eprintln!("SKIPPED: synthesised_with_pyuff: ISOVERIFY_PYTHON is unset");
+        return;
+    };
+    let d = temp_dir("correlate-synth");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/synth_shaker.py");
+    let stiff_model = d.join("stiff.toml");
+    std::fs::write(
+        &stiff_model,
+        common::vane_text().replace("axial = 4027.92", "axial = 5034.9"),
+    )
+    .unwrap();
+    for (name, model) in [
+        ("nominal", fixture("vane1958/model.toml")),
+        ("stiff", stiff_model),
+    ] {
+        let csv_dir = d.join(name);
+        assert_exit(
+            &isoverify(&[
+                "random",
+                model.to_str().unwrap(),
+                "--psd-csv",
+                csv_dir.to_str().unwrap(),
+            ]),
+            0,
+        );
+        let run = std::process::Command::new(&python)
+            .arg(&script)
+            .args([
+                csv_dir.join("flat-z.csv").to_str().unwrap(),
+                d.join(format!("{name}.uff")).to_str().unwrap(),
+                "7",
+                "0.5",
+                "1e-7",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let plan = std::fs::read_to_string(fixture("shaker-test/plan.toml"))
+            .unwrap()
+            .replace("run1.uff", &format!("{name}.uff"));
+        std::fs::write(d.join(format!("{name}.toml")), plan).unwrap();
+    }
+    let (out, j) = correlate(&d.join("nominal.toml"), &[]);
+    assert_exit(&out, 0);
+    assert_eq!(j["verdict"], "pass");
+    let (out, j) = correlate(
+        &d.join("stiff.toml"),
+        &["-o", d.join("report").to_str().unwrap()],
+    );
+    assert_exit(&out, 1);
+    let failed = failing(&j);
+    assert!(
+        failed.contains(&(
+            "accelerometer on the box, z".into(),
+            "peak-frequency".into()
+        )),
+        "{failed:?}"
+    );
+    assert!(
+        failed.contains(&(
+            "transmissibility box/table, z".into(),
+            "peak-frequency".into()
+        )),
+        "{failed:?}"
+    );
+    // The report names every test file with its sha256.
+    let md = std::fs::read_to_string(d.join("report/correlation.md")).unwrap();
+    let bytes = std::fs::read(d.join("stiff.uff")).unwrap();
+    assert!(md.contains(&isoverify::model::sha256_hex(&bytes)));
+    assert!(
+        d.join("report/correlate-01-cg-acceleration-t3.png")
+            .is_file()
+    );
+}
+
+#[test]
+fn tolerance_file_and_bad_plans() {
+    let d = temp_dir("correlate-bad");
+    let tol = d.join("tol.toml");
+    // A 0.01 % frequency limit cannot be met by a 1 Hz grid with scatter: exit 1.
+    std::fs::write(&tol, "frequency_pct = 0.01\n").unwrap();
+    let (out, j) = correlate(
+        &fixture("shaker-test/plan.toml"),
+        &["--tolerances", tol.to_str().unwrap()],
+    );
+    assert_exit(&out, 1);
+    assert!(
+        failing(&j).iter().all(|(_, k)| k == "peak-frequency"),
+        "{:?}",
+        failing(&j)
+    );
+    // A plan naming a point the model does not have: exit 2, the key named.
+    let plan = std::fs::read_to_string(fixture("shaker-test/plan.toml"))
+        .unwrap()
+        .replace("point = \"cg\"", "point = \"pcb\"");
+    let bad = d.join("plan.toml");
+    std::fs::write(&bad, plan).unwrap();
+    std::fs::copy(fixture("shaker-test/run1.uff"), d.join("run1.uff")).unwrap();
+    let (out, _) = correlate(&bad, &[]);
+    assert_exit(&out, 2);
+    assert!(
+        common::stderr(&out).contains("channel[1]"),
+        "{}",
+        common::stderr(&out)
+    );
+}
