@@ -91,6 +91,16 @@ fn worked_example_noise_only_passes() {
     assert!(ch["frac"].as_f64().unwrap() > 0.99);
     let floor = ch["noise_floor"].as_f64().unwrap();
     assert!((0.9e-7..1.3e-7).contains(&floor), "{floor}");
+    // The third column: NASTRAN-95's transfer function (its PSD over the flat 0.01 g²/Hz it was
+    // run with) under the measured input gives the native figures to the print's 5 digits.
+    let fe = &ch["fe"];
+    assert_eq!(fe["grid"], 1);
+    let (fe_grms, grms) = (
+        fe["grms"].as_f64().unwrap(),
+        ch["grms_analysis"].as_f64().unwrap(),
+    );
+    assert!((fe_grms / grms - 1.0).abs() < 1e-4, "{fe_grms} vs {grms}");
+    assert!((fe["peak_hz"].as_f64().unwrap() - fp).abs() < 1e-3);
 }
 
 #[test]
@@ -166,7 +176,8 @@ fn synthesised_with_pyuff() {
         );
         let plan = std::fs::read_to_string(fixture("shaker-test/plan.toml"))
             .unwrap()
-            .replace("run1.uff", &format!("{name}.uff"));
+            .replace("run1.uff", &format!("{name}.uff"))
+            .replace("fe = [", "# fe = [");
         std::fs::write(d.join(format!("{name}.toml")), plan).unwrap();
     }
     let (out, j) = correlate(&d.join("nominal.toml"), &[]);
@@ -221,7 +232,8 @@ fn tolerance_file_and_bad_plans() {
     // A plan naming a point the model does not have: exit 2, the key named.
     let plan = std::fs::read_to_string(fixture("shaker-test/plan.toml"))
         .unwrap()
-        .replace("point = \"cg\"", "point = \"pcb\"");
+        .replace("point = \"cg\"", "point = \"pcb\"")
+        .replace("fe = [", "# fe = [");
     let bad = d.join("plan.toml");
     std::fs::write(&bad, plan).unwrap();
     std::fs::copy(fixture("shaker-test/run1.uff"), d.join("run1.uff")).unwrap();

@@ -7,9 +7,9 @@
 //! so an error never leaves a half-written curve file.
 //!
 //! `--uff DIR` writes the same curves as `DIR/<excitation>.uff`, one ASCII dataset 58 (function
-//! type 9, PSD) per response in the same order. Response node 1 is the CG, 1 + i the i-th
-//! `[[point]]`, 100 + i the i-th isolator; direction 1–3 is T1–T3 (an isolator's p, q, r),
-//! 4–6 R1–R3. ID line 1 names the curve as the CSV header does.
+//! type 9, PSD) per response in the same order. The response node is the grid the decks use:
+//! 1 the CG, 301 + j the j-th `[[point]]`, 101 + i the i-th isolator's body grid; direction 1–3
+//! is T1–T3 (an isolator's p, q, r), 4–6 R1–R3. ID line 1 names the curve as the CSV header does.
 
 use super::{ModelSummary, Outcome, summary, to_json};
 use crate::error::{Error, Result};
@@ -142,20 +142,17 @@ fn psd_units(units: &str) -> String {
     }
 }
 
-/// The UFF response node and direction of an output (see the module header).
+/// The UFF response node and direction of an output: the node is the grid the decks put it on.
 fn uff_node(model: &Model, r: &Response) -> (i64, i64) {
-    let node = if r.point == "cg" {
-        1
-    } else if let Some(i) = model.points.iter().position(|p| p.name == r.point) {
-        2 + i as i64
-    } else {
-        let name = r.point.strip_prefix("isolator:").unwrap_or(&r.point);
-        101 + model
+    use crate::nastran::deck::{body_grid, response_grid};
+    let isolator = r.point.strip_prefix("isolator:").and_then(|name| {
+        model
             .isolators
             .iter()
             .position(|i| i.name == name)
-            .unwrap_or(0) as i64
-    };
+            .map(body_grid)
+    });
+    let node = response_grid(model, &r.point).or(isolator).unwrap_or(0);
     let direction = match r.component.as_str() {
         "T1" | "p" => 1,
         "T2" | "q" => 2,

@@ -4,6 +4,7 @@
 //! per 1/3-octave band inside the measurement's dynamic range, FRAC — against [`Tolerances`].
 
 pub mod bands;
+mod fe;
 pub mod plan;
 mod plots;
 pub mod report;
@@ -18,6 +19,7 @@ use crate::testdata::{Curve, units};
 use bands::{
     band_power, frac, in_dynamic_range, noise_floor, peak, power_db, third_octave_bands, trapezoid,
 };
+pub use fe::FeColumn;
 use plan::{Channel, Kind, LoadedPlan, TestFile};
 use serde::Serialize;
 pub use tolerances::Tolerances;
@@ -55,6 +57,8 @@ pub struct ChannelCurves {
     /// PSD (kind psd) or |T|² (transmissibility, FRF), in the result's `curve_units`.
     pub test: Vec<f64>,
     pub analysis: Vec<f64>,
+    /// The FE column (NaN outside the FE grid), empty without one.
+    pub fe: Vec<f64>,
     pub in_range: Vec<bool>,
 }
 
@@ -92,6 +96,8 @@ pub struct ChannelResult {
     /// Largest |10·log10(analysis/test)| over the compared lines.
     pub max_line_db: f64,
     pub bands: Vec<BandResult>,
+    /// The FE model under the measured input, when the plan names FE results.
+    pub fe: Option<FeColumn>,
     pub checks: Vec<Check>,
     #[serde(skip)]
     pub curves: ChannelCurves,
@@ -106,6 +112,8 @@ pub struct Correlation {
     pub controls: Vec<ControlSummary>,
     pub channels: Vec<ChannelResult>,
     pub files: Vec<TestFile>,
+    /// FE result files of the third column: path and sha256.
+    pub fe_files: Vec<[String; 2]>,
     pub warnings: Vec<String>,
 }
 
@@ -231,6 +239,11 @@ pub fn correlate(
         controls,
         channels,
         files: plan.files.values().cloned().collect(),
+        fe_files: plan
+            .fe
+            .iter()
+            .map(|f| [f.path.display().to_string(), f.sha256.clone()])
+            .collect(),
         warnings,
     })
 }
@@ -319,22 +332,22 @@ fn channel(
             ),
         ));
     }
-    let excitation = model
+    let model_excitation = model
         .excitations
         .iter()
         .find(|e| e.name == ch.excitation)
-        .map(|e| Excitation {
-            name: e.name.clone(),
-            direction: e.direction,
-            asd: control.asd.clone(),
-            duration_s: None,
-        })
         .ok_or_else(|| {
             err(
                 ".excitation",
                 format!("the model has no excitation `{}`", ch.excitation),
             )
         })?;
+    let excitation = Excitation {
+        name: model_excitation.name.clone(),
+        direction: model_excitation.direction,
+        asd: control.asd.clone(),
+        duration_s: None,
+    };
     let grid = solve_random_grid(
         model,
         modes,
@@ -361,7 +374,7 @@ fn channel(
             .zip(&in_range)
             .map(|((s, c), k)| {
                 let t2 = if ch.kind == Kind::Psd { s / c } else { *s };
-                if *k { t2.sqrt() } else { 0.0 }
+                if *k && t2.is_finite() { t2.sqrt() } else { 0.0 }
             })
             .collect()
     };
@@ -383,6 +396,21 @@ fn channel(
         ),
     ];
     let frac_value = frac(&test, &analysis, &in_range);
+    let fe = fe::fe_gain(
+        model,
+        &plan.fe,
+        model_excitation,
+        &ch.point,
+        output.quantity,
+        &ch.component,
+        &frequencies,
+    );
+    let fe_curve: Vec<f64> = fe
+        .as_ref()
+        .map_or_else(Vec::new, |(_, _, gain)| match ch.kind {
+            Kind::Psd => gain.iter().zip(&input).map(|(g, c)| g * c).collect(),
+            Kind::Transmissibility | Kind::Frf => gain.clone(),
+        });
     let max_line_db = test
         .iter()
         .zip(&analysis)
@@ -448,6 +476,25 @@ fn channel(
         }
     }
     checks.push(check("frac", &subject, frac_value, t.frac_min, true));
+    let fe_column = fe.map(|(file, grid, _)| {
+        let (peak_hz, q) =
+            peak(&frequencies, &transmissibility(&fe_curve)).unwrap_or((f64::NAN, f64::NAN));
+        let covered = fe_curve.iter().all(|v| v.is_finite());
+        let keep: Vec<bool> = in_range
+            .iter()
+            .zip(&fe_curve)
+            .map(|(k, v)| *k && v.is_finite())
+            .collect();
+        FeColumn {
+            file: file.path.display().to_string(),
+            grid,
+            peak_hz,
+            q,
+            grms: (ch.kind == Kind::Psd && covered)
+                .then(|| trapezoid(&frequencies, &fe_curve).sqrt() / rms_scale),
+            frac: frac(&test, &fe_curve, &keep),
+        }
+    });
     Ok(ChannelResult {
         name: ch.name.clone().unwrap_or_else(|| curve.name.clone()),
         point: ch.point.clone(),
@@ -479,11 +526,13 @@ fn channel(
         lines: frequencies.len(),
         max_line_db,
         bands,
+        fe: fe_column,
         checks,
         curves: ChannelCurves {
             frequencies,
             test: test.iter().map(|v| v / square).collect(),
             analysis: analysis.iter().map(|v| v / square).collect(),
+            fe: fe_curve.iter().map(|v| v / square).collect(),
             in_range,
         },
     })

@@ -1,6 +1,7 @@
 //! The test plan: which measured record is the table input of which excitation, and which
 //! records are the responses at which model points. Files are relative to the plan.
 
+use crate::compare::FeFile;
 use crate::error::{Error, Result};
 use crate::model::sha256_hex;
 use crate::testdata::{Curve, read_file};
@@ -66,6 +67,10 @@ pub struct Plan {
     pub control: Vec<Control>,
     #[serde(default)]
     pub channel: Vec<Channel>,
+    /// FE random-response output (f06, punch) of the model's own excitation: its transfer
+    /// functions, driven by the measured input, join as a third column.
+    #[serde(default)]
+    pub fe: Vec<String>,
 }
 
 /// One measured file of the plan, read once, with its sha256 for provenance.
@@ -83,6 +88,7 @@ pub struct LoadedPlan {
     pub path: PathBuf,
     pub plan: Plan,
     pub files: BTreeMap<String, TestFile>,
+    pub fe: Vec<FeFile>,
 }
 
 impl LoadedPlan {
@@ -128,10 +134,16 @@ impl LoadedPlan {
                 },
             );
         }
+        let fe = plan
+            .fe
+            .iter()
+            .map(|f| FeFile::load(&dir.join(f)))
+            .collect::<Result<Vec<_>>>()?;
         Ok(LoadedPlan {
             path: path.to_path_buf(),
             plan,
             files,
+            fe,
         })
     }
 

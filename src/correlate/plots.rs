@@ -154,6 +154,20 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .map_err(render_error)?
             .label("analysis (measured input)")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+        let fe: Vec<(f64, f64)> = k
+            .frequencies
+            .iter()
+            .zip(&k.fe)
+            .filter(|(_, v)| positive(**v))
+            .map(|(f, v)| (*f, *v))
+            .collect();
+        if !fe.is_empty() {
+            chart
+                .draw_series(LineSeries::new(fe, MAGENTA.stroke_width(1)))
+                .map_err(render_error)?
+                .label("FE (measured input)")
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MAGENTA));
+        }
         if ch.kind == Kind::Psd {
             let floor = ch.noise_floor;
             if floor > lo {

@@ -94,6 +94,28 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
             ch.lines
         );
     }
+    if c.channels.iter().any(|ch| ch.fe.is_some()) {
+        let _ = writeln!(
+            s,
+            "\nThe FE model under the same measured input (its printed PSD over the model's excitation, times the control):\n\n| channel | FE file | grid | peak FE [Hz] | Δf vs test [%] | Q FE | RMS FE | FRAC FE–test |\n|---|---|---:|---:|---:|---:|---:|---:|"
+        );
+        for ch in &c.channels {
+            if let Some(fe) = &ch.fe {
+                let _ = writeln!(
+                    s,
+                    "| {} | `{}` | {} | {} | {} | {} | {} | {} |",
+                    ch.name,
+                    fe.file,
+                    fe.grid,
+                    sig(fe.peak_hz),
+                    sig((fe.peak_hz - ch.peak_hz_test) / ch.peak_hz_test * 100.0),
+                    sig(fe.q),
+                    opt(fe.grms),
+                    sig(fe.frac)
+                );
+            }
+        }
+    }
     for (i, ch) in c.channels.iter().enumerate() {
         let _ = writeln!(
             s,
@@ -171,6 +193,9 @@ pub fn markdown(model: &Model, c: &Correlation, command: &str, plots: &[Plot]) -
     );
     for f in &c.files {
         let _ = writeln!(s, "- test file `{}` sha256 `{}`", f.file, f.sha256);
+    }
+    for [file, sha256] in &c.fe_files {
+        let _ = writeln!(s, "- FE file `{file}` sha256 `{sha256}`");
     }
     for w in &c.warnings {
         let _ = writeln!(s, "- warning: {w}");
