@@ -245,3 +245,57 @@ fn tolerance_file_and_bad_plans() {
         common::stderr(&out)
     );
 }
+
+/// CSV in, the harness's own prediction as the "test": the correlation is exact — the same
+/// input, lines and rule on both sides — so every difference is round-off.
+#[test]
+fn csv_of_the_model_itself_correlates_exactly() {
+    let d = temp_dir("correlate-csv");
+    let model = fixture("vane1958/model.toml");
+    assert_exit(
+        &isoverify(&[
+            "random",
+            model.to_str().unwrap(),
+            "--psd-csv",
+            d.to_str().unwrap(),
+        ]),
+        0,
+    );
+    let mut control = String::from("Frequency (Hz), Control (g²/Hz)\n");
+    for f in 10..=2000 {
+        control.push_str(&format!("{f}, 0.01\n"));
+    }
+    std::fs::write(d.join("control.csv"), control).unwrap();
+    let header = std::fs::read_to_string(d.join("flat-z.csv")).unwrap();
+    let header = header.lines().next().unwrap();
+    let record = header
+        .split(',')
+        .position(|h| h == "cg/acceleration/T3 [(mm/s^2)^2/Hz]")
+        .unwrap();
+    let plan = format!(
+        "[[control]]\nexcitation = \"flat-z\"\nfile = \"control.csv\"\n\n[[channel]]\nfile = \"flat-z.csv\"\nrecord = {record}\npoint = \"cg\"\ncomponent = \"T3\"\nkind = \"psd\"\nexcitation = \"flat-z\"\n"
+    );
+    std::fs::write(d.join("plan.toml"), plan).unwrap();
+    let (out, j) = correlate(&d.join("plan.toml"), &[]);
+    assert_exit(&out, 0);
+    let ch = &j["channels"][0];
+    assert_eq!(ch["peak_hz_test"], ch["peak_hz_analysis"]);
+    assert!(ch["grms_db"].as_f64().unwrap().abs() < 1e-12);
+    assert!((ch["frac"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    // The paper's Table 8 figure on this grid, from the test side: 14778.50 mm/s² = 1.50699 g.
+    let grms = ch["grms_test"].as_f64().unwrap();
+    assert!((grms * 9806.65 / 14778.50 - 1.0).abs() < 1e-5, "{grms}");
+    // A cell that is not a number: exit 2 naming line and column.
+    std::fs::write(
+        d.join("control.csv"),
+        "Frequency [Hz],Control [g^2/Hz]\n10,0.01\n11,x\n",
+    )
+    .unwrap();
+    let (out, _) = correlate(&d.join("plan.toml"), &[]);
+    assert_exit(&out, 2);
+    assert!(
+        common::stderr(&out).contains("control.csv: line 3, column `Control [g^2/Hz]`"),
+        "{}",
+        common::stderr(&out)
+    );
+}

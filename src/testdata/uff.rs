@@ -285,7 +285,8 @@ impl<'a> Reader<'a> {
             _ => &[13, 20, 20],
         };
         let wanted = curve.points * curve.words_per_point();
-        let mut words = Vec::with_capacity(wanted);
+        // A corrupted N must not reserve gigabytes before the data says how much there is.
+        let mut words = Vec::with_capacity(wanted.min(1 << 16));
         let mut closed = false;
         while let Some(line) = self.next_line() {
             if is_delimiter(line) {
