@@ -38,6 +38,13 @@ fn failing(j: &Value) -> Vec<(String, String)> {
     out
 }
 
+fn assert_fails(failed: &[(String, String)], channel: &str, check: &str) {
+    assert!(
+        failed.contains(&(channel.to_string(), check.to_string())),
+        "{channel} {check} not among the failures {failed:?}"
+    );
+}
+
 /// The stored worked example (fixtures/shaker-test, made by tests/synth_shaker.py): the
 /// noise-only run passes with figures close to the model's own.
 #[test]
@@ -108,13 +115,7 @@ fn worked_example_stiffer_isolators_fail_on_frequency() {
     let (out, j) = correlate(&fixture("shaker-test/plan-stiff.toml"), &[]);
     assert_exit(&out, 1);
     let failed = failing(&j);
-    assert!(
-        failed.contains(&(
-            "accelerometer on the box, z".into(),
-            "peak-frequency".into()
-        )),
-        "{failed:?}"
-    );
+    assert_fails(&failed, "accelerometer on the box, z", "peak-frequency");
     // 25 % stiffer: the test's peak is sqrt(1.25) = 1.118 times the model's, so the model sits
     // 1 − 1/1.118 = 10.6 % low.
     let pct = j["channels"][0]["peak_pct"].as_f64().unwrap();
@@ -189,20 +190,8 @@ fn synthesised_with_pyuff() {
     );
     assert_exit(&out, 1);
     let failed = failing(&j);
-    assert!(
-        failed.contains(&(
-            "accelerometer on the box, z".into(),
-            "peak-frequency".into()
-        )),
-        "{failed:?}"
-    );
-    assert!(
-        failed.contains(&(
-            "transmissibility box/table, z".into(),
-            "peak-frequency".into()
-        )),
-        "{failed:?}"
-    );
+    assert_fails(&failed, "accelerometer on the box, z", "peak-frequency");
+    assert_fails(&failed, "transmissibility box/table, z", "peak-frequency");
     // The report names every test file with its sha256.
     let md = std::fs::read_to_string(d.join("report/correlation.md")).unwrap();
     let bytes = std::fs::read(d.join("stiff.uff")).unwrap();

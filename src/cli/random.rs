@@ -98,14 +98,19 @@ impl Grid {
     }
 }
 
+/// The responses to one excitation, in the order of the JSON.
+fn responses_of<'a>(solution: &'a RandomSolution, excitation: &str) -> Vec<&'a Response> {
+    solution
+        .responses
+        .iter()
+        .filter(|r| r.excitation == excitation)
+        .collect()
+}
+
 fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     for excitation in &model.excitations {
-        let curves: Vec<&Response> = solution
-            .responses
-            .iter()
-            .filter(|r| r.excitation == excitation.name)
-            .collect();
+        let curves = responses_of(solution, &excitation.name);
         let mut text = String::from("frequency_hz");
         for r in &curves {
             let _ = write!(
@@ -170,11 +175,7 @@ fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
     use crate::testdata::write::{Record, write_58};
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     for excitation in &model.excitations {
-        let curves: Vec<&Response> = solution
-            .responses
-            .iter()
-            .filter(|r| r.excitation == excitation.name)
-            .collect();
+        let curves = responses_of(solution, &excitation.name);
         let names: Vec<String> = curves
             .iter()
             .map(|r| format!("{}/{}/{}", r.point, r.quantity.name(), r.component))
