@@ -278,7 +278,11 @@ pub fn is_measured_file(path: &Path) -> bool {
     if matches!(ext.as_deref(), Some("uff" | "unv")) {
         return true;
     }
-    std::fs::read(path).is_ok_and(|b| uff::looks_like_uff(&b[..b.len().min(4096)]))
+    // The first 4 KiB decide; a large f06 is not read whole just to be told apart.
+    let mut head = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| std::io::Read::read_to_end(&mut std::io::Read::take(f, 4096), &mut head))
+        .is_ok_and(|_| uff::looks_like_uff(&head))
 }
 
 /// Reads a UFF (by content) or a CSV file of measured curves.
