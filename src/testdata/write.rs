@@ -143,4 +143,34 @@ mod tests {
         assert_eq!(fortran_e(-0.00125, 12, 20), " -1.250000000000E-03");
         assert_eq!(fortran_e(0.0, 5, 13), "  0.00000E+00");
     }
+
+    #[test]
+    fn reads_back_even_and_uneven() {
+        let values = [1.234567890123e-3, -2.5e-9, 7.0];
+        for frequencies in [[10.0, 11.0, 12.0], [10.0, 14.998, 2000.0]] {
+            let text = write_58(&[Record {
+                name: "cg/acceleration/T3",
+                description: "flat-z",
+                function_type: 9,
+                response_entity: "cg",
+                response_node: 1,
+                response_direction: 3,
+                ordinate_type: 12,
+                ordinate_label: "acceleration",
+                ordinate_unit: "(mm/s^2)^2/Hz",
+                frequencies: &frequencies,
+                values: &values,
+            }]);
+            let m = crate::testdata::uff::parse(text.as_bytes(), std::path::Path::new("w.uff"))
+                .unwrap();
+            let c = &m.curves[0];
+            assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+            assert_eq!(c.abscissa, frequencies);
+            assert_eq!(c.values, crate::testdata::Values::Real(values.to_vec()));
+            assert_eq!(
+                (c.function(), c.response_node, c.response_direction),
+                ("psd".into(), 1, 3)
+            );
+        }
+    }
 }
