@@ -14,5 +14,6 @@ pub mod nastran;
 pub mod report;
 pub mod solve;
 pub mod testdata;
+pub mod uncertainty;
 
 pub use error::{Error, Result};

@@ -37,6 +37,8 @@ enum Command {
     Check(cli::check::Args),
     /// Correlate measured shaker data (UFF 58/58b, CSV) with the analysis
     Correlate(cli::correlate::Args),
+    /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
+    Uncertainty(cli::uncertainty::Args),
 }
 
 fn main() -> ExitCode {
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Command::Verify(a) => cli::verify::run(a),
         Command::Check(a) => cli::check::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
+        Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {
         Ok(outcome) => finish(outcome),

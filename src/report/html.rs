@@ -26,9 +26,8 @@ impl ReportFormat for Html {
     }
 }
 
-/// A Markdown report as one self-contained HTML page, each plot embedded where the Markdown
-/// links its file name.
-pub(crate) fn page(title: &str, md: &str, plots: &[Plot]) -> Vec<u8> {
+/// Markdown as one self-contained HTML page, the plots it names embedded as data URIs.
+pub fn page(title: &str, md: &str, plots: &[Plot]) -> Vec<u8> {
     let mut body = String::new();
     let options = pulldown_cmark::Options::ENABLE_TABLES;
     pulldown_cmark::html::push_html(&mut body, pulldown_cmark::Parser::new_ext(md, options));
