@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod compare;
+pub mod correlate;
 pub mod error;
 pub mod files;
 pub mod import;
@@ -13,6 +14,7 @@ pub mod model;
 pub mod nastran;
 pub mod report;
 pub mod solve;
+pub mod testdata;
 pub mod uncertainty;
 
 pub use error::{Error, Result};

@@ -37,6 +37,8 @@ enum Command {
     Check(cli::check::Args),
     /// Read an existing Nastran deck of a rigid body on isolators into a model file
     Import(cli::import::Args),
+    /// Correlate measured shaker data (UFF 58/58b, CSV) with the analysis
+    Correlate(cli::correlate::Args),
     /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
     Uncertainty(cli::uncertainty::Args),
 }
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Verify(a) => cli::verify::run(a),
         Command::Check(a) => cli::check::run(a),
         Command::Import(a) => cli::import::run(a),
+        Command::Correlate(a) => cli::correlate::run(a),
         Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {

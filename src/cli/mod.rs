@@ -3,8 +3,10 @@
 
 pub mod check;
 pub mod compare;
+pub mod correlate;
 pub mod deck;
 pub mod import;
+mod measured;
 pub mod modes;
 pub mod parse;
 pub mod random;
