@@ -10,6 +10,7 @@ pub mod error;
 pub mod files;
 pub mod model;
 pub mod nastran;
+pub mod optimise;
 pub mod report;
 pub mod solve;
 

@@ -25,6 +25,9 @@ pub struct ModelFile {
     pub frequencies: Option<OneOrMany<FrequenciesFile>>,
     #[serde(default)]
     pub random: Option<RandomFile>,
+    /// Checked here so a misspelt key fails `Model::load`; read by `crate::optimise`.
+    #[serde(default, rename = "optimise")]
+    pub _optimise: Option<crate::optimise::OptimiseFile>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -1,0 +1,195 @@
+//! What `optimise` leaves on disk besides the report: the optimised model (the input model's
+//! text with the isolators replaced, loadable by `Model::load` from anywhere) and the history.
+
+use super::problem::{Problem, VariableKind};
+use super::search::Record;
+use super::variables::Design;
+use crate::error::{Error, Result};
+use crate::model::Model;
+use std::fmt::Write as _;
+use toml::{Table, Value};
+
+/// The optimised model file: a header saying what changed, then the input model with its
+/// `[[isolator]]` tables rewritten, CSV-fed tables inlined (so the file stands alone) and the
+/// `[optimise]` section removed (the design is the answer, not the question).
+pub fn optimised_model_toml(
+    original: &Model,
+    text: &str,
+    problem: &Problem,
+    design: &Design,
+    u: &[f64],
+) -> Result<String> {
+    let path = &original.source.path;
+    let mut table: Table = toml::from_str(text)
+        .map_err(|e| Error::model(path, "(file)", e.message().to_string()))?;
+    table.remove("optimise");
+    table.remove("isolators");
+    let isolators: Vec<Value> = design
+        .model
+        .isolators
+        .iter()
+        .map(|iso| {
+            let mut t = Table::new();
+            let vector = |v: [f64; 3]| Value::Array(v.iter().map(|c| Value::Float(*c)).collect());
+            let triple = |v: [f64; 3]| {
+                let mut s = Table::new();
+                for (k, x) in ["p", "q", "r"].iter().zip(v) {
+                    s.insert((*k).into(), Value::Float(x));
+                }
+                Value::Table(s)
+            };
+            t.insert("name".into(), Value::String(iso.name.clone()));
+            t.insert("position".into(), vector(iso.position.into()));
+            t.insert("axial".into(), vector(iso.axes.column(0).into_owned().into()));
+            t.insert("radial".into(), vector(iso.axes.column(1).into_owned().into()));
+            t.insert("stiffness".into(), triple(iso.stiffness));
+            if let Some(c) = iso.damping {
+                t.insert("damping".into(), triple(c));
+            }
+            Value::Table(t)
+        })
+        .collect();
+    table.insert("isolator".into(), Value::Array(isolators));
+    if let Some(Value::Array(excitations)) = table.get_mut("excitation") {
+        for (e, parsed) in excitations.iter_mut().zip(&original.excitations) {
+            if let Some(asd) = e.get_mut("asd").and_then(Value::as_table_mut)
+                && asd.remove("csv").is_some()
+            {
+                let points = parsed
+                    .asd
+                    .points
+                    .iter()
+                    .map(|[f, y]| Value::Array(vec![Value::Float(*f), Value::Float(*y)]))
+                    .collect();
+                asd.insert("points".into(), Value::Array(points));
+            }
+        }
+    }
+    let body = toml::to_string(&table)
+        .map_err(|e| Error::Render(format!("writing the optimised model: {e}")))?;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "# Optimised by `isoverify optimise` from {} (sha256 {}).",
+        path.display(),
+        original.source.sha256
+    );
+    let _ = writeln!(out, "# Changed, in the order applied:");
+    for (v, &x) in problem.variables.iter().zip(u) {
+        let _ = writeln!(out, "#   {}", describe(v, x, original));
+    }
+    let _ = writeln!(
+        out,
+        "# The [[isolator]] tables below carry the result; the [optimise] section is removed.\n"
+    );
+    out.push_str(&body);
+    Ok(out)
+}
+
+/// One line per variable: what it did to which isolators.
+pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
+    let names = |list: &[usize]| -> String {
+        list.iter()
+            .map(|&i| model.isolators[i].name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    match &v.kind {
+        VariableKind::Stiffness { isolators, axes, .. } => {
+            let axes: Vec<&str> = ["p", "q", "r"]
+                .iter()
+                .zip(axes)
+                .filter(|(_, on)| **on)
+                .map(|(a, _)| *a)
+                .collect();
+            format!(
+                "{}: stiffness {} of {} × {}",
+                v.name,
+                axes.join(", "),
+                names(isolators),
+                v.value(u)
+            )
+        }
+        VariableKind::Tilt {
+            isolators, mirror, axis, ..
+        } => format!(
+            "{}: {} tilted by {}° about [{}, {}, {}] through their elastic centres{}",
+            v.name,
+            names(isolators),
+            u,
+            axis.x,
+            axis.y,
+            axis.z,
+            if mirror.is_empty() {
+                String::new()
+            } else {
+                format!(", {} by {}°", names(mirror), -u)
+            }
+        ),
+        VariableKind::Position {
+            isolators,
+            mirror,
+            coordinate,
+            ..
+        } => format!(
+            "{}: {} of {} moved by {}{}",
+            v.name,
+            ["x", "y", "z"][*coordinate],
+            names(isolators),
+            u,
+            if mirror.is_empty() {
+                String::new()
+            } else {
+                format!(", {} by {}", names(mirror), -u)
+            }
+        ),
+        VariableKind::Catalogue { isolators, .. } => format!(
+            "{}: {} are catalogue part {}",
+            v.name,
+            names(isolators),
+            v.part(u).map_or("?", |p| p.name.as_str())
+        ),
+    }
+}
+
+/// Every evaluation as CSV: its number, weighting and stage, the variables' values, the cost and
+/// violation, the objectives, each constraint's relative margin and the six frequencies.
+pub fn history_csv(problem: &Problem, history: &[Record]) -> String {
+    let mut out = String::from("evaluation,weighting,stage");
+    for v in &problem.variables {
+        let _ = write!(out, ",{}", v.name);
+    }
+    out.push_str(",cost,violation,feasible");
+    for i in 0..problem.objectives.len() {
+        let _ = write!(out, ",objective_{}", i + 1);
+    }
+    for i in 0..problem.constraints.len() {
+        let _ = write!(out, ",constraint_{}_margin", i + 1);
+    }
+    for m in 1..=6 {
+        let _ = write!(out, ",f{m}_hz");
+    }
+    out.push('\n');
+    for (n, r) in history.iter().enumerate() {
+        let stage = match r.stage {
+            super::search::Stage::Global => "global",
+            super::search::Stage::Polish => "polish",
+        };
+        let _ = write!(out, "{},{},{stage}", n + 1, r.weighting + 1);
+        for (v, &x) in problem.variables.iter().zip(&r.u) {
+            let _ = write!(out, ",{}", v.value(x));
+        }
+        let _ = write!(out, ",{},{},{}", r.cost, r.evaluation.violation, r.feasible());
+        for o in &r.evaluation.objectives {
+            let _ = write!(out, ",{o}");
+        }
+        for c in &r.evaluation.constraints {
+            let _ = write!(out, ",{}", c.relative_margin);
+        }
+        for f in &r.evaluation.frequencies_hz {
+            let _ = write!(out, ",{f}");
+        }
+        out.push('\n');
+    }
+    out
+}
