@@ -5,6 +5,7 @@ pub mod check;
 pub mod compare;
 pub mod deck;
 pub mod modes;
+pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;

@@ -188,7 +188,7 @@ impl<'a> Evaluator<'a> {
         let violation = constraints
             .iter()
             .map(|m| (-m.relative_margin).max(0.0))
-            .sum();
+            .fold(0.0, |a, b| a + b);
         Ok(Evaluation {
             frequencies_hz: measured.modes_hz,
             objectives,

@@ -18,8 +18,11 @@ pub const FEASIBILITY_TOLERANCE: f64 = 1e-9;
 /// Crossover rate of the differential evolution.
 const CROSSOVER: f64 = 0.9;
 /// The population has converged when every member lies within this fraction of each
-/// variable's range of the best one.
+/// variable's range of the best one, or when every member is feasible and their costs agree to
+/// [`COST_TOLERANCE`] (a flat optimum, such as a kinetic-energy fraction near 1, that only the
+/// polish can resolve further).
 const SPREAD_TOLERANCE: f64 = 1e-3;
+const COST_TOLERANCE: f64 = 1e-6;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -148,7 +151,9 @@ impl Search<'_, '_> {
         let mut converged = false;
         while used + size <= budget {
             let best = best_index(&population);
-            if spread(&population, best, bounds) <= SPREAD_TOLERANCE {
+            if spread(&population, best, bounds) <= SPREAD_TOLERANCE
+                || flat(&population, population[best].cost)
+            {
                 converged = true;
                 break;
             }
@@ -308,6 +313,14 @@ fn spread(population: &[Record], best: usize, bounds: &[[f64; 2]]) -> f64 {
                 .map(|((a, b), [lo, hi])| (a - b).abs() / (hi - lo))
         })
         .fold(0.0, f64::max)
+}
+
+/// Every member feasible, and the costs within [`COST_TOLERANCE`] of the best (relative to it,
+/// or absolute near zero).
+fn flat(population: &[Record], best: f64) -> bool {
+    population
+        .iter()
+        .all(|r| r.feasible() && (r.cost - best).abs() <= COST_TOLERANCE * best.abs().max(1.0))
 }
 
 /// Three member indices, distinct from each other and from `i`.

@@ -5,6 +5,8 @@ pub mod console;
 mod html;
 pub mod json;
 mod markdown;
+pub mod optimise;
+pub mod optimise_plots;
 pub mod plots;
 pub mod tables;
 

@@ -1,0 +1,268 @@
+//! The optimisation report's PNGs: kinetic-energy matrices, frequencies before and after, the
+//! convergence history and the Pareto set. Drawn on the embedded font like `plots.rs`, whose
+//! drawing helpers are private to it; the small PNG wrapper below mirrors its own.
+
+use super::plots::{FONT, Plot};
+use crate::error::{Error, Result};
+use crate::solve::Modes;
+use crate::solve::modal::DOF_NAMES;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use std::sync::Once;
+
+const WIDTH: u32 = 960;
+const HEIGHT: u32 = 640;
+
+fn render_error<E: std::fmt::Debug>(e: E) -> Error {
+    Error::Render(format!("{e:?}"))
+}
+
+fn png(
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
+    static FONT_ONCE: Once = Once::new();
+    FONT_ONCE.call_once(|| {
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+    });
+    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(render_error)?;
+        draw(&root)?;
+        root.present().map_err(render_error)?;
+    }
+    let mut out = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &buffer,
+        WIDTH,
+        HEIGHT,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(render_error)?;
+    Ok(out)
+}
+
+/// Kinetic-energy fractions KE_jr as a heat map: DOF j down, mode r across.
+pub fn kinetic_energy(file_name: &str, caption: &str, modes: &Modes) -> Result<Plot> {
+    let png = png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(caption, (FONT, 20))
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d((0..5).into_segmented(), (0..5).into_segmented())
+            .map_err(render_error)?;
+        let label = |v: &SegmentValue<i32>, names: &dyn Fn(usize) -> String| match v {
+            SegmentValue::CenterOf(i) => names(*i as usize),
+            _ => String::new(),
+        };
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_labels(6)
+            .y_labels(6)
+            .x_label_formatter(&|v| {
+                label(v, &|i| {
+                    format!("mode {} ({:.2} Hz)", i + 1, modes.modes[i].frequency_hz)
+                })
+            })
+            .y_label_formatter(&|v| label(v, &|i| DOF_NAMES[5 - i].to_string()))
+            .label_style((FONT, 13))
+            .draw()
+            .map_err(render_error)?;
+        for (r, mode) in modes.modes.iter().enumerate() {
+            for (j, &v) in mode.kinetic_energy_fraction.iter().enumerate() {
+                let (x, y) = (r as i32, 5 - j as i32);
+                let t = v.clamp(0.0, 1.0);
+                let shade = RGBColor(
+                    (255.0 * (1.0 - 0.15 * t)) as u8,
+                    (255.0 * (1.0 - 0.75 * t)) as u8,
+                    (255.0 * (1.0 - 0.85 * t)) as u8,
+                );
+                let cell = [
+                    (SegmentValue::Exact(x), SegmentValue::Exact(y)),
+                    (SegmentValue::Exact(x + 1), SegmentValue::Exact(y + 1)),
+                ];
+                chart
+                    .draw_series([
+                        Rectangle::new(cell.clone(), shade.filled()),
+                        Rectangle::new(cell, ShapeStyle::from(BLACK.mix(0.3))),
+                    ])
+                    .map_err(render_error)?;
+                let colour = if t > 0.6 { WHITE } else { BLACK };
+                let anchor = plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Center,
+                    plotters::style::text_anchor::VPos::Center,
+                );
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{v:.4}"),
+                        (SegmentValue::CenterOf(x), SegmentValue::CenterOf(y)),
+                        (FONT, 14).into_font().color(&colour).pos(anchor),
+                    )))
+                    .map_err(render_error)?;
+            }
+        }
+        Ok(())
+    })?;
+    Ok(Plot {
+        file_name: file_name.into(),
+        title: caption.into(),
+        png,
+    })
+}
+
+/// Natural frequencies before and after, mode by mode.
+pub fn frequencies(before: &[f64; 6], after: &[f64; 6]) -> Result<Plot> {
+    let top = before.iter().chain(after).copied().fold(1.0, f64::max) * 1.15;
+    let png = png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("Natural frequencies before and after", (FONT, 20))
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.5f64..6.5, 0.0..top)
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("mode")
+            .y_desc("frequency, Hz")
+            .x_labels(6)
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 15))
+            .draw()
+            .map_err(render_error)?;
+        for (values, colour, name, dx) in [
+            (before, RGBColor(150, 150, 150), "before", -0.18),
+            (after, RGBColor(200, 60, 30), "after", 0.18),
+        ] {
+            chart
+                .draw_series(values.iter().enumerate().map(|(i, &f)| {
+                    let x = i as f64 + 1.0 + dx;
+                    Rectangle::new([(x - 0.16, 0.0), (x + 0.16, f)], colour.filled())
+                }))
+                .map_err(render_error)?
+                .label(name)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FONT, 14))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(render_error)?;
+        Ok(())
+    })?;
+    Ok(Plot {
+        file_name: "frequencies.png".into(),
+        title: "Natural frequencies before and after".into(),
+        png,
+    })
+}
+
+/// Cost of every evaluation (grey: infeasible) and the best feasible cost so far.
+pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
+    let mut best = f64::INFINITY;
+    let running: Vec<(f64, f64)> = costs
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &(c, feasible))| {
+            if feasible && c < best {
+                best = c;
+            }
+            best.is_finite().then_some((i as f64 + 1.0, best))
+        })
+        .collect();
+    let finite: Vec<f64> = costs.iter().map(|c| c.0).filter(|c| c.is_finite()).collect();
+    let (mut lo, mut hi) = finite
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| (a.min(c), b.max(c)));
+    if !lo.is_finite() {
+        (lo, hi) = (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-12);
+    let png = png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("Convergence: cost of each evaluation and the best feasible so far", (FONT, 20))
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..costs.len().max(1) as f64 + 1.0, (lo - pad)..(hi + pad))
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("evaluation")
+            .y_desc("cost (weighted objectives)")
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 15))
+            .draw()
+            .map_err(render_error)?;
+        chart
+            .draw_series(costs.iter().enumerate().filter(|(_, c)| c.0.is_finite()).map(|(i, &(c, f))| {
+                let colour = if f { RGBColor(90, 130, 200) } else { RGBColor(190, 190, 190) };
+                Circle::new((i as f64 + 1.0, c), 2, colour.filled())
+            }))
+            .map_err(render_error)?;
+        chart
+            .draw_series(LineSeries::new(running.iter().copied(), RGBColor(200, 60, 30).stroke_width(2)))
+            .map_err(render_error)?;
+        Ok(())
+    })?;
+    Ok(Plot {
+        file_name: "convergence.png".into(),
+        title: "Convergence".into(),
+        png,
+    })
+}
+
+/// Feasible evaluations in the plane of the first two objectives, the non-dominated set on top.
+pub fn pareto(labels: [&str; 2], all: &[(f64, f64)], front: &[(f64, f64)]) -> Result<Plot> {
+    let range = |k: usize| {
+        let (lo, hi) = all
+            .iter()
+            .map(|p| if k == 0 { p.0 } else { p.1 })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        if lo.is_finite() {
+            let pad = ((hi - lo) * 0.05).max(1e-9 * lo.abs().max(1.0));
+            (lo - pad)..(hi + pad)
+        } else {
+            0.0..1.0
+        }
+    };
+    let png = png(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("Pareto set of the first two objectives", (FONT, 20))
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(range(0), range(1))
+            .map_err(render_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels[0])
+            .y_desc(labels[1])
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 15))
+            .draw()
+            .map_err(render_error)?;
+        chart
+            .draw_series(all.iter().map(|&p| Circle::new(p, 2, RGBColor(180, 180, 180).filled())))
+            .map_err(render_error)?;
+        chart
+            .draw_series(LineSeries::new(front.iter().copied(), RGBColor(200, 60, 30).stroke_width(2)))
+            .map_err(render_error)?;
+        chart
+            .draw_series(front.iter().map(|&p| Circle::new(p, 4, RGBColor(200, 60, 30).filled())))
+            .map_err(render_error)?;
+        Ok(())
+    })?;
+    Ok(Plot {
+        file_name: "pareto.png".into(),
+        title: "Pareto set".into(),
+        png,
+    })
+}
