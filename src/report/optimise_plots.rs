@@ -73,6 +73,8 @@ pub fn kinetic_energy(file_name: &str, caption: &str, modes: &Modes) -> Result<P
             .map_err(render_error)?;
         for (r, mode) in modes.modes.iter().enumerate() {
             for (j, &v) in mode.kinetic_energy_fraction.iter().enumerate() {
+                // Round-off below the printed digits shows as 0, not -0.0000.
+                let v = if v.abs() < 5e-5 { 0.0 } else { v };
                 let (x, y) = (r as i32, 5 - j as i32);
                 let t = v.clamp(0.0, 1.0);
                 let shade = RGBColor(

@@ -1,0 +1,158 @@
+//! `optimise` against closed forms (SPEC §12 and a single-axis random derivation), on cases of
+//! our own.
+
+mod common;
+
+use common::{assert_exit, isoverify, rel, stdout, temp_dir, temp_model, vane_text};
+use serde_json::Value;
+use std::f64::consts::PI;
+
+/// Four identical mounts at (±ax, ±ay, −az) from the CG, axial along z, radial stiffness
+/// `r`·kp, with the given [optimise] section appended.
+fn four_mounts(ax: f64, ay: f64, az: f64, kp: f64, r: f64, extra: &str) -> String {
+    let mut t = String::from(
+        "title = \"four mounts\"\n[units]\nlength = \"mm\"\nmass = \"Mg\"\ntime = \"s\"\n\
+         [body]\nmass = 0.01\ncg = [0.0, 0.0, 0.0]\ninertia = { xx = 30.0, yy = 40.0, zz = 50.0 }\n\
+         [damping]\nmodal_ratio = 0.05\n",
+    );
+    for (name, sx, sy) in [("A", 1.0, 1.0), ("B", 1.0, -1.0), ("C", -1.0, 1.0), ("D", -1.0, -1.0)] {
+        t.push_str(&format!(
+            "[[isolator]]\nname = \"{name}\"\nposition = [{}, {}, {}]\naxial = [0.0, 0.0, 1.0]\n\
+             stiffness = {{ axial = {kp}, radial = {} }}\n",
+            sx * ax,
+            sy * ay,
+            -az,
+            r * kp
+        ));
+    }
+    t.push_str(extra);
+    t
+}
+
+fn run_json(name: &str, text: &str, code: i32) -> Value {
+    let model = temp_model(name, text);
+    let out_dir = temp_dir(&format!("{name}-out"));
+    let out = isoverify(&[
+        "optimise",
+        model.to_str().unwrap(),
+        "-o",
+        out_dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, code);
+    serde_json::from_str(&stdout(&out)).unwrap()
+}
+
+const TILT: &str = "[optimise]\nmax_evaluations = 600\n\
+    [[optimise.variable]]\nname = \"tilt\"\nkind = \"tilt\"\nisolators = [\"C\", \"D\"]\n\
+    mirror = [\"A\", \"B\"]\naxis = [0.0, 1.0, 0.0]\nrange_deg = [0.0, 30.0]\n\
+    [[optimise.objective]]\nkind = \"decoupling\"\ndof = \"x\"\n";
+
+#[test]
+fn tilt_that_decouples_a_symmetric_four_mount_layout() {
+    // SPEC §12: x and rotation about y decouple when az/ax = (1 − r) tan φ / (tan² φ + r),
+    // i.e. (az/ax) t² − (1 − r) t + r (az/ax) = 0 with t = tan φ; the smaller root is the tilt
+    // inside 0..30°.
+    for (ax, az, r) in [(100.0f64, 40.0f64, 0.4f64), (150.0, 30.0, 0.25)] {
+        let c = az / ax;
+        let t = ((1.0 - r) - ((1.0 - r) * (1.0 - r) - 4.0 * c * c * r).sqrt()) / (2.0 * c);
+        let expected = t.atan().to_degrees();
+        assert!(expected > 1.0 && expected < 29.0, "{expected}");
+        let json = run_json(
+            &format!("tilt-{ax}-{az}"),
+            &four_mounts(ax, 80.0, az, 100.0, r, TILT),
+            0,
+        );
+        let found = json["variables"][0]["value"].as_f64().unwrap();
+        assert!(
+            (found - expected).abs() < 0.01,
+            "tilt {found}° against the closed form {expected}°"
+        );
+        assert_eq!(json["variables"][0]["name"], "tilt");
+        assert!(json["objectives"][0]["value"].as_f64().unwrap() > 1.0 - 1e-9);
+        assert_eq!(json["converged"], true, "{json}");
+    }
+}
+
+#[test]
+fn stiffness_scale_puts_a_mode_on_its_target() {
+    // A uniform stiffness scale s moves every frequency by √s: s = (f_target / f_1)².
+    let f1: f64 = 14.99768; // the paper's case, SPEC §5 (MYSTRAN, Table 6)
+    let target: f64 = 21.5;
+    let text = format!(
+        "{}\n[optimise]\nmax_evaluations = 300\n\
+         [[optimise.variable]]\nname = \"k\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.2, 5.0]\n\
+         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = {target}\n",
+        vane_text()
+    );
+    let json = run_json("stiffness-target", &text, 0);
+    let s = json["variables"][0]["value"].as_f64().unwrap();
+    let expected = (target / f1).powi(2);
+    assert!(rel(s, expected) < 2e-5, "scale {s} against {expected}");
+    let f = json["frequencies_hz"][0].as_f64().unwrap();
+    assert!(rel(f, target) < 1e-8, "mode 1 at {f} Hz");
+    // Every mode moved by the same √s.
+    for i in 0..6 {
+        let before = json["frequencies_before_hz"][i].as_f64().unwrap();
+        let after = json["frequencies_hz"][i].as_f64().unwrap();
+        assert!(rel(after / before, s.sqrt()) < 1e-9, "mode {}", i + 1);
+    }
+}
+
+#[test]
+fn sway_space_limits_the_softest_mount_on_a_white_spectrum() {
+    // One axis: mounts in the CG plane, so x translation is a mode of its own. Under a white base
+    // ASD P along x the relative displacement has σ² = P g² ∫ df / |ωn² − ω² + 2iζωnω|²
+    // = P g² / (8 ζ ωn³). Softer mounts transmit less acceleration, so the optimum sits where
+    // 3σ reaches the clearance S: fn* = [9 g² P / (64 π³ ζ S²)]^(1/3).
+    let (p, zeta, s_clear, g) = (0.04, 0.05, 25.0, 9806.65);
+    let expected = (9.0 * g * g * p / (64.0 * PI.powi(3) * zeta * s_clear * s_clear)).cbrt();
+    let extra = format!(
+        "[[excitation]]\nname = \"white-x\"\ndirection = [1.0, 0.0, 0.0]\n\
+         asd = {{ unit = \"g2/Hz\", points = [[0.01, {p}], [1000.0, {p}]] }}\n\
+         [frequencies]\nspacing = \"log\"\nstart = 0.01\nstop = 1000.0\npoints = 40000\n\
+         [optimise]\nmax_evaluations = 400\n\
+         [[optimise.variable]]\nname = \"k\"\nkind = \"stiffness\"\nisolators = [\"A\", \"B\", \"C\", \"D\"]\nrange = [0.05, 5.0]\n\
+         [[optimise.objective]]\nkind = \"rms\"\noutput = \"rms.white-x.cg.acceleration.T1\"\n\
+         [[optimise.constraint]]\nkind = \"sway\"\nclearance = [1000.0, {s_clear}, 1000.0]\n"
+    );
+    // kp = kq = kr = 100 N/mm on 10 kg: fx = √(4k/m)/2π = 31.8 Hz before, far too stiff for a
+    // good isolator, and the optimum must soften it to fn*.
+    let json = run_json("sway", &four_mounts(100.0, 80.0, 0.0, 100.0, 1.0, &extra), 0);
+    let c = &json["constraints"][0];
+    assert_eq!(c["met"], true, "{c}");
+    assert!(
+        c["relative_margin"].as_f64().unwrap().abs() < 1e-6,
+        "the optimum lies on the sway constraint: {c}"
+    );
+    assert!(c["item"].as_str().unwrap().ends_with(" q"), "{c}");
+    // The x mode: kp = kq = kr, so x, y, z share one frequency √(4ks/m)/2π.
+    let s = json["variables"][0]["value"].as_f64().unwrap();
+    let fx = (4.0 * 100.0 * s / 0.01).sqrt() / (2.0 * PI);
+    assert!(rel(fx, expected) < 1e-3, "fn {fx} Hz against the closed form {expected} Hz");
+}
+
+#[test]
+fn a_constraint_that_cannot_be_met_is_reported_with_its_shortfall() {
+    // Stiffness at most doubled: mode 1 can reach 14.99768·√2 = 21.2099 Hz, not 40 Hz.
+    let text = format!(
+        "{}\n[optimise]\nmax_evaluations = 200\n\
+         [[optimise.variable]]\nname = \"k\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
+         [[optimise.objective]]\nkind = \"decoupling\"\ndof = \"all\"\n\
+         [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 40.0\n",
+        vane_text()
+    );
+    let json = run_json("unmeetable", &text, 1);
+    let c = &json["constraints"][0];
+    assert_eq!(c["met"], false);
+    assert_eq!(c["item"], "mode 1");
+    let best = 14.99768 * 2f64.sqrt();
+    assert!((c["value"].as_f64().unwrap() - best).abs() < 1e-3, "{c}");
+    assert!((c["margin"].as_f64().unwrap() - (best - 40.0)).abs() < 1e-3, "{c}");
+    assert_eq!(json["variables"][0]["value"].as_f64().unwrap(), 2.0);
+    let notes = json["notes"].to_string();
+    assert!(
+        notes.contains("optimise.constraint[0]") && notes.contains("cannot be met"),
+        "{notes}"
+    );
+}
