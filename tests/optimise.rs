@@ -15,7 +15,12 @@ fn four_mounts(ax: f64, ay: f64, az: f64, kp: f64, r: f64, extra: &str) -> Strin
          [body]\nmass = 0.01\ncg = [0.0, 0.0, 0.0]\ninertia = { xx = 30.0, yy = 40.0, zz = 50.0 }\n\
          [damping]\nmodal_ratio = 0.05\n",
     );
-    for (name, sx, sy) in [("A", 1.0, 1.0), ("B", 1.0, -1.0), ("C", -1.0, 1.0), ("D", -1.0, -1.0)] {
+    for (name, sx, sy) in [
+        ("A", 1.0, 1.0),
+        ("B", 1.0, -1.0),
+        ("C", -1.0, 1.0),
+        ("D", -1.0, -1.0),
+    ] {
         t.push_str(&format!(
             "[[isolator]]\nname = \"{name}\"\nposition = [{}, {}, {}]\naxial = [0.0, 0.0, 1.0]\n\
              stiffness = {{ axial = {kp}, radial = {} }}\n",
@@ -118,7 +123,11 @@ fn sway_space_limits_the_softest_mount_on_a_white_spectrum() {
     );
     // kp = kq = kr = 100 N/mm on 10 kg: fx = √(4k/m)/2π = 31.8 Hz before, far too stiff for a
     // good isolator, and the optimum must soften it to fn*.
-    let json = run_json("sway", &four_mounts(100.0, 80.0, 0.0, 100.0, 1.0, &extra), 0);
+    let json = run_json(
+        "sway",
+        &four_mounts(100.0, 80.0, 0.0, 100.0, 1.0, &extra),
+        0,
+    );
     let c = &json["constraints"][0];
     assert_eq!(c["met"], true, "{c}");
     assert!(
@@ -129,7 +138,10 @@ fn sway_space_limits_the_softest_mount_on_a_white_spectrum() {
     // The x mode: kp = kq = kr, so x, y, z share one frequency √(4ks/m)/2π.
     let s = json["variables"][0]["value"].as_f64().unwrap();
     let fx = (4.0 * 100.0 * s / 0.01).sqrt() / (2.0 * PI);
-    assert!(rel(fx, expected) < 1e-3, "fn {fx} Hz against the closed form {expected} Hz");
+    assert!(
+        rel(fx, expected) < 1e-4,
+        "fn {fx} Hz against the closed form {expected} Hz"
+    );
 }
 
 #[test]
@@ -148,7 +160,10 @@ fn a_constraint_that_cannot_be_met_is_reported_with_its_shortfall() {
     assert_eq!(c["item"], "mode 1");
     let best = 14.99768 * 2f64.sqrt();
     assert!((c["value"].as_f64().unwrap() - best).abs() < 1e-3, "{c}");
-    assert!((c["margin"].as_f64().unwrap() - (best - 40.0)).abs() < 1e-3, "{c}");
+    assert!(
+        (c["margin"].as_f64().unwrap() - (best - 40.0)).abs() < 1e-3,
+        "{c}"
+    );
     assert_eq!(json["variables"][0]["value"].as_f64().unwrap(), 2.0);
     let notes = json["notes"].to_string();
     assert!(

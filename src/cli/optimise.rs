@@ -147,7 +147,16 @@ pub fn run(args: &Args) -> Result<Outcome> {
         ));
     }
     let command = format!("isoverify optimise {}", args.model.display());
-    let report = build_report(&model, &problem, &optimum, &before, &after, &constraints, &notes, &command)?;
+    let report = build_report(
+        &model,
+        &problem,
+        &optimum,
+        &before,
+        &after,
+        &constraints,
+        &notes,
+        &command,
+    )?;
     std::fs::create_dir_all(&args.output).map_err(|e| Error::io(&args.output, e))?;
     write_atomic(&target, optimised.as_bytes())?;
     write_atomic(
@@ -261,7 +270,19 @@ fn constraint_rows(problem: &Problem, after: &Measured) -> Vec<ConstraintJson> {
 }
 
 fn number(v: f64) -> String {
-    format!("{v:.6}")
+    if v.is_finite() {
+        format!("{v:.6}")
+    } else {
+        "—".into()
+    }
+}
+
+fn percent(v: f64) -> String {
+    if v.is_finite() {
+        format!("{:.4} %", 100.0 * v)
+    } else {
+        "—".into()
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -332,8 +353,8 @@ fn build_report(
                     number(c.value),
                     c.limit.clone(),
                     number(c.margin),
-                    format!("{:.4} %", 100.0 * c.relative_margin),
-                    format!("{:.4} %", 100.0 * worst(b).relative_margin),
+                    percent(c.relative_margin),
+                    percent(worst(b).relative_margin),
                     if c.met { "yes" } else { "**NO**" }.into(),
                 ]
             })
@@ -342,9 +363,14 @@ fn build_report(
     let frequencies = Table {
         title: "Natural frequencies".into(),
         note: String::new(),
-        header: ["mode", "before, Hz", "after, Hz", "dominant DOF after (KE fraction)"]
-            .map(String::from)
-            .to_vec(),
+        header: [
+            "mode",
+            "before, Hz",
+            "after, Hz",
+            "dominant DOF after (KE fraction)",
+        ]
+        .map(String::from)
+        .to_vec(),
         rows: (0..6)
             .map(|i| {
                 let ke = after.modes.modes[i].kinetic_energy_fraction;
@@ -363,11 +389,28 @@ fn build_report(
         .objectives
         .iter()
         .chain(&problem.constraints)
-        .zip(before.objectives.iter().chain(&before.constraints).zip(after.objectives.iter().chain(&after.constraints)))
-        .filter(|(g, _)| matches!(g.measure, crate::optimise::Measure::Rms { .. } | crate::optimise::Measure::Sway { .. }))
+        .zip(
+            before
+                .objectives
+                .iter()
+                .chain(&before.constraints)
+                .zip(after.objectives.iter().chain(&after.constraints)),
+        )
+        .filter(|(g, _)| {
+            matches!(
+                g.measure,
+                crate::optimise::Measure::Rms { .. } | crate::optimise::Measure::Sway { .. }
+            )
+        })
         .flat_map(|(g, (b, a))| {
             b.iter().zip(a).map(move |(b, a)| {
-                vec![g.label.clone(), a.label.clone(), number(b.value), number(a.value), limit_text(&a.limit)]
+                vec![
+                    g.label.clone(),
+                    a.label.clone(),
+                    number(b.value),
+                    number(a.value),
+                    limit_text(&a.limit),
+                ]
             })
         })
         .collect();
@@ -381,8 +424,16 @@ fn build_report(
     }
     let mut plots = vec![
         optimise_plots::frequencies(&before.modes_hz, &after.modes_hz)?,
-        optimise_plots::kinetic_energy("kinetic_energy_before.png", "Kinetic-energy fractions before (DOF down, mode across)", &before.modes)?,
-        optimise_plots::kinetic_energy("kinetic_energy_after.png", "Kinetic-energy fractions after (DOF down, mode across)", &after.modes)?,
+        optimise_plots::kinetic_energy(
+            "kinetic_energy_before.png",
+            "Kinetic-energy fractions before (DOF down, mode across)",
+            &before.modes,
+        )?,
+        optimise_plots::kinetic_energy(
+            "kinetic_energy_after.png",
+            "Kinetic-energy fractions after (DOF down, mode across)",
+            &after.modes,
+        )?,
         optimise_plots::convergence(
             &optimum
                 .history
@@ -394,8 +445,17 @@ fn build_report(
     ];
     if problem.pareto {
         let pair = |r: &Record| (r.evaluation.objectives[0], r.evaluation.objectives[1]);
-        let all: Vec<(f64, f64)> = optimum.history.iter().filter(|r| r.feasible()).map(pair).collect();
-        let front: Vec<(f64, f64)> = optimum.pareto.iter().map(|&i| pair(&optimum.history[i])).collect();
+        let all: Vec<(f64, f64)> = optimum
+            .history
+            .iter()
+            .filter(|r| r.feasible())
+            .map(pair)
+            .collect();
+        let front: Vec<(f64, f64)> = optimum
+            .pareto
+            .iter()
+            .map(|&i| pair(&optimum.history[i]))
+            .collect();
         plots.push(optimise_plots::pareto(
             [&problem.objectives[0].label, &problem.objectives[1].label],
             &all,
@@ -405,14 +465,19 @@ fn build_report(
         header.extend(problem.objectives.iter().map(|g| g.label.clone()));
         tables.push(Table {
             title: "Pareto set".into(),
-            note: "The non-dominated feasible designs among all evaluations, by the first objective.".into(),
+            note:
+                "The non-dominated feasible designs among all evaluations, by the first objective."
+                    .into(),
             header,
             rows: optimum
                 .pareto
                 .iter()
                 .map(|&i| {
                     let r = &optimum.history[i];
-                    let mut row: Vec<String> = variables_json(problem, &r.u).into_iter().map(|v| v.value.to_string()).collect();
+                    let mut row: Vec<String> = variables_json(problem, &r.u)
+                        .into_iter()
+                        .map(|v| v.value.to_string())
+                        .collect();
                     row.extend(r.evaluation.objectives.iter().map(|&o| number(o)));
                     row
                 })

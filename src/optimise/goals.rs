@@ -257,7 +257,11 @@ impl<'a> Evaluator<'a> {
             Measure::Separation { modes: list } => list
                 .windows(2)
                 .map(|w| {
-                    let ratio = if f(w[0]) > 0.0 { f(w[1]) / f(w[0]) } else { 1.0 };
+                    let ratio = if f(w[0]) > 0.0 {
+                        f(w[1]) / f(w[0])
+                    } else {
+                        1.0
+                    };
                     item(
                         format!("mode {} / mode {}", w[1] + 1, w[0] + 1),
                         ratio,
@@ -299,8 +303,13 @@ impl<'a> Evaluator<'a> {
                 let sag = static_deflections(design, modes, gravity);
                 let mut out = Vec::new();
                 for &i in isolators {
-                    let limit = clearance.unwrap_or_else(|| {
-                        [design.parts[i].as_ref().map_or(0.0, |p| p.allowed_deflection); 3]
+                    // Without its own clearance the goal reads the part's; the model as given
+                    // (before a part is chosen) has no limit to show.
+                    let limit = clearance.map(|c| c.map(Limit::AtMost)).unwrap_or_else(|| {
+                        [design.parts[i]
+                            .as_ref()
+                            .map_or(Limit::None, |p| Limit::AtMost(p.allowed_deflection));
+                            3]
                     });
                     for axis in 0..3 {
                         let three_sigma = rms
@@ -314,7 +323,7 @@ impl<'a> Evaluator<'a> {
                                 ["p", "q", "r"][axis]
                             ),
                             three_sigma + sag[i][axis].abs(),
-                            Limit::AtMost(limit[axis]),
+                            limit[axis],
                         ));
                     }
                 }
@@ -334,9 +343,12 @@ impl<'a> Evaluator<'a> {
                             .map(|a| (iso.stiffness[a] * sag[i][a]).powi(2))
                             .sum::<f64>()
                             .sqrt();
-                        let rating = rated_load
-                            .unwrap_or_else(|| design.parts[i].as_ref().map_or(0.0, |p| p.rated_load));
-                        item(iso.name.clone(), force, Limit::AtMost(rating))
+                        let rating = rated_load.or(design.parts[i].as_ref().map(|p| p.rated_load));
+                        item(
+                            iso.name.clone(),
+                            force,
+                            rating.map_or(Limit::None, Limit::AtMost),
+                        )
                     })
                     .collect()
             }
@@ -391,10 +403,9 @@ pub fn objective_value(goal: &Goal, items: &[Item]) -> f64 {
         (Measure::Separation { .. }, _) => {
             items.iter().map(|i| i.value).fold(f64::INFINITY, f64::min)
         }
-        (Measure::Sway { .. } | Measure::StaticLoad { .. }, _) => items
-            .iter()
-            .map(Item::utilisation)
-            .fold(0.0, f64::max),
+        (Measure::Sway { .. } | Measure::StaticLoad { .. }, _) => {
+            items.iter().map(Item::utilisation).fold(0.0, f64::max)
+        }
         (_, Some(_)) => items[0].value,
     }
 }

@@ -17,7 +17,9 @@ mod schema;
 mod search;
 mod variables;
 
-pub use goals::{Evaluation, Evaluator, Item, Margin, Measured, limit_text, objective_value, worst};
+pub use goals::{
+    Evaluation, Evaluator, Item, Margin, Measured, limit_text, objective_value, worst,
+};
 pub use output::{describe as describe_variable, history_csv, optimised_model_toml};
 pub use pareto::non_dominated;
 pub use problem::{Goal, Limit, Measure, Problem, Sense, Variable, VariableKind};

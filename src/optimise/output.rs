@@ -20,8 +20,8 @@ pub fn optimised_model_toml(
     u: &[f64],
 ) -> Result<String> {
     let path = &original.source.path;
-    let mut table: Table = toml::from_str(text)
-        .map_err(|e| Error::model(path, "(file)", e.message().to_string()))?;
+    let mut table: Table =
+        toml::from_str(text).map_err(|e| Error::model(path, "(file)", e.message().to_string()))?;
     table.remove("optimise");
     table.remove("isolators");
     let isolators: Vec<Value> = design
@@ -40,8 +40,14 @@ pub fn optimised_model_toml(
             };
             t.insert("name".into(), Value::String(iso.name.clone()));
             t.insert("position".into(), vector(iso.position.into()));
-            t.insert("axial".into(), vector(iso.axes.column(0).into_owned().into()));
-            t.insert("radial".into(), vector(iso.axes.column(1).into_owned().into()));
+            t.insert(
+                "axial".into(),
+                vector(iso.axes.column(0).into_owned().into()),
+            );
+            t.insert(
+                "radial".into(),
+                vector(iso.axes.column(1).into_owned().into()),
+            );
             t.insert("stiffness".into(), triple(iso.stiffness));
             if let Some(c) = iso.damping {
                 t.insert("damping".into(), triple(c));
@@ -95,7 +101,9 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
             .join(", ")
     };
     match &v.kind {
-        VariableKind::Stiffness { isolators, axes, .. } => {
+        VariableKind::Stiffness {
+            isolators, axes, ..
+        } => {
             let axes: Vec<&str> = ["p", "q", "r"]
                 .iter()
                 .zip(axes)
@@ -111,7 +119,10 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
             )
         }
         VariableKind::Tilt {
-            isolators, mirror, axis, ..
+            isolators,
+            mirror,
+            axis,
+            ..
         } => format!(
             "{}: {} tilted by {}° about [{}, {}, {}] through their elastic centres{}",
             v.name,
@@ -179,7 +190,13 @@ pub fn history_csv(problem: &Problem, history: &[Record]) -> String {
         for (v, &x) in problem.variables.iter().zip(&r.u) {
             let _ = write!(out, ",{}", v.value(x));
         }
-        let _ = write!(out, ",{},{},{}", r.cost, r.evaluation.violation, r.feasible());
+        let _ = write!(
+            out,
+            ",{},{},{}",
+            r.cost,
+            r.evaluation.violation,
+            r.feasible()
+        );
         for o in &r.evaluation.objectives {
             let _ = write!(out, ",{o}");
         }

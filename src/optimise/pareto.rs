@@ -37,7 +37,9 @@ fn lattice_points(m: usize, left: usize, prefix: &mut Vec<usize>, out: &mut Vec<
 
 fn proportional(a: &[f64], b: &[f64]) -> bool {
     let (sa, sb): (f64, f64) = (a.iter().sum(), b.iter().sum());
-    a.iter().zip(b).all(|(x, y)| (x / sa - y / sb).abs() < 1e-12)
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x / sa - y / sb).abs() < 1e-12)
 }
 
 /// Objective values oriented so that smaller is better.
@@ -45,8 +47,28 @@ fn oriented(goals: &[Goal], values: &[f64]) -> Vec<f64> {
     goals
         .iter()
         .zip(values)
-        .map(|(g, v)| if g.sense == Sense::Maximize && g.target.is_none() { -v } else { *v })
+        .map(|(g, v)| {
+            if g.sense == Sense::Maximize && g.target.is_none() {
+                -v
+            } else {
+                *v
+            }
+        })
         .collect()
+}
+
+/// Objective values closer than this (relative) are one value: designs that differ only by
+/// round-off are one point of the front, not two that dominate each other by 1e-16.
+const SAME: f64 = 1e-9;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= SAME * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
+}
+
+/// a is no worse than b everywhere and better somewhere, beyond round-off.
+fn dominates(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y || close(*x, *y))
+        && a.iter().zip(b).any(|(x, y)| x < y && !close(*x, *y))
 }
 
 /// Indices of the feasible records no other feasible record dominates, one per distinct
@@ -58,12 +80,10 @@ pub fn non_dominated(history: &[Record], goals: &[Goal]) -> Vec<usize> {
         .filter(|(_, r)| r.feasible())
         .map(|(i, r)| (i, oriented(goals, &r.evaluation.objectives)))
         .collect();
-    let dominates = |a: &[f64], b: &[f64]| {
-        a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y)
-    };
     let mut front: Vec<(usize, Vec<f64>)> = Vec::new();
     for (i, p) in &points {
-        if points.iter().any(|(_, q)| dominates(q, p)) || front.iter().any(|(_, q)| q == p) {
+        let same = |q: &Vec<f64>| q.iter().zip(p).all(|(a, b)| close(*a, *b));
+        if points.iter().any(|(_, q)| dominates(q, p)) || front.iter().any(|(_, q)| same(q)) {
             continue;
         }
         front.push((*i, p.clone()));

@@ -73,12 +73,23 @@ pub enum Sense {
 #[derive(Debug, Clone)]
 pub enum Measure {
     /// Mode index, 0-based.
-    Frequency { mode: usize },
-    Band { modes: Vec<usize> },
-    Separation { modes: Vec<usize> },
+    Frequency {
+        mode: usize,
+    },
+    Band {
+        modes: Vec<usize>,
+    },
+    Separation {
+        modes: Vec<usize>,
+    },
     /// The mode most dominated by the DOF; `None`: the least-decoupled of all six modes.
-    Decoupling { dof: Option<usize> },
-    Rms { result: NamedResult, name: String },
+    Decoupling {
+        dof: Option<usize>,
+    },
+    Rms {
+        result: NamedResult,
+        name: String,
+    },
     /// 3σ deflection plus the static sag under 1 g along `gravity`, per isolator axis.
     Sway {
         isolators: Vec<usize>,
@@ -236,8 +247,12 @@ impl Validator<'_> {
                     .iter()
                     .position(|i| &i.name == n)
                     .ok_or_else(|| {
-                        let known: Vec<&str> =
-                            self.model.isolators.iter().map(|i| i.name.as_str()).collect();
+                        let known: Vec<&str> = self
+                            .model
+                            .isolators
+                            .iter()
+                            .map(|i| i.name.as_str())
+                            .collect();
                         self.err(
                             key,
                             format!(
@@ -253,8 +268,15 @@ impl Validator<'_> {
     fn range(&self, key: &str, r: Option<[f64; 2]>, positive: bool) -> Result<[f64; 2]> {
         let [lo, hi] = r.ok_or_else(|| self.err(key, "missing: give [low, high]"))?;
         if !lo.is_finite() || !hi.is_finite() || lo >= hi || (positive && lo <= 0.0) {
-            let what = if positive { "0 < low < high" } else { "low < high" };
-            return Err(self.err(key, format!("expected [low, high] with {what}, found [{lo}, {hi}]")));
+            let what = if positive {
+                "0 < low < high"
+            } else {
+                "low < high"
+            };
+            return Err(self.err(
+                key,
+                format!("expected [low, high] with {what}, found [{lo}, {hi}]"),
+            ));
         }
         Ok([lo, hi])
     }
@@ -263,7 +285,10 @@ impl Validator<'_> {
         match given.iter().find(|g| !allowed.contains(g)) {
             Some(g) => Err(self.err(
                 format!("{key}.{g}"),
-                format!("not used by kind \"{kind}\" (it takes {})", allowed.join(", ")),
+                format!(
+                    "not used by kind \"{kind}\" (it takes {})",
+                    allowed.join(", ")
+                ),
             )),
             None => Ok(()),
         }
@@ -286,7 +311,12 @@ impl Validator<'_> {
                 ));
             }
         };
-        self.allowed(&format!("optimise.variable.{}", v.name), &v.kind, &given, allowed)?;
+        self.allowed(
+            &format!("optimise.variable.{}", v.name),
+            &v.kind,
+            &given,
+            allowed,
+        )?;
         if v.isolators.is_empty() {
             return Err(self.err(key("isolators"), "expected at least one isolator name"));
         }
@@ -299,9 +329,13 @@ impl Validator<'_> {
                     Some(names) => {
                         let mut axes = [false; 3];
                         for n in names {
-                            let i = ["p", "q", "r"].iter().position(|a| a == n).ok_or_else(|| {
-                                self.err(key("axes"), format!("expected p, q or r, found \"{n}\""))
-                            })?;
+                            let i =
+                                ["p", "q", "r"].iter().position(|a| a == n).ok_or_else(|| {
+                                    self.err(
+                                        key("axes"),
+                                        format!("expected p, q or r, found \"{n}\""),
+                                    )
+                                })?;
                             axes[i] = true;
                         }
                         if !axes.contains(&true) {
@@ -317,10 +351,15 @@ impl Validator<'_> {
                 }
             }
             "tilt" => {
-                let a = v.axis.ok_or_else(|| self.err(key("axis"), "missing: give [x, y, z]"))?;
+                let a = v
+                    .axis
+                    .ok_or_else(|| self.err(key("axis"), "missing: give [x, y, z]"))?;
                 let axis = Vector3::from(a);
                 if !axis.iter().all(|c| c.is_finite()) || axis.norm() <= f64::MIN_POSITIVE {
-                    return Err(self.err(key("axis"), "expected a direction, found a zero-length vector"));
+                    return Err(self.err(
+                        key("axis"),
+                        "expected a direction, found a zero-length vector",
+                    ));
                 }
                 let range_deg = self.range(&key("range_deg"), v.range_deg, false)?;
                 if range_deg[0] < -90.0 || range_deg[1] > 90.0 {
@@ -374,12 +413,15 @@ impl Validator<'_> {
         match m {
             None => Ok((0..6).collect()),
             Some(ModesFile::Named(n)) if n == "all" => Ok((0..6).collect()),
-            Some(ModesFile::Named(n)) => {
-                Err(self.err(key, format!("expected \"all\" or a list of mode numbers, found \"{n}\"")))
-            }
+            Some(ModesFile::Named(n)) => Err(self.err(
+                key,
+                format!("expected \"all\" or a list of mode numbers, found \"{n}\""),
+            )),
             Some(ModesFile::List(list)) => {
                 if list.is_empty() || list.iter().any(|n| !(1..=6).contains(n)) {
-                    return Err(self.err(key, format!("expected mode numbers 1 to 6, found {list:?}")));
+                    return Err(
+                        self.err(key, format!("expected mode numbers 1 to 6, found {list:?}"))
+                    );
                 }
                 let mut modes: Vec<usize> = list.iter().map(|n| n - 1).collect();
                 modes.sort_unstable();
@@ -448,10 +490,16 @@ impl Validator<'_> {
             ));
         }
         let hz = |name: &str, v: Option<f64>| v.map(|v| self.positive(&k(name), v)).transpose();
-        let (lo, hi) = (hz("at_least_hz", g.at_least_hz)?, hz("at_most_hz", g.at_most_hz)?);
+        let (lo, hi) = (
+            hz("at_least_hz", g.at_least_hz)?,
+            hz("at_most_hz", g.at_most_hz)?,
+        );
         let band_limit = match (lo, hi) {
             (Some(l), Some(h)) if l >= h => {
-                return Err(self.err(k("at_most_hz"), format!("expected more than at_least_hz = {l}, found {h}")));
+                return Err(self.err(
+                    k("at_most_hz"),
+                    format!("expected more than at_least_hz = {l}, found {h}"),
+                ));
             }
             (Some(l), Some(h)) => Limit::Between(l, h),
             (Some(l), None) => Limit::AtLeast(l),
@@ -473,11 +521,21 @@ impl Validator<'_> {
         }
         let (measure, limit, label, default_sense) = match g.kind.as_str() {
             "frequency" => {
-                let n = g.mode.ok_or_else(|| self.err(k("mode"), "missing: give the mode number 1 to 6"))?;
+                let n = g
+                    .mode
+                    .ok_or_else(|| self.err(k("mode"), "missing: give the mode number 1 to 6"))?;
                 if !(1..=6).contains(&n) {
-                    return Err(self.err(k("mode"), format!("expected a mode number 1 to 6, found {n}")));
+                    return Err(self.err(
+                        k("mode"),
+                        format!("expected a mode number 1 to 6, found {n}"),
+                    ));
                 }
-                (Measure::Frequency { mode: n - 1 }, band_limit, format!("frequency of mode {n}"), Sense::Minimize)
+                (
+                    Measure::Frequency { mode: n - 1 },
+                    band_limit,
+                    format!("frequency of mode {n}"),
+                    Sense::Minimize,
+                )
             }
             "band" => {
                 let modes = self.modes(&k("modes"), &g.modes)?;
@@ -488,16 +546,29 @@ impl Validator<'_> {
                     (Some([a, b]), _) => {
                         self.positive(&k("outside_hz"), a)?;
                         if b <= a {
-                            return Err(self.err(k("outside_hz"), format!("expected [low, high] with low < high, found [{a}, {b}]")));
+                            return Err(self.err(
+                                k("outside_hz"),
+                                format!("expected [low, high] with low < high, found [{a}, {b}]"),
+                            ));
                         }
                         Limit::Outside(a, b)
                     }
                     (None, Limit::None) => {
-                        return Err(self.err(key, "missing: give at_least_hz and/or at_most_hz, or outside_hz"));
+                        return Err(self.err(
+                            key,
+                            "missing: give at_least_hz and/or at_most_hz, or outside_hz",
+                        ));
                     }
                     (None, l) => l,
                 };
-                (Measure::Band { modes: modes.clone() }, limit, format!("band, {}", modes_label(&modes)), Sense::Maximize)
+                (
+                    Measure::Band {
+                        modes: modes.clone(),
+                    },
+                    limit,
+                    format!("band, {}", modes_label(&modes)),
+                    Sense::Maximize,
+                )
             }
             "separation" => {
                 let modes = self.modes(&k("modes"), &g.modes)?;
@@ -506,32 +577,70 @@ impl Validator<'_> {
                 }
                 let limit = match g.ratio {
                     Some(r) if r.is_finite() && r > 1.0 => Limit::AtLeast(r),
-                    Some(r) => return Err(self.err(k("ratio"), format!("expected a ratio > 1, found {r}"))),
+                    Some(r) => {
+                        return Err(
+                            self.err(k("ratio"), format!("expected a ratio > 1, found {r}"))
+                        );
+                    }
                     None if objective => Limit::None,
-                    None => return Err(self.err(k("ratio"), "missing: give the least ratio of adjacent frequencies")),
+                    None => {
+                        return Err(self.err(
+                            k("ratio"),
+                            "missing: give the least ratio of adjacent frequencies",
+                        ));
+                    }
                 };
-                (Measure::Separation { modes: modes.clone() }, limit, format!("separation, {}", modes_label(&modes)), Sense::Maximize)
+                (
+                    Measure::Separation {
+                        modes: modes.clone(),
+                    },
+                    limit,
+                    format!("separation, {}", modes_label(&modes)),
+                    Sense::Maximize,
+                )
             }
             "decoupling" => {
                 let dof = match g.dof.as_deref() {
                     None | Some("all") => None,
                     Some(d) => Some(DOF_NAMES.iter().position(|n| *n == d).ok_or_else(|| {
-                        self.err(k("dof"), format!("expected x, y, z, rx, ry, rz or \"all\", found \"{d}\""))
+                        self.err(
+                            k("dof"),
+                            format!("expected x, y, z, rx, ry, rz or \"all\", found \"{d}\""),
+                        )
                     })?),
                 };
                 let label = match dof {
                     None => "decoupling of every mode".to_string(),
                     Some(j) => format!("decoupling of {}", DOF_NAMES[j]),
                 };
-                (Measure::Decoupling { dof }, value_limit, label, Sense::Maximize)
+                (
+                    Measure::Decoupling { dof },
+                    value_limit,
+                    label,
+                    Sense::Maximize,
+                )
             }
             "rms" => {
-                let name = g.output.as_deref().ok_or_else(|| self.err(k("output"), "missing: give a name such as rms.EXCITATION.cg.acceleration.T3"))?;
-                let result = NamedResult::resolve(self.model, name).map_err(|m| self.err(k("output"), m))?;
+                let name = g.output.as_deref().ok_or_else(|| {
+                    self.err(
+                        k("output"),
+                        "missing: give a name such as rms.EXCITATION.cg.acceleration.T3",
+                    )
+                })?;
+                let result =
+                    NamedResult::resolve(self.model, name).map_err(|m| self.err(k("output"), m))?;
                 if !matches!(result, NamedResult::Rms { .. }) {
                     return Err(self.err(k("output"), format!("`{name}`: expected an rms.… name")));
                 }
-                (Measure::Rms { result, name: name.to_string() }, value_limit, name.to_string(), Sense::Minimize)
+                (
+                    Measure::Rms {
+                        result,
+                        name: name.to_string(),
+                    },
+                    value_limit,
+                    name.to_string(),
+                    Sense::Minimize,
+                )
             }
             "sway" => {
                 if self.model.excitations.is_empty() {
@@ -548,28 +657,67 @@ impl Validator<'_> {
                     }
                 };
                 let isolators = self.isolators_or_all(&k("isolators"), &g.isolators)?;
-                (Measure::Sway { isolators, clearance, gravity: self.gravity(&k("gravity"), g.gravity)? }, Limit::None, "sway space (3σ + 1 g sag)".to_string(), Sense::Minimize)
+                (
+                    Measure::Sway {
+                        isolators,
+                        clearance,
+                        gravity: self.gravity(&k("gravity"), g.gravity)?,
+                    },
+                    Limit::None,
+                    "sway space (3σ + 1 g sag)".to_string(),
+                    Sense::Minimize,
+                )
             }
             _ => {
-                let rated_load = g.rated_load.map(|r| self.positive(&k("rated_load"), r)).transpose()?;
+                let rated_load = g
+                    .rated_load
+                    .map(|r| self.positive(&k("rated_load"), r))
+                    .transpose()?;
                 let isolators = self.isolators_or_all(&k("isolators"), &g.isolators)?;
-                (Measure::StaticLoad { isolators, rated_load, gravity: self.gravity(&k("gravity"), g.gravity)? }, Limit::None, "static load under 1 g".to_string(), Sense::Minimize)
+                (
+                    Measure::StaticLoad {
+                        isolators,
+                        rated_load,
+                        gravity: self.gravity(&k("gravity"), g.gravity)?,
+                    },
+                    Limit::None,
+                    "static load under 1 g".to_string(),
+                    Sense::Minimize,
+                )
             }
         };
         let needs_limit = matches!(g.kind.as_str(), "frequency" | "decoupling" | "rms");
         if !objective && needs_limit && limit == Limit::None {
-            let keys = if g.kind == "frequency" { "at_least_hz or at_most_hz" } else { "at_least or at_most" };
-            return Err(self.err(key, format!("missing: a constraint of kind \"{}\" needs {keys}", g.kind)));
+            let keys = if g.kind == "frequency" {
+                "at_least_hz or at_most_hz"
+            } else {
+                "at_least or at_most"
+            };
+            return Err(self.err(
+                key,
+                format!("missing: a constraint of kind \"{}\" needs {keys}", g.kind),
+            ));
         }
-        let target = g.target_hz.map(|t| self.positive(&k("target_hz"), t)).transpose()?;
+        let target = g
+            .target_hz
+            .map(|t| self.positive(&k("target_hz"), t))
+            .transpose()?;
         let sense = match g.sense.as_deref() {
             None => default_sense,
             Some("minimize" | "minimise") => Sense::Minimize,
             Some("maximize" | "maximise") => Sense::Maximize,
-            Some(other) => return Err(self.err(k("sense"), format!("expected \"minimize\" or \"maximize\", found \"{other}\""))),
+            Some(other) => {
+                return Err(self.err(
+                    k("sense"),
+                    format!("expected \"minimize\" or \"maximize\", found \"{other}\""),
+                ));
+            }
         };
         if target.is_some() && g.sense.is_some() {
-            return Err(self.err(k("sense"), "a target_hz objective is always brought to its target; remove `sense`"));
+            return Err(self.err(
+                k("sense"),
+                "a target_hz objective is always brought to its target; remove `sense`",
+            ));
         }
         let weight = match g.weight {
             None => 1.0,

@@ -23,6 +23,9 @@ const CROSSOVER: f64 = 0.9;
 /// polish can resolve further).
 const SPREAD_TOLERANCE: f64 = 1e-3;
 const COST_TOLERANCE: f64 = 1e-6;
+/// Generations without the best member improving by [`COST_TOLERANCE`] that end the global
+/// stage as converged: the population keeps finding the same optimum.
+const STALL_GENERATIONS: usize = 10;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -105,7 +108,9 @@ impl Search<'_, '_> {
         let continuous = variables.iter().filter(|v| !v.is_discrete()).count();
         // The polish needs a few simplex rebuilds per continuous variable; the rest is global.
         let polish_budget = if continuous > 0 {
-            (self.budget * 3 / 10).max(20 * (continuous + 1)).min(self.budget / 2)
+            (self.budget * 3 / 10)
+                .max(20 * (continuous + 1))
+                .min(self.budget / 2)
         } else {
             0
         };
@@ -118,12 +123,19 @@ impl Search<'_, '_> {
             ));
         }
         let (best, polished) = if continuous > 0 {
-            self.polish(&bounds, best, self.budget - history_len(history, self.weighting), history)?
+            self.polish(
+                &bounds,
+                best,
+                self.budget - history_len(history, self.weighting),
+                history,
+            )?
         } else {
             (best, true)
         };
         if !polished {
-            notes.push("the local polish used the rest of the budget before reaching its tolerance".into());
+            notes.push(
+                "the local polish used the rest of the budget before reaching its tolerance".into(),
+            );
         }
         Ok(Outcome {
             best,
@@ -143,20 +155,37 @@ impl Search<'_, '_> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut members: Vec<Vec<f64>> = vec![variables.iter().map(|v| v.baseline()).collect()];
         while members.len() < size {
-            members.push(bounds.iter().map(|[lo, hi]| lo + rng.random::<f64>() * (hi - lo)).collect());
+            members.push(
+                bounds
+                    .iter()
+                    .map(|[lo, hi]| lo + rng.random::<f64>() * (hi - lo))
+                    .collect(),
+            );
         }
         let mut population = self.evaluate_all(Stage::Global, members)?;
         history.extend(population.iter().cloned());
         let mut used = population.len();
         let mut converged = false;
+        let mut stalled = 0;
+        let mut leader = population[best_index(&population)].clone();
         while used + size <= budget {
             let best = best_index(&population);
+            if population[best].better_than(&leader) {
+                let gain = leader.cost - population[best].cost;
+                let feasible_now = population[best].feasible() && leader.feasible();
+                if !feasible_now || gain > COST_TOLERANCE * leader.cost.abs().max(1.0) {
+                    stalled = 0;
+                }
+                leader = population[best].clone();
+            }
             if spread(&population, best, bounds) <= SPREAD_TOLERANCE
                 || flat(&population, population[best].cost)
+                || stalled >= STALL_GENERATIONS
             {
                 converged = true;
                 break;
             }
+            stalled += 1;
             let f = 0.5 + 0.5 * rng.random::<f64>();
             let trials: Vec<Vec<f64>> = (0..size)
                 .map(|i| {
@@ -169,7 +198,8 @@ impl Search<'_, '_> {
                             if j != j_rand && rng.random::<f64>() >= CROSSOVER {
                                 return x[j];
                             }
-                            let v = population[a].u[j] + f * (population[b].u[j] - population[c].u[j]);
+                            let v =
+                                population[a].u[j] + f * (population[b].u[j] - population[c].u[j]);
                             // Out of bounds: land between the parent and the violated bound.
                             let r = rng.random::<f64>();
                             if v < lo {
@@ -205,8 +235,15 @@ impl Search<'_, '_> {
         history: &mut Vec<Record>,
     ) -> Result<(Record, bool)> {
         let variables = &self.evaluator.problem.variables;
-        let free: Vec<usize> = (0..variables.len()).filter(|&i| !variables[i].is_discrete()).collect();
-        let fixed: Vec<f64> = start.u.iter().zip(variables).map(|(u, v)| v.snap(*u)).collect();
+        let free: Vec<usize> = (0..variables.len())
+            .filter(|&i| !variables[i].is_discrete())
+            .collect();
+        let fixed: Vec<f64> = start
+            .u
+            .iter()
+            .zip(variables)
+            .map(|(u, v)| v.snap(*u))
+            .collect();
         let to_u = |z: &[f64]| -> Vec<f64> {
             let mut u = fixed.clone();
             for (k, &i) in free.iter().enumerate() {
@@ -241,19 +278,19 @@ impl Search<'_, '_> {
             }
         };
         let objective = |z: &[f64], _: &mut ()| at(z, &|r| r.cost);
-        let constraints: Vec<Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>> = (0..self
-            .evaluator
-            .problem
-            .constraints
-            .len())
-            .map(|c| {
-                let at = &at;
-                Box::new(move |z: &[f64], _: &mut ()| {
-                    at(z, &|r| r.evaluation.constraints[c].relative_margin)
-                }) as Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>
-            })
+        let constraints: Vec<Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>> =
+            (0..self.evaluator.problem.constraints.len())
+                .map(|c| {
+                    let at = &at;
+                    Box::new(move |z: &[f64], _: &mut ()| {
+                        at(z, &|r| r.evaluation.constraints[c].relative_margin)
+                    }) as Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>
+                })
+                .collect();
+        let refs: Vec<&dyn cobyla::Func<()>> = constraints
+            .iter()
+            .map(|b| b as &dyn cobyla::Func<()>)
             .collect();
-        let refs: Vec<&dyn cobyla::Func<()>> = constraints.iter().map(|b| b as &dyn cobyla::Func<()>).collect();
         let unit = vec![(0.0, 1.0); free.len()];
         let tolerances = cobyla::StopTols {
             xtol_rel: 1e-7,
@@ -275,7 +312,8 @@ impl Search<'_, '_> {
         if let Some(e) = failure.into_inner() {
             return Err(e);
         }
-        let polished = matches!(status, Ok((s, _, _)) if !matches!(s, cobyla::SuccessStatus::MaxEvalReached));
+        let polished =
+            matches!(status, Ok((s, _, _)) if !matches!(s, cobyla::SuccessStatus::MaxEvalReached));
         let evaluated = cache.into_inner();
         let mut best = start;
         for r in &evaluated {

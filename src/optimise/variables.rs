@@ -41,13 +41,11 @@ pub fn read_catalogue(path: &Path) -> Result<Vec<Part>> {
         .comment(Some(b'#'))
         .from_path(path)
         .map_err(|e| Error::model(path, "(file)", format!("cannot read the catalogue: {e}")))?;
-    let headers = reader
-        .headers()
-        .map_err(|e| err(1, e.to_string()))?
-        .clone();
+    let headers = reader.headers().map_err(|e| err(1, e.to_string()))?.clone();
     let mut parts = Vec::new();
     for record in reader.records() {
-        let record = record.map_err(|e| err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
+        let record =
+            record.map_err(|e| err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
         let line = record.position().map_or(0, |p| p.line());
         let row: PartRow = record.deserialize(Some(&headers)).map_err(|e| {
             err(
@@ -63,7 +61,10 @@ pub fn read_catalogue(path: &Path) -> Result<Vec<Part>> {
             ("allowed_deflection", row.allowed_deflection),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(err(line, format!("column {col}: expected a number > 0, found {v}")));
+                return Err(err(
+                    line,
+                    format!("column {col}: expected a number > 0, found {v}"),
+                ));
             }
         }
         if parts.iter().any(|p: &Part| p.name == row.name) {

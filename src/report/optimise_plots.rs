@@ -147,7 +147,9 @@ pub fn frequencies(before: &[f64; 6], after: &[f64; 6]) -> Result<Plot> {
                 }))
                 .map_err(render_error)?
                 .label(name)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled())
+                });
         }
         chart
             .configure_series_labels()
@@ -179,17 +181,26 @@ pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
             best.is_finite().then_some((i as f64 + 1.0, best))
         })
         .collect();
-    let finite: Vec<f64> = costs.iter().map(|c| c.0).filter(|c| c.is_finite()).collect();
+    let finite: Vec<f64> = costs
+        .iter()
+        .map(|c| c.0)
+        .filter(|c| c.is_finite())
+        .collect();
     let (mut lo, mut hi) = finite
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| (a.min(c), b.max(c)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
+            (a.min(c), b.max(c))
+        });
     if !lo.is_finite() {
         (lo, hi) = (0.0, 1.0);
     }
     let pad = ((hi - lo) * 0.05).max(1e-12);
     let png = png(|root| {
         let mut chart = ChartBuilder::on(root)
-            .caption("Convergence: cost of each evaluation and the best feasible so far", (FONT, 20))
+            .caption(
+                "Convergence: cost of each evaluation and the best feasible so far",
+                (FONT, 20),
+            )
             .margin(16)
             .x_label_area_size(40)
             .y_label_area_size(80)
@@ -204,13 +215,26 @@ pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
             .draw()
             .map_err(render_error)?;
         chart
-            .draw_series(costs.iter().enumerate().filter(|(_, c)| c.0.is_finite()).map(|(i, &(c, f))| {
-                let colour = if f { RGBColor(90, 130, 200) } else { RGBColor(190, 190, 190) };
-                Circle::new((i as f64 + 1.0, c), 2, colour.filled())
-            }))
+            .draw_series(
+                costs
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.0.is_finite())
+                    .map(|(i, &(c, f))| {
+                        let colour = if f {
+                            RGBColor(90, 130, 200)
+                        } else {
+                            RGBColor(190, 190, 190)
+                        };
+                        Circle::new((i as f64 + 1.0, c), 2, colour.filled())
+                    }),
+            )
             .map_err(render_error)?;
         chart
-            .draw_series(LineSeries::new(running.iter().copied(), RGBColor(200, 60, 30).stroke_width(2)))
+            .draw_series(LineSeries::new(
+                running.iter().copied(),
+                RGBColor(200, 60, 30).stroke_width(2),
+            ))
             .map_err(render_error)?;
         Ok(())
     })?;
@@ -227,7 +251,9 @@ pub fn pareto(labels: [&str; 2], all: &[(f64, f64)], front: &[(f64, f64)]) -> Re
         let (lo, hi) = all
             .iter()
             .map(|p| if k == 0 { p.0 } else { p.1 })
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
         if lo.is_finite() {
             let pad = ((hi - lo) * 0.05).max(1e-9 * lo.abs().max(1.0));
             (lo - pad)..(hi + pad)
@@ -252,13 +278,23 @@ pub fn pareto(labels: [&str; 2], all: &[(f64, f64)], front: &[(f64, f64)]) -> Re
             .draw()
             .map_err(render_error)?;
         chart
-            .draw_series(all.iter().map(|&p| Circle::new(p, 2, RGBColor(180, 180, 180).filled())))
+            .draw_series(
+                all.iter()
+                    .map(|&p| Circle::new(p, 2, RGBColor(180, 180, 180).filled())),
+            )
             .map_err(render_error)?;
         chart
-            .draw_series(LineSeries::new(front.iter().copied(), RGBColor(200, 60, 30).stroke_width(2)))
+            .draw_series(LineSeries::new(
+                front.iter().copied(),
+                RGBColor(200, 60, 30).stroke_width(2),
+            ))
             .map_err(render_error)?;
         chart
-            .draw_series(front.iter().map(|&p| Circle::new(p, 4, RGBColor(200, 60, 30).filled())))
+            .draw_series(
+                front
+                    .iter()
+                    .map(|&p| Circle::new(p, 4, RGBColor(200, 60, 30).filled())),
+            )
             .map_err(render_error)?;
         Ok(())
     })?;
