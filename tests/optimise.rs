@@ -171,3 +171,32 @@ fn a_constraint_that_cannot_be_met_is_reported_with_its_shortfall() {
         "{notes}"
     );
 }
+
+#[test]
+fn the_optimised_design_leaves_with_its_fe_evidence() {
+    let test = "the_optimised_design_leaves_with_its_fe_evidence";
+    let Some(_) = common::skip::env_path(
+        "ISOVERIFY_MYSTRAN",
+        test,
+        "`.ci/run` installs it and sets the variable",
+    ) else {
+        return;
+    };
+    let model = temp_model("verify", &four_mounts(100.0, 80.0, 40.0, 100.0, 0.4, TILT));
+    let dir = temp_dir("verify-out");
+    let out = isoverify(&[
+        "optimise",
+        model.to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+        "--verify",
+        "mystran",
+    ]);
+    assert_exit(&out, 0);
+    // MYSTRAN solved the tilted mounts of the optimised model, and the case checks again.
+    let case = dir.join("verify");
+    assert!(case.join("manifest.toml").exists());
+    assert!(case.join("model.toml").exists());
+    let check = isoverify(&["check", case.to_str().unwrap()]);
+    assert_exit(&check, 0);
+}

@@ -3,12 +3,14 @@
 //! sway-space and static-load goals. Every evaluation is the native solution the rest of the
 //! harness verifies against Nastran.
 //!
-//! - `schema.rs` the `[optimise]` section as written, `problem.rs` its validation;
+//! - `schema.rs` the `[optimise]` section as written, `problem.rs` and `goal_rules.rs` its
+//!   validation;
 //! - `variables.rs` the variables applied to a copy of the model, and the catalogue CSV;
 //! - `goals.rs` what each goal measures and its margin;
 //! - `search.rs` differential evolution, then a COBYLA polish;
 //! - `pareto.rs` the non-dominated set; `output.rs` the optimised model file and history.
 
+mod goal_rules;
 mod goals;
 mod output;
 mod pareto;

@@ -13,6 +13,9 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use std::cell::RefCell;
 
+/// A constraint as COBYLA takes it: ≥ 0 when met.
+type ConstraintFn<'a> = Box<dyn Fn(&[f64], &mut ()) -> f64 + 'a>;
+
 /// A relative constraint violation below this counts as met (COBYLA ends on the boundary).
 pub const FEASIBILITY_TOLERANCE: f64 = 1e-9;
 /// Crossover rate of the differential evolution.
@@ -278,15 +281,14 @@ impl Search<'_, '_> {
             }
         };
         let objective = |z: &[f64], _: &mut ()| at(z, &|r| r.cost);
-        let constraints: Vec<Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>> =
-            (0..self.evaluator.problem.constraints.len())
-                .map(|c| {
-                    let at = &at;
-                    Box::new(move |z: &[f64], _: &mut ()| {
-                        at(z, &|r| r.evaluation.constraints[c].relative_margin)
-                    }) as Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>
-                })
-                .collect();
+        let constraints: Vec<ConstraintFn<'_>> = (0..self.evaluator.problem.constraints.len())
+            .map(|c| {
+                let at = &at;
+                Box::new(move |z: &[f64], _: &mut ()| {
+                    at(z, &|r| r.evaluation.constraints[c].relative_margin)
+                }) as ConstraintFn<'_>
+            })
+            .collect();
         let refs: Vec<&dyn cobyla::Func<()>> = constraints
             .iter()
             .map(|b| b as &dyn cobyla::Func<()>)

@@ -210,6 +210,7 @@ pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
             .configure_mesh()
             .x_desc("evaluation")
             .y_desc("cost (weighted objectives)")
+            .x_label_formatter(&|x| format!("{x:.0}"))
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 15))
             .draw()
