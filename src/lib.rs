@@ -13,5 +13,6 @@ pub mod nastran;
 pub mod optimise;
 pub mod report;
 pub mod solve;
+pub mod uncertainty;
 
 pub use error::{Error, Result};

@@ -9,6 +9,7 @@ pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;
+pub mod uncertainty;
 pub mod verify;
 
 /// Exit codes: 0 pass, 1 out of tolerance, 2 bad input or error.

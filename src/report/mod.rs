@@ -9,6 +9,7 @@ pub mod optimise;
 pub mod optimise_plots;
 pub mod plots;
 pub mod tables;
+pub mod uncertainty;
 
 use crate::compare::Comparison;
 use crate::error::{Error, Result};
