@@ -200,3 +200,51 @@ fn the_optimised_design_leaves_with_its_fe_evidence() {
     let check = isoverify(&["check", case.to_str().unwrap()]);
     assert_exit(&check, 0);
 }
+
+#[test]
+fn a_p95_constraint_is_the_uncertainty_commands_p95_of_the_optimised_design() {
+    // Common random numbers: the p95 the optimiser constrains is drawn exactly as
+    // `isoverify uncertainty` draws it, so the optimised model's own study reports p95 = 20 Hz
+    // for mode 1, the constraint's bound, while the nominal design sits below it.
+    let text = format!(
+        "{}\n[uncertainty]\nsamples = 200\nseed = 3\noutputs = [\"frequency.mode.1\"]\n\
+         [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\ntolerance = 0.15\n\
+         [optimise]\nmax_evaluations = 300\n\
+         [[optimise.variable]]\nname = \"k\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 3.0]\n\
+         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\nsense = \"maximize\"\n\
+         [[optimise.constraint]]\nkind = \"frequency\"\nmode = 1\nat_most_hz = 20.0\nstatistic = \"p95\"\n",
+        vane_text()
+    );
+    let json = run_json("p95", &text, 0);
+    let c = &json["constraints"][0];
+    assert!(c["relative_margin"].as_f64().unwrap().abs() < 1e-6, "{c}");
+    assert_eq!(c["item"], "mode 1 (p95)");
+    let dir = temp_dir("p95-out");
+    let model = temp_model("p95-again", &text);
+    let out = isoverify(&[
+        "optimise",
+        model.to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    assert_exit(&out, 0);
+    let study = isoverify(&[
+        "uncertainty",
+        dir.join("model.toml").to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&study, 0);
+    let study: Value = serde_json::from_str(&stdout(&study)).unwrap();
+    let o = study["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["name"] == "frequency.mode.1")
+        .unwrap();
+    let p95 = o["p95"].as_f64().unwrap();
+    assert!(
+        rel(p95, 20.0) < 1e-6,
+        "the optimised design's p95 is {p95} Hz"
+    );
+    assert!(o["nominal"].as_f64().unwrap() < 20.0 * 0.99);
+}

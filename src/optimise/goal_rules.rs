@@ -2,7 +2,7 @@
 //! constraint needs, names resolved against the model. Every refusal names the key,
 //! `optimise.objective[i].KEY` or `optimise.constraint[i].KEY`.
 
-use super::problem::{Goal, Limit, Measure, Sense, Validator};
+use super::problem::{Goal, Limit, Measure, Sense, Statistic, Validator};
 use super::schema::{ClearanceFile, GoalFile, ModesFile};
 use crate::error::Result;
 use crate::solve::NamedResult;
@@ -81,13 +81,22 @@ impl Validator<'_> {
             }
         };
         self.allowed(key, &g.kind, &g.given(), &[own, common].concat())?;
-        if let Some(s) = &g.statistic {
+        let statistic = match g.statistic.as_deref() {
+            None => None,
+            Some("mean") => Some(Statistic::Mean),
+            Some("p95") => Some(Statistic::Percentile(0.95)),
+            Some("p99") => Some(Statistic::Percentile(0.99)),
+            Some(other) => {
+                return Err(self.err(
+                    k("statistic"),
+                    format!("expected \"mean\", \"p95\" or \"p99\", found \"{other}\""),
+                ));
+            }
+        };
+        if statistic.is_some() && self.model.uncertainty.is_none() {
             return Err(self.err(
                 k("statistic"),
-                format!(
-                    "\"{s}\" evaluates the goal on the [uncertainty] samples, which this build \
-                     cannot draw yet (the uncertainty module is not merged); remove `statistic`"
-                ),
+                "evaluates the goal on the [uncertainty] samples: give an [uncertainty] section",
             ));
         }
         let hz = |name: &str, v: Option<f64>| v.map(|v| self.positive(&k(name), v)).transpose();
@@ -332,6 +341,7 @@ impl Validator<'_> {
             target,
             sense,
             weight,
+            statistic,
         })
     }
 }

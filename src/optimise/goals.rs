@@ -202,7 +202,41 @@ impl<'a> Evaluator<'a> {
         let model = &design.model;
         let modes = solve_modes(model)?;
         let rms = self.random_rms(model, &modes)?;
-        let items = |g: &Goal| self.items(g, design, &modes, &rms);
+        // Each sample: the design with one draw of the [uncertainty] variables on top.
+        let mut samples = Vec::new();
+        if let Some(s) = &self.problem.samples {
+            for x in &s.draws {
+                let mut sample = design.clone();
+                for (v, &value) in s.variables.iter().zip(x) {
+                    crate::uncertainty::targets::apply(&mut sample.model, v, value);
+                }
+                let modes = solve_modes(&sample.model)?;
+                let rms = self.random_rms(&sample.model, &modes)?;
+                samples.push((sample, modes, rms));
+            }
+        }
+        let items = |g: &Goal| {
+            let nominal = self.items(g, design, &modes, &rms);
+            let Some(statistic) = g.statistic else {
+                return nominal;
+            };
+            let per_sample: Vec<Vec<Item>> = samples
+                .iter()
+                .map(|(d, m, r)| self.items(g, d, m, r))
+                .collect();
+            nominal
+                .into_iter()
+                .enumerate()
+                .map(|(k, item)| {
+                    let mut values: Vec<f64> = per_sample.iter().map(|p| p[k].value).collect();
+                    Item {
+                        label: format!("{} ({})", item.label, statistic.name()),
+                        value: statistic.of(&mut values),
+                        limit: item.limit,
+                    }
+                })
+                .collect()
+        };
         Ok(Measured {
             modes_hz: std::array::from_fn(|i| modes.modes[i].frequency_hz),
             objectives: self.problem.objectives.iter().map(items).collect(),

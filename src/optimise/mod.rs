@@ -24,7 +24,9 @@ pub use goals::{
 };
 pub use output::{describe as describe_variable, history_csv, optimised_model_toml};
 pub use pareto::non_dominated;
-pub use problem::{Goal, Limit, Measure, Problem, Sense, Variable, VariableKind};
+pub use problem::{
+    Goal, Limit, Measure, Problem, Samples, Sense, Statistic, Variable, VariableKind,
+};
 pub use schema::OptimiseFile;
 pub use search::{FEASIBILITY_TOLERANCE, Record, Stage};
 pub use variables::{Design, Part, apply_all, read_catalogue};

@@ -23,6 +23,8 @@ pub struct Problem {
     pub variables: Vec<Variable>,
     pub objectives: Vec<Goal>,
     pub constraints: Vec<Goal>,
+    /// Present when a goal has a `statistic`.
+    pub samples: Option<Samples>,
 }
 
 #[derive(Debug, Clone)]
@@ -126,6 +128,44 @@ pub struct Goal {
     pub target: Option<f64>,
     pub sense: Sense,
     pub weight: f64,
+    /// Evaluate on the `[uncertainty]` samples and take this statistic of each item.
+    pub statistic: Option<Statistic>,
+}
+
+/// A statistic of a goal's value over the `[uncertainty]` samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Statistic {
+    Mean,
+    /// The q-quantile (0.95, 0.99), interpolated as `isoverify uncertainty` does.
+    Percentile(f64),
+}
+
+impl Statistic {
+    pub fn of(self, values: &mut [f64]) -> f64 {
+        match self {
+            Statistic::Mean => values.iter().sum::<f64>() / values.len() as f64,
+            Statistic::Percentile(q) => {
+                values.sort_by(f64::total_cmp);
+                crate::uncertainty::statistics::percentile(values, q)
+            }
+        }
+    }
+
+    pub fn name(self) -> String {
+        match self {
+            Statistic::Mean => "mean".into(),
+            Statistic::Percentile(q) => format!("p{:.0}", 100.0 * q),
+        }
+    }
+}
+
+/// The `[uncertainty]` draws every statistic goal is evaluated on: the same for every design
+/// (common random numbers), so the optimiser sees a smooth function of the variables.
+#[derive(Debug, Clone)]
+pub struct Samples {
+    pub variables: Vec<crate::uncertainty::targets::Variable>,
+    /// One row of variable values per sample.
+    pub draws: Vec<Vec<f64>>,
 }
 
 /// Only the `[optimise]` section of a model file; the rest was validated by [`Model::load`].
@@ -225,7 +265,17 @@ impl Validator<'_> {
                 format!("expected 2 to 50, found {pareto_points}"),
             ));
         }
+        let statistic = objectives
+            .iter()
+            .chain(&constraints)
+            .any(|g| g.statistic.is_some());
+        let samples = if statistic {
+            Some(draw_samples(self.model)?)
+        } else {
+            None
+        };
         Ok(Problem {
+            samples,
             max_evaluations,
             seed: f.seed.unwrap_or(1),
             population,
@@ -413,4 +463,31 @@ impl Validator<'_> {
             kind,
         })
     }
+}
+
+/// Monte Carlo draws of the model's `[uncertainty]` variables: sample i's numbers come from the
+/// study's seed and stream i only, as `isoverify uncertainty` draws them, so a statistic here
+/// is the one that command reports for the same design (a Sobol study is drawn as Monte Carlo).
+fn draw_samples(model: &Model) -> Result<Samples> {
+    use rand::{Rng, SeedableRng};
+    let study = crate::uncertainty::Study::of(model)?;
+    let draws = (0..study.samples)
+        .map(|index| {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(study.seed);
+            rng.set_stream(index as u64);
+            study
+                .variables
+                .iter()
+                .map(|v| {
+                    // 53 random bits, centred in their cell: strictly inside (0, 1).
+                    let u = ((rng.next_u64() >> 11) as f64 + 0.5) * 0.5f64.powi(53);
+                    v.distribution.quantile(u)
+                })
+                .collect()
+        })
+        .collect();
+    Ok(Samples {
+        variables: study.variables,
+        draws,
+    })
 }
