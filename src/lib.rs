@@ -12,6 +12,7 @@ pub mod files;
 pub mod import;
 pub mod model;
 pub mod nastran;
+pub mod optimise;
 pub mod report;
 pub mod solve;
 pub mod testdata;

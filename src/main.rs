@@ -39,6 +39,8 @@ enum Command {
     Import(cli::import::Args),
     /// Correlate measured shaker data (UFF 58/58b, CSV) with the analysis
     Correlate(cli::correlate::Args),
+    /// Optimise the isolators' stiffness, tilt, position or catalogue part against the model's goals
+    Optimise(cli::optimise::Args),
     /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
     Uncertainty(cli::uncertainty::Args),
 }
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Check(a) => cli::check::run(a),
         Command::Import(a) => cli::import::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
+        Command::Optimise(a) => cli::optimise::run(a),
         Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {

@@ -8,6 +8,7 @@ pub mod deck;
 pub mod import;
 mod measured;
 pub mod modes;
+pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;

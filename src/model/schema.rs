@@ -28,6 +28,9 @@ pub struct ModelFile {
     /// The numbering of the deck the model was imported from.
     #[serde(default)]
     pub numbering: Option<NumberingFile>,
+    /// Checked here so a misspelt key fails `Model::load`; read by `crate::optimise`.
+    #[serde(default, rename = "optimise")]
+    pub _optimise: Option<crate::optimise::OptimiseFile>,
     /// Checked for unknown keys here; validated and used by `isoverify uncertainty`.
     #[serde(default)]
     pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
