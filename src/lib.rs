@@ -12,5 +12,6 @@ pub mod model;
 pub mod nastran;
 pub mod report;
 pub mod solve;
+pub mod web;
 
 pub use error::{Error, Result};

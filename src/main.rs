@@ -35,6 +35,8 @@ enum Command {
     Verify(cli::verify::Args),
     /// Re-solve a stored case natively and compare with its stored FE results
     Check(cli::check::Args),
+    /// The GUI: a local web application over the same model and library
+    Serve(cli::serve::Args),
 }
 
 fn main() -> ExitCode {
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         Command::Report(a) => cli::report::run(a),
         Command::Verify(a) => cli::verify::run(a),
         Command::Check(a) => cli::check::run(a),
+        Command::Serve(a) => cli::serve::run(a),
     };
     match result {
         Ok(outcome) => finish(outcome),

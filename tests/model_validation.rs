@@ -313,3 +313,47 @@ fn isolators_from_csv() {
         "{err}"
     );
 }
+
+/// Isolators by natural coordinates of the paper's box (a 1270 × 812.8 × 508 mm prism from the
+/// origin): the mounts sit 584.2 mm either side of the centroid along x (ξ = ±0.92) and 482.6 mm
+/// along y, on brackets beyond the box's faces (η = ±1.1875), in the CG plane (ζ = 0). Same
+/// stiffness matrix, so the same frequencies as the fixture's global positions.
+#[test]
+fn isolators_by_natural_coordinates() {
+    let shaped = vane_text().replace(
+        INERTIA,
+        "shape = { kind = \"rectangular_prism\", dimensions = [1270.0, 812.8, 508.0] }",
+    );
+    let natural = shaped
+        .replace("[1219.2, 889.0, 254.0]", "[0.92, 1.1875, 0.0]")
+        .replace("[50.8, 889.0, 254.0]", "[-0.92, 1.1875, 0.0]")
+        .replace("[50.8, -76.2, 254.0]", "[-0.92, -1.1875, 0.0]")
+        .replace("[1219.2, -76.2, 254.0]", "[0.92, -1.1875, 0.0]")
+        .replace("position = [", "natural = [");
+    let by_position = isoverify::model::Model::load(&temp_model("global", &shaped)).unwrap();
+    let by_natural = isoverify::model::Model::load(&temp_model("natural", &natural)).unwrap();
+    for (a, b) in by_position.isolators.iter().zip(&by_natural.isolators) {
+        assert!((a.position - b.position).norm() < 1e-9, "{a:?} vs {b:?}");
+    }
+    refused(
+        "natural-without-shape",
+        FIRST_AXIAL,
+        "natural = [0.92, 1.1875, 0.0]\naxial = [0.0, 0.0, 1.0]",
+        "isolator.I.natural",
+        "need a solid `body.shape`",
+    );
+    refused(
+        "natural-and-position",
+        FIRST_AXIAL,
+        "natural = [0.92, 1.1875, 0.0]\nposition = [1219.2, 889.0, 254.0]\naxial = [0.0, 0.0, 1.0]",
+        "isolator.I.natural",
+        "not both",
+    );
+    refused(
+        "neither",
+        FIRST_AXIAL,
+        "axial = [0.0, 0.0, 1.0]",
+        "isolator.I.position",
+        "missing",
+    );
+}

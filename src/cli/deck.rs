@@ -5,7 +5,9 @@ use super::Outcome;
 use crate::error::Result;
 use crate::model::Model;
 use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, save, write_decks};
+use crate::nastran::deck::{
+    Analysis, BaseDrive, DeckFile, DeckOptions, Dialect, save, write_decks,
+};
 use crate::solve::solve_modes;
 use std::path::PathBuf;
 
@@ -31,6 +33,20 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
+    let model = Model::load(&args.model)?;
+    let (decks, warnings) = decks(&model, args)?;
+    let written = save(&args.output, &decks)?;
+    let stdout: String = written
+        .iter()
+        .map(|p| format!("{}\n", p.display()))
+        .collect();
+    Ok(Outcome::ok(stdout, warnings))
+}
+
+/// The decks `args` asks for, in memory (the web API's deck endpoint too), with the modal
+/// solution's warnings. Every deck is built before any is written, so a refusal leaves the
+/// output directory untouched.
+pub fn decks(model: &Model, args: &Args) -> Result<(Vec<DeckFile>, Vec<String>)> {
     let dialect = Dialect::parse(&args.dialect)?;
     let options = DeckOptions {
         analysis: Analysis::parse(&args.analysis)?,
@@ -45,14 +61,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             .map(BaseDrive::parse)
             .transpose()?,
     };
-    let model = Model::load(&args.model)?;
-    let modes = solve_modes(&model)?;
-    // Every deck is built before any is written, so a refusal leaves the directory untouched.
-    let decks = write_decks(&model, &modes, dialect, options)?;
-    let written = save(&args.output, &decks)?;
-    let stdout: String = written
-        .iter()
-        .map(|p| format!("{}\n", p.display()))
-        .collect();
-    Ok(Outcome::ok(stdout, modes.warnings.clone()))
+    let modes = solve_modes(model)?;
+    let decks = write_decks(model, &modes, dialect, options)?;
+    Ok((decks, modes.warnings))
 }

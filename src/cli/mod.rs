@@ -8,6 +8,7 @@ pub mod modes;
 pub mod parse;
 pub mod random;
 pub mod report;
+pub mod serve;
 pub mod verify;
 
 /// Exit codes: 0 pass, 1 out of tolerance, 2 bad input or error.

@@ -21,18 +21,23 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let model = Model::load(&args.model)?;
     let modes = solve_modes(&model)?;
     let stdout = if args.json {
-        #[derive(Serialize)]
-        struct Out<'a> {
-            model: ModelSummary<'a>,
-            #[serde(flatten)]
-            modes: &'a Modes,
-        }
-        to_json(&Out {
-            model: summary(&model),
-            modes: &modes,
-        })
+        json(&model, &modes)
     } else {
         console::modes_table(&model, &modes)
     };
     Ok(Outcome::ok(stdout, modes.warnings.clone()))
+}
+
+/// What `modes --json` prints (also the web API's answer).
+pub fn json(model: &Model, modes: &Modes) -> String {
+    #[derive(Serialize)]
+    struct Out<'a> {
+        model: ModelSummary<'a>,
+        #[serde(flatten)]
+        modes: &'a Modes,
+    }
+    to_json(&Out {
+        model: summary(model),
+        modes,
+    })
 }

@@ -36,15 +36,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         write_psd_csv(dir, &model, &solution)?;
     }
     let stdout = if args.json {
-        to_json(&Out {
-            model: summary(&model),
-            rms_rule: solution.rms_rule,
-            grid: Grid::of(&solution.frequencies_hz),
-            modal_damping_ratio: &solution.modal_damping_ratio,
-            responses: &solution.responses,
-            miles: &solution.miles,
-            warnings: &solution.warnings,
-        })
+        json(&model, &solution)
     } else {
         console::random_table(&model, &solution)
     };
@@ -55,6 +47,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .cloned()
         .collect();
     Ok(Outcome::ok(stdout, warnings))
+}
+
+/// What `random --json` prints (also the web API's answer).
+pub fn json(model: &Model, solution: &RandomSolution) -> String {
+    to_json(&Out {
+        model: summary(model),
+        rms_rule: solution.rms_rule,
+        grid: Grid::of(&solution.frequencies_hz),
+        modal_damping_ratio: &solution.modal_damping_ratio,
+        responses: &solution.responses,
+        miles: &solution.miles,
+        warnings: &solution.warnings,
+    })
 }
 
 #[derive(Serialize)]

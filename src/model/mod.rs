@@ -241,7 +241,7 @@ impl Builder<'_> {
         let damping = self.damping(raw.damping.as_ref())?;
         let mut isolators = Vec::new();
         for iso in &raw.isolator {
-            isolators.push(self.isolator(iso)?);
+            isolators.push(self.isolator(iso, body.shape.as_ref())?);
         }
         if let Some(csv) = &raw.isolators {
             isolators.extend(self.isolators_csv(csv)?);
@@ -538,9 +538,31 @@ impl Builder<'_> {
         })
     }
 
-    fn isolator(&self, iso: &IsolatorFile) -> Result<Isolator> {
+    fn isolator(&self, iso: &IsolatorFile, shape: Option<&Shape>) -> Result<Isolator> {
         let name = self.name("isolator.name", &iso.name)?;
         let key = |k: &str| format!("isolator.{name}.{k}");
+        let position = match (iso.position, iso.natural, shape) {
+            (Some(p), None, _) => p,
+            (None, Some(n), Some(s)) if s.kind != ShapeKind::Point => {
+                self.vector(&key("natural"), n)?;
+                s.natural_point(n).into()
+            }
+            (None, Some(_), _) => {
+                return Err(self.err(
+                    key("natural"),
+                    "natural coordinates need a solid `body.shape` to be relative to",
+                ));
+            }
+            (Some(_), Some(_), _) => {
+                return Err(self.err(
+                    key("natural"),
+                    "give either `position` or `natural`, not both",
+                ));
+            }
+            (None, None, _) => {
+                return Err(self.err(key("position"), "missing: give `position` or `natural`"));
+            }
+        };
         let s = &iso.stiffness;
         let stiffness = match (s.axial, s.radial, s.p, s.q, s.r) {
             (Some(a), Some(r), None, None, None) => [a, r, r],
@@ -554,13 +576,7 @@ impl Builder<'_> {
         };
         let damping = iso.damping.as_ref().map(|d| [d.p, d.q, d.r]);
         self.isolator_from_parts(
-            &name,
-            &key,
-            iso.position,
-            iso.axial,
-            iso.radial,
-            stiffness,
-            damping,
+            &name, &key, position, iso.axial, iso.radial, stiffness, damping,
         )
     }
 

@@ -8,6 +8,11 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 pub struct ModelFile {
     pub title: String,
+    /// Free text about the job (the GUI's job description): accepted and kept in the file, read
+    /// by no calculation.
+    #[serde(default)]
+    #[allow(dead_code)]
+    pub description: Option<String>,
     pub units: UnitsFile,
     pub body: BodyFile,
     #[serde(default)]
@@ -120,7 +125,13 @@ impl<T> OneOrMany<T> {
 #[serde(deny_unknown_fields)]
 pub struct IsolatorFile {
     pub name: String,
-    pub position: [f64; 3],
+    /// Elastic centre in basic axes; or give `natural` instead.
+    #[serde(default)]
+    pub position: Option<[f64; 3]>,
+    /// Elastic centre in the shape's natural coordinates [ξ, η, ζ]: −1 and +1 are the faces of
+    /// the shape's bounding box along x, y and z (beyond ±1 for a bracket outside it).
+    #[serde(default)]
+    pub natural: Option<[f64; 3]>,
     pub axial: [f64; 3],
     #[serde(default)]
     pub radial: Option<[f64; 3]>,

@@ -122,6 +122,44 @@ impl Shape {
         }
     }
 
+    /// The axis-aligned box around the solid as (minimum, maximum) corners in basic axes.
+    pub fn bounds(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let d = &self.dimensions;
+        // Transverse half-width w around the origin, 0…h along the axis.
+        let axial = |w: f64, h: f64| {
+            let (mut lo, mut hi) = (Vector3::repeat(-w), Vector3::repeat(w));
+            lo[self.axis] = 0.0;
+            hi[self.axis] = h;
+            (lo, hi)
+        };
+        let (lo, hi) = match self.kind {
+            ShapeKind::Point => (Vector3::zeros(), Vector3::zeros()),
+            ShapeKind::Cube => (Vector3::zeros(), Vector3::repeat(d[0])),
+            ShapeKind::RectangularPrism => (Vector3::zeros(), Vector3::new(d[0], d[1], d[2])),
+            ShapeKind::RightRectangularPyramid => {
+                let (mut lo, mut hi) = axial(0.0, d[2]);
+                let (ia, ib) = ((self.axis + 1) % 3, (self.axis + 2) % 3);
+                (lo[ia], hi[ia], lo[ib], hi[ib]) =
+                    (-d[0] / 2.0, d[0] / 2.0, -d[1] / 2.0, d[1] / 2.0);
+                (lo, hi)
+            }
+            ShapeKind::RightCircularCone | ShapeKind::RightCircularCylinder => axial(d[0], d[1]),
+            ShapeKind::HollowRightCircularCylinder => axial(d[0], d[2]),
+            ShapeKind::Sphere | ShapeKind::HollowSphere => {
+                (Vector3::repeat(-d[0]), Vector3::repeat(d[0]))
+            }
+            ShapeKind::Hemisphere => axial(d[0], d[0]),
+        };
+        (self.origin + lo, self.origin + hi)
+    }
+
+    /// The point at natural coordinates [ξ, η, ζ]: −1 and +1 are the faces of [`Self::bounds`]
+    /// along x, y and z.
+    pub fn natural_point(&self, natural: [f64; 3]) -> Vector3<f64> {
+        let (lo, hi) = self.bounds();
+        (lo + hi) / 2.0 + (hi - lo).component_mul(&Vector3::from(natural)) / 2.0
+    }
+
     /// Principal moments of inertia about the centroid, in basic axes (x, y, z).
     pub fn principal_moments(&self, mass: f64) -> Vector3<f64> {
         let d = &self.dimensions;
@@ -316,6 +354,31 @@ mod tests {
             assert_close(s.centroid_offset(), c, 2e-2);
             assert_close(s.principal_moments(1.0), i, 2e-2);
         }
+    }
+
+    #[test]
+    fn natural_coordinates_span_the_bounding_box() {
+        let mut prism = shape(ShapeKind::RectangularPrism, &[1270.0, 812.8, 508.0], 2);
+        prism.origin = Vector3::new(10.0, 20.0, 30.0);
+        // The paper's isolator I: 584.2 mm from the centroid along x, 482.6 mm along y.
+        let p = prism.natural_point([584.2 / 635.0, 482.6 / 406.4, 0.0]);
+        assert_close(
+            p,
+            Vector3::new(10.0 + 1219.2, 20.0 + 889.0, 30.0 + 254.0),
+            1e-12,
+        );
+        // A cone along y: base centred on the origin, apex at +h.
+        let cone = shape(ShapeKind::RightCircularCone, &[2.0, 6.0], 1);
+        assert_close(
+            cone.natural_point([1.0, 1.0, -1.0]),
+            Vector3::new(2.0, 6.0, -2.0),
+            1e-15,
+        );
+        assert_close(
+            cone.natural_point([0.0, -1.0, 0.0]),
+            Vector3::zeros(),
+            1e-15,
+        );
     }
 
     #[test]

@@ -1,0 +1,320 @@
+//! The JSON API. Each endpoint takes the model TOML as its body and is a thin call into the
+//! library: `/api/modes` and `/api/random` answer exactly what `modes --json` and
+//! `random --json` print. A model that does not validate is answered 422 with the loader's key,
+//! so the page can show the message next to the field it names.
+
+use super::document::{self, check_files, model_name};
+use super::server::App;
+use crate::cli;
+use crate::error::{Error, Result};
+use crate::model::{Model, PROFILES, ShapeKind, sha256_hex};
+use crate::solve::{Quantity, solve_modes, solve_random};
+use axum::extract::{Path as UrlPath, Query, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Where `verify` keeps its case, inside the start directory.
+const VERIFY_DIR: &str = "isoverify-gui/verify";
+
+pub fn routes() -> Router<Arc<App>> {
+    Router::new()
+        .route("/api/catalogue", get(catalogue))
+        .route("/api/document", post(to_document))
+        .route("/api/toml", post(to_toml))
+        .route("/api/model", post(model_view))
+        .route("/api/modes", post(modes))
+        .route("/api/random", post(random))
+        .route("/api/psd", post(psd))
+        .route("/api/deck", post(deck))
+        .route("/api/verify", post(verify))
+        .route("/api/verify/{solver}/{file}", get(verify_file))
+}
+
+/// `?name=`: the model's file name, for messages and for the CSV files it names.
+#[derive(Deserialize)]
+struct Named {
+    name: Option<String>,
+}
+
+/// Validates the model text as `Model::load` would a file of that name in the start directory.
+fn load(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
+    let name = model_name(name)?;
+    check_files(text, &name, &app.root)?;
+    Model::from_toml(text, &name, sha256_hex(text.as_bytes()))
+}
+
+/// Runs `work` off the async threads; answers its JSON text, or the error as 422 JSON.
+async fn answer(work: impl FnOnce() -> Result<String> + Send + 'static) -> Response {
+    match tokio::task::spawn_blocking(work).await {
+        Ok(Ok(json)) => ([(header::CONTENT_TYPE, "application/json")], json).into_response(),
+        Ok(Err(e)) => refusal(&e),
+        Err(e) => (StatusCode::INTERNAL_SERVER_ERROR, e.to_string()).into_response(),
+    }
+}
+
+#[derive(Serialize)]
+struct Refusal<'a> {
+    error: String,
+    /// The model key the message is about (`body.mass`, `isolator.II.stiffness`), if any.
+    key: Option<&'a str>,
+    message: String,
+}
+
+fn refusal(e: &Error) -> Response {
+    let (key, message) = match e {
+        Error::Model { key, message, .. } => (Some(key.as_str()), message.clone()),
+        other => (None, other.to_string()),
+    };
+    let body = Refusal {
+        error: e.to_string(),
+        key,
+        message,
+    };
+    (StatusCode::UNPROCESSABLE_ENTITY, Json(body)).into_response()
+}
+
+/// The choices the form offers: the shapes with their dimensions, the named ASD profiles.
+async fn catalogue() -> Response {
+    #[derive(Serialize)]
+    struct ShapeChoice {
+        kind: &'static str,
+        dimensions: usize,
+        help: &'static str,
+    }
+    #[derive(Serialize)]
+    struct Catalogue {
+        shapes: Vec<ShapeChoice>,
+        profiles: Vec<&'static str>,
+    }
+    Json(Catalogue {
+        shapes: ShapeKind::ALL
+            .iter()
+            .map(|(kind, k, help)| ShapeChoice {
+                kind,
+                dimensions: k.dimension_count(),
+                help,
+            })
+            .collect(),
+        profiles: PROFILES.iter().map(|(name, _)| *name).collect(),
+    })
+    .into_response()
+}
+
+async fn to_document(Query(q): Query<Named>, text: String) -> Response {
+    answer(move || document::to_json(&text, &model_name(q.name.as_deref())?)).await
+}
+
+async fn to_toml(json: String) -> Response {
+    match document::to_toml(&json) {
+        Ok(text) => ([(header::CONTENT_TYPE, "application/toml")], text).into_response(),
+        Err(e) => refusal(&e),
+    }
+}
+
+/// The validated model (isolator positions resolved, inertia computed) and the shape's
+/// bounding box, for the 3-D view and the ASD plot.
+async fn model_view(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    answer(move || {
+        let model = load(&app, q.name.as_deref(), &text)?;
+        #[derive(Serialize)]
+        struct View<'a> {
+            model: &'a Model,
+            shape_bounds: Option<[[f64; 3]; 2]>,
+        }
+        let shape_bounds = model.body.shape.as_ref().map(|s| {
+            let (lo, hi) = s.bounds();
+            [lo.into(), hi.into()]
+        });
+        Ok(cli::to_json(&View {
+            model: &model,
+            shape_bounds,
+        }))
+    })
+    .await
+}
+
+async fn modes(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    answer(move || {
+        let model = load(&app, q.name.as_deref(), &text)?;
+        Ok(cli::modes::json(&model, &solve_modes(&model)?))
+    })
+    .await
+}
+
+async fn random(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    answer(move || {
+        let model = load(&app, q.name.as_deref(), &text)?;
+        let solution = solve_random(&model, &solve_modes(&model)?)?;
+        Ok(cli::random::json(&model, &solution))
+    })
+    .await
+}
+
+/// Every PSD curve on the analysis grid (what `random --psd-csv` writes), for the plots.
+async fn psd(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    answer(move || {
+        let model = load(&app, q.name.as_deref(), &text)?;
+        let solution = solve_random(&model, &solve_modes(&model)?)?;
+        #[derive(Serialize)]
+        struct Curve<'a> {
+            excitation: &'a str,
+            point: &'a str,
+            quantity: Quantity,
+            component: &'a str,
+            units: &'a str,
+            psd: &'a [f64],
+        }
+        #[derive(Serialize)]
+        struct Curves<'a> {
+            frequencies_hz: &'a [f64],
+            curves: Vec<Curve<'a>>,
+        }
+        let curves = solution
+            .responses
+            .iter()
+            .map(|r| Curve {
+                excitation: &r.excitation,
+                point: &r.point,
+                quantity: r.quantity,
+                component: &r.component,
+                units: &r.units,
+                psd: &r.psd,
+            })
+            .collect();
+        Ok(cli::to_json(&Curves {
+            frequencies_hz: &solution.frequencies_hz,
+            curves,
+        }))
+    })
+    .await
+}
+
+#[derive(Deserialize)]
+struct DeckQuery {
+    name: Option<String>,
+    dialect: String,
+    analysis: String,
+    #[serde(default)]
+    small_field: bool,
+    base_drive: Option<String>,
+}
+
+/// The decks `isoverify deck` would write, as text for the page to offer as downloads.
+async fn deck(State(app): State<Arc<App>>, Query(q): Query<DeckQuery>, text: String) -> Response {
+    answer(move || {
+        let model = load(&app, q.name.as_deref(), &text)?;
+        let args = cli::deck::Args {
+            model: PathBuf::new(),
+            dialect: q.dialect,
+            analysis: q.analysis,
+            output: PathBuf::new(),
+            small_field: q.small_field,
+            base_drive: q.base_drive,
+        };
+        let (decks, warnings) = cli::deck::decks(&model, &args)?;
+        #[derive(Serialize)]
+        struct File<'a> {
+            name: &'a str,
+            text: &'a str,
+        }
+        #[derive(Serialize)]
+        struct Decks<'a> {
+            files: Vec<File<'a>>,
+            warnings: &'a [String],
+        }
+        Ok(cli::to_json(&Decks {
+            files: decks
+                .iter()
+                .map(|d| File {
+                    name: &d.file_name,
+                    text: &d.text,
+                })
+                .collect(),
+            warnings: &warnings,
+        }))
+    })
+    .await
+}
+
+#[derive(Deserialize)]
+struct VerifyQuery {
+    name: Option<String>,
+    solver: String,
+}
+
+/// `isoverify verify` on the model, its case kept in `isoverify-gui/verify/` of the start
+/// directory; answers the console report, the exit code and the report page's address.
+async fn verify(
+    State(app): State<Arc<App>>,
+    Query(q): Query<VerifyQuery>,
+    text: String,
+) -> Response {
+    answer(move || {
+        load(&app, q.name.as_deref(), &text)?;
+        let case = app.root.join(VERIFY_DIR);
+        std::fs::create_dir_all(&case).map_err(|e| Error::io(&case, e))?;
+        let model = case.join(crate::compare::case::MODEL);
+        crate::files::write_atomic(&model, text.as_bytes())?;
+        let outcome = cli::verify::run(&cli::verify::Args {
+            model,
+            solver: q.solver.clone(),
+            exe: None,
+            rfdir: None,
+            timeout: 600,
+            tolerances: None,
+            output: case,
+        })?;
+        #[derive(Serialize)]
+        struct Verified<'a> {
+            exit: u8,
+            report: &'a str,
+            warnings: &'a [String],
+            html: String,
+        }
+        Ok(cli::to_json(&Verified {
+            exit: outcome.exit,
+            report: &outcome.stdout,
+            warnings: &outcome.warnings,
+            html: format!("/api/verify/{}/report.html", q.solver),
+        }))
+    })
+    .await
+}
+
+/// A file of the last verification report (its HTML and plots), nothing else.
+async fn verify_file(
+    State(app): State<Arc<App>>,
+    UrlPath((solver, file)): UrlPath<(String, String)>,
+) -> Response {
+    let plain = |s: &str| {
+        !s.is_empty()
+            && !s.starts_with('.')
+            && s.chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+    };
+    if !plain(&solver) || !plain(&file) {
+        return StatusCode::NOT_FOUND.into_response();
+    }
+    let path = app
+        .root
+        .join(VERIFY_DIR)
+        .join(&solver)
+        .join("report")
+        .join(&file);
+    let kind = match path.extension().and_then(|e| e.to_str()) {
+        Some("html") => "text/html; charset=utf-8",
+        Some("png") => "image/png",
+        Some("json") => "application/json",
+        Some("md") => "text/markdown; charset=utf-8",
+        _ => return StatusCode::NOT_FOUND.into_response(),
+    };
+    match tokio::fs::read(&path).await {
+        Ok(bytes) => ([(header::CONTENT_TYPE, kind)], bytes).into_response(),
+        Err(_) => StatusCode::NOT_FOUND.into_response(),
+    }
+}

@@ -1,0 +1,200 @@
+// The page's state and its conversation with the server. The model is held as `App.doc`, the
+// TOML document as JSON; every number shown comes from the server's answer for that document.
+"use strict";
+
+const App = {
+  doc: null,          // the model document
+  name: "model.toml", // the model file's name
+  catalogue: null,    // shapes and ASD profiles the form offers
+  view: null,         // validated model (/api/model)
+  modes: null,        // modes --json
+  random: null,       // random --json
+  psd: null,          // PSD curves
+  solving: null,      // the pending solve's timer
+};
+
+const $ = (id) => document.getElementById(id);
+
+function log(text) {
+  const li = document.createElement("li");
+  li.textContent = `${new Date().toISOString().slice(11, 19)}  ${text}`;
+  $("history").appendChild(li);
+  li.scrollIntoView({ block: "nearest" });
+}
+
+function status(text) {
+  $("status").textContent = text;
+}
+
+// POST `body` to an API endpoint; resolves to the parsed JSON (or text), rejects with the
+// server's refusal ({error, key, message}).
+async function api(path, body, params = {}) {
+  const query = new URLSearchParams({ name: App.name, ...params });
+  const response = await fetch(`${path}?${query}`, { method: "POST", body });
+  const kind = response.headers.get("content-type") || "";
+  const payload = kind.includes("json") ? await response.json() : await response.text();
+  if (!response.ok) {
+    throw typeof payload === "string" ? { error: payload, key: null, message: payload } : payload;
+  }
+  return payload;
+}
+
+async function modelText() {
+  return api("/api/toml", JSON.stringify(App.doc));
+}
+
+function download(name, text, type = "text/plain") {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  a.click();
+  URL.revokeObjectURL(a.href);
+}
+
+// Solve now: validate, modes, then the random response when the model has excitations and a grid.
+async function solve() {
+  clearTimeout(App.solving);
+  status("solving…");
+  showError(null);
+  try {
+    const text = await modelText();
+    App.view = await api("/api/model", text);
+    App.modes = await api("/api/modes", text);
+    const random = App.view.model.excitations.length > 0 && App.view.model.frequencies.length > 0;
+    App.random = random ? await api("/api/random", text) : null;
+    App.psd = random ? await api("/api/psd", text) : null;
+    Results.show(App);
+    Form.showResolved(App.view);
+    status(`solved: ${App.modes.modes.length} modes`);
+  } catch (e) {
+    App.modes = App.random = App.psd = null;
+    Results.show(App);
+    showError(e);
+    status("not solved");
+  }
+}
+
+// Re-solve shortly after the model changes, so that typing does not start a solve per key.
+function changed(what) {
+  log(what);
+  clearTimeout(App.solving);
+  App.solving = setTimeout(solve, 400);
+}
+
+// A refusal next to the field it names (the longest data-key that the error's key starts with),
+// else at the top of the page.
+function showError(e) {
+  document.querySelectorAll(".field-error").forEach((n) => n.remove());
+  document.querySelectorAll(".invalid").forEach((n) => n.classList.remove("invalid"));
+  $("model-error").hidden = true;
+  if (!e) return;
+  const key = e.key || "";
+  let best = null;
+  for (const el of document.querySelectorAll("[data-key]")) {
+    const k = el.dataset.key;
+    const fits = key === k || key.startsWith(k + ".") || key.startsWith(k + "[");
+    if (fits && el.offsetParent !== null && (!best || k.length > best.dataset.key.length)) best = el;
+  }
+  if (best) {
+    best.classList.add("invalid");
+    const note = document.createElement("span");
+    note.className = "field-error";
+    note.dataset.testid = "field-error";
+    note.textContent = `${e.key}: ${e.message}`;
+    best.insertAdjacentElement("afterend", note);
+  } else {
+    $("model-error").textContent = e.error || String(e);
+    $("model-error").hidden = false;
+  }
+  log(`refused: ${e.error || e}`);
+}
+
+async function openText(name, text) {
+  App.name = name;
+  try {
+    App.doc = await api("/api/document", text);
+  } catch (e) {
+    showError(e);
+    return;
+  }
+  Form.render(App);
+  log(`opened ${name}`);
+  await solve();
+}
+
+function newModel() {
+  App.name = "model.toml";
+  App.doc = {
+    title: "new job",
+    units: { length: "mm", mass: "Mg", time: "s" },
+    body: { mass: 1.0, cg: [0.0, 0.0, 0.0], inertia: { xx: 1.0, yy: 1.0, zz: 1.0 } },
+    damping: { modal_ratio: 0.05 },
+    isolator: [],
+  };
+  Form.render(App);
+  log("new model");
+}
+
+async function start() {
+  App.catalogue = await (await fetch("/api/catalogue")).json();
+  Form.init(App, changed);
+  Results.init(App);
+  $("model-file").addEventListener("change", async (ev) => {
+    const file = ev.target.files[0];
+    if (file) await openText(file.name, await file.text());
+    ev.target.value = "";
+  });
+  $("new-model").addEventListener("click", newModel);
+  $("solve").addEventListener("click", () => {
+    log("solve");
+    solve();
+  });
+  $("save-model").addEventListener("click", async () => {
+    try {
+      download(App.name, await modelText(), "application/toml");
+      log(`saved ${App.name}`);
+    } catch (e) {
+      showError(e);
+    }
+  });
+  $("save-history").addEventListener("click", () => {
+    const lines = [...$("history").children].map((li) => li.textContent);
+    download("history.txt", lines.join("\n") + "\n");
+  });
+  $("deck-write").addEventListener("click", writeDecks);
+  $("verify-run").addEventListener("click", verify);
+  newModel();
+}
+
+async function writeDecks() {
+  const dialect = $("deck-dialect").value;
+  const analysis = $("deck-analysis").value;
+  try {
+    const decks = await api("/api/deck", await modelText(), { dialect, analysis });
+    for (const f of decks.files) download(f.name, f.text);
+    log(`wrote ${analysis} decks for ${dialect}: ${decks.files.map((f) => f.name).join(", ")}`);
+  } catch (e) {
+    showError(e);
+  }
+}
+
+async function verify() {
+  const solver = $("verify-solver").value;
+  log(`verify with ${solver}`);
+  status(`running ${solver}…`);
+  $("verify-report").textContent = "";
+  try {
+    const v = await api("/api/verify", await modelText(), { solver });
+    $("verify-report").textContent = v.report + v.warnings.map((w) => `warning: ${w}\n`).join("");
+    $("verify-html").src = v.html;
+    $("verify-html").hidden = false;
+    log(`verify with ${solver}: ${v.exit === 0 ? "within tolerance" : "out of tolerance"}`);
+    status(`verified with ${solver}`);
+  } catch (e) {
+    $("verify-report").textContent = e.error || String(e);
+    log(`verify with ${solver} failed: ${e.error || e}`);
+    status("verify failed");
+  }
+}
+
+start();

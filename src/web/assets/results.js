@@ -1,0 +1,96 @@
+// Results as the server computed them: Tables 6–8 of the paper, the decoupling tables, the mode
+// shape view, the PSD and ASD plots, the warnings.
+"use strict";
+
+const Results = (() => {
+  const DOF = ["x", "y", "z", "rx", "ry", "rz"];
+  const fmt = (v, digits = 7) => (Math.abs(v) < 1e-12 ? "0" : Number(v.toPrecision(digits)).toString());
+  const pct = (v) => (100 * v).toFixed(1);
+  let view3d = null;
+
+  function init(app) {
+    view3d = new View3D(document.getElementById("view3d"));
+    document.getElementById("view-mode").addEventListener("change", (ev) => view3d.setMode(Number(ev.target.value)));
+    document.getElementById("psd-curve").addEventListener("change", () => showPsd(app));
+  }
+
+  function row(cells, tag = "td") {
+    const tr = document.createElement("tr");
+    for (const c of cells) {
+      const td = document.createElement(tag);
+      td.textContent = c;
+      tr.appendChild(td);
+    }
+    return tr;
+  }
+
+  function table(id, head, rows) {
+    const t = document.getElementById(id);
+    t.replaceChildren(row(head, "th"), ...rows.map((r) => row(r)));
+  }
+
+  function show(app) {
+    const modes = app.modes ? app.modes.modes : [];
+    const tbody = document.querySelector("#frequencies tbody");
+    tbody.replaceChildren(...modes.map((m) => {
+      const tr = row([m.number, fmt(m.frequency_hz), ...m.shape.map((v) => fmt(v, 6))]);
+      tr.addEventListener("click", () => {
+        document.getElementById("view-mode").value = m.number - 1;
+        view3d.setMode(m.number - 1);
+      });
+      return tr;
+    }));
+    const fractions = (key) => modes.map((m) => [m.number, fmt(m.frequency_hz, 6), ...m[key].map(pct)]);
+    table("kinetic-energy", ["mode", "Hz", ...DOF.map((d) => `${d} %`)], fractions("kinetic_energy_fraction"));
+    table("effective-mass", ["mode", "Hz", ...DOF.map((d) => `${d} %`)], fractions("effective_mass_fraction"));
+
+    const select = document.getElementById("view-mode");
+    const chosen = Math.min(Number(select.value) || 0, Math.max(modes.length - 1, 0));
+    select.replaceChildren(...modes.map((m, i) => new Option(`mode ${m.number}: ${fmt(m.frequency_hz, 6)} Hz`, i)));
+    select.value = chosen;
+    view3d.setModel(app.view, modes, chosen);
+
+    const responses = app.random ? app.random.responses : [];
+    table("rms", ["excitation", "point", "quantity", "component", "units", "RMS", "RMS exact", "3σ", "n0 Hz"],
+      responses.map((r) => [r.excitation, r.point, r.quantity, r.component, r.units,
+        fmt(r.rms, 6), fmt(r.rms_exact, 6), fmt(r.three_sigma, 6), fmt(r.n0_hz, 5)]));
+
+    const curves = document.getElementById("psd-curve");
+    const previous = curves.value;
+    const list = app.psd ? app.psd.curves : [];
+    curves.replaceChildren(...list.map((c, i) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component}`, i)));
+    if (previous && Number(previous) < list.length) curves.value = previous;
+    else {
+      // The acceleration at the CG along the first excitation's drive, when there is one.
+      const first = list.findIndex((c) => c.point === "cg" && c.quantity === "acceleration" && c.component === "z");
+      curves.value = first >= 0 ? first : 0;
+    }
+    showPsd(app);
+    showAsd(app);
+
+    const warnings = [...(app.modes ? app.modes.warnings : []), ...(app.random ? app.random.warnings : [])];
+    document.getElementById("warnings").replaceChildren(...warnings.map((w) => {
+      const li = document.createElement("li");
+      li.textContent = w;
+      return li;
+    }));
+  }
+
+  function showPsd(app) {
+    const canvas = document.getElementById("psd-plot");
+    const c = app.psd ? app.psd.curves[Number(document.getElementById("psd-curve").value)] : null;
+    if (!c) return Plot.empty(canvas, "no random response: add an excitation and a frequency grid");
+    Plot.loglog(canvas, [{ x: app.psd.frequencies_hz, y: c.psd, label: `${c.point} ${c.quantity} ${c.component}` }],
+      "frequency [Hz]", `PSD [(${c.units})²/Hz]`);
+  }
+
+  function showAsd(app) {
+    const canvas = document.getElementById("asd-plot");
+    const excitations = app.view ? app.view.model.excitations : [];
+    if (!excitations.length) return Plot.empty(canvas, "no excitation");
+    Plot.loglog(canvas, excitations.map((e) => ({ x: e.asd.points.map((p) => p[0]), y: e.asd.points.map((p) => p[1]), label: e.name, markers: true })),
+      "frequency [Hz]", `ASD [${excitations[0].asd.unit}]`);
+  }
+
+  return { init, show };
+})();

@@ -1,0 +1,18 @@
+//! `isoverify serve`: the seed's GUI (SPEC §13) as a local web application over the same
+//! library. The page holds the model as the TOML document the CLI reads; every calculation is
+//! a call into the library through a small JSON API, so the browser never computes a result of
+//! its own.
+//!
+//! - [`server`]: binding, the per-launch token, the router;
+//! - [`auth`]: token, Host (DNS rebinding) and body-size checks on every request;
+//! - [`api`]: the endpoints, each a thin call into `cli`, `solve` or `nastran`;
+//! - [`document`]: the model file as a JSON document for the page, and back to TOML;
+//! - [`assets`]: the page itself, embedded in the binary.
+
+mod api;
+mod assets;
+mod auth;
+mod document;
+mod server;
+
+pub use server::{Options, serve};
