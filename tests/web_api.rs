@@ -26,7 +26,10 @@ fn every_request_needs_the_token() {
     };
     assert_eq!(get("/", &[]), 401);
     assert_eq!(get("/api/catalogue", &[]), 401);
-    assert_eq!(get("/api/catalogue", &[("Authorization", "Bearer 0123")]), 401);
+    assert_eq!(
+        get("/api/catalogue", &[("Authorization", "Bearer 0123")]),
+        401
+    );
     let bearer = format!("Bearer {}", server.token);
     assert_eq!(get("/api/catalogue", &[("Authorization", &bearer)]), 200);
     // The page: the token in the URL, answered with the cookie that later requests carry.
@@ -98,7 +101,8 @@ fn modes_and_random_answer_what_the_cli_prints() {
     let (server, dir) = started("web-same");
     let text = vane_text();
     for command in ["modes", "random"] {
-        let (status, body) = server.post(&format!("/api/{command}?name=model.toml"), text.as_bytes());
+        let (status, body) =
+            server.post(&format!("/api/{command}?name=model.toml"), text.as_bytes());
         assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
         let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
             .args([command, "model.toml", "--json"])
@@ -106,7 +110,10 @@ fn modes_and_random_answer_what_the_cli_prints() {
             .output()
             .unwrap();
         assert_exit(&cli, 0);
-        assert_eq!(body, cli.stdout, "{command}: the API answers the CLI's JSON");
+        assert_eq!(
+            body, cli.stdout,
+            "{command}: the API answers the CLI's JSON"
+        );
     }
 }
 
@@ -120,7 +127,13 @@ fn refusals_name_the_key() {
     assert_eq!(v["key"], "body.mass");
     assert!(v["message"].as_str().unwrap().contains("> 0"), "{v}");
     // The same refusal the CLI gives (file name included).
-    assert!(v["error"].as_str().unwrap().starts_with("model.toml: body.mass:"), "{v}");
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("model.toml: body.mass:"),
+        "{v}"
+    );
 }
 
 /// Open then save: the document the page edits becomes the same TOML values again (comments
@@ -133,7 +146,10 @@ fn document_round_trip_is_exact() {
     assert_eq!(status, 200);
     // What the page sends back: JavaScript writes 10.0 as 10.
     let js: serde_json::Value = serde_json::from_slice(&json).unwrap();
-    let resent = serde_json::to_string(&js).unwrap().replace(".0,", ",").replace(".0]", "]");
+    let resent = serde_json::to_string(&js)
+        .unwrap()
+        .replace(".0,", ",")
+        .replace(".0]", "]");
     assert!(resent.contains("\"start\":10,"), "{resent}");
     let (status, saved) = server.post("/api/toml", resent.as_bytes());
     assert_eq!(status, 200);

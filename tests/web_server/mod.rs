@@ -53,7 +53,10 @@ impl Server {
         body: &[u8],
     ) -> (u16, String, Vec<u8>) {
         let mut stream = TcpStream::connect(("127.0.0.1", self.port)).expect("connect");
-        let mut head = format!("{method} {path} HTTP/1.0\r\nContent-Length: {}\r\n", body.len());
+        let mut head = format!(
+            "{method} {path} HTTP/1.0\r\nContent-Length: {}\r\n",
+            body.len()
+        );
         for (k, v) in headers {
             head.push_str(&format!("{k}: {v}\r\n"));
         }
@@ -80,8 +83,12 @@ impl Server {
     pub fn post(&self, path: &str, body: &[u8]) -> (u16, Vec<u8>) {
         let auth = format!("Bearer {}", self.token);
         let host = self.host();
-        let (status, _, body) =
-            self.request("POST", path, &[("Host", &host), ("Authorization", &auth)], body);
+        let (status, _, body) = self.request(
+            "POST",
+            path,
+            &[("Host", &host), ("Authorization", &auth)],
+            body,
+        );
         (status, body)
     }
 }

@@ -52,8 +52,15 @@ function download(name, text, type = "text/plain") {
 }
 
 // Solve now: validate, modes, then the random response when the model has excitations and a grid.
+// `document.body.dataset.state` says where the page is, for anyone waiting on it (the browser
+// test): "pending" after an edit, "solving", then "solved" or "refused".
+function state(s) {
+  document.body.dataset.state = s;
+}
+
 async function solve() {
   clearTimeout(App.solving);
+  state("solving");
   status("solving…");
   showError(null);
   try {
@@ -66,17 +73,20 @@ async function solve() {
     Results.show(App);
     Form.showResolved(App.view);
     status(`solved: ${App.modes.modes.length} modes`);
+    state("solved");
   } catch (e) {
     App.modes = App.random = App.psd = null;
     Results.show(App);
     showError(e);
     status("not solved");
+    state("refused");
   }
 }
 
 // Re-solve shortly after the model changes, so that typing does not start a solve per key.
 function changed(what) {
   log(what);
+  state("pending");
   clearTimeout(App.solving);
   App.solving = setTimeout(solve, 400);
 }

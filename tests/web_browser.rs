@@ -1,0 +1,329 @@
+//! The GUI in a real browser: headless Chromium driven through WebDriver (chromedriver). Loads
+//! the paper's case through the file input and reads Table 6 from the page; builds the same case
+//! from scratch in the spatial-properties form; edits an isolator's stiffness in the list; takes
+//! a screenshot of each section.
+
+mod common;
+mod web_server;
+
+use common::*;
+use fantoccini::{Client, ClientBuilder, Locator};
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+use web_server::Server;
+
+/// Paper Table 6 (SPEC §5), Hz.
+const TABLE_6: [f64; 6] = [14.99768, 14.99768, 14.99768, 22.18948, 26.10931, 26.15875];
+/// The page shows 7 significant digits: at most half a unit in the 7th digit of a 1x.xxxxx value.
+const SHOWN: f64 = 0.5e-5 / 14.0;
+
+struct Driver(std::process::Child);
+
+impl Drop for Driver {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .expect("a free port")
+}
+
+/// chromedriver on a free port, once it accepts connections.
+fn start_driver(chromedriver: &Path) -> (Driver, u16) {
+    let port = free_port();
+    let child = std::process::Command::new(chromedriver)
+        .arg(format!("--port={port}"))
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("start chromedriver");
+    let driver = Driver(child);
+    let start = Instant::now();
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "chromedriver did not start"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    (driver, port)
+}
+
+async fn js(client: &Client, script: &str) -> Value {
+    client.execute(script, vec![]).await.expect(script)
+}
+
+/// Waits (10 s at most) until the script returns true.
+async fn wait_for(client: &Client, script: &str) {
+    let start = Instant::now();
+    while js(client, script).await != Value::Bool(true) {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "timed out waiting for {script}; page status: {}",
+            js(client, "return document.getElementById('status').textContent + ' ' + document.getElementById('model-error').textContent + ' ' + [...document.querySelectorAll('.field-error')].map(e => e.textContent).join(' | ')").await
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+/// The frequencies in the `frequencies` table, as the page shows them.
+async fn frequencies(client: &Client) -> Vec<f64> {
+    let cells = js(client, "return [...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent)").await;
+    cells
+        .as_array()
+        .expect("rows")
+        .iter()
+        .map(|c| c.as_str().and_then(|s| s.parse().ok()).expect("Hz as text"))
+        .collect()
+}
+
+/// The frequencies column as one text, to see it change.
+const COLUMN: &str = "[...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent).join(' ')";
+
+/// Waits for a solve that shows six modes and a frequencies column other than `before`.
+async fn solved(client: &Client, before: &str) -> Vec<f64> {
+    wait_for(
+        client,
+        &format!("return document.querySelectorAll('[data-testid=frequencies] tbody tr').length === 6 && {COLUMN} !== '{before}' && document.body.dataset.state === 'solved';"),
+    )
+    .await;
+    frequencies(client).await
+}
+
+/// Types into a field and leaves it, so that its change event fires.
+async fn fill(client: &Client, css: &str, text: &str) {
+    let field = client.find(Locator::Css(css)).await.expect(css);
+    field.clear().await.expect("clear");
+    field
+        .send_keys(&format!("{text}\u{E004}"))
+        .await
+        .expect("type");
+}
+
+async fn choose(client: &Client, css: &str, value: &str) {
+    let select = client.find(Locator::Css(css)).await.expect(css);
+    select.select_by_value(value).await.expect(value);
+}
+
+/// The frequencies `isoverify modes --json` gives for a model text.
+fn cli_frequencies(name: &str, text: &str) -> Vec<f64> {
+    let path = temp_model(name, text);
+    let out = isoverify(&["modes", path.to_str().unwrap(), "--json"]);
+    assert_exit(&out, 0);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect()
+}
+
+fn assert_shown(page: &[f64], expected: &[f64], what: &str) {
+    assert_eq!(page.len(), expected.len(), "{what}: {page:?}");
+    for (p, e) in page.iter().zip(expected) {
+        assert!(
+            rel(*p, *e) <= SHOWN,
+            "{what}: page {page:?} vs {expected:?}"
+        );
+    }
+}
+
+async fn screenshot(client: &Client, section: &str, dir: &Path) {
+    let element = client
+        .find(Locator::Css(&format!("[data-testid=section-{section}]")))
+        .await
+        .expect(section);
+    let png = element.screenshot().await.expect("screenshot");
+    std::fs::write(dir.join(format!("{section}.png")), png).expect("write screenshot");
+}
+
+#[test]
+fn gui_in_headless_chromium() {
+    let how = "`.ci/run` installs Debian's chromium and chromium-driver";
+    let Some(chromium) = skip::env_path("ISOVERIFY_CHROMIUM", "gui_in_headless_chromium", how)
+    else {
+        return;
+    };
+    let Some(chromedriver) =
+        skip::env_path("ISOVERIFY_CHROMEDRIVER", "gui_in_headless_chromium", how)
+    else {
+        return;
+    };
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    runtime.block_on(drive(&chromium, &chromedriver));
+}
+
+async fn drive(chromium: &Path, chromedriver: &Path) {
+    let dir = temp_dir("web-browser");
+    let server = Server::start(&dir);
+    let (_driver, port) = start_driver(chromedriver);
+    let profile = dir.join("profile");
+    let mut capabilities = serde_json::Map::new();
+    capabilities.insert(
+        "goog:chromeOptions".into(),
+        json!({
+            "binary": chromium,
+            "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                     "--disable-background-networking", "--disable-component-update",
+                     "--disable-sync", "--no-first-run", "--window-size=1400,2600",
+                     format!("--user-data-dir={}", profile.display())],
+        }),
+    );
+    let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
+        .capabilities(capabilities)
+        .connect(&format!("http://127.0.0.1:{port}"))
+        .await
+        .expect("a WebDriver session");
+    let result = steps(&client, &server).await;
+    client.close().await.expect("close the browser");
+    result
+}
+
+async fn steps(client: &Client, server: &Server) {
+    client.goto(&server.url).await.expect("open the page");
+    wait_for(
+        client,
+        "return !!document.querySelector('[data-testid=history] li');",
+    )
+    .await;
+
+    // 1. The paper's case through the file input: Table 6.
+    let fixture = fixture("vane1958/model.toml").canonicalize().unwrap();
+    let input = client
+        .find(Locator::Css("[data-testid=model-file]"))
+        .await
+        .expect("model-file");
+    input
+        .send_keys(fixture.to_str().unwrap())
+        .await
+        .expect("upload");
+    client
+        .find(Locator::Css("[data-testid=solve]"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let table6 = solved(client, "").await;
+    assert_shown(&table6, &TABLE_6, "the paper's case opened from its file");
+    wait_for(
+        client,
+        "return document.querySelectorAll('[data-testid=rms] tr').length > 1;",
+    )
+    .await;
+
+    // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
+    // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
+    client
+        .find(Locator::Id("new-model"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    fill(client, "#job-title", "Vane 1958 from scratch").await;
+    fill(client, "#body-mass", "1.8144").await;
+    choose(client, "#inertia-source", "shape").await;
+    choose(client, "#shape-kind", "rectangular_prism").await;
+    for (i, d) in ["1270", "812.8", "508"].iter().enumerate() {
+        fill(client, &format!("#shape-dim-{i}"), d).await;
+    }
+    choose(client, "#cg-mode", "centroid").await;
+    choose(client, "#iso-coords", "natural").await;
+    for (name, xi, eta) in [
+        ("I", "0.92", "1.1875"),
+        ("II", "-0.92", "1.1875"),
+        ("III", "-0.92", "-1.1875"),
+        ("IV", "0.92", "-1.1875"),
+    ] {
+        fill(client, "#iso-name", name).await;
+        fill(client, "#iso-c0", xi).await;
+        fill(client, "#iso-c1", eta).await;
+        fill(client, "#iso-c2", "0").await;
+        fill(client, "#iso-kaxial", "4027.92").await;
+        fill(client, "#iso-kradial", "4027.92").await;
+        client
+            .find(Locator::Id("iso-add"))
+            .await
+            .unwrap()
+            .click()
+            .await
+            .unwrap();
+    }
+    client
+        .find(Locator::Id("solve"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(client, "return document.querySelectorAll('#isolators tbody tr').length === 4 && document.body.dataset.state === 'solved';").await;
+    let scratch = solved(client, "").await;
+    let shaped = vane_text()
+        .replace("cg = [635.0, 406.4, 254.0]", "cg = \"centroid\"")
+        .replace(
+            "inertia = { xx = 138906.2888, yy = 282884.9983, zz = 343754.0462, xy = 0.0, xz = 0.0, yz = 0.0 }",
+            "shape = { kind = \"rectangular_prism\", dimensions = [1270.0, 812.8, 508.0] }",
+        );
+    assert_shown(
+        &scratch,
+        &cli_frequencies("web-shaped", &shaped),
+        "from scratch vs the CLI",
+    );
+    // Vane's printed moments came from rounded inch data (2e-5 from the prism's closed form), so
+    // the rotational modes may differ from Table 6 by up to that much.
+    for (s, t) in scratch.iter().zip(TABLE_6) {
+        assert!(rel(*s, t) < 2e-5, "from scratch {scratch:?} vs Table 6");
+    }
+    screenshot(client, "spatial", &screenshots_dir()).await;
+
+    // 3. One isolator's stiffness edited in the list: the table changes and the history says so.
+    let shown_before = js(client, &format!("return {COLUMN}")).await;
+    fill(
+        client,
+        "[data-testid=isolator-I-stiffness-axial]",
+        "8055.84",
+    )
+    .await;
+    let stiffer = solved(client, shown_before.as_str().unwrap()).await;
+    let edited = shaped.replacen(
+        "stiffness = { axial = 4027.92, radial = 4027.92 }",
+        "stiffness = { axial = 8055.84, radial = 4027.92 }",
+        1,
+    );
+    assert_shown(
+        &stiffer,
+        &cli_frequencies("web-stiffer", &edited),
+        "after the edit vs the CLI",
+    );
+    let history = js(
+        client,
+        "return document.querySelector('[data-testid=history]').textContent",
+    )
+    .await;
+    assert!(
+        history
+            .as_str()
+            .unwrap()
+            .contains("isolator I stiffness axial = 8055.84"),
+        "{history}"
+    );
+}
+
+/// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are
+/// looked at before they are committed), else a temporary directory.
+fn screenshots_dir() -> PathBuf {
+    let dir = if std::env::var_os("ISOVERIFY_UPDATE_GUI_SCREENSHOTS").is_some_and(|v| v == "1") {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/gui")
+    } else {
+        std::env::temp_dir().join("isoverify-gui-screenshots")
+    };
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
