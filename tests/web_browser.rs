@@ -217,6 +217,7 @@ async fn steps(client: &Client, server: &Server) {
         "return document.querySelectorAll('[data-testid=rms] tr').length > 1;",
     )
     .await;
+    screenshot(client, "spatial", &screenshots_dir()).await;
 
     // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
     // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
@@ -281,7 +282,6 @@ async fn steps(client: &Client, server: &Server) {
     for (s, t) in scratch.iter().zip(TABLE_6) {
         assert!(rel(*s, t) < 2e-5, "from scratch {scratch:?} vs Table 6");
     }
-    screenshot(client, "spatial", &screenshots_dir()).await;
 
     // 3. One isolator's stiffness edited in the list: the table changes and the history says so.
     let shown_before = js(client, &format!("return {COLUMN}")).await;

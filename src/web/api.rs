@@ -4,6 +4,7 @@
 //! so the page can show the message next to the field it names.
 
 use super::document::{self, check_files, model_name};
+use super::jobs;
 use super::server::App;
 use crate::cli;
 use crate::error::{Error, Result};
@@ -15,7 +16,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// Where `verify` keeps its case, inside the start directory.
@@ -32,7 +33,7 @@ pub fn routes() -> Router<Arc<App>> {
         .route("/api/psd", post(psd))
         .route("/api/deck", post(deck))
         .route("/api/verify", post(verify))
-        .route("/api/verify/{solver}/{file}", get(verify_file))
+        .route("/api/report/{report}/{file}", get(report_file))
 }
 
 /// `?name=`: the model's file name, for messages and for the CSV files it names.
@@ -66,16 +67,25 @@ struct Refusal<'a> {
 }
 
 fn refusal(e: &Error) -> Response {
+    (
+        StatusCode::UNPROCESSABLE_ENTITY,
+        [(header::CONTENT_TYPE, "application/json")],
+        refusal_json(e),
+    )
+        .into_response()
+}
+
+/// A refusal as JSON: `{error, key, message}`.
+pub fn refusal_json(e: &Error) -> String {
     let (key, message) = match e {
         Error::Model { key, message, .. } => (Some(key.as_str()), message.clone()),
         other => (None, other.to_string()),
     };
-    let body = Refusal {
+    cli::to_json(&Refusal {
         error: e.to_string(),
         key,
         message,
-    };
-    (StatusCode::UNPROCESSABLE_ENTITY, Json(body)).into_response()
+    })
 }
 
 /// The choices the form offers: the shapes with their dimensions, the named ASD profiles.
@@ -247,16 +257,19 @@ struct VerifyQuery {
     solver: String,
 }
 
-/// `isoverify verify` on the model, its case kept in `isoverify-gui/verify/` of the start
-/// directory; answers the console report, the exit code and the report page's address.
+/// Starts `isoverify verify` on the model as a job, its case kept in `isoverify-gui/verify/` of
+/// the start directory; the job answers the console report, the exit code and the report page.
 async fn verify(
     State(app): State<Arc<App>>,
     Query(q): Query<VerifyQuery>,
     text: String,
 ) -> Response {
-    answer(move || {
-        load(&app, q.name.as_deref(), &text)?;
-        let case = app.root.join(VERIFY_DIR);
+    if let Err(e) = load(&app, q.name.as_deref(), &text) {
+        return refusal(&e);
+    }
+    let root = app.root.clone();
+    jobs::started(app.jobs.start(move |_| {
+        let case = root.join(VERIFY_DIR);
         std::fs::create_dir_all(&case).map_err(|e| Error::io(&case, e))?;
         let model = case.join(crate::compare::case::MODEL);
         crate::files::write_atomic(&model, text.as_bytes())?;
@@ -280,32 +293,34 @@ async fn verify(
             exit: outcome.exit,
             report: &outcome.stdout,
             warnings: &outcome.warnings,
-            html: format!("/api/verify/{}/report.html", q.solver),
+            html: format!("/api/report/verify-{}/report.html", q.solver),
         }))
-    })
-    .await
+    }))
 }
 
-/// A file of the last verification report (its HTML and plots), nothing else.
-async fn verify_file(
-    State(app): State<Arc<App>>,
-    UrlPath((solver, file)): UrlPath<(String, String)>,
-) -> Response {
-    let plain = |s: &str| {
-        !s.is_empty()
-            && !s.starts_with('.')
-            && s.chars()
-                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-    };
-    if !plain(&solver) || !plain(&file) {
-        return StatusCode::NOT_FOUND.into_response();
+/// The directory of a report the GUI wrote, by the name its pages use.
+fn report_dir(root: &Path, name: &str) -> Option<PathBuf> {
+    let verify = root.join(VERIFY_DIR);
+    match name {
+        "verify-mystran" => Some(verify.join("mystran/report")),
+        "verify-nastran95" => Some(verify.join("nastran95/report")),
+        _ => None,
     }
-    let path = app
-        .root
-        .join(VERIFY_DIR)
-        .join(&solver)
-        .join("report")
-        .join(&file);
+}
+
+/// A file of a report the GUI wrote (its HTML and plots), nothing else.
+async fn report_file(
+    State(app): State<Arc<App>>,
+    UrlPath((report, file)): UrlPath<(String, String)>,
+) -> Response {
+    let plain = !file.starts_with('.')
+        && file
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c));
+    let Some(dir) = report_dir(&app.root, &report).filter(|_| plain) else {
+        return StatusCode::NOT_FOUND.into_response();
+    };
+    let path = dir.join(&file);
     let kind = match path.extension().and_then(|e| e.to_str()) {
         Some("html") => "text/html; charset=utf-8",
         Some("png") => "image/png",

@@ -7,12 +7,14 @@
 //! - [`auth`]: token, Host (DNS rebinding) and body-size checks on every request;
 //! - [`api`]: the endpoints, each a thin call into `cli`, `solve` or `nastran`;
 //! - [`document`]: the model file as a JSON document for the page, and back to TOML;
+//! - [`jobs`]: long runs, followed through server-sent events and cancellable;
 //! - [`assets`]: the page itself, embedded in the binary.
 
 mod api;
 mod assets;
 mod auth;
 mod document;
+mod jobs;
 mod server;
 
 pub use server::{Options, serve};

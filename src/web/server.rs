@@ -1,6 +1,6 @@
 //! Binding, the per-launch token and the router.
 
-use super::{api, assets, auth};
+use super::{api, assets, auth, jobs};
 use crate::error::{Error, Result};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -27,6 +27,7 @@ pub struct Options {
 pub struct App {
     pub guard: auth::Guard,
     pub root: PathBuf,
+    pub jobs: jobs::Jobs,
 }
 
 /// Serves until the process is stopped. The first stdout line is the URL with the token.
@@ -60,10 +61,15 @@ async fn run(options: Options) -> Result<()> {
             eprintln!("warning: could not open a browser ({e}); open {url}");
         }
     }
-    let app = Arc::new(App { guard, root });
+    let app = Arc::new(App {
+        guard,
+        root,
+        jobs: jobs::Jobs::default(),
+    });
     let router = Router::new()
         .merge(assets::routes())
         .merge(api::routes())
+        .merge(jobs::routes())
         .layer(middleware::from_fn_with_state(app.clone(), auth::check))
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
         .with_state(app);

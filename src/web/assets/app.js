@@ -188,22 +188,59 @@ async function writeDecks() {
   }
 }
 
+// Follows a job started by `path` (a POST answering {job}): a progress bar, a cancel button,
+// then `onDone(answer)`. Resolves when the job is over.
+async function runJob(path, params, progress, cancel, onDone) {
+  const { job } = await api(path, await modelText(), params);
+  return new Promise((resolve) => {
+    const events = new EventSource(`/api/jobs/${job}/events`);
+    const over = (what) => {
+      events.close();
+      progress.hidden = cancel.hidden = true;
+      cancel.onclick = null;
+      resolve(what);
+    };
+    progress.hidden = cancel.hidden = false;
+    progress.removeAttribute("value");
+    cancel.onclick = () => fetch(`/api/jobs/${job}/cancel`, { method: "POST" });
+    events.addEventListener("progress", (ev) => {
+      const p = JSON.parse(ev.data);
+      if (p.total > 0) {
+        progress.max = p.total;
+        progress.value = p.done;
+      }
+    });
+    events.addEventListener("done", (ev) => {
+      onDone(JSON.parse(ev.data));
+      over("done");
+    });
+    events.addEventListener("refused", (ev) => {
+      showError(JSON.parse(ev.data));
+      over("refused");
+    });
+    events.addEventListener("cancelled", () => over("cancelled"));
+    events.onerror = () => over("lost");
+  });
+}
+
 async function verify() {
   const solver = $("verify-solver").value;
   log(`verify with ${solver}`);
   status(`running ${solver}…`);
   $("verify-report").textContent = "";
+  $("verify-html").hidden = true;
   try {
-    const v = await api("/api/verify", await modelText(), { solver });
-    $("verify-report").textContent = v.report + v.warnings.map((w) => `warning: ${w}\n`).join("");
-    $("verify-html").src = v.html;
-    $("verify-html").hidden = false;
-    log(`verify with ${solver}: ${v.exit === 0 ? "within tolerance" : "out of tolerance"}`);
-    status(`verified with ${solver}`);
+    const how = await runJob("/api/verify", { solver }, $("verify-progress"), $("verify-cancel"), (v) => {
+      $("verify-report").textContent = v.report + v.warnings.map((w) => `warning: ${w}\n`).join("");
+      $("verify-html").src = v.html;
+      $("verify-html").hidden = false;
+      log(`verify with ${solver}: ${v.exit === 0 ? "within tolerance" : "out of tolerance"}`);
+    });
+    if (how !== "done") log(`verify with ${solver}: ${how}`);
+    status(`verify ${how}`);
   } catch (e) {
-    $("verify-report").textContent = e.error || String(e);
-    log(`verify with ${solver} failed: ${e.error || e}`);
-    status("verify failed");
+    showError(e);
+    status("verify refused");
   }
 }
 

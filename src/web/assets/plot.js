@@ -17,8 +17,9 @@ const Plot = (() => {
   function range(values) {
     const logs = values.filter((v) => v > 0 && Number.isFinite(v)).map(Math.log10);
     if (!logs.length) return [0, 1];
-    let lo = Math.floor(Math.min(...logs));
-    let hi = Math.ceil(Math.max(...logs));
+    // A little room so that a curve on a decade line is not drawn on the frame.
+    let lo = Math.floor(Math.min(...logs) - 0.1);
+    let hi = Math.ceil(Math.max(...logs) + 0.1);
     if (hi === lo) hi = lo + 1;
     return [lo, hi];
   }

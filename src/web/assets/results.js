@@ -51,9 +51,12 @@ const Results = (() => {
     view3d.setModel(app.view, modes, chosen);
 
     const responses = app.random ? app.random.responses : [];
+    const moving = responses.filter((r) => r.rms !== 0 || r.rms_exact !== 0);
     table("rms", ["excitation", "point", "quantity", "component", "units", "RMS", "RMS exact", "3σ", "n0 Hz"],
-      responses.map((r) => [r.excitation, r.point, r.quantity, r.component, r.units,
+      moving.map((r) => [r.excitation, r.point, r.quantity, r.component, r.units,
         fmt(r.rms, 6), fmt(r.rms_exact, 6), fmt(r.three_sigma, 6), fmt(r.n0_hz, 5)]));
+    document.getElementById("rms-zero").textContent = responses.length > moving.length
+      ? `${responses.length - moving.length} responses that are exactly zero are not listed.` : "";
 
     const curves = document.getElementById("psd-curve");
     const previous = curves.value;
@@ -61,9 +64,13 @@ const Results = (() => {
     curves.replaceChildren(...list.map((c, i) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component}`, i)));
     if (previous && Number(previous) < list.length) curves.value = previous;
     else {
-      // The acceleration at the CG along the first excitation's drive, when there is one.
-      const first = list.findIndex((c) => c.point === "cg" && c.quantity === "acceleration" && c.component === "z");
-      curves.value = first >= 0 ? first : 0;
+      // The CG acceleration with the largest RMS: the curve a reader of Table 8 looks for first.
+      const same = (r, c) => r.excitation === c.excitation && r.point === c.point && r.quantity === c.quantity && r.component === c.component;
+      const rmsOf = (c) => (responses.find((r) => same(r, c)) ?? { rms: 0 }).rms;
+      const indexed = list.map((c, i) => [c, i]);
+      const atCg = indexed.filter(([c]) => c.point === "cg" && c.quantity === "acceleration");
+      const pool = atCg.length ? atCg : indexed;
+      curves.value = pool.length ? pool.reduce((a, b) => (rmsOf(b[0]) > rmsOf(a[0]) ? b : a))[1] : 0;
     }
     showPsd(app);
     showAsd(app);

@@ -39,9 +39,9 @@ class View3D {
     }
     const m = view.model;
     const isolators = m.isolators.map((i) => ({ name: i.name, at: i.position, axial: i.axes.slice(0, 3) }));
-    let [lo, hi] = view.shape_bounds ?? [m.body.cg, m.body.cg];
-    // Without a solid, the box spans the isolators and the CG.
-    if (!view.shape_bounds || hi.every((v, k) => v === lo[k])) {
+    let [lo, hi] = view.shape_bounds ?? View3D.inertiaBox(m.body);
+    // A point mass (or an inertia no box has): the box spans the isolators and the CG.
+    if (hi.some((v, k) => !(v > lo[k]))) {
       const all = [m.body.cg, ...isolators.map((i) => i.at)];
       lo = [0, 1, 2].map((k) => Math.min(...all.map((p) => p[k])));
       hi = [0, 1, 2].map((k) => Math.max(...all.map((p) => p[k])));
@@ -53,6 +53,14 @@ class View3D {
     const size = Math.max(...[0, 1, 2].map((k) => Math.max(...all.map((p) => p[k])) - Math.min(...all.map((p) => p[k]))), 1e-9);
     this.geometry = { cg: m.body.cg, corners, isolators, centre, size };
     this.setMode(index);
+  }
+
+  // For drawing only: the homogeneous box about the CG whose moments are the typed Ixx, Iyy, Izz
+  // (Ixx = m(b² + c²)/12, …), so that a model without a shape still shows its proportions.
+  static inertiaBox(body) {
+    const { xx, yy, zz } = body.inertia, m = body.mass;
+    const half = [yy + zz - xx, xx + zz - yy, xx + yy - zz].map((s) => Math.sqrt((6 * s) / m) / 2);
+    return [body.cg.map((c, k) => c - half[k]), body.cg.map((c, k) => c + half[k])];
   }
 
   setMode(index) {
