@@ -186,3 +186,95 @@ fn no_file_outside_the_start_directory() {
     assert_eq!(status, 422);
     let _ = std::fs::remove_file(outside);
 }
+
+/// The decks the page downloads are the files `isoverify deck` writes.
+#[test]
+fn decks_are_the_cli_decks() {
+    let (server, dir) = started("web-deck");
+    let (status, body) = server.post(
+        "/api/deck?name=model.toml&dialect=nastran95&analysis=random",
+        vane_text().as_bytes(),
+    );
+    assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
+    let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args([
+            "deck",
+            "model.toml",
+            "--dialect",
+            "nastran95",
+            "--analysis",
+            "random",
+            "-o",
+            "decks",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_exit(&out, 0);
+    let files = v["files"].as_array().unwrap();
+    assert_eq!(files.len(), stdout(&out).lines().count());
+    for f in files {
+        let written =
+            std::fs::read_to_string(dir.join("decks").join(f["name"].as_str().unwrap())).unwrap();
+        assert_eq!(f["text"].as_str().unwrap(), written);
+    }
+}
+
+/// Verify as a job: started, followed through server-sent events to its report, which is served.
+#[test]
+fn verify_runs_as_a_job() {
+    let Some(_) = skip::env_path(
+        "ISOVERIFY_MYSTRAN",
+        "verify_runs_as_a_job",
+        "`.ci/run` installs MYSTRAN",
+    ) else {
+        return;
+    };
+    let (server, _dir) = started("web-verify");
+    let (status, body) = server.post(
+        "/api/verify?name=model.toml&solver=mystran",
+        vane_text().as_bytes(),
+    );
+    assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
+    let job: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    let auth = format!("Bearer {}", server.token);
+    let (status, _, events) = server.request(
+        "GET",
+        &format!("/api/jobs/{}/events", job["job"]),
+        &[("Host", &server.host()), ("Authorization", &auth)],
+        b"",
+    );
+    assert_eq!(status, 200);
+    let events = String::from_utf8(events).unwrap();
+    let done = events
+        .split("event: done\n")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{events}"));
+    let json: String = done
+        .lines()
+        .filter_map(|l| l.strip_prefix("data: ").or(l.strip_prefix("data:")))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["exit"], 0, "{v}");
+    // MYSTRAN's first frequency as the report prints it (SPEC §5: 14.99768 Hz).
+    assert!(v["report"].as_str().unwrap().contains("14.997680"), "{v}");
+    let (status, _) = server.post("/api/report/verify-mystran/report.html", b"");
+    assert_eq!(status, 405, "the report is read with GET");
+    let (status, _, html) = server.request(
+        "GET",
+        v["html"].as_str().unwrap(),
+        &[("Host", &server.host()), ("Authorization", &auth)],
+        b"",
+    );
+    assert_eq!(status, 200);
+    assert!(String::from_utf8_lossy(&html).contains("<html"));
+    let (status, _, _) = server.request(
+        "GET",
+        "/api/report/verify-mystran/..%2Fmodel_mystran_modes.F06",
+        &[("Host", &server.host()), ("Authorization", &auth)],
+        b"",
+    );
+    assert_eq!(status, 404, "nothing but the report's own files");
+}
