@@ -105,6 +105,16 @@ async fn fill(client: &Client, css: &str, text: &str) {
         .expect("type");
 }
 
+async fn click(client: &Client, css: &str) {
+    client
+        .find(Locator::Css(css))
+        .await
+        .expect(css)
+        .click()
+        .await
+        .expect(css);
+}
+
 async fn choose(client: &Client, css: &str, value: &str) {
     let select = client.find(Locator::Css(css)).await.expect(css);
     select.select_by_value(value).await.expect(value);
@@ -171,7 +181,7 @@ async fn drive(chromium: &Path, chromedriver: &Path) {
             "binary": chromium,
             "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
                      "--disable-background-networking", "--disable-component-update",
-                     "--disable-sync", "--no-first-run", "--window-size=1400,2600",
+                     "--disable-sync", "--no-first-run", "--window-size=1400,4000",
                      format!("--user-data-dir={}", profile.display())],
         }),
     );
@@ -217,6 +227,30 @@ async fn steps(client: &Client, server: &Server) {
         "return document.querySelectorAll('[data-testid=rms] tr').length > 1;",
     )
     .await;
+    // Verify against MYSTRAN from the page: its report is shown.
+    if skip::env_path(
+        "ISOVERIFY_MYSTRAN",
+        "gui_in_headless_chromium (verify)",
+        "`.ci/run` installs MYSTRAN",
+    )
+    .is_some()
+    {
+        choose(client, "#verify-solver", "mystran").await;
+        click(client, "#verify-run").await;
+        wait_for(client, "return document.getElementById('verify-report').textContent.includes('Natural frequencies') && !document.getElementById('verify-html').hidden;").await;
+        let report = js(
+            client,
+            "return document.getElementById('verify-report').textContent",
+        )
+        .await;
+        assert!(
+            report
+                .as_str()
+                .unwrap()
+                .contains("| 1 | 1 | 14.997678 | 14.997680 |"),
+            "{report}"
+        );
+    }
     screenshot(client, "spatial", &screenshots_dir()).await;
 
     // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
@@ -314,6 +348,19 @@ async fn steps(client: &Client, server: &Server) {
             .contains("isolator I stiffness axial = 8055.84"),
         "{history}"
     );
+
+    // 4. A refusal is shown next to the field it names, and goes when the field is put right.
+    fill(client, "#body-mass", "-1").await;
+    wait_for(client, "return document.body.dataset.state === 'refused';").await;
+    let note = js(client, "const n = document.getElementById('body-mass').nextElementSibling; return n && n.classList.contains('field-error') ? n.textContent : '';").await;
+    assert!(
+        note.as_str()
+            .unwrap()
+            .starts_with("body.mass: expected a number > 0"),
+        "{note}"
+    );
+    fill(client, "#body-mass", "1.8144").await;
+    wait_for(client, "return document.body.dataset.state === 'solved' && !document.querySelector('.field-error');").await;
 }
 
 /// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are

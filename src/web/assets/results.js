@@ -51,12 +51,16 @@ const Results = (() => {
     view3d.setModel(app.view, modes, chosen);
 
     const responses = app.random ? app.random.responses : [];
-    const moving = responses.filter((r) => r.rms !== 0 || r.rms_exact !== 0);
+    // Round-off (1e-17 mm where the drive cannot reach) would bury Table 8: a response is listed
+    // when its RMS is more than 1e-9 of the largest of the same units.
+    const largest = {};
+    for (const r of responses) largest[r.units] = Math.max(largest[r.units] ?? 0, Math.abs(r.rms));
+    const moving = responses.filter((r) => Math.abs(r.rms) > 1e-9 * largest[r.units]);
     table("rms", ["excitation", "point", "quantity", "component", "units", "RMS", "RMS exact", "3σ", "n0 Hz"],
       moving.map((r) => [r.excitation, r.point, r.quantity, r.component, r.units,
         fmt(r.rms, 6), fmt(r.rms_exact, 6), fmt(r.three_sigma, 6), fmt(r.n0_hz, 5)]));
     document.getElementById("rms-zero").textContent = responses.length > moving.length
-      ? `${responses.length - moving.length} responses that are exactly zero are not listed.` : "";
+      ? `${responses.length - moving.length} responses below 1e-9 of the largest of their units are not listed.` : "";
 
     const curves = document.getElementById("psd-curve");
     const previous = curves.value;
