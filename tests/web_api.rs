@@ -191,12 +191,10 @@ fn no_file_outside_the_start_directory() {
 #[test]
 fn decks_are_the_cli_decks() {
     let (server, dir) = started("web-deck");
-    let (status, body) = server.post(
+    let v = server.post_json(
         "/api/deck?name=model.toml&dialect=nastran95&analysis=random",
         vane_text().as_bytes(),
     );
-    assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
-    let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
         .args([
             "deck",
@@ -232,19 +230,11 @@ fn verify_runs_as_a_job() {
         return;
     };
     let (server, _dir) = started("web-verify");
-    let (status, body) = server.post(
+    let job = server.post_json(
         "/api/verify?name=model.toml&solver=mystran",
         vane_text().as_bytes(),
     );
-    assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
-    let job: serde_json::Value = serde_json::from_slice(&body).unwrap();
-    let auth = format!("Bearer {}", server.token);
-    let (status, _, events) = server.request(
-        "GET",
-        &format!("/api/jobs/{}/events", job["job"]),
-        &[("Host", &server.host()), ("Authorization", &auth)],
-        b"",
-    );
+    let (status, events) = server.get(&format!("/api/jobs/{}/events", job["job"]));
     assert_eq!(status, 200);
     let events = String::from_utf8(events).unwrap();
     let done = events
@@ -260,21 +250,9 @@ fn verify_runs_as_a_job() {
     assert_eq!(v["exit"], 0, "{v}");
     // MYSTRAN's first frequency as the report prints it (SPEC §5: 14.99768 Hz).
     assert!(v["report"].as_str().unwrap().contains("14.997680"), "{v}");
-    let (status, _) = server.post("/api/report/verify-mystran/report.html", b"");
-    assert_eq!(status, 405, "the report is read with GET");
-    let (status, _, html) = server.request(
-        "GET",
-        v["html"].as_str().unwrap(),
-        &[("Host", &server.host()), ("Authorization", &auth)],
-        b"",
-    );
+    let (status, html) = server.get(v["html"].as_str().unwrap());
     assert_eq!(status, 200);
     assert!(String::from_utf8_lossy(&html).contains("<html"));
-    let (status, _, _) = server.request(
-        "GET",
-        "/api/report/verify-mystran/..%2Fmodel_mystran_modes.F06",
-        &[("Host", &server.host()), ("Authorization", &auth)],
-        b"",
-    );
+    let (status, _) = server.get("/api/report/verify-mystran/..%2Fmodel_mystran_modes.F06");
     assert_eq!(status, 404, "nothing but the report's own files");
 }

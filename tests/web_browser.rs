@@ -213,13 +213,7 @@ async fn steps(client: &Client, server: &Server) {
         .send_keys(fixture.to_str().unwrap())
         .await
         .expect("upload");
-    client
-        .find(Locator::Css("[data-testid=solve]"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    click(client, "[data-testid=solve]").await;
     let table6 = solved(client, "").await;
     assert_shown(&table6, &TABLE_6, "the paper's case opened from its file");
     wait_for(
@@ -255,13 +249,7 @@ async fn steps(client: &Client, server: &Server) {
 
     // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
     // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
-    client
-        .find(Locator::Id("new-model"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    click(client, "#new-model").await;
     fill(client, "#job-title", "Vane 1958 from scratch").await;
     fill(client, "#body-mass", "1.8144").await;
     choose(client, "#inertia-source", "shape").await;
@@ -283,21 +271,9 @@ async fn steps(client: &Client, server: &Server) {
         fill(client, "#iso-c2", "0").await;
         fill(client, "#iso-kaxial", "4027.92").await;
         fill(client, "#iso-kradial", "4027.92").await;
-        client
-            .find(Locator::Id("iso-add"))
-            .await
-            .unwrap()
-            .click()
-            .await
-            .unwrap();
+        click(client, "#iso-add").await;
     }
-    client
-        .find(Locator::Id("solve"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    click(client, "#solve").await;
     wait_for(client, "return document.querySelectorAll('#isolators tbody tr').length === 4 && document.body.dataset.state === 'solved';").await;
     let scratch = solved(client, "").await;
     let shaped = vane_text()

@@ -93,6 +93,27 @@ impl Server {
     }
 }
 
+impl Server {
+    /// POST expecting 200 and a JSON answer.
+    pub fn post_json(&self, path: &str, body: &[u8]) -> serde_json::Value {
+        let (status, answer) = self.post(path, body);
+        assert_eq!(status, 200, "{path}: {}", String::from_utf8_lossy(&answer));
+        serde_json::from_slice(&answer).expect("JSON")
+    }
+
+    /// GET with the right Host and the token.
+    pub fn get(&self, path: &str) -> (u16, Vec<u8>) {
+        let auth = format!("Bearer {}", self.token);
+        let (status, _, body) = self.request(
+            "GET",
+            path,
+            &[("Host", &self.host()), ("Authorization", &auth)],
+            b"",
+        );
+        (status, body)
+    }
+}
+
 impl Drop for Server {
     fn drop(&mut self) {
         let _ = self.child.kill();

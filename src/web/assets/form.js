@@ -72,6 +72,15 @@ const Form = (() => {
     }
   }
 
+  // A list row's remove button: takes item `index` out of the document's `list`.
+  function removeButton(list, index, rerender, what) {
+    return el("td", {}, el("button", { onclick: () => {
+      list.splice(index, 1);
+      rerender();
+      changed(`removed ${what}`);
+    } }, "remove"));
+  }
+
   function init(a, onChanged) {
     app = a;
     changed = onChanged;
@@ -231,11 +240,7 @@ const Form = (() => {
         el("td", {}, axial),
         stiffness,
         el("td", { class: "resolved", dataset: { iso: iso.name } }, ""),
-        el("td", {}, el("button", { onclick: () => {
-          app.doc.isolator.splice(index, 1);
-          renderIsolators();
-          changed(`removed isolator ${iso.name}`);
-        } }, "remove"))));
+        removeButton(app.doc.isolator, index, renderIsolators, `isolator ${iso.name}`)));
     });
     if (app.view) showResolved(app.view);
   }
@@ -274,11 +279,7 @@ const Form = (() => {
           p.position[i] = x;
           changed(`point ${p.name} position[${i}] = ${x}`);
         }, { size: 7 }))),
-        el("td", {}, el("button", { onclick: () => {
-          app.doc.point.splice(index, 1);
-          renderPoints();
-          changed(`removed point ${p.name}`);
-        } }, "remove"))));
+        removeButton(app.doc.point, index, renderPoints, `point ${p.name}`)));
     });
   }
 
@@ -299,11 +300,7 @@ const Form = (() => {
       const what = asd.profile ? `profile ${asd.profile}` : asd.csv ? `table ${asd.csv}` : `table of ${(asd.points ?? []).length} points, ${asd.unit ?? "g2/Hz"}`;
       tbody.append(el("tr", { dataset: { key: `excitation.${e.name}` } },
         el("td", {}, e.name), el("td", {}, show(e.direction)), el("td", {}, what),
-        el("td", {}, el("button", { onclick: () => {
-          app.doc.excitation.splice(index, 1);
-          renderExcitations();
-          changed(`removed excitation ${e.name}`);
-        } }, "remove"))));
+        removeButton(app.doc.excitation, index, renderExcitations, `excitation ${e.name}`)));
     });
   }
 
