@@ -12,6 +12,7 @@ pub mod model;
 pub mod nastran;
 pub mod report;
 pub mod solve;
+pub mod uncertainty;
 pub mod web;
 
 pub use error::{Error, Result};

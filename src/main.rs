@@ -37,6 +37,8 @@ enum Command {
     Check(cli::check::Args),
     /// The GUI: a local web application over the same model and library
     Serve(cli::serve::Args),
+    /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
+    Uncertainty(cli::uncertainty::Args),
 }
 
 fn main() -> ExitCode {
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Command::Verify(a) => cli::verify::run(a),
         Command::Check(a) => cli::check::run(a),
         Command::Serve(a) => cli::serve::run(a),
+        Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {
         Ok(outcome) => finish(outcome),
