@@ -246,6 +246,7 @@ async fn steps(client: &Client, server: &Server) {
         );
     }
     screenshot(client, "spatial", &screenshots_dir()).await;
+    uncertainty_study(client).await;
 
     // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
     // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
@@ -337,6 +338,57 @@ async fn steps(client: &Client, server: &Server) {
     );
     fill(client, "#body-mass", "1.8144").await;
     wait_for(client, "return document.body.dataset.state === 'solved' && !document.querySelector('.field-error');").await;
+}
+
+/// A small uncertainty study from the section's example (200 samples): run to completion through
+/// its job, its table the same as `isoverify uncertainty --json` on the same model.
+async fn uncertainty_study(client: &Client) {
+    click(client, "#uncertainty-editor button").await;
+    fill(client, "[data-testid='uncertainty.samples']", "200").await;
+    click(client, "#uncertainty-run").await;
+    wait_for(
+        client,
+        "return !document.getElementById('uncertainty-results').hidden;",
+    )
+    .await;
+    let page = js(client, "return [...document.querySelectorAll('#uncertainty-outputs tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
+    let study = format!(
+        "{}\n[uncertainty]\nsamples = 200\nseed = 1\nmethod = \"monte-carlo\"\n\
+         [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\ntolerance = 0.15\n\
+         [[uncertainty.limit]]\noutput = \"frequency.mode.1\"\nbelow = 14.0\n",
+        vane_text()
+    );
+    let path = temp_model("web-uncertainty", &study);
+    let out = isoverify(&["uncertainty", path.to_str().unwrap(), "--json"]);
+    assert_exit(&out, 0);
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let outputs = cli["outputs"].as_array().unwrap();
+    let page = page.as_array().unwrap();
+    assert_eq!(page.len(), outputs.len());
+    for (p, o) in page.iter().zip(outputs) {
+        assert_eq!(p[0], o["name"]);
+        let mean = o["mean"].as_f64().unwrap();
+        // Shown to 6 significant digits.
+        assert!(rel(p[1].as_f64().unwrap(), mean) <= 5e-6, "{p} vs {o}");
+    }
+    let plots = js(client, "return [...document.querySelectorAll('#uncertainty-plots img')].every(i => i.complete && i.naturalWidth > 0) && document.querySelectorAll('#uncertainty-plots img').length").await;
+    assert!(
+        plots.as_u64().unwrap_or(0) > 0,
+        "the report's plots are shown: {plots}"
+    );
+    let history = js(
+        client,
+        "return document.querySelector('[data-testid=history]').textContent",
+    )
+    .await;
+    assert!(
+        history
+            .as_str()
+            .unwrap()
+            .contains("uncertainty study done: 200 runs"),
+        "{history}"
+    );
+    screenshot(client, "uncertainty", &screenshots_dir()).await;
 }
 
 /// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are

@@ -4,8 +4,8 @@
 //! so the page can show the message next to the field it names.
 
 use super::document::{self, check_files, model_name};
-use super::jobs;
 use super::server::App;
+use super::{jobs, studies};
 use crate::cli;
 use crate::error::{Error, Result};
 use crate::model::{Model, PROFILES, ShapeKind, sha256_hex};
@@ -38,12 +38,12 @@ pub fn routes() -> Router<Arc<App>> {
 
 /// `?name=`: the model's file name, for messages and for the CSV files it names.
 #[derive(Deserialize)]
-struct Named {
-    name: Option<String>,
+pub struct Named {
+    pub name: Option<String>,
 }
 
 /// Validates the model text as `Model::load` would a file of that name in the start directory.
-fn load(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
+pub fn load(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
     let name = model_name(name)?;
     check_files(text, &name, &app.root)?;
     Model::from_toml(text, &name, sha256_hex(text.as_bytes()))
@@ -66,7 +66,7 @@ struct Refusal<'a> {
     message: String,
 }
 
-fn refusal(e: &Error) -> Response {
+pub fn refusal(e: &Error) -> Response {
     (
         StatusCode::UNPROCESSABLE_ENTITY,
         [(header::CONTENT_TYPE, "application/json")],
@@ -304,6 +304,7 @@ fn report_dir(root: &Path, name: &str) -> Option<PathBuf> {
     match name {
         "verify-mystran" => Some(verify.join("mystran/report")),
         "verify-nastran95" => Some(verify.join("nastran95/report")),
+        "uncertainty" => Some(root.join(studies::UNCERTAINTY_DIR)),
         _ => None,
     }
 }

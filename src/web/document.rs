@@ -4,9 +4,20 @@
 use crate::error::{Error, Result};
 use std::path::{Component, Path, PathBuf};
 
-/// Keys whose values the model reads as integers (point counts); every other number in a
-/// document is a float, even when JSON (and so JavaScript) wrote it without a decimal point.
-const INTEGER_KEYS: [&str; 2] = ["points", "points_per_mode"];
+/// Keys whose values the model reads as integers (counts, seeds, mode numbers; an array of them
+/// too); every other number in a document is a float, even when JSON (and so JavaScript) wrote
+/// it without a decimal point. A new integer key in the schema belongs here.
+const INTEGER_KEYS: [&str; 9] = [
+    "points",
+    "points_per_mode",
+    "samples",
+    "seed",
+    "max_evaluations",
+    "population",
+    "pareto_points",
+    "mode",
+    "modes",
+];
 
 /// The TOML text as a JSON object (key order kept).
 pub fn to_json(text: &str, name: &Path) -> Result<String> {
@@ -36,9 +47,11 @@ fn floats_except_counts(value: &mut toml::Value, key: Option<&str>) {
             *value = toml::Value::Float(*i as f64);
         }
         toml::Value::Array(items) => {
-            // Items of an array are not under the array's key: ASD `points = [[f, S], …]` are floats.
+            // Numbers right inside the array share its key (`modes = [1, 2]`); deeper ones do
+            // not (ASD `points = [[f, S], …]` are floats).
             for item in items {
-                floats_except_counts(item, None);
+                let inner = if item.is_array() { None } else { key };
+                floats_except_counts(item, inner);
             }
         }
         toml::Value::Table(table) => {
@@ -117,10 +130,16 @@ mod tests {
 
     #[test]
     fn numbers_keep_their_kind() {
-        let text = "title = \"t\"\n[frequencies]\nstart = 10.0\npoints = 50\n";
+        let text = "title = \"t\"\n[frequencies]\nstart = 10.0\npoints = 50\n\
+                    [[excitation]]\nasd = { points = [[1.0, 0.5], [2.0, 0.5]] }\n\
+                    [[optimise.constraint]]\nmodes = [1, 2]\nat_least_hz = 15.0\n";
         let json = to_json(text, Path::new("m.toml")).unwrap();
         // What JavaScript's JSON.stringify writes back for 10.0.
-        let edited = json.replace("10.0", "10");
+        let edited = json
+            .replace(".0,", ",")
+            .replace(".0]", "]")
+            .replace(".0}", "}");
+        assert!(edited.contains("[[1,0.5],[2,0.5]]"), "{edited}");
         let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
         let original: toml::Table = toml::from_str(text).unwrap();
         assert_eq!(back, original);

@@ -8,6 +8,7 @@
 //! - [`api`]: the endpoints, each a thin call into `cli`, `solve` or `nastran`;
 //! - [`document`]: the model file as a JSON document for the page, and back to TOML;
 //! - [`jobs`]: long runs, followed through server-sent events and cancellable;
+//! - [`studies`]: the uncertainty study as a job, its report served;
 //! - [`assets`]: the page itself, embedded in the binary.
 
 mod api;
@@ -16,5 +17,6 @@ mod auth;
 mod document;
 mod jobs;
 mod server;
+mod studies;
 
 pub use server::{Options, serve};

@@ -1,6 +1,6 @@
 //! Binding, the per-launch token and the router.
 
-use super::{api, assets, auth, jobs};
+use super::{api, assets, auth, jobs, studies};
 use crate::error::{Error, Result};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -70,6 +70,7 @@ async fn run(options: Options) -> Result<()> {
         .merge(assets::routes())
         .merge(api::routes())
         .merge(jobs::routes())
+        .merge(studies::routes())
         .layer(middleware::from_fn_with_state(app.clone(), auth::check))
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
         .with_state(app);

@@ -128,6 +128,7 @@ async function openText(name, text) {
     return;
   }
   Form.render(App);
+  Studies.render(App.doc);
   log(`opened ${name}`);
   await solve();
 }
@@ -142,6 +143,7 @@ function newModel() {
     isolator: [],
   };
   Form.render(App);
+  Studies.render(App.doc);
   log("new model");
 }
 
@@ -149,6 +151,7 @@ async function start() {
   App.catalogue = await (await fetch("/api/catalogue")).json();
   Form.init(App, changed);
   Results.init(App);
+  Studies.init(changed);
   $("model-file").addEventListener("change", async (ev) => {
     const file = ev.target.files[0];
     if (file) await openText(file.name, await file.text());
