@@ -174,15 +174,19 @@ async fn drive(chromium: &Path, chromedriver: &Path) {
     let server = Server::start(&dir);
     let (_driver, port) = start_driver(chromedriver);
     let profile = dir.join("profile");
+    // Tall enough that each section fits the window whole for its screenshot.
+    let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|f| f.to_string()).collect();
+    args.extend([
+        "--disable-dev-shm-usage".into(),
+        "--window-size=1400,4000".into(),
+        format!("--user-data-dir={}", profile.display()),
+    ]);
     let mut capabilities = serde_json::Map::new();
     capabilities.insert(
         "goog:chromeOptions".into(),
         json!({
             "binary": chromium,
-            "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                     "--disable-background-networking", "--disable-component-update",
-                     "--disable-sync", "--no-first-run", "--window-size=1400,4000",
-                     format!("--user-data-dir={}", profile.display())],
+            "args": args,
         }),
     );
     let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
