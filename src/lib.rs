@@ -17,5 +17,6 @@ pub mod report;
 pub mod solve;
 pub mod testdata;
 pub mod uncertainty;
+pub mod web;
 
 pub use error::{Error, Result};

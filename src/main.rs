@@ -41,6 +41,8 @@ enum Command {
     Correlate(cli::correlate::Args),
     /// Optimise the isolators' stiffness, tilt, position or catalogue part against the model's goals
     Optimise(cli::optimise::Args),
+    /// The GUI: a local web application over the same model and library
+    Serve(cli::serve::Args),
     /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
     Uncertainty(cli::uncertainty::Args),
 }
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Command::Import(a) => cli::import::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
         Command::Optimise(a) => cli::optimise::run(a),
+        Command::Serve(a) => cli::serve::run(a),
         Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {

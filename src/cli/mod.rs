@@ -12,6 +12,7 @@ pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;
+pub mod serve;
 pub mod uncertainty;
 pub mod verify;
 
