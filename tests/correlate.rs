@@ -133,8 +133,11 @@ fn worked_example_stiffer_isolators_fail_on_frequency() {
 /// The same from scratch in CI: the harness predicts, pyuff writes the run, correlate judges it.
 #[test]
 fn synthesised_with_pyuff() {
-    let Some(python) = std::env::var_os("ISOVERIFY_PYTHON") else {
-        eprintln!("SKIPPED: synthesised_with_pyuff: ISOVERIFY_PYTHON is unset");
+    let Some(python) = common::skip::env_path(
+        "ISOVERIFY_PYTHON",
+        "synthesised_with_pyuff",
+        "a Python with pyuff; `.ci/run` installs it",
+    ) else {
         return;
     };
     let d = temp_dir("correlate-synth");

@@ -11,13 +11,11 @@ use isoverify::testdata::{MeasuredFile, Values, read_file};
 use std::path::{Path, PathBuf};
 
 fn data(test: &str) -> Option<PathBuf> {
-    match std::env::var_os("ISOVERIFY_UFF_DATA").map(PathBuf::from) {
-        Some(dir) if dir.is_dir() => Some(dir),
-        _ => {
-            eprintln!("SKIPPED: {test}: ISOVERIFY_UFF_DATA is unset or not a folder");
-            None
-        }
-    }
+    common::skip::env_path(
+        "ISOVERIFY_UFF_DATA",
+        test,
+        "point it at the shared test-data/uff folder, as `.ci/run` does",
+    )
 }
 
 fn read(dir: &Path, name: &str) -> MeasuredFile {
@@ -334,8 +332,11 @@ fn parse_cli_prints_the_named_fields() {
 
 #[test]
 fn random_uff_reads_back_in_pyuff() {
-    let Some(python) = std::env::var_os("ISOVERIFY_PYTHON") else {
-        eprintln!("SKIPPED: random_uff_reads_back_in_pyuff: ISOVERIFY_PYTHON is unset");
+    let Some(python) = common::skip::env_path(
+        "ISOVERIFY_PYTHON",
+        "random_uff_reads_back_in_pyuff",
+        "a Python with pyuff; `.ci/run` installs it",
+    ) else {
         return;
     };
     let d = temp_dir("uff-random");
