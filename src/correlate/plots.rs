@@ -3,41 +3,18 @@
 //! difference per line against its limits. Drawn on the embedded font like `report::plots`.
 
 use super::{ChannelResult, Correlation, Kind};
-use crate::error::{Error, Result};
-use crate::report::plots::{FONT, Plot};
+use crate::error::Result;
+use crate::report::plots::{FONT, Plot, png_sized, render_error};
 use plotters::prelude::*;
-use plotters::style::FontStyle;
 
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 640;
 
-fn render_error<E: std::fmt::Debug>(e: E) -> Error {
-    Error::Render(format!("{e:?}"))
-}
-
-/// Draws on an RGB buffer and encodes it as PNG, the font registered first.
+/// Draws on this report's buffer size and encodes it as PNG (`report::plots` does the work).
 fn png(
     draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<Vec<u8>> {
-    // The embedded font is valid by construction; registering it again is harmless.
-    let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
-    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
-        root.fill(&WHITE).map_err(render_error)?;
-        draw(&root)?;
-        root.present().map_err(render_error)?;
-    }
-    let mut out = Vec::new();
-    image::ImageEncoder::write_image(
-        image::codecs::png::PngEncoder::new(&mut out),
-        &buffer,
-        WIDTH,
-        HEIGHT,
-        image::ExtendedColorType::Rgb8,
-    )
-    .map_err(render_error)?;
-    Ok(out)
+    png_sized(WIDTH, HEIGHT, draw)
 }
 
 /// A file-name-safe slug of the channel.

@@ -1,46 +1,20 @@
 //! The optimisation report's PNGs: kinetic-energy matrices, frequencies before and after, the
-//! convergence history and the Pareto set. Drawn on the embedded font like `plots.rs`, whose
-//! drawing helpers are private to it; the small PNG wrapper below mirrors its own.
+//! convergence history and the Pareto set, drawn through `plots.rs` on the embedded font.
 
-use super::plots::{FONT, Plot};
-use crate::error::{Error, Result};
+use super::plots::{FONT, Plot, png_sized, render_error};
+use crate::error::Result;
 use crate::solve::Modes;
 use crate::solve::modal::DOF_NAMES;
 use plotters::prelude::*;
-use plotters::style::FontStyle;
-use std::sync::Once;
 
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 640;
 
-fn render_error<E: std::fmt::Debug>(e: E) -> Error {
-    Error::Render(format!("{e:?}"))
-}
-
+/// Draws on this report's buffer size and encodes it as PNG (`report::plots` does the work).
 fn png(
     draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<Vec<u8>> {
-    static FONT_ONCE: Once = Once::new();
-    FONT_ONCE.call_once(|| {
-        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
-    });
-    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
-        root.fill(&WHITE).map_err(render_error)?;
-        draw(&root)?;
-        root.present().map_err(render_error)?;
-    }
-    let mut out = Vec::new();
-    image::ImageEncoder::write_image(
-        image::codecs::png::PngEncoder::new(&mut out),
-        &buffer,
-        WIDTH,
-        HEIGHT,
-        image::ExtendedColorType::Rgb8,
-    )
-    .map_err(render_error)?;
-    Ok(out)
+    png_sized(WIDTH, HEIGHT, draw)
 }
 
 /// Kinetic-energy fractions KE_jr as a heat map: DOF j down, mode r across.

@@ -32,18 +32,28 @@ fn register_font() {
     });
 }
 
-fn render_error<E: std::fmt::Debug>(e: E) -> Error {
+pub(crate) fn render_error<E: std::fmt::Debug>(e: E) -> Error {
     Error::Render(format!("{e:?}"))
 }
 
-/// Draws on an RGB buffer with `draw` and encodes it as PNG.
+/// Draws on the report's standard RGB buffer with `draw` and encodes it as PNG.
 fn png(
     draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<Vec<u8>> {
+    png_sized(WIDTH, HEIGHT, draw)
+}
+
+/// Draws on a `width` × `height` RGB buffer with `draw`, the embedded font registered, and
+/// encodes it as PNG: every report's plots go through here.
+pub(crate) fn png_sized(
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
     register_font();
-    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+    let mut buffer = vec![0u8; (width * height * 3) as usize];
     {
-        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut buffer, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(render_error)?;
         draw(&root)?;
         root.present().map_err(render_error)?;
@@ -52,8 +62,8 @@ fn png(
     image::ImageEncoder::write_image(
         image::codecs::png::PngEncoder::new(&mut out),
         &buffer,
-        WIDTH,
-        HEIGHT,
+        width,
+        height,
         image::ExtendedColorType::Rgb8,
     )
     .map_err(render_error)?;

@@ -1,44 +1,20 @@
 //! Histograms of the key outputs (nominal, p05 and p95 marked) and tornado charts of the total
 //! Sobol indices, drawn with plotters on the report's embedded font (same pixels everywhere).
 
-use crate::error::{Error, Result};
-use crate::report::plots::{FONT, Plot};
+use crate::error::Result;
+use crate::report::plots::{FONT, Plot, png_sized, render_error};
 use crate::uncertainty::{Results, Study};
 use plotters::prelude::*;
-use plotters::style::FontStyle;
 
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 540;
 const BINS: usize = 40;
 
-fn render_error<E: std::fmt::Debug>(e: E) -> Error {
-    Error::Render(format!("{e:?}"))
-}
-
-/// Draws on an RGB buffer with `draw` and encodes it as PNG. (The report's own `plots::png` is
-/// private to that file, which another change is reworking; fold the two when it lands.)
+/// Draws on this report's buffer size and encodes it as PNG (`report::plots` does the work).
 fn png(
     draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<Vec<u8>> {
-    // Registering the embedded font again is harmless; a failure would only lose the labels.
-    let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
-    let mut buffer = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buffer, (WIDTH, HEIGHT)).into_drawing_area();
-        root.fill(&WHITE).map_err(render_error)?;
-        draw(&root)?;
-        root.present().map_err(render_error)?;
-    }
-    let mut out = Vec::new();
-    image::ImageEncoder::write_image(
-        image::codecs::png::PngEncoder::new(&mut out),
-        &buffer,
-        WIDTH,
-        HEIGHT,
-        image::ExtendedColorType::Rgb8,
-    )
-    .map_err(render_error)?;
-    Ok(out)
+    png_sized(WIDTH, HEIGHT, draw)
 }
 
 /// A file name from an output name: letters, digits and dashes.
