@@ -234,19 +234,7 @@ fn verify_runs_as_a_job() {
         "/api/verify?name=model.toml&solver=mystran",
         vane_text().as_bytes(),
     );
-    let (status, events) = server.get(&format!("/api/jobs/{}/events", job["job"]));
-    assert_eq!(status, 200);
-    let events = String::from_utf8(events).unwrap();
-    let done = events
-        .split("event: done\n")
-        .nth(1)
-        .unwrap_or_else(|| panic!("{events}"));
-    let json: String = done
-        .lines()
-        .filter_map(|l| l.strip_prefix("data: ").or(l.strip_prefix("data:")))
-        .collect::<Vec<_>>()
-        .join("\n");
-    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&job_answer(&server, &job)).unwrap();
     assert_eq!(v["exit"], 0, "{v}");
     // MYSTRAN's first frequency as the report prints it (SPEC §5: 14.99768 Hz).
     assert!(v["report"].as_str().unwrap().contains("14.997680"), "{v}");
@@ -255,4 +243,113 @@ fn verify_runs_as_a_job() {
     assert!(String::from_utf8_lossy(&html).contains("<html"));
     let (status, _) = server.get("/api/report/verify-mystran/..%2Fmodel_mystran_modes.F06");
     assert_eq!(status, 404, "nothing but the report's own files");
+}
+
+/// Follows a started job's events to its `done` answer (after at least one `progress`).
+fn job_answer(server: &Server, job: &serde_json::Value) -> String {
+    let (status, events) = server.get(&format!("/api/jobs/{}/events", job["job"]));
+    assert_eq!(status, 200);
+    let events = String::from_utf8(events).unwrap();
+    let done = events
+        .split("event: done\n")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{events}"));
+    done.lines()
+        .filter_map(|l| l.strip_prefix("data: ").or(l.strip_prefix("data:")))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn optimise_runs_as_a_job_and_answers_the_cli_json() {
+    let dir = temp_dir("web-optimise");
+    for file in ["model.toml", "mounts.csv"] {
+        std::fs::copy(
+            fixture(&format!("vane1958-optimise/{file}")),
+            dir.join(file),
+        )
+        .unwrap();
+    }
+    let server = Server::start(&dir);
+    let text = std::fs::read_to_string(dir.join("model.toml")).unwrap();
+    let job = server.post_json("/api/optimise?name=model.toml", text.as_bytes());
+    let answer = job_answer(&server, &job);
+    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args(["optimise", "model.toml", "-o", "cli-out", "--json"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_exit(&cli, 0);
+    let cli_json = stdout(&cli);
+    // The CLI's JSON byte for byte, as the answer's `result`.
+    assert!(
+        answer.contains(cli_json.trim_end()),
+        "{answer}\n---\n{cli_json}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&answer).unwrap();
+    let expected: serde_json::Value = serde_json::from_str(&cli_json).unwrap();
+    assert_eq!(v["result"], expected);
+    assert_eq!(v["result"]["converged"], true, "{v}");
+    // "Apply" loads the optimised model the CLI writes.
+    let cli_model = std::fs::read_to_string(dir.join("cli-out/model.toml")).unwrap();
+    assert_eq!(v["model"].as_str().unwrap(), cli_model);
+    let plots = v["plots"].as_array().unwrap();
+    assert!(
+        plots
+            .iter()
+            .any(|p| p.as_str().unwrap().ends_with("/frequencies.png")),
+        "{v}"
+    );
+    for url in plots.iter().chain([&v["html"]]) {
+        let (status, _) = server.get(url.as_str().unwrap());
+        assert_eq!(status, 200, "{url}");
+    }
+}
+
+#[test]
+fn optimise_refuses_a_catalogue_outside_the_start_directory() {
+    let (server, _dir) = started("web-optimise-outside");
+    let text = format!(
+        "{}\n[optimise]\n[[optimise.variable]]\nname = \"m\"\nkind = \"catalogue\"\n\
+         isolators = [\"I\"]\ncatalogue = \"/etc/passwd\"\n",
+        vane_text()
+    );
+    let (status, body) = server.post("/api/optimise?name=model.toml", text.as_bytes());
+    assert_eq!(status, 422);
+    let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(v["key"], "optimise.variable[0].catalogue", "{v}");
+}
+
+#[test]
+fn an_uploaded_deck_imports_as_the_cli_imports_it() {
+    let dir = temp_dir("web-import");
+    let server = Server::start(&dir);
+    let deck = std::fs::read(fixture("import/box_four_mounts.bdf")).unwrap();
+    let (status, body) = server.post("/api/import?name=box_four_mounts.bdf&units=mm,Mg,s", &deck);
+    assert_eq!(status, 200, "{}", String::from_utf8_lossy(&body));
+    let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(v["name"], "box_four_mounts.toml");
+    // The CLI on the deck the server kept, by the same relative name.
+    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args([
+            "import",
+            "isoverify-gui/import/box_four_mounts.bdf",
+            "-o",
+            "cli.toml",
+            "--units",
+            "mm,Mg,s",
+            "--json",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_exit(&cli, 0);
+    let cli_toml = std::fs::read_to_string(dir.join("cli.toml")).unwrap();
+    assert_eq!(v["toml"].as_str().unwrap(), cli_toml);
+    let summary: serde_json::Value = serde_json::from_str(&stdout(&cli)).unwrap();
+    assert_eq!(v["summary"], summary);
+    assert_eq!(v["summary"]["isolators"].as_array().unwrap().len(), 4);
+    // A bad unit triple is refused with a message, not a model.
+    let (status, body) = server.post("/api/import?name=box_four_mounts.bdf&units=mm,Mg", &deck);
+    assert_eq!(status, 422, "{}", String::from_utf8_lossy(&body));
 }

@@ -113,25 +113,64 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else {
         ProgressBar::hidden()
     };
-    let optimum = optimise(&model, &problem, &progress)?;
+    let text = std::fs::read_to_string(&args.model).map_err(|e| Error::io(&args.model, e))?;
+    let mut outcome = optimise_into(
+        &args.model,
+        &text,
+        &model,
+        &problem,
+        &args.output,
+        &progress,
+        args.json,
+    )?;
     progress.finish_and_clear();
+    if let Some(solver) = solver {
+        let verified = super::verify::run(&super::verify::Args {
+            model: args.output.join("model.toml"),
+            solver,
+            exe: None,
+            rfdir: None,
+            timeout: 600,
+            tolerances: None,
+            output: verify_dir(&args.output),
+        })?;
+        if !args.json {
+            outcome.stdout.push_str(&verified.stdout);
+        }
+        outcome.warnings.extend(verified.warnings);
+        outcome.exit = outcome.exit.max(verified.exit);
+    }
+    Ok(outcome)
+}
 
-    let evaluator = crate::optimise::Evaluator::new(&model, &problem)?;
+/// Searches `problem` on `model` (the text of the file `path`) and writes the optimised model,
+/// its history and report into `output`; the outcome prints JSON when `json`, else the summary.
+pub fn optimise_into(
+    path: &Path,
+    text: &str,
+    model: &Model,
+    problem: &Problem,
+    output: &Path,
+    progress: &ProgressBar,
+    json: bool,
+) -> Result<Outcome> {
+    let optimum = optimise(model, problem, progress)?;
+
+    let evaluator = crate::optimise::Evaluator::new(model, problem)?;
     let baseline = Design {
         model: model.clone(),
         parts: vec![None; model.isolators.len()],
     };
-    let design = apply_all(&problem.variables, &optimum.u, &model);
+    let design = apply_all(&problem.variables, &optimum.u, model);
     let before = evaluator.measure(&baseline)?;
     let after = evaluator.measure(&design)?;
 
-    let text = std::fs::read_to_string(&args.model).map_err(|e| Error::io(&args.model, e))?;
-    let optimised = optimised_model_toml(&model, &text, &problem, &design, &optimum.u)?;
-    let target = args.output.join("model.toml");
+    let optimised = optimised_model_toml(model, text, problem, &design, &optimum.u)?;
+    let target = output.join("model.toml");
     // The optimised model must load before anything is written.
     Model::from_toml(&optimised, &target, sha256_hex(optimised.as_bytes()))?;
 
-    let constraints = constraint_rows(&problem, &after);
+    let constraints = constraint_rows(problem, &after);
     let unmet: Vec<&ConstraintJson> = constraints.iter().filter(|c| !c.met).collect();
     let mut notes = optimum.notes.clone();
     for c in &unmet {
@@ -146,10 +185,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
             -100.0 * c.relative_margin
         ));
     }
-    let command = format!("isoverify optimise {}", args.model.display());
+    let command = format!("isoverify optimise {}", path.display());
     let report = build_report(
-        &model,
-        &problem,
+        model,
+        problem,
         &optimum,
         &before,
         &after,
@@ -157,13 +196,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
         &notes,
         &command,
     )?;
-    std::fs::create_dir_all(&args.output).map_err(|e| Error::io(&args.output, e))?;
+    std::fs::create_dir_all(output).map_err(|e| Error::io(output, e))?;
     write_atomic(&target, optimised.as_bytes())?;
     write_atomic(
-        &args.output.join("history.csv"),
-        history_csv(&problem, &optimum.history).as_bytes(),
+        &output.join("history.csv"),
+        history_csv(problem, &optimum.history).as_bytes(),
     )?;
-    write_optimise_report(&args.output, &report)?;
+    write_optimise_report(output, &report)?;
 
     let objectives = problem
         .objectives
@@ -180,15 +219,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .pareto
         .iter()
         .map(|&i| ParetoJson {
-            variables: variables_json(&problem, &optimum.history[i].u),
+            variables: variables_json(problem, &optimum.history[i].u),
             objectives: optimum.history[i].evaluation.objectives.clone(),
         })
         .collect();
     let exit_unmet = !unmet.is_empty();
-    let stdout = if args.json {
+    let stdout = if json {
         to_json(&Json {
-            model: summary(&model),
-            variables: variables_json(&problem, &optimum.u),
+            model: summary(model),
+            variables: variables_json(problem, &optimum.u),
             objectives,
             constraints,
             frequencies_before_hz: before.modes_hz,
@@ -204,22 +243,6 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let mut outcome = Outcome::ok(stdout, Vec::new());
     if exit_unmet {
         outcome.exit = EXIT_OUT_OF_TOLERANCE;
-    }
-    if let Some(solver) = solver {
-        let verified = super::verify::run(&super::verify::Args {
-            model: target,
-            solver,
-            exe: None,
-            rfdir: None,
-            timeout: 600,
-            tolerances: None,
-            output: verify_dir(&args.output),
-        })?;
-        if !args.json {
-            outcome.stdout.push_str(&verified.stdout);
-        }
-        outcome.warnings.extend(verified.warnings);
-        outcome.exit = outcome.exit.max(verified.exit);
     }
     Ok(outcome)
 }

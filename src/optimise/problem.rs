@@ -179,7 +179,13 @@ impl Problem {
     /// Reads the `[optimise]` section of the model file `path` (already loaded as `model`).
     pub fn load(path: &Path, model: &Model) -> Result<Problem> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let sections: Sections = toml::from_str(&text)
+        Problem::from_toml(&text, path, model)
+    }
+
+    /// The `[optimise]` section of `text`, the model file `path` (its catalogue CSVs resolve
+    /// next to it).
+    pub fn from_toml(text: &str, path: &Path, model: &Model) -> Result<Problem> {
+        let sections: Sections = toml::from_str(text)
             .map_err(|e| Error::model(path, "optimise", e.message().to_string()))?;
         let file = sections.optimise.ok_or_else(|| {
             Error::model(

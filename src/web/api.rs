@@ -50,7 +50,7 @@ pub fn load(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
 }
 
 /// Runs `work` off the async threads; answers its JSON text, or the error as 422 JSON.
-async fn answer(work: impl FnOnce() -> Result<String> + Send + 'static) -> Response {
+pub async fn answer(work: impl FnOnce() -> Result<String> + Send + 'static) -> Response {
     match tokio::task::spawn_blocking(work).await {
         Ok(Ok(json)) => ([(header::CONTENT_TYPE, "application/json")], json).into_response(),
         Ok(Err(e)) => refusal(&e),
@@ -305,6 +305,7 @@ fn report_dir(root: &Path, name: &str) -> Option<PathBuf> {
         "verify-mystran" => Some(verify.join("mystran/report")),
         "verify-nastran95" => Some(verify.join("nastran95/report")),
         "uncertainty" => Some(root.join(studies::UNCERTAINTY_DIR)),
+        "optimise" => Some(root.join(studies::OPTIMISE_DIR)),
         _ => None,
     }
 }

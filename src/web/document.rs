@@ -79,7 +79,8 @@ pub fn model_name(name: Option<&str>) -> Result<PathBuf> {
     Ok(name.to_path_buf())
 }
 
-/// Refuses a model whose CSV files (`isolators`, `excitation.*.asd.csv`) lie outside `root`, the
+/// Refuses a model whose CSV files (`isolators`, `excitation.*.asd.csv`,
+/// `optimise.variable[*].catalogue`) lie outside `root`, the
 /// directory the server was started in (and its working directory).
 pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
     let Ok(table) = toml::from_str::<toml::Table>(text) else {
@@ -102,6 +103,15 @@ pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
             .and_then(|v| v.as_str())
         {
             named.push((format!("excitation.{label}.asd.csv"), csv));
+        }
+    }
+    let variables = table
+        .get("optimise")
+        .and_then(|o| o.get("variable"))
+        .and_then(|v| v.as_array());
+    for (i, v) in variables.into_iter().flatten().enumerate() {
+        if let Some(csv) = v.get("catalogue").and_then(|v| v.as_str()) {
+            named.push((format!("optimise.variable[{i}].catalogue"), csv));
         }
     }
     let base = root.join(name.parent().unwrap_or(Path::new("")));
@@ -154,5 +164,11 @@ mod tests {
         let text = "[[excitation]]\nname = \"z\"\nasd = { csv = \"../../../etc/passwd\" }\n";
         let err = check_files(text, Path::new("m.toml"), &root).unwrap_err();
         assert!(err.to_string().contains("excitation.z.asd.csv"), "{err}");
+        let text = "[optimise]\n[[optimise.variable]]\nkind = \"catalogue\"\ncatalogue = \"/etc/passwd\"\n";
+        let err = check_files(text, Path::new("m.toml"), &root).unwrap_err();
+        assert!(
+            err.to_string().contains("optimise.variable[0].catalogue"),
+            "{err}"
+        );
     }
 }

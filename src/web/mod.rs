@@ -8,13 +8,15 @@
 //! - [`api`]: the endpoints, each a thin call into `cli`, `solve` or `nastran`;
 //! - [`document`]: the model file as a JSON document for the page, and back to TOML;
 //! - [`jobs`]: long runs, followed through server-sent events and cancellable;
-//! - [`studies`]: the uncertainty study as a job, its report served;
+//! - [`studies`]: the uncertainty study and the optimisation as jobs, their reports served;
+//! - [`import`]: a Nastran deck uploaded and imported as a model;
 //! - [`assets`]: the page itself, embedded in the binary.
 
 mod api;
 mod assets;
 mod auth;
 mod document;
+mod import;
 mod jobs;
 mod server;
 mod studies;

@@ -1,12 +1,14 @@
-//! The uncertainty study (and, once it lands, the optimisation) as jobs: the same library calls
-//! as `isoverify uncertainty`, their reports written into `isoverify-gui/` of the start
-//! directory and served from there.
+//! The uncertainty study and the optimisation as jobs: the same library calls as
+//! `isoverify uncertainty` and `isoverify optimise`, their reports written into `isoverify-gui/`
+//! of the start directory and served from there.
 
 use super::api::{Named, load, refusal};
+use super::document::model_name;
 use super::jobs;
 use super::server::App;
 use crate::cli;
 use crate::error::Result;
+use crate::optimise::Problem;
 use crate::uncertainty::{self, Study};
 use axum::Router;
 use axum::extract::{Query, State};
@@ -15,13 +17,19 @@ use axum::routing::post;
 use serde::Serialize;
 use std::path::Path;
 use std::sync::Arc;
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 /// Where the uncertainty report goes, inside the start directory.
 pub const UNCERTAINTY_DIR: &str = "isoverify-gui/uncertainty";
 
+/// Where the optimisation writes its model and report, inside the start directory.
+pub const OPTIMISE_DIR: &str = "isoverify-gui/optimise";
+
 pub fn routes() -> Router<Arc<App>> {
-    Router::new().route("/api/uncertainty", post(uncertainty))
+    Router::new()
+        .route("/api/uncertainty", post(uncertainty))
+        .route("/api/optimise", post(optimise))
 }
 
 /// What a finished study answers: `uncertainty --json`, and the report's pages and plots.
@@ -76,4 +84,69 @@ fn study_job(
         html: "/api/report/uncertainty/report.html",
         plots: plot_urls("uncertainty", &written),
     }))
+}
+
+async fn optimise(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    let problem = load(&app, q.name.as_deref(), &text).and_then(|m| {
+        let name = model_name(q.name.as_deref())?;
+        Ok((Problem::from_toml(&text, &name, &m)?, m, name))
+    });
+    let (problem, model, name) = match problem {
+        Ok(p) => p,
+        Err(e) => return refusal(&e),
+    };
+    let dir = app.root.join(OPTIMISE_DIR);
+    jobs::started(
+        app.jobs
+            .start(move |job| optimise_job(job, &name, &text, &model, &problem, &dir)),
+    )
+}
+
+/// `isoverify optimise --json` into `dir`; the answer is that JSON verbatim as `result`, with
+/// the report's page and plots and the optimised model's text (for "apply").
+fn optimise_job(
+    job: &jobs::Job,
+    name: &Path,
+    text: &str,
+    model: &crate::model::Model,
+    problem: &Problem,
+    dir: &Path,
+) -> Result<String> {
+    job.total
+        .store(problem.max_evaluations as u64, Ordering::Relaxed);
+    let bar = indicatif::ProgressBar::hidden();
+    let finished = AtomicBool::new(false);
+    let outcome = std::thread::scope(|s| {
+        // The search counts its evaluations on the bar; the job reports them from there.
+        s.spawn(|| {
+            while !finished.load(Ordering::Relaxed) {
+                job.done.store(bar.position(), Ordering::Relaxed);
+                std::thread::sleep(Duration::from_millis(100));
+            }
+        });
+        let outcome = cli::optimise::optimise_into(name, text, model, problem, dir, &bar, true);
+        finished.store(true, Ordering::Relaxed);
+        outcome
+    })?;
+    let optimised_path = dir.join("model.toml");
+    let optimised = std::fs::read_to_string(&optimised_path)
+        .map_err(|e| crate::error::Error::io(&optimised_path, e))?;
+    let written: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| crate::error::Error::io(dir, e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    let mut plots = plot_urls("optimise", &written);
+    plots.sort();
+    let rest = cli::to_json(&serde_json::json!({
+        "html": "/api/report/optimise/report.html",
+        "plots": plots,
+        "model": optimised,
+    }));
+    // The CLI's JSON kept byte for byte: `{"result": …, "html": …, "plots": […], "model": …}`.
+    let rest = rest.trim().strip_prefix('{').unwrap_or(&rest);
+    Ok(format!(
+        "{{\n\"result\": {},\n{}",
+        outcome.stdout.trim_end(),
+        rest
+    ))
 }
