@@ -317,7 +317,7 @@ fn optimise_refuses_a_catalogue_outside_the_start_directory() {
     let (status, body) = server.post("/api/optimise?name=model.toml", text.as_bytes());
     assert_eq!(status, 422);
     let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
-    assert_eq!(v["key"], "optimise.variable[0].catalogue", "{v}");
+    assert_eq!(v["key"], "optimise.variable.m.catalogue", "{v}");
 }
 
 #[test]

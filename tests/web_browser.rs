@@ -106,6 +106,15 @@ async fn fill(client: &Client, css: &str, text: &str) {
 }
 
 async fn click(client: &Client, css: &str) {
+    // Into the middle of the window first: at its top the sticky header would take the click.
+    let selector = serde_json::to_string(css).unwrap();
+    js(
+        client,
+        &format!(
+            "document.querySelector({selector}).scrollIntoView({{block: 'center'}}); return true;"
+        ),
+    )
+    .await;
     client
         .find(Locator::Css(css))
         .await
@@ -251,6 +260,7 @@ async fn steps(client: &Client, server: &Server) {
     }
     screenshot(client, "spatial", &screenshots_dir()).await;
     uncertainty_study(client).await;
+    optimisation(client).await;
 
     // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
     // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
@@ -393,6 +403,64 @@ async fn uncertainty_study(client: &Client) {
         "{history}"
     );
     screenshot(client, "uncertainty", &screenshots_dir()).await;
+}
+
+/// The optimisation section's example (100 evaluations) run to completion through its job, its
+/// variable the same as `isoverify optimise --json` on the same model; "apply" then opens the
+/// optimised model, whose frequencies the table shows.
+async fn optimisation(client: &Client) {
+    click(client, "#optimise-editor button").await;
+    click(client, "#optimise-run").await;
+    wait_for(
+        client,
+        "return !document.getElementById('optimise-results').hidden;",
+    )
+    .await;
+    let page = js(client, "return [...document.querySelectorAll('#optimise-variables tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
+    let problem = format!(
+        "{}\n[optimise]\nmax_evaluations = 100\nseed = 1\n\
+         [[optimise.variable]]\nname = \"scale\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
+         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 20.0\n\
+         [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 10.0\n",
+        vane_text()
+    );
+    let path = temp_model("web-optimise", &problem);
+    let out_dir = path.with_file_name("optimised");
+    let out = isoverify(&[
+        "optimise",
+        path.to_str().unwrap(),
+        "-o",
+        out_dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let page = page.as_array().unwrap();
+    assert_eq!(page.len(), 1, "{page:?}");
+    assert_eq!(page[0][0], cli["variables"][0]["name"]);
+    let scale = cli["variables"][0]["value"].as_f64().unwrap();
+    // Shown to 6 significant digits.
+    assert!(
+        rel(page[0][1].as_f64().unwrap(), scale) <= 5e-6,
+        "{page:?} vs {cli}"
+    );
+    let plots = js(client, "return [...document.querySelectorAll('#optimise-plots img')].every(i => i.complete && i.naturalWidth > 0) && document.querySelectorAll('#optimise-plots img').length").await;
+    assert!(
+        plots.as_u64().unwrap_or(0) > 0,
+        "the report's plots are shown: {plots}"
+    );
+    screenshot(client, "optimisation", &screenshots_dir()).await;
+    // Apply: the page's model becomes the optimised one, its first mode the CLI's.
+    let before = js(client, &format!("return {COLUMN};")).await;
+    click(client, "[data-testid=optimise-apply]").await;
+    let shown = solved(client, before.as_str().unwrap()).await;
+    let expected: Vec<f64> = cli["frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_f64().unwrap())
+        .collect();
+    assert_shown(&shown, &expected, "the optimised model applied");
 }
 
 /// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are

@@ -13,7 +13,7 @@ const INDEX: &str = include_str!("assets/index.html");
 const STYLE: &str = include_str!("assets/style.css");
 /// The page's scripts, one per job: the model form, results, plots, the 3-D view, the study
 /// sections and their editor.
-const SCRIPTS: [(&str, &str); 7] = [
+const SCRIPTS: [(&str, &str); 8] = [
     ("/app.js", include_str!("assets/app.js")),
     ("/form.js", include_str!("assets/form.js")),
     ("/results.js", include_str!("assets/results.js")),
@@ -21,6 +21,7 @@ const SCRIPTS: [(&str, &str); 7] = [
     ("/view3d.js", include_str!("assets/view3d.js")),
     ("/sections.js", include_str!("assets/sections.js")),
     ("/studies.js", include_str!("assets/studies.js")),
+    ("/optimisation.js", include_str!("assets/optimisation.js")),
 ];
 
 pub fn routes() -> Router<Arc<App>> {

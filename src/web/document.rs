@@ -80,7 +80,7 @@ pub fn model_name(name: Option<&str>) -> Result<PathBuf> {
 }
 
 /// Refuses a model whose CSV files (`isolators`, `excitation.*.asd.csv`,
-/// `optimise.variable[*].catalogue`) lie outside `root`, the
+/// `optimise.variable.*.catalogue`) lie outside `root`, the
 /// directory the server was started in (and its working directory).
 pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
     let Ok(table) = toml::from_str::<toml::Table>(text) else {
@@ -109,9 +109,10 @@ pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
         .get("optimise")
         .and_then(|o| o.get("variable"))
         .and_then(|v| v.as_array());
-    for (i, v) in variables.into_iter().flatten().enumerate() {
+    for v in variables.into_iter().flatten() {
+        let label = v.get("name").and_then(|v| v.as_str()).unwrap_or("?");
         if let Some(csv) = v.get("catalogue").and_then(|v| v.as_str()) {
-            named.push((format!("optimise.variable[{i}].catalogue"), csv));
+            named.push((format!("optimise.variable.{label}.catalogue"), csv));
         }
     }
     let base = root.join(name.parent().unwrap_or(Path::new("")));
@@ -167,7 +168,7 @@ mod tests {
         let text = "[optimise]\n[[optimise.variable]]\nkind = \"catalogue\"\ncatalogue = \"/etc/passwd\"\n";
         let err = check_files(text, Path::new("m.toml"), &root).unwrap_err();
         assert!(
-            err.to_string().contains("optimise.variable[0].catalogue"),
+            err.to_string().contains("optimise.variable.?.catalogue"),
             "{err}"
         );
     }

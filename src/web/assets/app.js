@@ -129,6 +129,7 @@ async function openText(name, text) {
   }
   Form.render(App);
   Studies.render(App.doc);
+  Optimisation.render(App.doc);
   log(`opened ${name}`);
   await solve();
 }
@@ -144,6 +145,7 @@ function newModel() {
   };
   Form.render(App);
   Studies.render(App.doc);
+  Optimisation.render(App.doc);
   log("new model");
 }
 
@@ -152,9 +154,15 @@ async function start() {
   Form.init(App, changed);
   Results.init(App);
   Studies.init(changed);
+  Optimisation.init(changed);
   $("model-file").addEventListener("change", async (ev) => {
     const file = ev.target.files[0];
     if (file) await openText(file.name, await file.text());
+    ev.target.value = "";
+  });
+  $("import-file").addEventListener("change", async (ev) => {
+    const file = ev.target.files[0];
+    if (file) await importDeck(file);
     ev.target.value = "";
   });
   $("new-model").addEventListener("click", newModel);
@@ -177,6 +185,18 @@ async function start() {
   $("deck-write").addEventListener("click", writeDecks);
   $("verify-run").addEventListener("click", verify);
   newModel();
+}
+
+// Uploads a Nastran deck to `isoverify import`'s library call and opens the model it gives.
+async function importDeck(file) {
+  const units = $("import-units").value;
+  log(`import ${file.name} (units ${units})`);
+  try {
+    const imported = await api("/api/import", await file.arrayBuffer(), { name: file.name, units });
+    await openText(imported.name, imported.toml);
+  } catch (e) {
+    showError(e);
+  }
 }
 
 async function writeDecks() {

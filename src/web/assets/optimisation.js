@@ -1,0 +1,83 @@
+// The optimisation section: its editor (`[optimise]`), the run (a job with progress and cancel),
+// the result as `isoverify optimise --json` prints it with the report's plots, and "apply",
+// which opens the optimised model the run wrote in place of the page's model.
+"use strict";
+
+const Optimisation = (() => {
+  const EXAMPLE = {
+    max_evaluations: 100,
+    seed: 1,
+    variable: [{ name: "scale", kind: "stiffness", isolators: ["I", "II", "III", "IV"], range: [0.5, 2.0] }],
+    objective: [{ kind: "frequency", mode: 1, target_hz: 20.0 }],
+    constraint: [{ kind: "band", modes: "all", at_least_hz: 10.0 }],
+  };
+  let editor = null;
+  let optimised = null;
+  const g = (v) => (typeof v === "number" ? Number(v.toPrecision(6)).toString() : String(v));
+
+  function init(changed) {
+    editor = new SectionEditor($("optimise-editor"), "optimise", {
+      variable: { name: "", kind: "stiffness", isolators: [], range: [0.5, 2.0] },
+      objective: { kind: "frequency", mode: 1, target_hz: 20.0 },
+      constraint: { kind: "band", modes: "all", at_least_hz: 15.0 },
+    }, EXAMPLE, changed);
+    $("optimise-run").addEventListener("click", runOptimise);
+    $("optimise-apply").addEventListener("click", apply);
+  }
+
+  function render(doc) {
+    editor.render(doc);
+    $("optimise-results").hidden = true;
+  }
+
+  function rows(table, head, body) {
+    const t = $(table);
+    t.replaceChildren();
+    const h = t.insertRow();
+    for (const c of head) h.append(Object.assign(document.createElement("th"), { textContent: c }));
+    for (const r of body) {
+      const tr = t.insertRow();
+      for (const c of r) tr.insertCell().textContent = c;
+    }
+  }
+
+  function show(answer) {
+    const r = answer.result;
+    rows("optimise-variables", ["variable", "kind", "value"], r.variables.map((v) => [v.name, v.kind, g(v.value)]));
+    rows("optimise-objectives", ["objective", "before", "optimised"],
+      r.objectives.map((o) => [o.label, g(o.before), g(o.value)]));
+    rows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "met"],
+      r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit, g(c.margin), c.met ? "yes" : "no"]));
+    $("optimise-summary").textContent =
+      `${r.evaluations} evaluations, ${r.converged ? "converged" : "not converged"}` +
+      r.notes.map((n) => `; ${n}`).join("");
+    $("optimise-plots").replaceChildren(...answer.plots.map((src) => Object.assign(document.createElement("img"), { src })));
+    $("optimise-report").href = answer.html;
+    $("optimise-results").hidden = false;
+    optimised = answer.model;
+    return r;
+  }
+
+  async function runOptimise() {
+    log("run the optimisation");
+    $("optimise-results").hidden = true;
+    try {
+      const how = await runJob("/api/optimise", {}, $("optimise-progress"), $("optimise-cancel"), (answer) => {
+        const r = show(answer);
+        log(`optimisation done: ${r.evaluations} evaluations, ${r.converged ? "converged" : "not converged"}`);
+      });
+      if (how !== "done") log(`optimisation ${how}`);
+      status(`optimisation ${how}`);
+    } catch (e) {
+      showError(e);
+    }
+  }
+
+  async function apply() {
+    if (optimised === null) return;
+    log("apply the optimised design");
+    await openText(App.name, optimised);
+  }
+
+  return { init, render };
+})();
