@@ -30,23 +30,12 @@ const Optimisation = (() => {
     $("optimise-results").hidden = true;
   }
 
-  function rows(table, head, body) {
-    const t = $(table);
-    t.replaceChildren();
-    const h = t.insertRow();
-    for (const c of head) h.append(Object.assign(document.createElement("th"), { textContent: c }));
-    for (const r of body) {
-      const tr = t.insertRow();
-      for (const c of r) tr.insertCell().textContent = c;
-    }
-  }
-
   function show(answer) {
     const r = answer.result;
-    rows("optimise-variables", ["variable", "kind", "value"], r.variables.map((v) => [v.name, v.kind, g(v.value)]));
-    rows("optimise-objectives", ["objective", "before", "optimised"],
+    resultRows("optimise-variables", ["variable", "kind", "value"], r.variables.map((v) => [v.name, v.kind, g(v.value)]));
+    resultRows("optimise-objectives", ["objective", "before", "optimised"],
       r.objectives.map((o) => [o.label, g(o.before), g(o.value)]));
-    rows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "met"],
+    resultRows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "met"],
       r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit, g(c.margin), c.met ? "yes" : "no"]));
     $("optimise-summary").textContent =
       `${r.evaluations} evaluations, ${r.converged ? "converged" : "not converged"}` +

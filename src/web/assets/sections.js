@@ -126,3 +126,15 @@ class SectionEditor {
     return box;
   }
 }
+
+// A study's result table (`id`): a header row, then one row per item.
+function resultRows(id, head, body) {
+  const t = $(id);
+  t.replaceChildren();
+  const h = t.insertRow();
+  for (const c of head) h.append(Object.assign(document.createElement("th"), { textContent: c }));
+  for (const r of body) {
+    const tr = t.insertRow();
+    for (const c of r) tr.insertCell().textContent = c;
+  }
+}

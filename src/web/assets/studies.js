@@ -26,22 +26,11 @@ const Studies = (() => {
     $("uncertainty-results").hidden = true;
   }
 
-  function rows(table, head, body) {
-    const t = $(table);
-    t.replaceChildren();
-    const h = t.insertRow();
-    for (const c of head) h.append(Object.assign(document.createElement("th"), { textContent: c }));
-    for (const r of body) {
-      const tr = t.insertRow();
-      for (const c of r) tr.insertCell().textContent = c;
-    }
-  }
-
   function showUncertainty(answer) {
     const r = answer.result;
-    rows("uncertainty-outputs", ["output", "nominal", "mean", "std", "p05", "p50", "p95", "p99"],
+    resultRows("uncertainty-outputs", ["output", "nominal", "mean", "std", "p05", "p50", "p95", "p99"],
       r.outputs.map((o) => [o.name, g(o.nominal), g(o.mean), g(o.std), g(o.p05), g(o.p50), g(o.p95), g(o.p99)]));
-    rows("uncertainty-limits", ["output", "below", "above", "violations", "probability", "95 % interval"],
+    resultRows("uncertainty-limits", ["output", "below", "above", "violations", "probability", "95 % interval"],
       r.limits.map((l) => [l.output, g(l.below), g(l.above), l.count, g(l.probability), `${g(l.ci95[0])} … ${g(l.ci95[1])}`]));
     $("uncertainty-plots").replaceChildren(...answer.plots.map((src) => Object.assign(document.createElement("img"), { src })));
     $("uncertainty-report").href = answer.html;
