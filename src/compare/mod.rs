@@ -13,6 +13,7 @@ mod tolerances;
 pub use fe::{FeFile, fe_modes, load_files};
 pub use modes::{FeMode, ModeComparison, ModePair, Subspace, compare_modes, mac, print_floor};
 pub use random::{PsdDelta, RmsDelta};
+pub(crate) use random::{component_of, quantity_of};
 pub use tolerances::Tolerances;
 
 use crate::error::{Error, Result};

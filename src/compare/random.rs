@@ -77,7 +77,8 @@ pub struct PsdDelta {
     pub curve: Vec<[f64; 3]>,
 }
 
-fn quantity_of(name: &str) -> Option<Quantity> {
+/// The response quantity an FE curve's printed name stands for.
+pub(crate) fn quantity_of(name: &str) -> Option<Quantity> {
     match name {
         "DISPLACEMENT" | "DISP" => Some(Quantity::Displacement),
         "VELOCITY" | "VELO" => Some(Quantity::Velocity),
@@ -109,7 +110,8 @@ fn point_of(model: &Model, grid: u32) -> Option<String> {
         .map(|(_, p)| p.name.clone())
 }
 
-fn component_of(c: u32) -> Option<String> {
+/// The component name (T1..T3, R1..R3) of a Nastran component number.
+pub(crate) fn component_of(c: u32) -> Option<String> {
     match c {
         1..=3 => Some(format!("T{c}")),
         4..=6 => Some(format!("R{}", c - 3)),

@@ -2,7 +2,7 @@
 //! back into its transfer function |H|² = S_FE / S_spec, then driven by the measured input on the
 //! test's lines — the FE model under the test's real input, beside the native analysis.
 
-use crate::compare::FeFile;
+use crate::compare::{FeFile, component_of, quantity_of};
 use crate::model::{Excitation, Model};
 use crate::nastran::deck::response_grid;
 use crate::solve::Quantity;
@@ -18,23 +18,6 @@ pub struct FeColumn {
     pub q: f64,
     pub grms: Option<f64>,
     pub frac: f64,
-}
-
-fn quantity_of(printed: &str) -> Option<Quantity> {
-    match printed {
-        "DISPLACEMENT" | "DISP" => Some(Quantity::Displacement),
-        "VELOCITY" | "VELO" => Some(Quantity::Velocity),
-        "ACCELERATION" | "ACCE" => Some(Quantity::Acceleration),
-        _ => None,
-    }
-}
-
-fn component_of(c: u32) -> Option<String> {
-    match c {
-        1..=3 => Some(format!("T{c}")),
-        4..=6 => Some(format!("R{}", c - 3)),
-        _ => None,
-    }
 }
 
 /// |H|² of the output at each of `lines` from the first FE file that prints its PSD: linear in
