@@ -7,6 +7,7 @@ mod common;
 #[path = "common/op2_writer.rs"]
 mod op2_writer;
 
+use common::op2_pynastran::{compare_with_pynastran, curve};
 use common::*;
 use isoverify::nastran::results::{
     Curve, FeResults, ParseOptions, Solver, parse_file, parse_reader,
@@ -28,15 +29,6 @@ fn parsed(path: &Path) -> FeResults {
         Ok(r) => r,
         Err(e) => panic!("{}: {e}", path.display()),
     }
-}
-
-fn curve<'a>(r: &'a FeResults, kind: &str, quantity: &str, grid: u32, component: u32) -> &'a Curve {
-    r.curves
-        .iter()
-        .find(|c| {
-            c.kind == kind && c.quantity == quantity && c.grid == grid && c.component == component
-        })
-        .unwrap_or_else(|| panic!("no {kind} {quantity} curve at {grid}/{component}"))
 }
 
 /// √(trapezoid ∫ PSD df) over the output frequencies.
@@ -189,146 +181,6 @@ fn static_displacement_matches_the_punch() {
         }
     }
     assert_eq!(x.points[1].values[0] as f32, 1.0e-6);
-}
-
-fn quantity_of(kind: &str) -> &'static str {
-    match kind {
-        "displacements" => "DISPLACEMENT",
-        "velocities" => "VELOCITY",
-        "accelerations" => "ACCELERATION",
-        "eigenvectors" => "EIGENVECTOR",
-        other => panic!("{other}"),
-    }
-}
-
-fn num(v: &serde_json::Value) -> f64 {
-    v.as_f64().unwrap()
-}
-
-/// The same number: serde_json's default float parsing may miss the last bit of a decimal.
-fn same(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 4.0 * f64::EPSILON * b.abs()
-}
-
-fn same_row(a: &[f64], b: &[f64]) -> bool {
-    a.iter().zip(b).all(|(x, y)| same(*x, *y))
-}
-
-/// Every value pyNastran reads from the file, looked up in ours. Returns how many were compared.
-fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
-    let mut compared = 0;
-    for e in py["eigenvalues"].as_array().unwrap() {
-        let ours = r
-            .eigenvalues
-            .iter()
-            .find(|x| i64::from(x.mode) == e["mode"].as_i64().unwrap())
-            .unwrap();
-        assert!(
-            same_row(
-                &[ours.eigenvalue, ours.frequency_hz, ours.generalized_mass],
-                &[num(&e["eigenvalue"]), num(&e["cycles"]), num(&e["mass"])]
-            ),
-            "{ours:?} {e}"
-        );
-        compared += 1;
-    }
-    for res in py["results"].as_array().unwrap() {
-        let kind = res["kind"].as_str().unwrap();
-        let (statistic, family) = kind.split_once('.').unwrap_or(("", kind));
-        let quantity = quantity_of(family);
-        let nodes: Vec<u32> = res["nodes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|n| n.as_u64().unwrap() as u32)
-            .collect();
-        if nodes.contains(&0) {
-            // pyNastran 1.4.1 reads MSC's OVGRMS2/OAGRMS2 (node rows despite the 2) as SORT2, and
-            // gets node 0: its random-table bugs (#295, #518, #854). Checked in
-            // `old_msc_random_tables` instead.
-            continue;
-        }
-        let x: Vec<f64> = res["x"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_f64().unwrap_or(f64::NAN))
-            .collect();
-        let re = res["re"].as_array().unwrap();
-        let im = res.get("im").map(|v| v.as_array().unwrap());
-        let subcase = res["subcase"].as_u64().unwrap() as u32;
-        for (k, at) in x.iter().enumerate() {
-            for (n, &grid) in nodes.iter().enumerate() {
-                let value = |a: &[serde_json::Value], c: usize| num(&a[k][n][c]);
-                let re_row: Vec<f64> = (0..6).map(|c| value(re, c)).collect();
-                match (statistic, im) {
-                    ("", None) if family == "eigenvectors" => {
-                        let v = r
-                            .eigenvectors
-                            .iter()
-                            .find(|v| f64::from(v.mode) == *at)
-                            .unwrap();
-                        let p = v.points.iter().find(|p| p.grid == grid).unwrap();
-                        assert!(same_row(&p.values, &re_row), "mode {at} grid {grid}");
-                    }
-                    ("", None) => {
-                        let v = r
-                            .real_vectors
-                            .iter()
-                            .find(|v| v.quantity == quantity && v.subcase == Some(subcase))
-                            .unwrap();
-                        let p = v.points.iter().find(|p| p.grid == grid).unwrap();
-                        assert!(same_row(&p.values, &re_row), "{p:?} {re_row:?}");
-                    }
-                    ("", Some(im)) => {
-                        let v = r
-                            .complex_vectors
-                            .iter()
-                            .find(|v| {
-                                v.quantity == quantity
-                                    && v.grid == grid
-                                    && (v.frequency_hz.is_some_and(|f| same(f, *at))
-                                        || v.mode.map(f64::from) == Some(*at))
-                                    && (v.subcase.unwrap_or(0) == subcase)
-                            })
-                            .unwrap_or_else(|| {
-                                panic!("{quantity} {grid} at {at} subcase {subcase}")
-                            });
-                        for (c, &pr) in re_row.iter().enumerate() {
-                            let pi = value(im, c);
-                            // pyNastran turns magnitude/phase into real/imaginary in f32.
-                            let tol = 1e-6 * pr.hypot(pi) + 1e-30;
-                            assert!(
-                                (v.re[c] - pr).abs() <= tol && (v.im[c] - pi).abs() <= tol,
-                                "{quantity} {grid} {at} c{c}: {:?} {:?} vs {pr} {pi}",
-                                v.re,
-                                v.im
-                            );
-                        }
-                    }
-                    (s, _) => {
-                        let curve_kind = match s {
-                            "psd" | "rms" | "no" => "PSDF",
-                            "crm" => "CRMS",
-                            "ato" => "AUTO",
-                            other => panic!("{other}"),
-                        };
-                        for (c, &py) in re_row.iter().enumerate() {
-                            let ours = curve(r, curve_kind, quantity, grid, c as u32 + 1);
-                            let (a, b) = match s {
-                                "rms" => ([ours.rms.unwrap(), 0.0], [py, 0.0]),
-                                "no" => ([ours.zero_crossings_hz.unwrap(), 0.0], [py, 0.0]),
-                                _ => (ours.points[k], [*at, py]),
-                            };
-                            assert!(same_row(&a, &b), "{s} {quantity} {grid} c{c}: {a:?} {b:?}");
-                        }
-                    }
-                }
-                compared += 1;
-            }
-        }
-    }
-    compared
 }
 
 #[test]
@@ -566,4 +418,76 @@ fn parse_json_of_an_op2() {
         (Some("PSDF"), Some("ACCELERATION"), Some(4.5))
     );
     assert_eq!(psd["points"][1], serde_json::json!([20.0, 1.0]));
+}
+
+/// NX writes a MEFFMASS request's EFMASSS table with empty records; a zero matrix column is one
+/// too. The reader steps over them, and the results after them are read.
+#[test]
+fn empty_records_are_stepped_over() {
+    let mut w = Op2Writer::new(Vec::new(), false, 4);
+    w.header("NX2022.1");
+    w.begin_table("EFMASSS");
+    w.block_bytes(&[]);
+    w.block(&[W::I(1), W::I(2)]);
+    w.block_bytes(&[]);
+    w.end_table();
+    w.begin_table("LAMA");
+    w.block(&table3(21, 6, 0, W::I(0), W::I(0), 0, 0, 7, "EMPTY"));
+    w.block(
+        &[1, 1]
+            .map(W::I)
+            .into_iter()
+            .chain([4.0, 2.0, 0.25, 1.0, 4.0].map(W::F))
+            .collect::<Vec<_>>(),
+    );
+    w.end_table();
+    w.finish();
+    let r = parse_bytes(&w.into_inner()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.eigenvalues.len(), 1);
+    assert_eq!(r.eigenvalues[0].frequency_hz, 0.25);
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+/// A file that ends after a whole table, without the closing `[0]` marker, is complete; one that
+/// ends inside a table is truncated.
+#[test]
+fn a_file_ending_between_tables_is_complete() {
+    let bytes = written(false, 4, 0);
+    let complete = &bytes[..bytes.len() - 12];
+    let r = parse_bytes(complete).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    assert_eq!(r.complex_vectors.len(), 1);
+    let cut = parse_bytes(&bytes[..bytes.len() - 24]).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        cut.warnings.iter().any(|w| w.contains("truncated")),
+        "{:?}",
+        cut.warnings
+    );
+}
+
+/// The writing program from the header: MSC's release digits, MYSTRAN's fixed date, and an
+/// unknown version named as such.
+#[test]
+fn the_writer_is_told_by_the_header() {
+    for (version, date, solver, printed) in [
+        (
+            "XXXXXXXX20211   0   ",
+            [5, 4, 21],
+            Solver::Msc,
+            Some("2021.1"),
+        ),
+        ("XXXXXXXX", [3, 24, 21], Solver::Mystran, None),
+        ("XXXXXXXX", [12, 5, 11], Solver::Msc, None),
+        ("OS2019.1", [1, 2, 20], Solver::Unknown, Some("OS2019.1")),
+    ] {
+        let mut w = Op2Writer::new(Vec::new(), false, 4);
+        w.header_dated(version, date);
+        w.finish();
+        let r = parse_bytes(&w.into_inner()).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            (r.solver, r.version.as_deref()),
+            (solver, printed),
+            "{version}"
+        );
+    }
 }

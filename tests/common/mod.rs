@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod command;
+pub mod op2_pynastran;
 pub mod skip;
 
 use std::path::{Path, PathBuf};

@@ -117,10 +117,18 @@ impl<O: Write> Op2Writer<O> {
 
     /// POST,-1's header with a version such as `NX10.1` or `XXXXXXXX`.
     pub fn header(&mut self, version: &str) {
+        self.header_dated(version, [4, 10, 13]);
+    }
+
+    /// POST,-1's header with a version of any length and a date (month, day, 2-digit year).
+    pub fn header_dated(&mut self, version: &str, date: [i64; 3]) {
         for (count, words) in [
-            (3, vec![W::I(4), W::I(10), W::I(13)]),
+            (3, date.map(W::I).to_vec()),
             (7, text("NASTRAN FORT TAPE ID CODE - ", 7)),
-            (2, text(version, 2)),
+            (
+                version.len().div_ceil(4) as i64,
+                text(version, version.len().div_ceil(4)),
+            ),
         ] {
             self.marker(count);
             let mut b = Vec::new();

@@ -43,6 +43,9 @@ pub enum Solver {
     Mystran,
     #[serde(rename = "NASTRAN-95")]
     Nastran95,
+    /// Neither a banner, a page header nor an OP2 header names one of the above.
+    #[serde(rename = "unknown")]
+    Unknown,
 }
 
 impl std::fmt::Display for Solver {
@@ -53,6 +56,7 @@ impl std::fmt::Display for Solver {
             Solver::Simcenter => "Simcenter",
             Solver::Mystran => "MYSTRAN",
             Solver::Nastran95 => "NASTRAN-95",
+            Solver::Unknown => "unknown solver",
         })
     }
 }

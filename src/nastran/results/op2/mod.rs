@@ -55,6 +55,9 @@ pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
         match table::table_name(&mut records) {
             Ok(None) => break None,
             Ok(Some(table_name)) => {
+                if !reader.tables.contains(&table_name) {
+                    reader.tables.push(table_name.clone());
+                }
                 if let Err(stop) = reader.table(&table_name, &mut records, &mut out) {
                     break Some((stop, Some(table_name)));
                 }
@@ -66,7 +69,15 @@ pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
         && out.eigenvectors.is_empty()
         && out.real_vectors.is_empty()
         && out.complex_vectors.is_empty()
+        && out.grid_point_weight.is_none()
         && reader.curves_read == 0);
+    if !read_anything && end.is_none() {
+        out.warnings.push(format!(
+            "no results: none of the file's tables ({}) holds eigenvalues, grid-point vectors, \
+             random response of grids or the grid point weight, which is what isoverify reads",
+            reader.tables.join(", ")
+        ));
+    }
     reader.finish(&mut out);
     if let Some((stop, table_name)) = end {
         let place = table_name
@@ -86,7 +97,8 @@ pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
 }
 
 /// POST,-1's header: `[3]` date (month, day, 2-digit year), `[7]` `NASTRAN FORT TAPE ID CODE - `,
-/// `[2]` the version (`NX10.1`, `XXXXXXXX` for MSC), then `[-1][0]`. POST,-2 has none.
+/// then the version record (`NX10.1`; `XXXXXXXX` for MSC, which since 2014 adds the version's
+/// digits, `XXXXXXXX20211   0   `, in a second block), then `[-1][0]`. POST,-2 has none.
 fn file_header<R: Read>(records: &mut Records<R>, out: &mut FeResults) -> Step<()> {
     if records.peek_marker()? != Some(3) {
         out.warnings.push(
@@ -96,30 +108,80 @@ fn file_header<R: Read>(records: &mut Records<R>, out: &mut FeResults) -> Step<(
     }
     let date = records.single()?;
     let (a, b, year) = (date.int(0), date.int(1), date.int(2));
+    records.single()?;
+    let version = records.data()?;
+    let version = version.text(0, version.len());
+    let writer = Writer::of(&version, [a, b, year]);
     // Two-digit years come as (month, day, year); four-digit ones as (day, month, year).
     let (month, day, year) = if year > 2000 {
         (b, a, year)
     } else {
         (a, b, year + 2000)
     };
-    out.run_date = super::detect::MONTHS
-        .get(usize::try_from(month - 1).unwrap_or(usize::MAX))
-        .map(|m| format!("{m} {day}, {year}"));
-    records.single()?;
-    let version = records.single()?.text(0, 2);
-    if let Some(nx) = version.strip_prefix("NX") {
-        out.solver = Solver::Nx;
-        out.version = Some(nx.to_string());
-    } else if !version.is_empty() && version.chars().any(|c| c != 'X') {
-        out.version = Some(version);
+    if writer.solver != Solver::Mystran {
+        out.run_date = super::detect::MONTHS
+            .get(usize::try_from(month - 1).unwrap_or(usize::MAX))
+            .map(|m| format!("{m} {day}, {year}"));
     }
+    out.solver = writer.solver;
+    out.version = writer.version;
+    out.warnings.extend(writer.note);
     records.expect_marker(-1)?;
     records.expect_marker(0)
+}
+
+/// The program that wrote an OP2, from its header.
+#[derive(Debug, PartialEq)]
+struct Writer {
+    solver: Solver,
+    version: Option<String>,
+    note: Option<String>,
+}
+
+impl Writer {
+    /// `version` is the header's version text, `date` its three date words.
+    fn of(version: &str, date: [i64; 3]) -> Writer {
+        let writer = |solver, version: Option<&str>, note: Option<String>| Writer {
+            solver,
+            version: version.map(str::to_string),
+            note,
+        };
+        if let Some(nx) = version.strip_prefix("NX") {
+            return writer(Solver::Nx, Some(nx.trim()), None);
+        }
+        let Some(digits) = version.strip_prefix("XXXXXXXX") else {
+            return writer(
+                Solver::Unknown,
+                Some(version).filter(|v| !v.is_empty()),
+                Some(format!(
+                    "the OP2 header names version {version:?}, which is neither MSC's nor NX's: \
+                     the writing program is unknown"
+                )),
+            );
+        };
+        // MSC 2014 and later: the year and release, `20211` for 2021.1.
+        let release: String = digits.chars().take_while(char::is_ascii_digit).collect();
+        if release.len() == 5 {
+            return writer(
+                Solver::Msc,
+                Some(&format!("{}.{}", &release[..4], &release[4..])),
+                None,
+            );
+        }
+        // MYSTRAN imitates MSC's header with a fixed date, 24 March 2021 (its OP2 writer's
+        // constant), and no release digits, which MSC has written since 2014.
+        if date == [3, 24, 21] {
+            return writer(Solver::Mystran, None, None);
+        }
+        writer(Solver::Msc, None, None)
+    }
 }
 
 /// What the tables read so far left to finish.
 #[derive(Default)]
 struct Reader {
+    /// The names of the tables met, in file order.
+    tables: Vec<String>,
     random: RandomCurves,
     curves_read: usize,
     skipped: BTreeMap<(String, Skipped), usize>,
@@ -197,6 +259,13 @@ fn blocks<R: Read>(
     let mut heading = None;
     while let Some((position, words)) = table.next()? {
         if position < 3 {
+            continue;
+        }
+        if words.is_empty() {
+            // An empty table 3 describes nothing: the block after it cannot be read.
+            if position % 2 == 1 {
+                header = None;
+            }
             continue;
         }
         if position % 2 == 1 {

@@ -212,6 +212,14 @@ impl<R: Read> Records<R> {
         Ok(Words { bytes, layout })
     }
 
+    /// An empty record (three markers with no data behind them).
+    pub fn empty(&self) -> Words<'_> {
+        Words {
+            bytes: &[],
+            layout: self.layout,
+        }
+    }
+
     /// A data record: its word-count marker, the first block, and any further blocks (each
     /// behind a positive marker of its own) joined to it.
     pub fn data(&mut self) -> Step<Words<'_>> {

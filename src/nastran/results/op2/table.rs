@@ -2,22 +2,20 @@
 //! behind three markers `[-k][1][x]` (k = 2, 3, …: the subtable name, then table 3 / table 4
 //! pairs for results, columns for matrices); a `[0]` where the next record would start ends it.
 //! One framing covers every table, so an unknown one is skipped without knowing what it holds.
+//! A record may be empty — its three markers followed straight by the next record's (NX's
+//! PCOMPT, the EFMASSS table of a MEFFMASS request, a zero matrix column): it is handed out as
+//! no words and the table goes on.
 
 use super::records::{Records, Step, Stop};
 use super::words::Words;
 use std::io::Read;
 
-/// The next table's name; `None` at the closing `[0]` marker (whatever follows it is not read).
-/// The bytes ending before that marker is a truncation.
+/// The next table's name; `None` at the closing `[0]` marker (whatever follows it is not read)
+/// or at the end of the file between two tables (every table read was whole: nothing is
+/// missing that the framing could tell, as in a file written by DMAP's OUTPUT2).
 pub fn table_name<R: Read>(records: &mut Records<R>) -> Step<Option<String>> {
-    match records.peek_marker()? {
-        Some(0) => return Ok(None),
-        None if records.at_end()? => {
-            return Err(Stop::Truncated {
-                at: records.offset(),
-            });
-        }
-        _ => {}
+    if records.peek_marker()? == Some(0) || records.at_end()? {
+        return Ok(None);
     }
     let words = records.data()?;
     // Names are 8 characters (two words); some writers add a date or a second copy after them.
@@ -59,14 +57,18 @@ impl<R: Read> Table<'_, R> {
         }
         self.records.expect_marker(1)?;
         self.records.marker()?;
-        if self.records.peek_marker()? == Some(0) {
-            self.records.marker()?;
-            self.done = true;
-            return Ok(None);
-        }
-        self.next -= 1;
         let position = (-k) as u32;
-        Ok(Some((position, self.records.data()?)))
+        self.next -= 1;
+        match self.records.peek_marker()? {
+            Some(0) => {
+                self.records.marker()?;
+                self.done = true;
+                Ok(None)
+            }
+            // The next record's number: this one is empty.
+            Some(m) if m == self.next => Ok(Some((position, self.records.empty()))),
+            _ => Ok(Some((position, self.records.data()?))),
+        }
     }
 
     /// Reads to the end of the table.

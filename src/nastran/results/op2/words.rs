@@ -111,6 +111,11 @@ impl<'a> Words<'a> {
         self.bytes.len() / self.layout.word
     }
 
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// Word `i` (0-based) as an integer; 0 past the end.
     #[inline]
     pub fn int(&self, i: usize) -> i64 {
