@@ -6,7 +6,9 @@
 //! Eigenvector headings:
 //! - MSC/NX/Simcenter: `EIGENVALUE = …` then `CYCLES = …   R E A L   E I G E N V E C T O R   N O .   1`
 //! - NASTRAN-95: `EIGENVALUE = … (CYCLIC FREQUENCY = … HZ)` then `R E A L   E I G E N V E C T O R   N O .   1`
-//! - MYSTRAN: `OUTPUT FOR EIGENVECTOR        1` (no frequency: it comes from the eigenvalue table)
+//! - MYSTRAN: `OUTPUT FOR EIGENVECTOR        1`, the title, then the block's own spaced heading
+//!   (`E I G E N V E C T O R`, but also `S P C   F O R C E S`, `M P C   F O R C E S`, element
+//!   forces and stresses of that mode); no frequency: it comes from the eigenvalue table.
 
 use super::Eigenvalue;
 use super::number::{all_numbers, integer_after, value_after};
@@ -31,14 +33,15 @@ pub fn eigenvalue_row(body: &str) -> Option<Eigenvalue> {
         frequency_hz: cycles,
         generalized_mass: mass,
         generalized_stiffness: stiffness,
+        superelement: None,
     })
 }
 
-/// What an eigenvector heading line says: the mode and, for MSC, the frequency.
+/// What an MSC, NX, Simcenter or NASTRAN-95 eigenvector heading says: the mode and, for MSC, the
+/// frequency.
 pub struct EigenvectorHeading {
     pub mode: u32,
     pub cycles: Option<f64>,
-    pub mystran: bool,
 }
 
 pub fn eigenvector_heading(body: &str) -> Option<EigenvectorHeading> {
@@ -46,17 +49,39 @@ pub fn eigenvector_heading(body: &str) -> Option<EigenvectorHeading> {
         return Some(EigenvectorHeading {
             mode: integer_after(body, EIGENVECTOR_HEADING)?,
             cycles: value_after(body, "CYCLES ="),
-            mystran: false,
-        });
-    }
-    if body.contains(MYSTRAN_EIGENVECTOR_HEADING) {
-        return Some(EigenvectorHeading {
-            mode: integer_after(body, MYSTRAN_EIGENVECTOR_HEADING)?,
-            cycles: None,
-            mystran: true,
         });
     }
     None
+}
+
+/// MYSTRAN's `OUTPUT FOR EIGENVECTOR n`: the mode of the blocks that follow (eigenvector, SPC and
+/// MPC forces, element forces, stresses).
+pub fn mystran_output_for(body: &str) -> Option<u32> {
+    body.contains(MYSTRAN_EIGENVECTOR_HEADING)
+        .then(|| integer_after(body, MYSTRAN_EIGENVECTOR_HEADING))
+        .flatten()
+}
+
+/// The name of a heading printed with spaced letters (`S P C   F O R C E S` → `SPC FORCES`);
+/// None for any other line.
+pub fn spaced_heading(body: &str) -> Option<String> {
+    let text = body.trim();
+    let bytes = text.as_bytes();
+    let spaced = bytes.len() >= 3
+        && bytes.iter().enumerate().all(|(i, &c)| {
+            if i % 2 == 1 {
+                c == b' '
+            } else {
+                c.is_ascii_uppercase() || c == b' '
+            }
+        });
+    spaced.then(|| {
+        text.split("   ")
+            .map(|word| word.replace(' ', ""))
+            .filter(|word| !word.is_empty())
+            .collect::<Vec<_>>()
+            .join(" ")
+    })
 }
 
 #[cfg(test)]
@@ -82,7 +107,18 @@ mod tests {
         let msc = "         CYCLES =  4.566603E+02         R E A L   E I G E N V E C T O R   N O .          1";
         let h = eigenvector_heading(msc);
         assert_eq!(h.map(|h| (h.mode, h.cycles)), Some((1, Some(4.566603E+02))));
-        let h = eigenvector_heading("OUTPUT FOR EIGENVECTOR        4");
-        assert_eq!(h.map(|h| (h.mode, h.mystran)), Some((4, true)));
+        assert_eq!(
+            mystran_output_for("OUTPUT FOR EIGENVECTOR        4"),
+            Some(4)
+        );
+        assert_eq!(
+            spaced_heading("               E L E M E N T   E N G I N E E R I N G   F O R C E S"),
+            Some("ELEMENT ENGINEERING FORCES".into())
+        );
+        assert_eq!(
+            spaced_heading("   E I G E N V E C T O R  "),
+            Some("EIGENVECTOR".into())
+        );
+        assert_eq!(spaced_heading(" VANE 1958: BOX"), None);
     }
 }

@@ -9,14 +9,18 @@
 
 use super::complex::{Form, complex_eigenvalue};
 use super::detect::Banner;
-use super::eigen::{EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading};
+use super::eigen::{
+    EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading, mystran_output_for, spaced_heading,
+};
 use super::lines::Lines;
 use super::number::{integer_after, value_after};
 use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
-    ComplexVector, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver, gpwg, messages,
+    ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
+    gpwg, messages,
 };
+use std::collections::BTreeMap;
 use std::io::{self, BufRead};
 
 /// The table rows are being read into.
@@ -57,6 +61,8 @@ struct Reader {
     columns: Columns,
     scratch: Vec<(usize, f64)>,
     subcase: Option<u32>,
+    /// `SUPERELEMENT n` at the right of the page header's subtitle line.
+    superelement: Option<u32>,
     /// `COMPONENT name` at the right of this page's title line.
     part: Option<String>,
     /// `EIGENVALUE =`, `CYCLIC FREQUENCY =` above a real eigenvector heading.
@@ -73,6 +79,10 @@ struct Reader {
     /// Eigenvector rows of a grid already in the vector, that disagree with the first row.
     repeated_grid_rows: u64,
     mystran_layout: bool,
+    /// The mode of MYSTRAN's last `OUTPUT FOR EIGENVECTOR n`, until its block's heading.
+    mystran_mode_above: Option<u32>,
+    /// MYSTRAN blocks under `OUTPUT FOR EIGENVECTOR` that are not mode shapes, by heading.
+    mystran_blocks_skipped: BTreeMap<String, u32>,
     unpaired_complex_rows: u64,
     gpwg_count: u32,
 }
@@ -86,6 +96,7 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         columns: Columns::default(),
         scratch: Vec::with_capacity(8),
         subcase: None,
+        superelement: None,
         part: None,
         eigenvalue_above: None,
         frequency_above: None,
@@ -96,6 +107,8 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         terminated: None,
         repeated_grid_rows: 0,
         mystran_layout: false,
+        mystran_mode_above: None,
+        mystran_blocks_skipped: BTreeMap::new(),
         unpaired_complex_rows: 0,
         gpwg_count: 0,
     };
@@ -153,7 +166,10 @@ impl Reader {
             Table::None => return false,
             Table::Eigenvalues => match eigenvalue_row(body) {
                 Some(row) => {
-                    self.results.eigenvalues.push(row);
+                    self.results.eigenvalues.push(Eigenvalue {
+                        superelement: self.superelement,
+                        ..row
+                    });
                     true
                 }
                 None => false,
@@ -305,29 +321,25 @@ impl Reader {
             self.start_table(Table::Eigenvalues);
             return;
         }
-        if let Some(heading) = eigenvector_heading(body) {
-            self.mystran_layout |= heading.mystran;
-            let frequency_hz = heading.cycles.or(self.frequency_above.take());
-            let eigenvalue = self.eigenvalue_above.take();
-            // The same mode, subcase and part past a page break continue the vector.
-            let same = self.results.eigenvectors.last().is_some_and(|v| {
-                v.mode == heading.mode
-                    && v.subcase == self.subcase
-                    && v.part == self.part
-                    && !heading.mystran
-            });
-            if !same {
-                self.results.eigenvectors.push(Eigenvector {
-                    mode: heading.mode,
-                    frequency_hz,
-                    eigenvalue,
-                    subcase: self.subcase,
-                    part: self.part.clone(),
-                    points: Vec::new(),
-                });
+        if let Some(mode) = mystran_output_for(body) {
+            self.end_table();
+            self.mystran_layout = true;
+            self.mystran_mode_above = Some(mode);
+            return;
+        }
+        if let Some(mode) = self.mystran_mode_above
+            && let Some(block) = spaced_heading(body)
+        {
+            self.mystran_mode_above = None;
+            if block == "EIGENVECTOR" {
+                self.start_eigenvector(mode, None, false);
+            } else {
+                *self.mystran_blocks_skipped.entry(block).or_default() += 1;
             }
-            let index = self.results.eigenvectors.len() - 1;
-            self.start_table(Table::Eigenvector(index, same));
+            return;
+        }
+        if let Some(heading) = eigenvector_heading(body) {
+            self.start_eigenvector(heading.mode, heading.cycles, true);
             return;
         }
         if let Some((quantity, complex)) = vector_heading(body) {
@@ -405,9 +417,34 @@ impl Reader {
             self.frequency_above = value_after(text, "FREQUENCY =");
         } else if let Some(subcase) = title_right(body, "SUBCASE ").and_then(|n| n.parse().ok()) {
             self.subcase = Some(subcase);
+        } else if let Some(id) = title_right(body, "SUPERELEMENT ").and_then(|n| n.parse().ok()) {
+            self.superelement = Some(id);
         } else if let Some(part) = title_right(body, "COMPONENT ") {
             self.part = Some(part.to_string());
         }
+    }
+
+    /// An eigenvector table of `mode`; `cycles` from its heading. Where `may_continue` (paged
+    /// output), the same mode, subcase and part as the last vector continue it past a page break.
+    fn start_eigenvector(&mut self, mode: u32, cycles: Option<f64>, may_continue: bool) {
+        let frequency_hz = cycles.or(self.frequency_above.take());
+        let eigenvalue = self.eigenvalue_above.take();
+        let same = may_continue
+            && self.results.eigenvectors.last().is_some_and(|v| {
+                v.mode == mode && v.subcase == self.subcase && v.part == self.part
+            });
+        if !same {
+            self.results.eigenvectors.push(Eigenvector {
+                mode,
+                frequency_hz,
+                eigenvalue,
+                subcase: self.subcase,
+                part: self.part.clone(),
+                points: Vec::new(),
+            });
+        }
+        let index = self.results.eigenvectors.len() - 1;
+        self.start_table(Table::Eigenvector(index, same));
     }
 
     fn start_table(&mut self, table: Table) {
@@ -445,9 +482,12 @@ impl Reader {
             Some(solver) => solver,
             None if self.mystran_layout => Solver::Mystran,
             None => {
-                r.warnings
-                    .push("no solver banner or page header found: MSC layout assumed".into());
-                Solver::Msc
+                r.warnings.push(
+                    "unknown solver: no banner or page header names MSC, NX, Simcenter, MYSTRAN \
+                     or NASTRAN-95 (tables read as MSC prints them)"
+                        .into(),
+                );
+                Solver::Unknown
             }
         };
         r.version = self.banner.version;
@@ -463,6 +503,18 @@ impl Reader {
             r.warnings.push(format!(
                 "{} complex row(s) without their second (imaginary or phase) line were dropped",
                 self.unpaired_complex_rows
+            ));
+        }
+        if !self.mystran_blocks_skipped.is_empty() {
+            let blocks: Vec<String> = self
+                .mystran_blocks_skipped
+                .iter()
+                .map(|(name, n)| format!("{name} ({n})"))
+                .collect();
+            r.warnings.push(format!(
+                "MYSTRAN printed {} under its OUTPUT FOR EIGENVECTOR headings: per-mode forces and \
+                 stresses, not mode shapes, so not read",
+                blocks.join(", ")
             ));
         }
         if self.repeated_grid_rows > 0 {
