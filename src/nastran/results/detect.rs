@@ -1,10 +1,15 @@
 //! Which solver wrote an f06, its version and the run date, from the banner and page headers.
 //!
-//! - MSC: banner box `M S C . N a s t r a n` / `Version 2005.1.0`; page header `MSC.NASTRAN`.
+//! - MSC: banner box `M S C . N a s t r a n` (2005) or `M S C   N a s t r a n` (2018 on) /
+//!   `Version 2005.1.0`; page header `MSC.NASTRAN`, `MSC Nastran  7/23/18`.
 //! - NX: `Welcome to NX Nastran`, box `VERSION -  8.5 MP1`; page header `NX NASTRAN`.
 //! - Simcenter: box `Simcenter Nastran 2019.2`; page header `SIMCENTER NASTRAN`.
 //! - MYSTRAN: `MYSTRAN Version 18.0.0 …` and `>> MYSTRAN BEGIN  : 12/13/2026 at 18:17:34.821`.
 //! - NASTRAN-95: `SYSTEM RELEASE -  1995 ED.`; page header `/ 95 SUN SOLARIS NASTRAN / MAY 17, 95 / PAGE`.
+//!
+//! A page header starts with the user's TITLE, which may name any program (Femap's default
+//! title for an MSC run says "Simcenter Nastran"): only the program field is read — after the
+//! date for MSC, NX and Simcenter, between the last two `/` before the date for NASTRAN-95.
 
 use super::Solver;
 
@@ -60,7 +65,10 @@ impl Banner {
         if let Some(rest) = inner.strip_prefix("Simcenter Nastran") {
             self.solver = Some(Solver::Simcenter);
             self.version = Some(rest.trim().to_string());
-        } else if inner == "M S C . N a s t r a n" {
+        } else if matches!(
+            inner.replace(' ', "").as_str(),
+            "MSC.Nastran" | "MSCNastran"
+        ) {
             self.solver = Some(Solver::Msc);
         } else if let Some(rest) = inner
             .strip_prefix("Version ")
@@ -71,13 +79,17 @@ impl Banner {
     }
 
     fn page_header(&mut self, body: &str) {
-        let solver = if body.contains("SIMCENTER NASTRAN") {
+        let Some((program, slashed)) = program_field(body) else {
+            return;
+        };
+        let upper = program.to_ascii_uppercase();
+        let solver = if upper.contains("SIMCENTER NASTRAN") {
             Solver::Simcenter
-        } else if body.contains("NX NASTRAN") {
+        } else if upper.contains("NX NASTRAN") {
             Solver::Nx
-        } else if body.contains("MSC.NASTRAN") || body.contains("MSC NASTRAN") {
+        } else if upper.contains("MSC.NASTRAN") || upper.contains("MSC NASTRAN") {
             Solver::Msc
-        } else if body.contains("NASTRAN") && body.matches('/').count() >= 3 {
+        } else if slashed && upper.contains("NASTRAN") {
             Solver::Nastran95
         } else {
             return;
@@ -85,16 +97,26 @@ impl Banner {
         self.solver.get_or_insert(solver);
         if solver == Solver::Nastran95 && self.version.is_none() {
             // `/    95 SUN SOLARIS NASTRAN    /`: the release and platform.
-            self.version = body
-                .split('/')
-                .nth(1)
-                .map(|s| s.trim().to_string())
-                .filter(|s| !s.is_empty());
+            self.version = Some(program.trim().to_string()).filter(|s| !s.is_empty());
         }
         if self.run_date.is_none() {
-            self.run_date = date_in(body);
+            self.run_date = date_in(body).map(|(date, _)| date);
         }
     }
+}
+
+/// The program field of a page header, and whether it is NASTRAN-95's `/ … /` form: the text
+/// after the date up to `PAGE` (MSC, NX, Simcenter), else the text between the last two `/`
+/// before the date. Never the title at the left of the line.
+fn program_field(body: &str) -> Option<(&str, bool)> {
+    let (_, (date_start, date_end)) = date_in(body)?;
+    let after = body[date_end..].split("PAGE").next().unwrap_or("");
+    if after.to_ascii_uppercase().contains("NASTRAN") {
+        return Some((after, false));
+    }
+    let before = body[..date_start].trim_end().strip_suffix('/')?;
+    let (_, program) = before.rsplit_once('/')?;
+    Some((program, true))
 }
 
 pub(super) const MONTHS: [&str; 12] = [
@@ -118,16 +140,27 @@ fn is_month(word: &str) -> bool {
         .any(|m| *m == word || (word.len() == 3 && m.starts_with(word)))
 }
 
-/// The last `MONTH day, year` in a page header (the title may come first).
-fn date_in(body: &str) -> Option<String> {
-    let words: Vec<&str> = body
+/// The last `MONTH day, year` in a page header (the title may come first), with the byte range
+/// it spans.
+fn date_in(body: &str) -> Option<(String, (usize, usize))> {
+    let words: Vec<(usize, &str)> = body
         .split(|c: char| c.is_ascii_whitespace() || c == '/')
-        .filter(|w| !w.is_empty())
+        .scan(0, |at, w| {
+            let start = *at;
+            *at += w.len() + 1;
+            Some((start, w))
+        })
+        .filter(|(_, w)| !w.is_empty())
         .collect();
     let at = (0..words.len().saturating_sub(2))
         .rev()
-        .find(|&i| is_month(words[i]) && words[i + 1].ends_with(','))?;
-    Some(format!("{} {} {}", words[at], words[at + 1], words[at + 2]))
+        .find(|&i| is_month(words[i].1) && words[i + 1].1.ends_with(','))?;
+    let (start, month) = words[at];
+    let (end, year) = words[at + 2];
+    Some((
+        format!("{month} {} {year}", words[at + 1].1),
+        (start, end + year.len()),
+    ))
 }
 
 #[cfg(test)]
@@ -135,17 +168,39 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_program_field_not_the_title() {
+        let msc = "    SIMCENTER NASTRAN STATIC ANALYSIS SET                                JUNE   7, 2021  MSC Nastran 12/18/18   PAGE     1";
+        let mut banner = Banner::default();
+        banner.page_header(msc);
+        assert_eq!(banner.solver, Some(Solver::Msc));
+        let n95 =
+            "     NX NASTRAN CHECK   /    95 SUN SOLARIS NASTRAN    / MAY 17, 95 / PAGE    23";
+        let mut banner = Banner::default();
+        banner.page_header(n95);
+        assert_eq!(
+            (banner.solver, banner.version.as_deref()),
+            (Some(Solver::Nastran95), Some("95 SUN SOLARIS NASTRAN"))
+        );
+        let mut banner = Banner::default();
+        banner
+            .page_header("    MSC NASTRAN DECK        JUNE   7, 2021  SOMETHING ELSE   PAGE     1");
+        assert_eq!(banner.solver, None);
+    }
+
+    #[test]
     fn page_header_dates() {
         assert_eq!(
             date_in(
                 "    SIMPLE BEAM EXAMPLE          SEPTEMBER   3, 2021  SIMCENTER NASTRAN  5/ 9/19   PAGE     3"
-            ),
+            )
+            .map(|(date, _)| date),
             Some("SEPTEMBER 3, 2021".into())
         );
         assert_eq!(
             date_in(
                 "     VIBRATIONS OF A 10 BY 20 PLATE   /    95 SUN SOLARIS NASTRAN    / MAY 17, 95 / PAGE    23"
-            ),
+            )
+            .map(|(date, _)| date),
             Some("MAY 17, 95".into())
         );
     }

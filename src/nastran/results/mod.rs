@@ -82,6 +82,9 @@ pub struct Eigenvalue {
     pub frequency_hz: f64,
     pub generalized_mass: f64,
     pub generalized_stiffness: f64,
+    /// The superelement whose table this row is in (MSC prints one table per superelement).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub superelement: Option<u32>,
 }
 
 /// T1, T2, T3, R1, R2, R3 at one grid (or scalar) point. Blank columns read as 0.

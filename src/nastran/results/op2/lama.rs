@@ -16,6 +16,7 @@ pub fn rows(data: Words, out: &mut Vec<Eigenvalue>) {
             frequency_hz: r.real(4),
             generalized_mass: r.real(5),
             generalized_stiffness: r.real(6),
+            superelement: None,
         });
     }
 }
