@@ -16,6 +16,7 @@ use super::complex::Form;
 use super::lines::Lines;
 use super::number::{all_numbers, fields, integer_after, number, push_numbers, value_after};
 use super::{ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, Solver};
+use std::collections::BTreeSet;
 use std::io::{self, BufRead};
 
 /// Columns 73–80 hold the sequence number.
@@ -73,6 +74,8 @@ struct Reader<'a> {
     last_xy_index: Option<f64>,
     start_new_curve: bool,
     scratch: Vec<(usize, f64)>,
+    /// Names of the bulk data entries met outside any result table (a SOL 200 punch).
+    bulk_cards: BTreeSet<String>,
 }
 
 pub fn parse<R: BufRead>(
@@ -94,6 +97,7 @@ pub fn parse<R: BufRead>(
         last_xy_index: None,
         start_new_curve: true,
         scratch: Vec::new(),
+        bulk_cards: BTreeSet::new(),
     };
     let mut headers = 0u64;
     while let Some(line) = lines.next_line()? {
@@ -174,6 +178,9 @@ impl Reader<'_> {
                 } else {
                     self.short_points += 1;
                 }
+            }
+            _ if bulk_card(data).is_some() => {
+                self.bulk_cards.extend(bulk_card(data));
             }
             Block::None => self.xy_pair(data),
             Block::Skipped => {}
@@ -322,8 +329,21 @@ impl Reader<'_> {
             || !r.real_vectors.is_empty()
             || !r.complex_vectors.is_empty()
             || !r.curves.is_empty();
-        if !found_anything && headers == 0 {
+        if !found_anything && headers == 0 && self.bulk_cards.is_empty() {
             return None;
+        }
+        if !found_anything {
+            let cards: Vec<&str> = self.bulk_cards.iter().map(String::as_str).collect();
+            r.warnings.push(if cards.is_empty() {
+                "no results: the punch file holds no eigenvector, displacement, velocity, \
+                 acceleration or XY table"
+                    .into()
+            } else {
+                format!(
+                    "no results: the punch file holds bulk data entries only ({}), no result table",
+                    cards.join(", ")
+                )
+            });
         }
         if self.short_points > 0 {
             r.warnings.push(format!(
@@ -353,6 +373,18 @@ impl Reader<'_> {
         }
         Some(self.results)
     }
+}
+
+/// The name of a bulk data entry starting the record (`PBAR*`, `DESVAR,…`, `GRID`); None for a
+/// result row, which starts with a number (or is a `-CONT-` line).
+fn bulk_card(data: &str) -> Option<String> {
+    let name: String = data
+        .chars()
+        .take(8)
+        .take_while(|c| c.is_ascii_alphanumeric())
+        .collect();
+    let starts_with_letter = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic());
+    starts_with_letter.then_some(name)
 }
 
 /// `EIGENVALUE =  8.879894E+03  MODE = 1` or `EIGENVALUE = ( re, im) MODE = 1`.
