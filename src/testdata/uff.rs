@@ -11,6 +11,26 @@ use super::{Curve, MeasuredFile, Qualifiers};
 use crate::error::{Error, Result};
 use std::path::Path;
 
+/// `dataset 55 (data at nodes)`: a dataset number with what the common ones hold.
+fn dataset_name(number: &str) -> String {
+    let what = match number {
+        "15" => Some("nodes"),
+        "55" => Some("data at nodes"),
+        "82" => Some("trace lines"),
+        "151" => Some("header"),
+        "164" => Some("units"),
+        "2411" => Some("nodes"),
+        "2412" => Some("elements"),
+        "2414" => Some("analysis data"),
+        _ => None,
+    };
+    match (number, what) {
+        ("", _) => "a dataset without a number".into(),
+        (n, Some(what)) => format!("dataset {n} ({what})"),
+        (n, None) => format!("dataset {n}"),
+    }
+}
+
 /// True when the first non-blank line of `bytes` is a `-1` delimiter.
 pub fn looks_like_uff(bytes: &[u8]) -> bool {
     lines(bytes)
@@ -29,6 +49,8 @@ pub fn parse(bytes: &[u8], file: &Path) -> Result<MeasuredFile> {
         file,
     };
     let mut pending: Option<Qualifiers> = None;
+    // The other dataset types met, for the error when there is nothing to read.
+    let mut skipped: Vec<String> = Vec::new();
     while let Some(start_line) = reader.next_delimiter() {
         let Some(id) = reader.next_line() else {
             out.warnings
@@ -63,16 +85,28 @@ pub fn parse(bytes: &[u8], file: &Path) -> Result<MeasuredFile> {
                     "line {}: dataset {kind} skipped (only 58, 58b and 1858 are read)",
                     reader.line
                 ));
+                if !skipped.contains(&number) {
+                    skipped.push(number);
+                }
                 reader.skip_to_delimiter();
             }
         }
     }
     out.qualifiers.extend(pending);
     if out.curves.is_empty() && out.qualifiers.is_empty() {
+        let message = if skipped.is_empty() {
+            "no dataset 58, 58b or 1858 found (a UFF dataset starts with a `    -1` line)".into()
+        } else {
+            let held: Vec<String> = skipped.iter().map(|n| dataset_name(n)).collect();
+            format!(
+                "a UFF without measured functions: it holds {}, and no dataset 58, 58b or 1858 \
+                 (function at a node), which is what is read",
+                held.join(", ")
+            )
+        };
         return Err(Error::Parse {
             file: file.to_path_buf(),
-            message: "no dataset 58, 58b or 1858 found (a UFF dataset starts with a `    -1` line)"
-                .into(),
+            message,
         });
     }
     Ok(out)
