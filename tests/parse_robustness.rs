@@ -432,6 +432,15 @@ fn truncations_of_real_files_never_panic() {
     }
 }
 
+/// Whether `cut` falls between two tables of a 32-bit little-endian OP2: after a table's closing
+/// `[0]` marker, where the next table's name record (announced by a `[2]` marker) starts. A file
+/// that ends there is whole as far as its framing tells.
+fn between_tables(bytes: &[u8], cut: usize) -> bool {
+    let marker =
+        |value: i32| [4i32.to_le_bytes(), value.to_le_bytes(), 4i32.to_le_bytes()].concat();
+    cut >= 12 && bytes[cut - 12..cut] == marker(0)[..] && bytes[cut..].starts_with(&marker(2))
+}
+
 /// OP2: truncations and byte flips of every sample file, and record-shaped noise, give results
 /// (with a warning) or an error, never a panic or an allocation a damaged length asks for.
 #[test]
@@ -462,7 +471,10 @@ fn damaged_op2_files_never_panic() {
             let cut = noise.below(bytes.len() + 1);
             if let Ok(r) = parse_bytes(&bytes[..cut], name) {
                 assert!(
-                    cut == bytes.len() || !r.warnings.is_empty() || cut < 16,
+                    cut == bytes.len()
+                        || !r.warnings.is_empty()
+                        || cut < 16
+                        || between_tables(&bytes, cut),
                     "{name} cut at {cut}"
                 );
             }

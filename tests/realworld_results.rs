@@ -121,3 +121,127 @@ fn mystran_op2_is_mystran() {
     };
     assert!(compare_with_pynastran(&op2, &py) >= 6 * 9);
 }
+
+/// An MSC 2019 run whose TITLE is Femap's "Simcenter Nastran Static Analysis Set": the banner and
+/// the page header's program field say MSC, and the ten printed eigenvalues are read.
+#[test]
+fn msc_2019_f06_with_a_simcenter_title() {
+    let Some(path) = realworld("cofe/truss72_modes.f06") else {
+        return;
+    };
+    let r = parsed(&path);
+    assert_eq!(
+        (r.solver, r.version.as_deref()),
+        (Solver::Msc, Some("2019.0.0-CL621679"))
+    );
+    assert_eq!(r.run_date.as_deref(), Some("JUNE 7, 2021"));
+    let cycles: Vec<f64> = r.eigenvalues.iter().map(|e| e.frequency_hz).collect();
+    assert_eq!(
+        cycles,
+        [
+            2.545570E+01,
+            2.545570E+01,
+            3.894089E+01,
+            6.855535E+01,
+            7.370520E+01,
+            7.370520E+01,
+            1.110227E+02,
+            1.276247E+02,
+            1.366591E+02,
+            1.366591E+02
+        ]
+    );
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+/// MSC 2018.2 SEMODES: one REAL EIGENVALUES table per superelement, each row keeping the id its
+/// page header names (SUPERELEMENT 1 and 2, then 0, the residual).
+#[test]
+fn superelement_eigenvalue_tables_keep_their_id() {
+    let Some(path) = realworld("cofe/cbsuper1mode.f06") else {
+        return;
+    };
+    let r = parsed(&path);
+    assert_eq!(
+        (r.solver, r.version.as_deref()),
+        (Solver::Msc, Some("2018.2.0-CL585948"))
+    );
+    let rows: Vec<(Option<u32>, u32, f64)> = r
+        .eigenvalues
+        .iter()
+        .map(|e| (e.superelement, e.mode, e.frequency_hz))
+        .collect();
+    assert_eq!(rows.len(), 10);
+    assert_eq!(rows[0], (Some(1), 1, 1.380011E+03));
+    assert_eq!(rows[3], (Some(2), 1, 8.933322E+03));
+    assert_eq!(rows[6], (Some(0), 1, 3.497555E+02));
+    assert_eq!(rows[9].0, Some(0));
+}
+
+/// A punch of bulk data only (SOL 200's updated cards) says it holds no results.
+#[test]
+fn a_bulk_data_punch_says_no_results() {
+    let Some(path) = realworld("pynastran/cpmopt.pch") else {
+        return;
+    };
+    let r = parsed(&path);
+    assert!(r.eigenvectors.is_empty() && r.real_vectors.is_empty() && r.curves.is_empty());
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.starts_with("no results") && w.contains("DESVAR") && w.contains("PBAR")),
+        "{:?}",
+        r.warnings
+    );
+    let out = isoverify(&["parse", path.to_str().unwrap()]);
+    assert!(stderr(&out).contains("no results"), "{}", stderr(&out));
+}
+
+/// A valid UFF without dataset 58 is refused naming the datasets it holds.
+#[test]
+fn a_uff_without_dataset_58_names_what_it_holds() {
+    for (file, holds) in [
+        ("UFFFiles.jl/dataset164.unv", "dataset 164 (units)"),
+        ("UFFFiles.jl/dataset55.unv", "dataset 55 (data at nodes)"),
+    ] {
+        let Some(path) = realworld(file) else { return };
+        let out = isoverify(&["parse", path.to_str().unwrap()]);
+        assert_exit(&out, 2);
+        assert!(stderr(&out).contains(holds), "{file}: {}", stderr(&out));
+    }
+}
+
+/// MYSTRAN prints SPC and MPC forces, element forces and stresses under the same
+/// `OUTPUT FOR EIGENVECTOR n` heading as the mode shape: six modes are six vectors, each equal to
+/// the vector of the run without those requests, and the other blocks are named in a note.
+#[test]
+fn mystran_force_and_stress_blocks_are_not_eigenvectors() {
+    let test = "MYSTRAN SOL 103 with SPCFORCES, MPCFORCES, ELFORCE, STRESS";
+    let Some(exe) = mystran(test) else { return };
+    let plain = fixture_text("vane1958/mystran/model_mystran_modes.bdf");
+    let deck = plain.replace(
+        "DISPLACEMENT(PRINT) = ALL",
+        "DISPLACEMENT(PRINT) = ALL\nSPCFORCES = ALL\nMPCFORCES = ALL\nELFORCE = ALL\nSTRESS = ALL",
+    );
+    assert_ne!(deck, plain);
+    let dir = run_mystran(&exe, "mystran-forces", &deck);
+    let r = parsed(&dir.join("mystran-forces.F06"));
+    let reference = parsed(&fixture("vane1958/mystran/model_mystran_modes.F06"));
+    assert_eq!(r.eigenvalues.len(), 6);
+    assert_eq!(r.eigenvectors.len(), 6);
+    for (a, b) in r.eigenvectors.iter().zip(&reference.eigenvectors) {
+        assert_eq!((a.mode, &a.points), (b.mode, &b.points));
+    }
+    let note = r
+        .warnings
+        .iter()
+        .find(|w| w.contains("OUTPUT FOR EIGENVECTOR"))
+        .unwrap_or_else(|| panic!("{:?}", r.warnings));
+    for block in [
+        "SPC FORCES (6)",
+        "MPC FORCES (6)",
+        "ELEMENT ENGINEERING FORCES (6)",
+    ] {
+        assert!(note.contains(block), "{block}: {note}");
+    }
+}
