@@ -349,3 +349,71 @@ fn a_missing_fe_mode_fails() {
         "{missing:?}"
     );
 }
+
+/// An f06 cut in half: its reader's warning reaches the comparison's JSON, and the file that
+/// ends before MYSTRAN's end-of-job line is a failed check, not a shorter list of checks.
+#[test]
+fn an_f06_cut_in_half_fails() {
+    let full = std::fs::read(case_file(MYSTRAN_MODES)).unwrap();
+    let dir = temp_dir("compare-half-f06");
+    let half = dir.join("half.F06");
+    std::fs::write(&half, &full[..full.len() / 2]).unwrap();
+    let out = isoverify(&[
+        "compare",
+        &case_file("model.toml"),
+        half.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 1);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let failed: Vec<&str> = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["pass"] == false)
+        .map(|c| c["kind"].as_str().unwrap())
+        .collect();
+    assert!(failed.contains(&"fe-file-complete"), "{failed:?}");
+    assert!(
+        v["warnings"].as_array().unwrap().iter().any(|w| w
+            .as_str()
+            .unwrap()
+            .contains("half.F06: the file ends before")),
+        "{}",
+        v["warnings"]
+    );
+}
+
+/// A random run whose CG responses were requested at the wrong grid (`fixtures/asymmetric`'s
+/// stored NASTRAN-95 run, its CG curves moved to grid 2): the connector's curves still compare,
+/// the CG's are skipped with a warning, and the CG's missing PSD is a failed check.
+#[test]
+fn cg_responses_at_the_wrong_grid_fail() {
+    use isoverify::compare::{FeFile, Request, Tolerances, compare};
+    let model = Model::load(&fixture("asymmetric/model.toml")).unwrap();
+    let native = solve_modes(&model).unwrap();
+    let path = fixture("asymmetric/nastran95/model_nastran95_random_jet-z.out");
+    let mut file = FeFile::load(&path).unwrap();
+    file.excitation = Some("jet-z".into());
+    let files = [file.clone()];
+    let tolerances = Tolerances::identical_model();
+    let right = compare(&model, &native, Request::case(&files, tolerances.clone())).unwrap();
+    assert!(right.checks.iter().all(|c| c.pass));
+    for curve in file.results.curves.iter_mut().filter(|c| c.grid == 1) {
+        curve.grid = 2;
+    }
+    let files = [file];
+    let wrong = compare(&model, &native, Request::case(&files, tolerances)).unwrap();
+    let failed: Vec<String> = wrong
+        .checks
+        .iter()
+        .filter(|c| !c.pass)
+        .map(|c| format!("{} {}", c.kind, c.subject))
+        .collect();
+    assert_eq!(failed.len(), 1, "{failed:?}");
+    assert!(
+        failed[0].starts_with("fe-results jet-z: cg (grid 1)"),
+        "{failed:?}"
+    );
+    assert!(wrong.rms.iter().all(|r| r.point != "cg") && !wrong.rms.is_empty());
+}

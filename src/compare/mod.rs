@@ -33,7 +33,9 @@ pub enum Verdict {
 /// One acceptance test: a value against its limit, with the floor the data can resolve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
-    /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties.
+    /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties,
+    /// fe-file-complete (the file ends early), fe-results (a result the run should print is
+    /// missing).
     pub kind: &'static str,
     pub subject: String,
     pub value: f64,
@@ -139,6 +141,44 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     let mut warnings = Vec::new();
     let mut checks = Vec::new();
 
+    for file in files {
+        let label = file_label(&file.path.display().to_string());
+        warnings.extend(
+            file.results
+                .warnings
+                .iter()
+                .map(|w| format!("{label}: {w}")),
+        );
+        if let Some(why) = &file.results.incomplete {
+            checks.push(Check::at_least(
+                "fe-file-complete",
+                format!("{label}: {why}"),
+                0.0,
+                1.0,
+            ));
+        }
+    }
+    // A modes run (eigenvalues, no response curves: a random run prints its modal basis's
+    // eigenvalues too) without mode shapes in any file: MAC and cross-orthogonality cannot be
+    // checked.
+    let modes_run = |f: &&FeFile| {
+        !f.results.eigenvalues.is_empty()
+            && f.results.curves.is_empty()
+            && f.results.complex_vectors.is_empty()
+    };
+    if files.iter().any(|f| modes_run(&f))
+        && files.iter().all(|f| f.results.eigenvectors.is_empty())
+    {
+        checks.push(Check::at_least(
+            "fe-results",
+            "eigenvalues without eigenvectors: the FE files print no mode shapes, so MAC and \
+             cross-orthogonality cannot be checked"
+                .into(),
+            0.0,
+            1.0,
+        ));
+    }
+
     let mut mode_sets = Vec::new();
     for file in files.iter().filter(|f| !f.results.eigenvalues.is_empty()) {
         let fe = fe_modes(model, file, cg_grid, &mut warnings);
@@ -190,7 +230,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         }
         None => None,
     };
-    let (rms, psd) = random::compare_curves(
+    let random::Curves { rms, psd, missing } = random::compare_curves(
         model,
         native,
         default_excitation.as_deref(),
@@ -199,6 +239,17 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         &tol,
         &mut warnings,
     )?;
+    // A response the deck asks for and the FE run did not print is a failure, not a shorter list.
+    for point in missing {
+        checks.push(Check::at_least(
+            "fe-results",
+            format!(
+                "{point}: the model asks a response of this point; the FE files print no PSD of it"
+            ),
+            0.0,
+            1.0,
+        ));
+    }
     for r in &rms {
         checks.push(Check::at_most(
             "rms",

@@ -127,9 +127,11 @@ pub fn compare_curves(
     large_mass: bool,
     tolerances: &Tolerances,
     warnings: &mut Vec<String>,
-) -> Result<(Vec<RmsDelta>, Vec<PsdDelta>)> {
+) -> Result<Curves> {
     let mut rms = Vec::new();
     let mut psd = Vec::new();
+    // The excitations with FE curves, and the response grids each has a curve of.
+    let mut printed: Vec<(String, Vec<u32>)> = Vec::new();
     // Native responses per excitation and distinct FE frequency grid (usually one each).
     let mut cache: Vec<(String, Vec<f64>, Vec<Response>)> = Vec::new();
     let extent = body_extent(model);
@@ -161,6 +163,19 @@ pub fn compare_curves(
             .ok_or_else(|| {
                 Error::Unsupported(format!("the model has no excitation named \"{name}\""))
             })?;
+        let at = match printed.iter().position(|(e, _)| e == name) {
+            Some(i) => i,
+            None => {
+                printed.push((name.to_string(), Vec::new()));
+                printed.len() - 1
+            }
+        };
+        printed[at].1.extend(
+            curves
+                .iter()
+                .filter(|c| c.points.len() >= 2)
+                .map(|c| c.grid),
+        );
         for curve in curves {
             let (Some(quantity), Some(point), Some(component)) = (
                 quantity_of(&curve.quantity),
@@ -243,7 +258,41 @@ pub fn compare_curves(
         }
     }
     set_rms_deltas(&mut rms);
-    Ok((rms, psd))
+    let missing = printed
+        .iter()
+        .flat_map(|(excitation, grids)| {
+            response_points(model)
+                .into_iter()
+                .filter(|(_, grid)| !grids.contains(grid))
+                .map(move |(point, grid)| format!("{excitation}: {point} (grid {grid})"))
+        })
+        .collect();
+    Ok(Curves { rms, psd, missing })
+}
+
+/// What the FE random files gave: RMS and PSD deltas, and the model's response points they hold
+/// no curve of (`excitation: point (grid n)`).
+pub struct Curves {
+    pub rms: Vec<RmsDelta>,
+    pub psd: Vec<PsdDelta>,
+    pub missing: Vec<String>,
+}
+
+/// The response points every random deck of the model asks for, with their grids: an imported
+/// deck's own point grids, else the harness's CG grid and point grids.
+fn response_points(model: &Model) -> Vec<(String, u32)> {
+    match &model.numbering {
+        Some(n) => n.points.iter().map(|p| (p.name.clone(), p.grid)).collect(),
+        None => std::iter::once(("cg".to_string(), CG_GRID as u32))
+            .chain(
+                model
+                    .points
+                    .iter()
+                    .enumerate()
+                    .map(|(j, p)| (p.name.clone(), point_grid(j) as u32)),
+            )
+            .collect(),
+    }
 }
 
 /// The largest distance from the CG to an isolator or a response point: a rotation θ moves the

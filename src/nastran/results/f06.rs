@@ -537,6 +537,7 @@ impl Reader {
             _ => None,
         };
         if !self.end_of_job {
+            r.incomplete = Some("the file ends before the solver's end-of-job line".into());
             r.warnings.push(
                 "the file ends before the solver's end-of-job line: it is truncated or the run was cut short, \
                  so results may be partial"

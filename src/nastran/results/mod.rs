@@ -259,6 +259,10 @@ pub struct FeResults {
     /// before that are not results.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<String>,
+    /// Why the file is incomplete (it ends before the solver's end-of-job line, or inside an
+    /// OP2 record or table): what was read is kept, but results may be missing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub incomplete: Option<String>,
     /// The parser's own warnings (truncated file, unreadable rows, assumptions made).
     pub warnings: Vec<String>,
 }
@@ -279,6 +283,7 @@ impl FeResults {
             grid_point_weight: None,
             messages: Vec::new(),
             stopped: None,
+            incomplete: None,
             warnings: Vec::new(),
         }
     }

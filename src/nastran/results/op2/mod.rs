@@ -88,9 +88,11 @@ pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
             _ if !read_anything => {
                 return Err(parse_error(format!("{stop}{place}; no results before it")));
             }
-            _ => out
-                .warnings
-                .push(format!("{stop}{place}: the results before it are kept")),
+            _ => {
+                out.incomplete = Some(format!("{stop}{place}"));
+                out.warnings
+                    .push(format!("{stop}{place}: the results before it are kept"));
+            }
         }
     }
     Ok(out)
