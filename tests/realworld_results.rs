@@ -245,3 +245,42 @@ fn mystran_force_and_stress_blocks_are_not_eigenvectors() {
         assert!(note.contains(block), "{block}: {note}");
     }
 }
+
+/// A body that is one grid — CONM2 and CBUSH (six stiffnesses) on grid 10, no RBE2 — imported,
+/// solved by MYSTRAN, compared: its grid pairs with the CG, every MAC and cross-orthogonality
+/// check is there and passes (the FE shapes once read as zero: MAC 0, a false FAIL).
+#[test]
+fn a_one_grid_body_pairs_its_grid() {
+    let test = "MYSTRAN one-grid body";
+    let Some(exe) = mystran(test) else { return };
+    let deck = fixture_text("decks/one_grid_body.bdf");
+    let dir = run_mystran(&exe, "one-grid-body", &deck);
+    let bdf = dir.join("one-grid-body.bdf");
+    let model = dir.join("model.toml");
+    let out = isoverify(&[
+        "import",
+        bdf.to_str().unwrap(),
+        "-o",
+        model.to_str().unwrap(),
+        "--units",
+        "m,kg,s",
+    ]);
+    assert_exit(&out, 0);
+    let f06 = dir.join("one-grid-body.F06");
+    let out = isoverify(&[
+        "compare",
+        model.to_str().unwrap(),
+        f06.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let checks = v["checks"].as_array().unwrap();
+    let count = |kind: &str| checks.iter().filter(|c| c["kind"] == kind).count();
+    // Six pairs and the two repeated roots (K5/Iyy = K6/Izz, K1/m = K4/Ixx).
+    assert_eq!(count("mac"), 8);
+    assert_eq!(count("cross-orthogonality"), 7);
+    for c in checks.iter().filter(|c| c["kind"] == "mac") {
+        assert!(c["value"].as_f64().unwrap() > 0.9999, "{c}");
+    }
+}

@@ -155,7 +155,9 @@ fn fit_rigid_motion(
         .iter()
         .filter_map(|p| known.iter().find(|k| k.0 == p.grid).map(|k| (p, k)))
         .collect();
-    if rows.len() < 2 {
+    // One grid is enough: its rotations are the body's, its translations then give the CG's
+    // (a body that is one grid carrying the CONM2 and the CBUSH).
+    if rows.is_empty() {
         return None;
     }
     let n = rows.len() * 6;
