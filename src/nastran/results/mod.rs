@@ -43,6 +43,9 @@ pub enum Solver {
     Mystran,
     #[serde(rename = "NASTRAN-95")]
     Nastran95,
+    /// Neither a banner, a page header nor an OP2 header names one of the above.
+    #[serde(rename = "unknown")]
+    Unknown,
 }
 
 impl std::fmt::Display for Solver {
@@ -53,6 +56,7 @@ impl std::fmt::Display for Solver {
             Solver::Simcenter => "Simcenter",
             Solver::Mystran => "MYSTRAN",
             Solver::Nastran95 => "NASTRAN-95",
+            Solver::Unknown => "unknown solver",
         })
     }
 }
@@ -78,6 +82,9 @@ pub struct Eigenvalue {
     pub frequency_hz: f64,
     pub generalized_mass: f64,
     pub generalized_stiffness: f64,
+    /// The superelement whose table this row is in (MSC prints one table per superelement).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub superelement: Option<u32>,
 }
 
 /// T1, T2, T3, R1, R2, R3 at one grid (or scalar) point. Blank columns read as 0.
@@ -252,6 +259,10 @@ pub struct FeResults {
     /// before that are not results.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<String>,
+    /// Why the file is incomplete (it ends before the solver's end-of-job line, or inside an
+    /// OP2 record or table): what was read is kept, but results may be missing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub incomplete: Option<String>,
     /// The parser's own warnings (truncated file, unreadable rows, assumptions made).
     pub warnings: Vec<String>,
 }
@@ -272,6 +283,7 @@ impl FeResults {
             grid_point_weight: None,
             messages: Vec::new(),
             stopped: None,
+            incomplete: None,
             warnings: Vec::new(),
         }
     }
