@@ -291,12 +291,23 @@ fn without_images(text: &str) -> String {
     out
 }
 
+/// `bytes` with the build's git commit (the reports' provenance) as `COMMIT`, so the golden
+/// files hold across commits.
+fn without_commit(bytes: Vec<u8>) -> Vec<u8> {
+    let commit = format!("(commit {})", env!("ISOVERIFY_GIT_COMMIT"));
+    match String::from_utf8(bytes) {
+        Ok(text) => text.replace(&commit, "(commit COMMIT)").into_bytes(),
+        Err(e) => e.into_bytes(),
+    }
+}
+
 /// The golden form of what one case wrote: text files as they are (embedded images by their
 /// sha256), PNGs and large files by their sha256 in `<case>.sha256`.
 fn stored_form(case: &str, written: BTreeMap<PathBuf, Vec<u8>>) -> BTreeMap<PathBuf, Vec<u8>> {
     let mut stored = BTreeMap::new();
     let mut digests = String::new();
     for (path, bytes) in written {
+        let bytes = without_commit(bytes);
         let text = std::str::from_utf8(&bytes).ok();
         let kept = match text {
             Some(text) if text.contains("data:image/png;base64,") => {
