@@ -4,9 +4,9 @@
 //! the COBYLA polish). Evaluations per second = 1 / the first figure.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use indicatif::ProgressBar;
 use isoverify::model::Model;
 use isoverify::optimise::{Evaluator, Problem, apply_all, optimise};
+use isoverify::progress::Tally;
 use std::hint::black_box;
 
 fn model_file() -> std::path::PathBuf {
@@ -54,7 +54,7 @@ fn bench(c: &mut Criterion) {
     });
     group.sample_size(20);
     group.bench_function("decoupling-search", |b| {
-        b.iter(|| optimise(&model, black_box(&problem), &ProgressBar::hidden()).expect("search"))
+        b.iter(|| optimise(&model, black_box(&problem), &Tally::default()).expect("search"))
     });
     group.finish();
     let _ = std::fs::remove_file(path);

@@ -4,7 +4,7 @@
 //! study on 1 and on 2 threads: the samples per second the note reports are 2000 over its time.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use indicatif::ProgressBar;
+use isoverify::progress::Tally;
 use isoverify::uncertainty::{self, Evaluator, Study};
 use std::hint::black_box;
 
@@ -39,7 +39,7 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     for threads in [1, 2] {
         group.bench_function(format!("threads-{threads}"), |b| {
-            b.iter(|| uncertainty::run(&model, &study, threads, &ProgressBar::hidden()).unwrap())
+            b.iter(|| uncertainty::run(&model, &study, threads, &Tally::default()).unwrap())
         });
     }
     group.finish();

@@ -13,6 +13,7 @@ pub mod import;
 pub mod model;
 pub mod nastran;
 pub mod optimise;
+pub mod progress;
 pub mod report;
 pub mod solve;
 pub mod testdata;

@@ -41,3 +41,18 @@ impl Outcome {
 }
 
 pub use crate::report::json::{ModelSummary, summary, to_json};
+
+/// The library's progress shown on a terminal; the CLI has no cancel but Ctrl-C.
+impl crate::progress::Progress for indicatif::ProgressBar {
+    fn set_length(&self, total: u64) {
+        indicatif::ProgressBar::set_length(self, total);
+    }
+
+    fn inc(&self, done: u64) {
+        indicatif::ProgressBar::inc(self, done);
+    }
+
+    fn is_cancelled(&self) -> bool {
+        false
+    }
+}

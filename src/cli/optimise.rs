@@ -151,7 +151,7 @@ pub fn optimise_into(
     model: &Model,
     problem: &Problem,
     output: &Path,
-    progress: &ProgressBar,
+    progress: &dyn crate::progress::Progress,
     json: bool,
 ) -> Result<Outcome> {
     let optimum = optimise(model, problem, progress)?;

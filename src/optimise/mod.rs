@@ -33,7 +33,7 @@ pub use variables::{Design, Part, apply_all, read_catalogue};
 
 use crate::error::Result;
 use crate::model::Model;
-use indicatif::ProgressBar;
+use crate::progress::Progress;
 use search::Search;
 
 /// The result of one optimisation.
@@ -52,9 +52,9 @@ pub struct Optimum {
     pub pareto: Vec<usize>,
 }
 
-/// Runs the search. `progress` is advanced once per evaluation (a hidden bar off a terminal); a
-/// bar finished or abandoned elsewhere meanwhile stops the search with `Error::Cancelled`.
-pub fn optimise(model: &Model, problem: &Problem, progress: &ProgressBar) -> Result<Optimum> {
+/// Runs the search. `progress` is advanced once per evaluation; a cancel meanwhile stops the
+/// search with `Error::Cancelled`.
+pub fn optimise(model: &Model, problem: &Problem, progress: &dyn Progress) -> Result<Optimum> {
     let evaluator = Evaluator::new(model, problem)?;
     let declared: Vec<f64> = problem.objectives.iter().map(|g| g.weight).collect();
     let weightings = if problem.pareto {

@@ -7,7 +7,7 @@
 use super::goals::{Evaluation, Evaluator};
 use super::variables::apply_all;
 use crate::error::Result;
-use indicatif::ProgressBar;
+use crate::progress::Progress;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -79,13 +79,12 @@ pub struct Search<'a, 'b> {
     pub weighting: usize,
     pub budget: usize,
     pub seed: u64,
-    pub progress: &'b ProgressBar,
+    pub progress: &'b dyn Progress,
 }
 
 impl Search<'_, '_> {
     fn record(&self, stage: Stage, u: Vec<f64>) -> Result<Record> {
-        // A bar finished elsewhere is the GUI's cancel.
-        if self.progress.is_finished() {
+        if self.progress.is_cancelled() {
             return Err(crate::Error::Cancelled);
         }
         let design = apply_all(&self.evaluator.problem.variables, &u, self.evaluator.base);

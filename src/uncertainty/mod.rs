@@ -19,7 +19,7 @@ pub use schema::{Method, Study, UncertaintyFile};
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use indicatif::ProgressBar;
+use crate::progress::Progress;
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rayon::prelude::*;
@@ -46,13 +46,13 @@ pub struct Results {
 const PROGRESS_STEP: usize = 64;
 
 /// Runs the study on `threads` threads (0: rayon's default). `progress` counts the runs as they
-/// finish (in any order); a bar finished or abandoned elsewhere meanwhile (the GUI's cancel)
-/// stops the study with [`Error::Cancelled`].
+/// finish (in any order); a cancel meanwhile (the GUI's) stops the study with
+/// [`Error::Cancelled`] at its next block of runs.
 pub fn run(
     model: &Model,
     study: &Study,
     threads: usize,
-    progress: &ProgressBar,
+    progress: &dyn Progress,
 ) -> Result<Results> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -69,7 +69,7 @@ pub fn run_count(study: &Study) -> usize {
     }
 }
 
-fn run_here(model: &Model, study: &Study, progress: &ProgressBar) -> Result<Results> {
+fn run_here(model: &Model, study: &Study, progress: &dyn Progress) -> Result<Results> {
     let evaluator = Evaluator::new(model, study)?;
     let k = study.variables.len();
     if study.method == Method::Sobol && k > sobol::MAX_VARIABLES {
@@ -95,7 +95,7 @@ fn run_here(model: &Model, study: &Study, progress: &ProgressBar) -> Result<Resu
         .try_for_each_init(
             || (evaluator.workspace(), vec![0.0; 2 * k]),
             |(ws, u), (chunk, (x_chunk, out_chunk))| -> Result<()> {
-                if progress.is_finished() {
+                if progress.is_cancelled() {
                     return Err(Error::Cancelled);
                 }
                 for (i, (x, out)) in x_chunk
@@ -227,6 +227,7 @@ fn finish(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::progress::Tally;
     use std::path::Path;
 
     fn study() -> (Model, Study) {
@@ -237,23 +238,23 @@ mod tests {
         (model, study)
     }
 
-    /// The GUI's cancel abandons the study's bar from another thread: the study stops with
-    /// `Cancelled` at the next block of runs, long before its end.
+    /// The GUI's cancel from another thread: the study stops with `Cancelled` at the next
+    /// block of runs, long before its end.
     #[test]
-    fn an_abandoned_bar_stops_the_study() {
+    fn a_cancel_stops_the_study() {
         let (model, mut study) = study();
         study.samples = 1_000_000;
-        let bar = ProgressBar::hidden();
+        let progress = Tally::default();
         let outcome = std::thread::scope(|s| {
             s.spawn(|| {
-                while bar.position() == 0 {
+                while progress.done() == 0 {
                     std::thread::yield_now();
                 }
-                bar.abandon();
+                progress.cancel();
             });
-            run(&model, &study, 2, &bar)
+            run(&model, &study, 2, &progress)
         });
         assert!(matches!(outcome, Err(Error::Cancelled)), "{outcome:?}");
-        assert!(bar.position() < 100_000, "ran {} runs", bar.position());
+        assert!(progress.done() < 100_000, "ran {} runs", progress.done());
     }
 }

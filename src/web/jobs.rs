@@ -1,11 +1,13 @@
 //! Long runs (verify, and the studies) as jobs: the POST that starts one answers its id at once;
 //! the page follows it through server-sent events (`progress`, then `done`, `refused` or
-//! `cancelled`) and may cancel it. A cancelled job's answer is dropped; the studies watch for
-//! the cancel and stop early, a solver run (verify) runs out on its worker thread.
+//! `cancelled`) and may cancel it. A cancelled job's answer is dropped; the studies count their
+//! work into the job's [`Tally`] and stop early on its cancel, a solver run (verify) runs out
+//! on its worker thread.
 
 use super::api::refusal_json;
 use super::server::App;
 use crate::error::Result;
+use crate::progress::{Progress, Tally};
 use axum::Router;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
@@ -14,7 +16,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use std::collections::HashMap;
 use std::convert::Infallible;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -30,16 +32,8 @@ pub struct Jobs {
 /// One run: its progress (work done of total; total 0 when unknown) and, once over, its answer.
 #[derive(Default)]
 pub struct Job {
-    pub done: AtomicU64,
-    pub total: AtomicU64,
-    cancelled: AtomicBool,
+    pub progress: Tally,
     answer: Mutex<Option<Result<String>>>,
-}
-
-impl Job {
-    pub fn is_cancelled(&self) -> bool {
-        self.cancelled.load(Ordering::Relaxed)
-    }
 }
 
 impl Jobs {
@@ -81,7 +75,7 @@ pub fn started(id: u64) -> Response {
 async fn cancel(State(app): State<Arc<App>>, Path(id): Path<u64>) -> Response {
     match app.jobs.get(id) {
         Some(job) => {
-            job.cancelled.store(true, Ordering::Relaxed);
+            job.progress.cancel();
             StatusCode::NO_CONTENT.into_response()
         }
         None => StatusCode::NOT_FOUND.into_response(),
@@ -100,7 +94,7 @@ async fn events(State(app): State<Arc<App>>, Path(id): Path<u64>) -> Response {
                 app.jobs.lock().remove(&id);
                 Some((Ok::<_, Infallible>(event), None))
             };
-            if job.cancelled.load(Ordering::Relaxed) {
+            if job.progress.is_cancelled() {
                 return last(Event::default().event("cancelled").data("cancelled"));
             }
             let answer = job.answer.lock().ok().and_then(|mut a| a.take());
@@ -110,8 +104,8 @@ async fn events(State(app): State<Arc<App>>, Path(id): Path<u64>) -> Response {
                 None => {
                     tokio::time::sleep(TICK).await;
                     let progress = serde_json::json!({
-                        "done": job.done.load(Ordering::Relaxed),
-                        "total": job.total.load(Ordering::Relaxed),
+                        "done": job.progress.done(),
+                        "total": job.progress.total(),
                     });
                     Some((
                         Ok(Event::default()

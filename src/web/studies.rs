@@ -14,15 +14,9 @@ use axum::Router;
 use axum::extract::{Query, State};
 use axum::response::Response;
 use axum::routing::post;
-use indicatif::ProgressBar;
 use serde::Serialize;
 use std::path::Path;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Duration;
-
-/// How often a job's watcher copies its bar's position.
-const WATCH: Duration = Duration::from_millis(100);
 
 /// Where the uncertainty report goes, inside the start directory.
 pub const UNCERTAINTY_DIR: &str = "isoverify-gui/uncertainty";
@@ -77,7 +71,7 @@ fn study_job(
     study: &Study,
     dir: &Path,
 ) -> Result<String> {
-    let results = follow(job, |bar| uncertainty::run(model, study, 0, bar))?;
+    let results = uncertainty::run(model, study, 0, &job.progress)?;
     let written = crate::report::uncertainty::write(dir, model, study, &results)?;
     Ok(cli::to_json(&Studied {
         result: cli::uncertainty::json(model, study, &results),
@@ -112,9 +106,8 @@ fn optimise_job(
     problem: &Problem,
     dir: &Path,
 ) -> Result<String> {
-    let outcome = follow(job, |bar| {
-        cli::optimise::optimise_into(name, text, model, problem, dir, bar, true)
-    })?;
+    let outcome =
+        cli::optimise::optimise_into(name, text, model, problem, dir, &job.progress, true)?;
     let optimised_path = dir.join("model.toml");
     let optimised = std::fs::read_to_string(&optimised_path)
         .map_err(|e| crate::error::Error::io(&optimised_path, e))?;
@@ -136,27 +129,4 @@ fn optimise_job(
         outcome.stdout.trim_end(),
         rest
     ))
-}
-
-/// Runs `work` on a hidden bar that a watcher thread reports to the job as it advances; the
-/// job's cancel abandons the bar, which the study and the search take as their signal to stop.
-fn follow<T>(job: &jobs::Job, work: impl FnOnce(&ProgressBar) -> Result<T>) -> Result<T> {
-    let bar = ProgressBar::hidden();
-    let over = AtomicBool::new(false);
-    std::thread::scope(|s| {
-        s.spawn(|| {
-            while !over.load(Ordering::Relaxed) {
-                job.done.store(bar.position(), Ordering::Relaxed);
-                job.total
-                    .store(bar.length().unwrap_or(0), Ordering::Relaxed);
-                if job.is_cancelled() {
-                    bar.abandon();
-                }
-                std::thread::sleep(WATCH);
-            }
-        });
-        let outcome = work(&bar);
-        over.store(true, Ordering::Relaxed);
-        outcome
-    })
 }
