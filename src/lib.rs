@@ -2,8 +2,10 @@
 //! against Nastran.
 //!
 //! Data flows one way: [`model`] → [`solve`] → `nastran` (decks, results) → `compare` → `report`.
-//! The `isoverify` binary is a thin command-line layer over [`cli`].
+//! [`app`] holds the use cases; the `isoverify` binary's [`cli`] and the GUI's [`web`] only
+//! translate arguments and requests into them.
 
+pub mod app;
 pub mod cli;
 pub mod compare;
 pub mod correlate;

@@ -284,7 +284,7 @@ fn without_images(text: &str) -> String {
             .find(|c: char| !(c.is_ascii_alphanumeric() || "+/=".contains(c)))
             .unwrap_or(tail.len());
         out.push_str(head);
-        out.push_str(&format!("sha256:{}", sha256(tail[..end].as_bytes())));
+        out.push_str(&format!("sha256:{}", sha256(&tail.as_bytes()[..end])));
         rest = &tail[end..];
     }
     out.push_str(rest);

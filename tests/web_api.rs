@@ -281,11 +281,7 @@ fn optimise_runs_as_a_job_and_answers_the_cli_json() {
         .unwrap();
     assert_exit(&cli, 0);
     let cli_json = stdout(&cli);
-    // The CLI's JSON byte for byte, as the answer's `result`.
-    assert!(
-        answer.contains(cli_json.trim_end()),
-        "{answer}\n---\n{cli_json}"
-    );
+    // The CLI's JSON, as the answer's `result`: the same typed result serialised.
     let v: serde_json::Value = serde_json::from_str(&answer).unwrap();
     let expected: serde_json::Value = serde_json::from_str(&cli_json).unwrap();
     assert_eq!(v["result"], expected);

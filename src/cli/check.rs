@@ -4,13 +4,10 @@
 //! not a terminal) the summary.
 
 use super::Outcome;
-use super::compare::Compared;
-use crate::compare::case::{MODEL, Manifest, TOLERANCES};
-use crate::compare::{Request, Tolerances, compare};
+use super::compare::{outcome, tables};
+use crate::app::compare::check;
 use crate::error::Result;
-use crate::model::Model;
 use crate::report::console::comparison_summary;
-use crate::solve::solve_modes;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -31,29 +28,16 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let case = &args.case_dir;
-    let manifest = Manifest::load(case)?;
-    let files = manifest.verified_files(case)?;
-    let model = Model::load(&case.join(MODEL))?;
-    let native = solve_modes(&model)?;
-    let tolerance_file = case.join(TOLERANCES);
-    let tolerances = if tolerance_file.exists() {
-        Tolerances::load(&tolerance_file)?
-    } else {
-        Tolerances::identical_model()
-    };
-    let comparison = compare(&model, &native, Request::case(&files, tolerances))?;
-    let command = format!("isoverify check {}", case.display());
+    let mut c = check(&args.case_dir)?;
     let summary = args.summary || (!args.full && !std::io::stdout().is_terminal());
-    let compared = Compared {
-        model,
-        native,
-        comparison,
-    };
-    if summary {
-        let text = comparison_summary(&compared.model, &compared.comparison);
-        compared.outcome_with(text, args.output.as_deref(), &command)
+    let text = if summary {
+        comparison_summary(&c.model, &c.comparison)
     } else {
-        compared.outcome(args.output.as_deref(), &command)
+        tables(&c)
+    };
+    if let Some(dir) = &args.output {
+        let command = format!("isoverify check {}", args.case_dir.display());
+        c.write_report(dir, &command)?;
     }
+    Ok(outcome(&c, text))
 }

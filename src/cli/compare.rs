@@ -1,15 +1,12 @@
 //! `isoverify compare MODEL FE_FILE... [--tolerances FILE] [--cg-grid N] [--json]`, and what
 //! `report`, `verify` and `check` share with it.
 
-use super::{EXIT_OK, EXIT_OUT_OF_TOLERANCE, Outcome, summary, to_json};
-use crate::compare::{Comparison, Request, Tolerances, Verdict, compare, load_files};
+use super::{Outcome, to_json};
+use crate::app::compare::{CompareInputs, Compared, compare};
 use crate::error::Result;
-use crate::model::Model;
-use crate::report::json::ComparisonJson;
+use crate::report::console::wrote_lines;
 use crate::report::tables::comparison_text;
-use crate::report::write_report;
-use crate::solve::{Modes, solve_modes};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The inputs of a comparison, shared by `compare` and `report`.
 #[derive(Debug, clap::Args)]
@@ -30,6 +27,18 @@ pub struct Inputs {
     pub excitation: Option<String>,
 }
 
+impl Inputs {
+    pub fn to_app(&self) -> CompareInputs {
+        CompareInputs {
+            model: self.model.clone(),
+            fe_files: self.fe_files.clone(),
+            tolerances: self.tolerances.clone(),
+            cg_grid: self.cg_grid,
+            excitation: self.excitation.clone(),
+        }
+    }
+}
+
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -39,83 +48,30 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Everything a comparison produces.
-pub struct Compared {
-    pub model: Model,
-    pub native: Modes,
-    pub comparison: Comparison,
-}
-
-/// Solves the model, reads the FE files and compares.
-pub fn compared(inputs: &Inputs) -> Result<Compared> {
-    let model = Model::load(&inputs.model)?;
-    let native = solve_modes(&model)?;
-    let files = load_files(&inputs.fe_files)?;
-    let comparison = compare(
-        &model,
-        &native,
-        Request {
-            files: &files,
-            tolerances: Tolerances::resolve(inputs.tolerances.as_deref())?,
-            cg_grid: inputs.cg_grid,
-            excitation: inputs.excitation.as_deref(),
-        },
-    )?;
-    Ok(Compared {
-        model,
-        native,
-        comparison,
-    })
-}
-
-pub fn exit_code(c: &Comparison) -> u8 {
-    match c.verdict {
-        Verdict::Pass => EXIT_OK,
-        Verdict::Fail => EXIT_OUT_OF_TOLERANCE,
+/// `text` (the comparison's tables or summary), then the report's files; the native solution's
+/// and the comparison's warnings; the verdict's exit code.
+pub fn outcome(c: &Compared, mut text: String) -> Outcome {
+    text.push_str(&wrote_lines(&c.written));
+    Outcome {
+        stdout: text,
+        warnings: c.warnings(),
+        exit: c.exit_code(),
     }
 }
 
-impl Compared {
-    /// The comparison's tables for the terminal, the report written into `report_dir` when
-    /// given (its files listed after the tables), the warnings, and the verdict's exit code.
-    pub fn outcome(&self, report_dir: Option<&Path>, command: &str) -> Result<Outcome> {
-        let tables = comparison_text(&self.model, &self.native, &self.comparison);
-        self.outcome_with(tables, report_dir, command)
-    }
-
-    /// As [`Compared::outcome`], with `stdout` in place of the tables.
-    pub fn outcome_with(
-        &self,
-        mut stdout: String,
-        report_dir: Option<&Path>,
-        command: &str,
-    ) -> Result<Outcome> {
-        if let Some(dir) = report_dir {
-            for p in write_report(dir, &self.model, &self.native, &self.comparison, command)? {
-                stdout.push_str(&format!("wrote {}\n", p.display()));
-            }
-        }
-        let mut warnings = self.native.warnings.clone();
-        warnings.extend(self.comparison.warnings.iter().cloned());
-        Ok(Outcome {
-            stdout,
-            warnings,
-            exit: exit_code(&self.comparison),
-        })
-    }
+/// The comparison's tables for the terminal.
+pub fn tables(c: &Compared) -> String {
+    comparison_text(&c.model, &c.native, &c.comparison)
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let c = compared(&args.inputs)?;
+    let c = compare(&args.inputs.to_app())?;
     if !args.json {
-        return c.outcome(None, "");
+        return Ok(outcome(&c, tables(&c)));
     }
     Ok(Outcome {
-        stdout: to_json(&ComparisonJson {
-            model: summary(&c.model),
-            comparison: &c.comparison,
-        }),
+        stdout: to_json(&c),
         warnings: c.comparison.warnings.clone(),
-        exit: exit_code(&c.comparison),
+        exit: c.exit_code(),
     })
 }

@@ -2,14 +2,11 @@
 //! the measured shaker test against the analysis driven by the measured input. Exit 0 when
 //! every channel is within tolerance, 1 when one is not, 2 on bad input.
 
-use super::{EXIT_OK, EXIT_OUT_OF_TOLERANCE, Outcome, summary, to_json};
-use crate::compare::Verdict;
-use crate::correlate::plan::LoadedPlan;
-use crate::correlate::report::{Json, markdown, write};
-use crate::correlate::{Tolerances, correlate};
+use super::{Outcome, to_json};
+use crate::app::correlate::{CorrelateOptions, correlate};
+use crate::correlate::report::markdown;
 use crate::error::Result;
-use crate::model::Model;
-use crate::solve::solve_modes;
+use crate::report::console::wrote_lines;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -31,11 +28,6 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let model = Model::load(&args.model)?;
-    let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
-    let plan = LoadedPlan::load(&args.plan)?;
-    let modes = solve_modes(&model)?;
-    let c = correlate(&model, &modes, &plan, &tolerances)?;
     let mut command = format!(
         "isoverify correlate {} {}",
         args.model.display(),
@@ -44,29 +36,23 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if let Some(t) = &args.tolerances {
         command.push_str(&format!(" --tolerances {t}"));
     }
-    let mut stdout = if args.json {
-        to_json(&Json {
-            model: summary(&model),
-            correlation: &c,
-        })
+    let c = correlate(&CorrelateOptions {
+        model: args.model.clone(),
+        plan: args.plan.clone(),
+        tolerances: args.tolerances.clone(),
+        output: args.output.clone(),
+        command: command.clone(),
+    })?;
+    let stdout = if args.json {
+        to_json(&c)
     } else {
-        markdown(&model, &c, &command, &[])
+        let mut text = markdown(&c.model, &c.correlation, &command, &[]);
+        text.push_str(&wrote_lines(&c.written));
+        text
     };
-    if let Some(dir) = &args.output {
-        command.push_str(&format!(" -o {}", dir.display()));
-        let written = write(dir, &model, &c, &command)?;
-        if !args.json {
-            for p in written {
-                stdout.push_str(&format!("wrote {}\n", p.display()));
-            }
-        }
-    }
     Ok(Outcome {
         stdout,
-        warnings: c.warnings.clone(),
-        exit: match c.verdict {
-            Verdict::Pass => EXIT_OK,
-            Verdict::Fail => EXIT_OUT_OF_TOLERANCE,
-        },
+        warnings: c.correlation.warnings.clone(),
+        exit: c.exit_code(),
     })
 }

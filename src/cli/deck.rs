@@ -2,13 +2,10 @@
 //! the path of every file written, one per line.
 
 use super::Outcome;
+use crate::app::decks::{DeckRequest, decks};
 use crate::error::Result;
 use crate::model::Model;
-use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{
-    Analysis, BaseDrive, DeckFile, DeckOptions, Dialect, save, write_decks,
-};
-use crate::solve::solve_modes;
+use crate::nastran::deck::save;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -34,34 +31,17 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let model = Model::load(&args.model)?;
-    let (decks, warnings) = decks(&model, args)?;
-    let written = save(&args.output, &decks)?;
+    let request = DeckRequest::from_names(
+        &args.dialect,
+        &args.analysis,
+        args.small_field,
+        args.base_drive.as_deref(),
+    )?;
+    let decks = decks(&model, request)?;
+    let written = save(&args.output, &decks.files)?;
     let stdout: String = written
         .iter()
         .map(|p| format!("{}\n", p.display()))
         .collect();
-    Ok(Outcome::ok(stdout, warnings))
-}
-
-/// The decks `args` asks for, in memory (the web API's deck endpoint too), with the modal
-/// solution's warnings. Every deck is built before any is written, so a refusal leaves the
-/// output directory untouched.
-pub fn decks(model: &Model, args: &Args) -> Result<(Vec<DeckFile>, Vec<String>)> {
-    let dialect = Dialect::parse(&args.dialect)?;
-    let options = DeckOptions {
-        analysis: Analysis::parse(&args.analysis)?,
-        width: if args.small_field {
-            FieldWidth::Small
-        } else {
-            FieldWidth::Large
-        },
-        base_drive: args
-            .base_drive
-            .as_deref()
-            .map(BaseDrive::parse)
-            .transpose()?,
-    };
-    let modes = solve_modes(model)?;
-    let decks = write_decks(model, &modes, dialect, options)?;
-    Ok((decks, modes.warnings))
+    Ok(Outcome::ok(stdout, decks.warnings))
 }

@@ -1,9 +1,8 @@
 //! `isoverify import DECK -o MODEL.toml --units LENGTH,MASS,TIME [--subcase N] [--json]`
 
 use super::{Outcome, to_json};
+use crate::app::import::{Options, Summary, import_into};
 use crate::error::Result;
-use crate::files::write_atomic;
-use crate::import::{Options, Summary, import};
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -30,8 +29,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         units: Options::parse_units(&args.units)?,
         subcase: args.subcase,
     };
-    let imported = import(&args.deck, &args.output, &options)?;
-    write_atomic(&args.output, imported.toml.as_bytes())?;
+    let imported = import_into(&args.deck, &args.output, &options)?;
     let stdout = if args.json {
         to_json(&imported.summary)
     } else {

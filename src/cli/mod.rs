@@ -1,5 +1,6 @@
-//! The commands behind the `isoverify` binary. Each returns what to print and the exit code, so
-//! the binary stays a thin argument parser and tests can call the commands directly.
+//! The commands behind the `isoverify` binary: each translates its arguments into a use case of
+//! [`crate::app`] and the result into what to print and the exit code, so the binary stays a
+//! thin argument parser and tests can call the commands directly.
 
 pub mod check;
 pub mod compare;
@@ -12,14 +13,10 @@ pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;
-pub mod serve;
 pub mod uncertainty;
 pub mod verify;
 
-/// Exit codes: 0 pass, 1 out of tolerance, 2 bad input or error.
-pub const EXIT_OK: u8 = 0;
-pub const EXIT_OUT_OF_TOLERANCE: u8 = 1;
-pub const EXIT_ERROR: u8 = 2;
+pub use crate::app::{EXIT_ERROR, EXIT_OK, EXIT_OUT_OF_TOLERANCE};
 
 /// What a command leaves for the terminal.
 #[derive(Debug, Default)]
@@ -40,7 +37,7 @@ impl Outcome {
     }
 }
 
-pub use crate::report::json::{ModelSummary, summary, to_json};
+pub use crate::report::json::to_json;
 
 /// The library's progress shown on a terminal; the CLI has no cancel but Ctrl-C.
 impl crate::progress::Progress for indicatif::ProgressBar {

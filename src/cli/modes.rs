@@ -1,11 +1,10 @@
 //! `isoverify modes MODEL [--json]`
 
-use super::{ModelSummary, Outcome, summary, to_json};
+use super::{Outcome, to_json};
+use crate::app::modes::modes;
 use crate::error::Result;
 use crate::model::Model;
 use crate::report::console;
-use crate::solve::{Modes, solve_modes};
-use serde::Serialize;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -18,26 +17,11 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let model = Model::load(&args.model)?;
-    let modes = solve_modes(&model)?;
+    let m = modes(Model::load(&args.model)?)?;
     let stdout = if args.json {
-        json(&model, &modes)
+        to_json(&m)
     } else {
-        console::modes_table(&model, &modes)
+        console::modes_table(&m.model, &m.modes)
     };
-    Ok(Outcome::ok(stdout, modes.warnings.clone()))
-}
-
-/// What `modes --json` prints (also the web API's answer).
-pub fn json(model: &Model, modes: &Modes) -> String {
-    #[derive(Serialize)]
-    struct Out<'a> {
-        model: ModelSummary<'a>,
-        #[serde(flatten)]
-        modes: &'a Modes,
-    }
-    to_json(&Out {
-        model: summary(model),
-        modes,
-    })
+    Ok(Outcome::ok(stdout, m.modes.warnings.clone()))
 }

@@ -3,19 +3,13 @@
 //! and the report; `--verify` then runs `verify` on the optimised model into DIR/verify.
 //! Exit 1 when a constraint cannot be met, 2 on bad input.
 
-use super::{EXIT_OUT_OF_TOLERANCE, ModelSummary, Outcome, summary, to_json};
+use super::{Outcome, to_json};
+use crate::app::optimise::optimise;
+use crate::app::verify::{Solver, VerifyOptions, verify};
 use crate::error::{Error, Result};
-use crate::files::write_atomic;
-use crate::model::{Model, sha256_hex};
-use crate::optimise::{
-    Design, Measured, Optimum, Problem, Record, VariableKind, apply_all, history_csv, limit_text,
-    objective_value, optimise, optimised_model_toml, worst,
-};
-use crate::report::optimise::{OptimiseReport, Table, write_optimise_report};
-use crate::report::optimise_plots;
-use crate::solve::modal::DOF_NAMES;
+use crate::model::Model;
+use crate::optimise::Problem;
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -37,56 +31,6 @@ pub struct Args {
     pub verify: Option<String>,
 }
 
-#[derive(Serialize)]
-struct VariableJson {
-    name: String,
-    kind: &'static str,
-    /// Degrees for a tilt, the scale for a stiffness, the offset for a position, the part name
-    /// for a catalogue choice.
-    value: serde_json::Value,
-}
-
-#[derive(Serialize)]
-struct ObjectiveJson {
-    key: String,
-    label: String,
-    before: f64,
-    value: f64,
-}
-
-#[derive(Serialize)]
-struct ConstraintJson {
-    key: String,
-    label: String,
-    item: String,
-    value: f64,
-    limit: String,
-    margin: f64,
-    relative_margin: f64,
-    met: bool,
-}
-
-#[derive(Serialize)]
-struct ParetoJson {
-    variables: Vec<VariableJson>,
-    objectives: Vec<f64>,
-}
-
-#[derive(Serialize)]
-struct Json<'a> {
-    model: ModelSummary<'a>,
-    variables: Vec<VariableJson>,
-    objectives: Vec<ObjectiveJson>,
-    constraints: Vec<ConstraintJson>,
-    frequencies_before_hz: [f64; 6],
-    frequencies_hz: [f64; 6],
-    evaluations: usize,
-    converged: bool,
-    notes: &'a [String],
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pareto: Vec<ParetoJson>,
-}
-
 pub fn run(args: &Args) -> Result<Outcome> {
     let model = Model::load(&args.model)?;
     let mut problem = Problem::load(&args.model, &model)?;
@@ -95,7 +39,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     let solver = match args.verify.as_deref() {
         None => None,
-        Some(s @ ("mystran" | "nastran95")) => Some(s.to_string()),
+        Some(s @ ("mystran" | "nastran95")) => Some(Solver::parse(s)?),
         Some(other) => {
             return Err(Error::Unsupported(format!(
                 "--verify {other}: expected mystran or nastran95"
@@ -114,26 +58,22 @@ pub fn run(args: &Args) -> Result<Outcome> {
         ProgressBar::hidden()
     };
     let text = std::fs::read_to_string(&args.model).map_err(|e| Error::io(&args.model, e))?;
-    let mut outcome = optimise_into(
-        &args.model,
-        &text,
-        &model,
-        &problem,
-        &args.output,
-        &progress,
-        args.json,
-    )?;
+    let optimised = optimise(&args.model, &text, model, &problem, &args.output, &progress)?;
     progress.finish_and_clear();
+    let stdout = if args.json {
+        to_json(&optimised)
+    } else {
+        optimised.summary.iter().map(|s| format!("{s}\n")).collect()
+    };
+    let mut outcome = Outcome::ok(stdout, Vec::new());
+    outcome.exit = optimised.exit_code();
     if let Some(solver) = solver {
-        let verified = super::verify::run(&super::verify::Args {
-            model: args.output.join("model.toml"),
+        let options = VerifyOptions::defaults(
+            args.output.join("model.toml"),
             solver,
-            exe: None,
-            rfdir: None,
-            timeout: 600,
-            tolerances: None,
-            output: verify_dir(&args.output),
-        })?;
+            verify_dir(&args.output),
+        );
+        let verified = super::verify::outcome(&verify(&options)?);
         if !args.json {
             outcome.stdout.push_str(&verified.stdout);
         }
@@ -141,381 +81,6 @@ pub fn run(args: &Args) -> Result<Outcome> {
         outcome.exit = outcome.exit.max(verified.exit);
     }
     Ok(outcome)
-}
-
-/// Searches `problem` on `model` (the text of the file `path`) and writes the optimised model,
-/// its history and report into `output`; the outcome prints JSON when `json`, else the summary.
-pub fn optimise_into(
-    path: &Path,
-    text: &str,
-    model: &Model,
-    problem: &Problem,
-    output: &Path,
-    progress: &dyn crate::progress::Progress,
-    json: bool,
-) -> Result<Outcome> {
-    let optimum = optimise(model, problem, progress)?;
-
-    let evaluator = crate::optimise::Evaluator::new(model, problem)?;
-    let baseline = Design {
-        model: model.clone(),
-        parts: vec![None; model.isolators.len()],
-    };
-    let design = apply_all(&problem.variables, &optimum.u, model);
-    let before = evaluator.measure(&baseline)?;
-    let after = evaluator.measure(&design)?;
-
-    let optimised = optimised_model_toml(model, text, problem, &design, &optimum.u)?;
-    let target = output.join("model.toml");
-    // The optimised model must load before anything is written.
-    Model::from_toml(&optimised, &target, sha256_hex(optimised.as_bytes()))?;
-
-    let constraints = constraint_rows(problem, &after);
-    let unmet: Vec<&ConstraintJson> = constraints.iter().filter(|c| !c.met).collect();
-    let mut notes = optimum.notes.clone();
-    for c in &unmet {
-        notes.push(format!(
-            "{} ({}) cannot be met: the best design reaches {} = {} against {}, short by {} ({:.3} %)",
-            c.key,
-            c.label,
-            c.item,
-            c.value,
-            c.limit,
-            -c.margin,
-            -100.0 * c.relative_margin
-        ));
-    }
-    let command = format!("isoverify optimise {}", path.display());
-    let report = build_report(
-        model,
-        problem,
-        &optimum,
-        &before,
-        &after,
-        &constraints,
-        &notes,
-        &command,
-    )?;
-    std::fs::create_dir_all(output).map_err(|e| Error::io(output, e))?;
-    write_atomic(&target, optimised.as_bytes())?;
-    write_atomic(
-        &output.join("history.csv"),
-        history_csv(problem, &optimum.history).as_bytes(),
-    )?;
-    write_optimise_report(output, &report)?;
-
-    let objectives = problem
-        .objectives
-        .iter()
-        .zip(before.objectives.iter().zip(&after.objectives))
-        .map(|(g, (b, a))| ObjectiveJson {
-            key: g.key.clone(),
-            label: g.label.clone(),
-            before: objective_value(g, b),
-            value: objective_value(g, a),
-        })
-        .collect();
-    let pareto = optimum
-        .pareto
-        .iter()
-        .map(|&i| ParetoJson {
-            variables: variables_json(problem, &optimum.history[i].u),
-            objectives: optimum.history[i].evaluation.objectives.clone(),
-        })
-        .collect();
-    let exit_unmet = !unmet.is_empty();
-    let stdout = if json {
-        to_json(&Json {
-            model: summary(model),
-            variables: variables_json(problem, &optimum.u),
-            objectives,
-            constraints,
-            frequencies_before_hz: before.modes_hz,
-            frequencies_hz: after.modes_hz,
-            evaluations: optimum.history.len(),
-            converged: optimum.converged,
-            notes: &notes,
-            pareto,
-        })
-    } else {
-        report.summary.iter().map(|s| format!("{s}\n")).collect()
-    };
-    let mut outcome = Outcome::ok(stdout, Vec::new());
-    if exit_unmet {
-        outcome.exit = EXIT_OUT_OF_TOLERANCE;
-    }
-    Ok(outcome)
-}
-
-fn variables_json(problem: &Problem, u: &[f64]) -> Vec<VariableJson> {
-    problem
-        .variables
-        .iter()
-        .zip(u)
-        .map(|(v, &x)| {
-            let (kind, value) = match &v.kind {
-                VariableKind::Stiffness { .. } => ("stiffness", v.value(x).into()),
-                VariableKind::Tilt { .. } => ("tilt", v.value(x).into()),
-                VariableKind::Position { .. } => ("position", v.value(x).into()),
-                VariableKind::Catalogue { .. } => (
-                    "catalogue",
-                    v.part(x).map_or(String::new(), |p| p.name.clone()).into(),
-                ),
-            };
-            VariableJson {
-                name: v.name.clone(),
-                kind,
-                value,
-            }
-        })
-        .collect()
-}
-
-fn constraint_rows(problem: &Problem, after: &Measured) -> Vec<ConstraintJson> {
-    problem
-        .constraints
-        .iter()
-        .zip(&after.constraints)
-        .map(|(g, items)| {
-            let m = worst(items);
-            ConstraintJson {
-                key: g.key.clone(),
-                label: g.label.clone(),
-                met: m.relative_margin >= -crate::optimise::FEASIBILITY_TOLERANCE,
-                item: m.item,
-                value: m.value,
-                limit: m.limit,
-                margin: m.margin,
-                relative_margin: m.relative_margin,
-            }
-        })
-        .collect()
-}
-
-fn number(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:.6}")
-    } else {
-        "—".into()
-    }
-}
-
-fn percent(v: f64) -> String {
-    if v.is_finite() {
-        format!("{:.4} %", 100.0 * v)
-    } else {
-        "—".into()
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn build_report(
-    model: &Model,
-    problem: &Problem,
-    optimum: &Optimum,
-    before: &Measured,
-    after: &Measured,
-    constraints: &[ConstraintJson],
-    notes: &[String],
-    command: &str,
-) -> Result<OptimiseReport> {
-    let mut summary = vec![format!(
-        "{} evaluations; {}.",
-        optimum.history.len(),
-        if optimum.converged {
-            "the search converged"
-        } else {
-            "the search did NOT converge"
-        }
-    )];
-    for (v, &x) in problem.variables.iter().zip(&optimum.u) {
-        summary.push(crate::optimise::describe_variable(v, x, model));
-    }
-    summary.extend(notes.iter().cloned());
-    let baseline: Vec<f64> = problem.variables.iter().map(|v| v.baseline()).collect();
-    let variables = Table {
-        title: "Variables".into(),
-        note: "Degrees for a tilt, the scale for a stiffness, the offset for a position, the part for a catalogue; the starting point is the model as given (clamped into the range).".into(),
-        header: ["variable", "kind", "start", "optimum"].map(String::from).to_vec(),
-        rows: variables_json(problem, &optimum.u)
-            .into_iter()
-            .zip(variables_json(problem, &baseline))
-            .map(|(a, b)| vec![a.name, a.kind.into(), b.value.to_string(), a.value.to_string()])
-            .collect(),
-    };
-    let objectives = Table {
-        title: "Objectives".into(),
-        note: String::new(),
-        header: ["objective", "before", "after"].map(String::from).to_vec(),
-        rows: problem
-            .objectives
-            .iter()
-            .zip(before.objectives.iter().zip(&after.objectives))
-            .map(|(g, (b, a))| {
-                vec![
-                    format!("{} ({})", g.label, g.key),
-                    number(objective_value(g, b)),
-                    number(objective_value(g, a)),
-                ]
-            })
-            .collect(),
-    };
-    let constraints_table = Table {
-        title: "Constraints".into(),
-        note: "Each constraint's binding item after optimisation; the margin is negative when it is not met.".into(),
-        header: ["constraint", "item", "value", "limit", "margin", "relative", "before (relative)", "met"]
-            .map(String::from)
-            .to_vec(),
-        rows: constraints
-            .iter()
-            .zip(&before.constraints)
-            .map(|(c, b)| {
-                vec![
-                    format!("{} ({})", c.label, c.key),
-                    c.item.clone(),
-                    number(c.value),
-                    c.limit.clone(),
-                    number(c.margin),
-                    percent(c.relative_margin),
-                    percent(worst(b).relative_margin),
-                    if c.met { "yes" } else { "**NO**" }.into(),
-                ]
-            })
-            .collect(),
-    };
-    let frequencies = Table {
-        title: "Natural frequencies".into(),
-        note: String::new(),
-        header: [
-            "mode",
-            "before, Hz",
-            "after, Hz",
-            "dominant DOF after (KE fraction)",
-        ]
-        .map(String::from)
-        .to_vec(),
-        rows: (0..6)
-            .map(|i| {
-                let ke = after.modes.modes[i].kinetic_energy_fraction;
-                let j = (0..6).max_by(|&a, &b| ke[a].total_cmp(&ke[b])).unwrap_or(0);
-                vec![
-                    (i + 1).to_string(),
-                    number(before.modes_hz[i]),
-                    number(after.modes_hz[i]),
-                    format!("{} ({:.4})", DOF_NAMES[j], ke[j]),
-                ]
-            })
-            .collect(),
-    };
-    let mut tables = vec![variables, objectives, constraints_table, frequencies];
-    let rms_rows: Vec<Vec<String>> = problem
-        .objectives
-        .iter()
-        .chain(&problem.constraints)
-        .zip(
-            before
-                .objectives
-                .iter()
-                .chain(&before.constraints)
-                .zip(after.objectives.iter().chain(&after.constraints)),
-        )
-        .filter(|(g, _)| {
-            matches!(
-                g.measure,
-                crate::optimise::Measure::Rms { .. } | crate::optimise::Measure::Sway { .. }
-            )
-        })
-        .flat_map(|(g, (b, a))| {
-            b.iter().zip(a).map(move |(b, a)| {
-                vec![
-                    g.label.clone(),
-                    a.label.clone(),
-                    number(b.value),
-                    number(a.value),
-                    limit_text(&a.limit),
-                ]
-            })
-        })
-        .collect();
-    if !rms_rows.is_empty() {
-        tables.push(Table {
-            title: "RMS response and sway space".into(),
-            note: format!("RMS by the model's rule ({:?}) on its analysis grid; sway is 3σ deflection plus the static sag under 1 g.", model.rms_rule),
-            header: ["goal", "item", "before", "after", "limit"].map(String::from).to_vec(),
-            rows: rms_rows,
-        });
-    }
-    let mut plots = vec![
-        optimise_plots::frequencies(&before.modes_hz, &after.modes_hz)?,
-        optimise_plots::kinetic_energy(
-            "kinetic_energy_before.png",
-            "Kinetic-energy fractions before (DOF down, mode across)",
-            &before.modes,
-        )?,
-        optimise_plots::kinetic_energy(
-            "kinetic_energy_after.png",
-            "Kinetic-energy fractions after (DOF down, mode across)",
-            &after.modes,
-        )?,
-        optimise_plots::convergence(
-            &optimum
-                .history
-                .iter()
-                .filter(|r| r.weighting == 0)
-                .map(|r: &Record| (r.cost, r.feasible()))
-                .collect::<Vec<_>>(),
-        )?,
-    ];
-    if problem.pareto {
-        let pair = |r: &Record| (r.evaluation.objectives[0], r.evaluation.objectives[1]);
-        let all: Vec<(f64, f64)> = optimum
-            .history
-            .iter()
-            .filter(|r| r.feasible())
-            .map(pair)
-            .collect();
-        let front: Vec<(f64, f64)> = optimum
-            .pareto
-            .iter()
-            .map(|&i| pair(&optimum.history[i]))
-            .collect();
-        plots.push(optimise_plots::pareto(
-            [&problem.objectives[0].label, &problem.objectives[1].label],
-            &all,
-            &front,
-        )?);
-        let mut header: Vec<String> = problem.variables.iter().map(|v| v.name.clone()).collect();
-        header.extend(problem.objectives.iter().map(|g| g.label.clone()));
-        tables.push(Table {
-            title: "Pareto set".into(),
-            note:
-                "The non-dominated feasible designs among all evaluations, by the first objective."
-                    .into(),
-            header,
-            rows: optimum
-                .pareto
-                .iter()
-                .map(|&i| {
-                    let r = &optimum.history[i];
-                    let mut row: Vec<String> = variables_json(problem, &r.u)
-                        .into_iter()
-                        .map(|v| v.value.to_string())
-                        .collect();
-                    row.extend(r.evaluation.objectives.iter().map(|&o| number(o)));
-                    row
-                })
-                .collect(),
-        });
-    }
-    Ok(OptimiseReport {
-        title: model.title.clone(),
-        command: command.into(),
-        model_file: model.source.path.display().to_string(),
-        model_sha256: model.source.sha256.clone(),
-        summary,
-        tables,
-        plots,
-    })
 }
 
 /// The directory `verify` writes the case into.

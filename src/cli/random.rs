@@ -1,25 +1,12 @@
-//! `isoverify random MODEL [--json] [--psd-csv DIR] [--uff DIR]`
-//!
-//! `--psd-csv DIR` writes one file per excitation, `DIR/<excitation>.csv`: a header row
-//! `frequency_hz,<point>/<quantity>/<component> [<units>^2/Hz],…` (compound units bracketed,
-//! `(mm/s^2)^2/Hz`; the responses in the order of the JSON), then one row per analysis
-//! frequency, numbers in the shortest exponent form that reads back to the same double. Each file is written under a temporary name in DIR and renamed into place,
-//! so an error never leaves a half-written curve file.
-//!
-//! `--uff DIR` writes the same curves as `DIR/<excitation>.uff`, one ASCII dataset 58 (function
-//! type 9, PSD) per response in the same order. The response node is the grid the decks use:
-//! 1 the CG, 301 + j the j-th `[[point]]`, 101 + i the i-th isolator's body grid; direction 1–3
-//! is T1–T3 (an isolator's p, q, r), 4–6 R1–R3. ID line 1 names the curve as the CSV header does.
+//! `isoverify random MODEL [--json] [--psd-csv DIR] [--uff DIR]`; the files are described in
+//! [`crate::app::random`].
 
-use super::{ModelSummary, Outcome, summary, to_json};
-use crate::error::{Error, Result};
-use crate::files::write_atomic;
-use crate::model::{Model, RmsRule};
+use super::{Outcome, to_json};
+use crate::app::random::{RandomOptions, random};
+use crate::error::Result;
+use crate::model::Model;
 use crate::report::console;
-use crate::solve::{MilesEstimate, RandomSolution, Response, solve_modes, solve_random};
-use serde::Serialize;
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -38,183 +25,15 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let model = Model::load(&args.model)?;
-    let modes = solve_modes(&model)?;
-    let solution = solve_random(&model, &modes)?;
-    if let Some(dir) = &args.psd_csv {
-        write_psd_csv(dir, &model, &solution)?;
-    }
-    if let Some(dir) = &args.uff {
-        write_psd_uff(dir, &model, &solution)?;
-    }
+    let options = RandomOptions {
+        psd_csv: args.psd_csv.clone(),
+        uff: args.uff.clone(),
+    };
+    let r = random(Model::load(&args.model)?, &options)?;
     let stdout = if args.json {
-        json(&model, &solution)
+        to_json(&r)
     } else {
-        console::random_table(&model, &solution)
+        console::random_table(&r.model, &r.solution)
     };
-    let warnings = modes
-        .warnings
-        .iter()
-        .chain(&solution.warnings)
-        .cloned()
-        .collect();
-    Ok(Outcome::ok(stdout, warnings))
-}
-
-/// What `random --json` prints (also the web API's answer).
-pub fn json(model: &Model, solution: &RandomSolution) -> String {
-    to_json(&Out {
-        model: summary(model),
-        rms_rule: solution.rms_rule,
-        grid: Grid::of(&solution.frequencies_hz),
-        modal_damping_ratio: &solution.modal_damping_ratio,
-        responses: &solution.responses,
-        miles: &solution.miles,
-        warnings: &solution.warnings,
-    })
-}
-
-#[derive(Serialize)]
-struct Out<'a> {
-    model: ModelSummary<'a>,
-    rms_rule: RmsRule,
-    grid: Grid,
-    modal_damping_ratio: &'a [f64],
-    responses: &'a [Response],
-    miles: &'a [MilesEstimate],
-    warnings: &'a [String],
-}
-
-/// The analysis grid in brief; the curves themselves go to `--psd-csv`.
-#[derive(Serialize)]
-struct Grid {
-    points: usize,
-    start_hz: f64,
-    stop_hz: f64,
-}
-
-impl Grid {
-    fn of(frequencies_hz: &[f64]) -> Grid {
-        Grid {
-            points: frequencies_hz.len(),
-            start_hz: frequencies_hz.first().copied().unwrap_or(0.0),
-            stop_hz: frequencies_hz.last().copied().unwrap_or(0.0),
-        }
-    }
-}
-
-/// The responses to one excitation, in the order of the JSON.
-fn responses_of<'a>(solution: &'a RandomSolution, excitation: &str) -> Vec<&'a Response> {
-    solution
-        .responses
-        .iter()
-        .filter(|r| r.excitation == excitation)
-        .collect()
-}
-
-fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    for excitation in &model.excitations {
-        let curves = responses_of(solution, &excitation.name);
-        let mut text = String::from("frequency_hz");
-        for r in &curves {
-            let _ = write!(
-                text,
-                ",{}/{}/{} [{}]",
-                r.point,
-                r.quantity.name(),
-                r.component,
-                psd_units(&r.units)
-            );
-        }
-        text.push('\n');
-        for (k, f) in solution.frequencies_hz.iter().enumerate() {
-            let _ = write!(text, "{f:e}");
-            for r in &curves {
-                let _ = write!(text, ",{:e}", r.psd[k]);
-            }
-            text.push('\n');
-        }
-        write_atomic(
-            &dir.join(format!("{}.csv", excitation.name)),
-            text.as_bytes(),
-        )?;
-    }
-    Ok(())
-}
-
-/// The PSD's units from the amplitude's: "mm" → "mm^2/Hz", "mm/s^2" → "(mm/s^2)^2/Hz".
-fn psd_units(units: &str) -> String {
-    if units.contains(['/', '*']) {
-        format!("({units})^2/Hz")
-    } else {
-        format!("{units}^2/Hz")
-    }
-}
-
-/// The UFF response node and direction of an output: the node is the grid the decks put it on.
-fn uff_node(model: &Model, r: &Response) -> (i64, i64) {
-    use crate::nastran::deck::{body_grid, response_grid};
-    let isolator = r.point.strip_prefix("isolator:").and_then(|name| {
-        model
-            .isolators
-            .iter()
-            .position(|i| i.name == name)
-            .map(body_grid)
-    });
-    let node = response_grid(model, &r.point).or(isolator).unwrap_or(0);
-    let direction = match r.component.as_str() {
-        "T1" | "p" => 1,
-        "T2" | "q" => 2,
-        "T3" | "r" => 3,
-        "R1" => 4,
-        "R2" => 5,
-        "R3" => 6,
-        _ => 0,
-    };
-    (node, direction)
-}
-
-fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
-    use crate::solve::Quantity;
-    use crate::testdata::write::{Record, write_58};
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    for excitation in &model.excitations {
-        let curves = responses_of(solution, &excitation.name);
-        let names: Vec<String> = curves
-            .iter()
-            .map(|r| format!("{}/{}/{}", r.point, r.quantity.name(), r.component))
-            .collect();
-        let units: Vec<String> = curves.iter().map(|r| psd_units(&r.units)).collect();
-        let records: Vec<Record> = curves
-            .iter()
-            .zip(names.iter().zip(&units))
-            .map(|(r, (name, unit))| {
-                let (node, direction) = uff_node(model, r);
-                Record {
-                    name,
-                    description: &excitation.name,
-                    function_type: 9,
-                    response_entity: &r.point,
-                    response_node: node,
-                    response_direction: direction,
-                    ordinate_type: match r.quantity {
-                        Quantity::Acceleration => 12,
-                        Quantity::Velocity => 11,
-                        Quantity::Displacement | Quantity::Deflection => 8,
-                        Quantity::Force => 13,
-                    },
-                    ordinate_label: r.quantity.name(),
-                    ordinate_unit: unit,
-                    frequencies: &solution.frequencies_hz,
-                    values: &r.psd,
-                }
-            })
-            .collect();
-        write_atomic(
-            &dir.join(format!("{}.uff", excitation.name)),
-            write_58(&records).as_bytes(),
-        )?;
-    }
-    Ok(())
+    Ok(Outcome::ok(stdout, r.warnings()))
 }

@@ -2,9 +2,9 @@
 //! JSON, PNG plots). Prints the files written; exit codes as `compare`.
 
 use super::Outcome;
-use super::compare::{Inputs, compared, exit_code};
+use super::compare::Inputs;
+use crate::app::compare::compare;
 use crate::error::Result;
-use crate::report::write_report;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -17,7 +17,7 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let c = compared(&args.inputs)?;
+    let mut c = compare(&args.inputs.to_app())?;
     let files: Vec<String> = args
         .inputs
         .fe_files
@@ -30,13 +30,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
         files.join(" "),
         args.output.display()
     );
-    let written = write_report(&args.output, &c.model, &c.native, &c.comparison, &command)?;
+    c.write_report(&args.output, &command)?;
     Ok(Outcome {
-        stdout: written
+        stdout: c
+            .written
             .iter()
             .map(|p| format!("{}\n", p.display()))
             .collect(),
         warnings: c.comparison.warnings.clone(),
-        exit: exit_code(&c.comparison),
+        exit: c.exit_code(),
     })
 }

@@ -195,3 +195,11 @@ pub fn comparison_summary(model: &Model, c: &Comparison) -> String {
     let _ = writeln!(s, "\n(--full prints every table)");
     s
 }
+
+/// One `wrote FILE` line per file a command wrote, after its tables.
+pub fn wrote_lines(written: &[std::path::PathBuf]) -> String {
+    written
+        .iter()
+        .map(|p| format!("wrote {}\n", p.display()))
+        .collect()
+}

@@ -15,6 +15,14 @@ use statrs::distribution::{ContinuousCDF, LogNormal, Normal, Triangular, Uniform
 /// Normal draws are truncated at this many standard deviations about the mean.
 pub const NORMAL_TRUNCATION_SIGMAS: f64 = 4.0;
 
+/// How draws that would make a value non-positive are handled, for the outputs.
+pub fn truncation_note() -> String {
+    format!(
+        "normal draws are truncated at ±{NORMAL_TRUNCATION_SIGMAS}σ (or at `truncate`); a factor \
+         that could reach 0 (a stiffness, mass or damping ≤ 0) is refused when the model is read"
+    )
+}
+
 /// The spread keys of a parameter as written.
 #[derive(Debug, Clone, Default)]
 pub struct Spread {

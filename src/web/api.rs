@@ -1,15 +1,18 @@
 //! The JSON API. Each endpoint takes the model TOML as its body and is a thin call into the
-//! library: `/api/modes` and `/api/random` answer exactly what `modes --json` and
-//! `random --json` print. A model that does not validate is answered 422 with the loader's key,
+//! application layer ([`crate::app`]): `/api/modes` and `/api/random` answer the same results
+//! `modes --json` and `random --json` print. A model that does not validate is answered 422 with the loader's key,
 //! so the page can show the message next to the field it names.
 
 use super::document::{self, check_files, model_name};
 use super::server::App;
 use super::{jobs, studies};
-use crate::cli;
+use crate::app::decks::DeckRequest;
+use crate::app::verify::{Solver, VerifyOptions};
 use crate::error::{Error, Result};
 use crate::model::{Model, PROFILES, ShapeKind, sha256_hex};
-use crate::solve::{Quantity, solve_modes, solve_random};
+use crate::report::console::wrote_lines;
+use crate::report::json::to_json;
+use crate::report::tables::comparison_text;
 use axum::extract::{Path as UrlPath, Query, State};
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
@@ -81,7 +84,7 @@ pub fn refusal_json(e: &Error) -> String {
         Error::Model { key, message, .. } => (Some(key.as_str()), message.clone()),
         other => (None, other.to_string()),
     };
-    cli::to_json(&Refusal {
+    to_json(&Refusal {
         error: e.to_string(),
         key,
         message,
@@ -140,7 +143,7 @@ async fn model_view(State(app): State<Arc<App>>, Query(q): Query<Named>, text: S
             let (lo, hi) = s.bounds();
             [lo.into(), hi.into()]
         });
-        Ok(cli::to_json(&View {
+        Ok(to_json(&View {
             model: &model,
             shape_bounds,
         }))
@@ -151,7 +154,7 @@ async fn model_view(State(app): State<Arc<App>>, Query(q): Query<Named>, text: S
 async fn modes(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
         let model = load(&app, q.name.as_deref(), &text)?;
-        Ok(cli::modes::json(&model, &solve_modes(&model)?))
+        Ok(to_json(&crate::app::modes::modes(model)?))
     })
     .await
 }
@@ -159,8 +162,10 @@ async fn modes(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String
 async fn random(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
         let model = load(&app, q.name.as_deref(), &text)?;
-        let solution = solve_random(&model, &solve_modes(&model)?)?;
-        Ok(cli::random::json(&model, &solution))
+        Ok(to_json(&crate::app::random::random(
+            model,
+            &Default::default(),
+        )?))
     })
     .await
 }
@@ -169,37 +174,9 @@ async fn random(State(app): State<Arc<App>>, Query(q): Query<Named>, text: Strin
 async fn psd(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
         let model = load(&app, q.name.as_deref(), &text)?;
-        let solution = solve_random(&model, &solve_modes(&model)?)?;
-        #[derive(Serialize)]
-        struct Curve<'a> {
-            excitation: &'a str,
-            point: &'a str,
-            quantity: Quantity,
-            component: &'a str,
-            units: &'a str,
-            psd: &'a [f64],
-        }
-        #[derive(Serialize)]
-        struct Curves<'a> {
-            frequencies_hz: &'a [f64],
-            curves: Vec<Curve<'a>>,
-        }
-        let curves = solution
-            .responses
-            .iter()
-            .map(|r| Curve {
-                excitation: &r.excitation,
-                point: &r.point,
-                quantity: r.quantity,
-                component: &r.component,
-                units: &r.units,
-                psd: &r.psd,
-            })
-            .collect();
-        Ok(cli::to_json(&Curves {
-            frequencies_hz: &solution.frequencies_hz,
-            curves,
-        }))
+        Ok(to_json(
+            &crate::app::random::random(model, &Default::default())?.curves(),
+        ))
     })
     .await
 }
@@ -218,35 +195,13 @@ struct DeckQuery {
 async fn deck(State(app): State<Arc<App>>, Query(q): Query<DeckQuery>, text: String) -> Response {
     answer(move || {
         let model = load(&app, q.name.as_deref(), &text)?;
-        let args = cli::deck::Args {
-            model: PathBuf::new(),
-            dialect: q.dialect,
-            analysis: q.analysis,
-            output: PathBuf::new(),
-            small_field: q.small_field,
-            base_drive: q.base_drive,
-        };
-        let (decks, warnings) = cli::deck::decks(&model, &args)?;
-        #[derive(Serialize)]
-        struct File<'a> {
-            name: &'a str,
-            text: &'a str,
-        }
-        #[derive(Serialize)]
-        struct Decks<'a> {
-            files: Vec<File<'a>>,
-            warnings: &'a [String],
-        }
-        Ok(cli::to_json(&Decks {
-            files: decks
-                .iter()
-                .map(|d| File {
-                    name: &d.file_name,
-                    text: &d.text,
-                })
-                .collect(),
-            warnings: &warnings,
-        }))
+        let request = DeckRequest::from_names(
+            &q.dialect,
+            &q.analysis,
+            q.small_field,
+            q.base_drive.as_deref(),
+        )?;
+        Ok(to_json(&crate::app::decks::decks(&model, request)?))
     })
     .await
 }
@@ -269,19 +224,15 @@ async fn verify(
     }
     let root = app.root.clone();
     jobs::started(app.jobs.start(move |_| {
+        let solver = Solver::parse(&q.solver)?;
         let case = root.join(VERIFY_DIR);
         std::fs::create_dir_all(&case).map_err(|e| Error::io(&case, e))?;
         let model = case.join(crate::compare::case::MODEL);
         crate::files::write_atomic(&model, text.as_bytes())?;
-        let outcome = cli::verify::run(&cli::verify::Args {
-            model,
-            solver: q.solver.clone(),
-            exe: None,
-            rfdir: None,
-            timeout: 600,
-            tolerances: None,
-            output: case,
-        })?;
+        let verified = crate::app::verify::verify(&VerifyOptions::defaults(model, solver, case))?;
+        let c = &verified.compared;
+        let mut report = comparison_text(&c.model, &c.native, &c.comparison);
+        report.push_str(&wrote_lines(&c.written));
         #[derive(Serialize)]
         struct Verified<'a> {
             exit: u8,
@@ -289,11 +240,11 @@ async fn verify(
             warnings: &'a [String],
             html: String,
         }
-        Ok(cli::to_json(&Verified {
-            exit: outcome.exit,
-            report: &outcome.stdout,
-            warnings: &outcome.warnings,
-            html: format!("/api/report/verify-{}/report.html", q.solver),
+        Ok(to_json(&Verified {
+            exit: c.exit_code(),
+            report: &report,
+            warnings: &verified.warnings(),
+            html: format!("/api/report/verify-{}/report.html", solver.name()),
         }))
     }))
 }

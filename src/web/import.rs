@@ -5,9 +5,9 @@
 use super::api::answer;
 use super::document::model_name;
 use super::server::App;
+use crate::app::import::{Options, Summary, import};
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
-use crate::import::{Options, Summary, import};
 use axum::Router;
 use axum::body::Bytes;
 use axum::extract::{Query, State};
@@ -62,7 +62,7 @@ async fn upload(
         write_atomic(&app.root.join(&kept), &deck)?;
         let name = file.with_extension("toml");
         let imported = import(&kept, &name, &options)?;
-        Ok(crate::cli::to_json(&Imported {
+        Ok(crate::report::json::to_json(&Imported {
             name: name.display().to_string(),
             toml: &imported.toml,
             summary: &imported.summary,

@@ -5,7 +5,7 @@
 //!
 //! - `server`: binding, the per-launch token, the router;
 //! - `auth`: token, Host (DNS rebinding) and body-size checks on every request;
-//! - `api`: the endpoints, each a thin call into `cli`, `solve` or `nastran`;
+//! - `api`: the endpoints, each a thin call into a use case of [`crate::app`];
 //! - `document`: the model file as a JSON document for the page, and back to TOML;
 //! - `jobs`: long runs, followed through server-sent events and cancellable;
 //! - `studies`: the uncertainty study and the optimisation as jobs, their reports served;

@@ -6,10 +6,12 @@ use super::api::{Named, load, refusal};
 use super::document::model_name;
 use super::jobs;
 use super::server::App;
-use crate::cli;
+use crate::app::optimise::optimise as run_search;
+use crate::app::uncertainty::{StudyOptions, study as run_study};
 use crate::error::Result;
 use crate::optimise::Problem;
-use crate::uncertainty::{self, Study};
+use crate::report::json::to_json;
+use crate::uncertainty::Study;
 use axum::Router;
 use axum::extract::{Query, State};
 use axum::response::Response;
@@ -61,22 +63,26 @@ async fn uncertainty(
     let dir = app.root.join(UNCERTAINTY_DIR);
     jobs::started(
         app.jobs
-            .start(move |job| study_job(job, &model, &study, &dir)),
+            .start(move |job| study_job(job, model, study, &dir)),
     )
 }
 
 fn study_job(
     job: &jobs::Job,
-    model: &crate::model::Model,
-    study: &Study,
+    model: crate::model::Model,
+    study: Study,
     dir: &Path,
 ) -> Result<String> {
-    let results = uncertainty::run(model, study, 0, &job.progress)?;
-    let written = crate::report::uncertainty::write(dir, model, study, &results)?;
-    Ok(cli::to_json(&Studied {
-        result: cli::uncertainty::json(model, study, &results),
+    let options = StudyOptions {
+        threads: 0,
+        output: Some(dir.to_path_buf()),
+        samples_csv: None,
+    };
+    let studied = run_study(model, study, &options, &job.progress)?;
+    Ok(to_json(&Studied {
         html: "/api/report/uncertainty/report.html",
-        plots: plot_urls("uncertainty", &written),
+        plots: plot_urls("uncertainty", &studied.written),
+        result: studied,
     }))
 }
 
@@ -92,41 +98,38 @@ async fn optimise(State(app): State<Arc<App>>, Query(q): Query<Named>, text: Str
     let dir = app.root.join(OPTIMISE_DIR);
     jobs::started(
         app.jobs
-            .start(move |job| optimise_job(job, &name, &text, &model, &problem, &dir)),
+            .start(move |job| optimise_job(job, &name, &text, model, &problem, &dir)),
     )
 }
 
-/// `isoverify optimise --json` into `dir`; the answer is that JSON verbatim as `result`, with
-/// the report's page and plots and the optimised model's text (for "apply").
+/// `isoverify optimise --json` into `dir`: the answer is that result as `result`, with the
+/// report's page and plots and the optimised model's text (for "apply").
 fn optimise_job(
     job: &jobs::Job,
     name: &Path,
     text: &str,
-    model: &crate::model::Model,
+    model: crate::model::Model,
     problem: &Problem,
     dir: &Path,
 ) -> Result<String> {
-    let outcome =
-        cli::optimise::optimise_into(name, text, model, problem, dir, &job.progress, true)?;
-    let optimised_path = dir.join("model.toml");
-    let optimised = std::fs::read_to_string(&optimised_path)
-        .map_err(|e| crate::error::Error::io(&optimised_path, e))?;
+    let optimised = run_search(name, text, model, problem, dir, &job.progress)?;
     let written: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| crate::error::Error::io(dir, e))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .collect();
     let mut plots = plot_urls("optimise", &written);
     plots.sort();
-    let rest = cli::to_json(&serde_json::json!({
-        "html": "/api/report/optimise/report.html",
-        "plots": plots,
-        "model": optimised,
-    }));
-    // The CLI's JSON kept byte for byte: `{"result": …, "html": …, "plots": […], "model": …}`.
-    let rest = rest.trim().strip_prefix('{').unwrap_or(&rest);
-    Ok(format!(
-        "{{\n\"result\": {},\n{}",
-        outcome.stdout.trim_end(),
-        rest
-    ))
+    #[derive(Serialize)]
+    struct Optimised<'a> {
+        result: &'a crate::app::optimise::Optimised,
+        html: &'a str,
+        plots: Vec<String>,
+        model: &'a str,
+    }
+    Ok(to_json(&Optimised {
+        result: &optimised,
+        html: "/api/report/optimise/report.html",
+        plots,
+        model: &optimised.optimised_toml,
+    }))
 }

@@ -2,9 +2,9 @@
 //! exceedance table, the Sobol indices and the plots.
 
 use super::Section;
-use crate::cli::uncertainty::truncation_note;
 use crate::uncertainty::Method;
 use crate::uncertainty::distribution::Shape;
+use crate::uncertainty::distribution::truncation_note;
 use std::fmt::Write as _;
 
 /// Four significant digits, as a reviewer reads them.

@@ -1,0 +1,68 @@
+//! A measured shaker test against the analysis driven by the measured input: `isoverify
+//! correlate`.
+
+use crate::correlate::plan::LoadedPlan;
+use crate::correlate::report::{Json, write};
+use crate::correlate::{Correlation, Tolerances, correlate as correlate_plan};
+use crate::error::Result;
+use crate::model::Model;
+use crate::report::json::summary;
+use crate::solve::solve_modes;
+use serde::{Serialize, Serializer};
+use std::path::PathBuf;
+
+#[derive(Debug, Clone)]
+pub struct CorrelateOptions {
+    pub model: PathBuf,
+    /// The test plan: the `[[control]]` input and the measured `[[channel]]`s.
+    pub plan: PathBuf,
+    /// A tolerance file or the preset test-analysis (None: test-analysis).
+    pub tolerances: Option<String>,
+    /// Where to write the report (Markdown, HTML, JSON, overlay PNGs), if anywhere.
+    pub output: Option<PathBuf>,
+    /// The command as the report's provenance names it.
+    pub command: String,
+}
+
+/// The correlation and the report files written; serialises to `correlation.json` (and
+/// `correlate --json`).
+#[derive(Debug)]
+pub struct Correlated {
+    pub model: Model,
+    pub correlation: Correlation,
+    pub written: Vec<PathBuf>,
+}
+
+impl Serialize for Correlated {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        Json {
+            model: summary(&self.model),
+            correlation: &self.correlation,
+        }
+        .serialize(s)
+    }
+}
+
+impl Correlated {
+    pub fn exit_code(&self) -> u8 {
+        super::exit_code(self.correlation.verdict)
+    }
+}
+
+pub fn correlate(options: &CorrelateOptions) -> Result<Correlated> {
+    let model = Model::load(&options.model)?;
+    let tolerances = Tolerances::resolve(options.tolerances.as_deref())?;
+    let plan = LoadedPlan::load(&options.plan)?;
+    let modes = solve_modes(&model)?;
+    let correlation = correlate_plan(&model, &modes, &plan, &tolerances)?;
+    let mut written = Vec::new();
+    if let Some(dir) = &options.output {
+        let command = format!("{} -o {}", options.command, dir.display());
+        written = write(dir, &model, &correlation, &command)?;
+    }
+    Ok(Correlated {
+        model,
+        correlation,
+        written,
+    })
+}
