@@ -5,7 +5,7 @@
 mod builder;
 mod excitation;
 mod frequencies;
-mod schema;
+pub mod schema;
 mod shape;
 mod units;
 
@@ -118,7 +118,7 @@ pub struct Model {
     /// The `[uncertainty]` section as written, checked for unknown keys; `isoverify
     /// uncertainty` validates the rest.
     #[serde(skip)]
-    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
+    pub uncertainty: Option<schema::uncertainty::UncertaintyFile>,
     /// Where the model came from, for provenance.
     pub source: Source,
     /// The numbering of the deck the model was imported from, which pairs that deck's FE output

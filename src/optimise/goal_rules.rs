@@ -3,8 +3,8 @@
 //! `optimise.objective[i].KEY` or `optimise.constraint[i].KEY`.
 
 use super::problem::{Goal, Limit, Measure, Sense, Statistic, Validator};
-use super::schema::{ClearanceFile, GoalFile, ModesFile};
 use crate::error::Result;
+use crate::model::schema::optimise::{ClearanceFile, GoalFile, ModesFile};
 use crate::solve::NamedResult;
 use crate::solve::modal::DOF_NAMES;
 use nalgebra::Vector3;

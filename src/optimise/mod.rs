@@ -3,8 +3,8 @@
 //! sway-space and static-load goals. Every evaluation is the native solution the rest of the
 //! harness verifies against Nastran.
 //!
-//! - `schema.rs` the `[optimise]` section as written, `problem.rs` and `goal_rules.rs` its
-//!   validation;
+//! - `problem.rs` and `goal_rules.rs` the validation of the `[optimise]` section as written
+//!   (its schema is the model file's, `model::schema::optimise`);
 //! - `variables.rs` the variables applied to a copy of the model, and the catalogue CSV;
 //! - `goals.rs` what each goal measures and its margin;
 //! - `search.rs` differential evolution, then a COBYLA polish;
@@ -15,10 +15,10 @@ mod goals;
 mod output;
 mod pareto;
 mod problem;
-mod schema;
 mod search;
 mod variables;
 
+pub use crate::model::schema::optimise::OptimiseFile;
 pub use goals::{
     Evaluation, Evaluator, Item, Margin, Measured, limit_text, objective_value, worst,
 };
@@ -27,7 +27,6 @@ pub use pareto::non_dominated;
 pub use problem::{
     Goal, Limit, Measure, Problem, Samples, Sense, Statistic, Variable, VariableKind,
 };
-pub use schema::OptimiseFile;
 pub use search::{FEASIBILITY_TOLERANCE, Record, Stage};
 pub use variables::{Design, Part, apply_all, read_catalogue};
 

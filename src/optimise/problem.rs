@@ -2,10 +2,10 @@
 //! the model (isolator names to indices, output names to [`NamedResult`]s). Every refusal names
 //! the key, `optimise.variable.NAME.KEY` or `optimise.objective[i].KEY`.
 
-use super::schema::{OptimiseFile, VariableFile};
 use super::variables::{Part, read_catalogue};
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::model::schema::optimise::{OptimiseFile, VariableFile};
 use crate::solve::NamedResult;
 use nalgebra::Vector3;
 use serde::Deserialize;

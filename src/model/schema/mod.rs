@@ -1,6 +1,12 @@
-//! The model file as written by the user: every table refuses unknown keys, so a misspelt key is
-//! an error naming the key rather than a silently ignored setting. Conversion into the validated
-//! [`crate::model::Model`] happens in `model/mod.rs`.
+//! The model file as written by the user, the studies' sections included: every table refuses
+//! unknown keys, so a misspelt key is an error naming the key rather than a silently ignored
+//! setting, and every key has a type here. Conversion into the validated
+//! [`crate::model::Model`] happens in `model/mod.rs`; `crate::optimise` and `crate::uncertainty`
+//! validate their sections from [`optimise`] and [`uncertainty`]. This module depends on no
+//! study.
+
+pub mod optimise;
+pub mod uncertainty;
 
 use serde::Deserialize;
 
@@ -35,10 +41,10 @@ pub struct ModelFile {
     pub numbering: Option<NumberingFile>,
     /// Checked here so a misspelt key fails `Model::load`; read by `crate::optimise`.
     #[serde(default, rename = "optimise")]
-    pub _optimise: Option<crate::optimise::OptimiseFile>,
+    pub _optimise: Option<optimise::OptimiseFile>,
     /// Checked for unknown keys here; validated and used by `isoverify uncertainty`.
     #[serde(default)]
-    pub uncertainty: Option<crate::uncertainty::UncertaintyFile>,
+    pub uncertainty: Option<uncertainty::UncertaintyFile>,
 }
 
 #[derive(Debug, Deserialize)]
