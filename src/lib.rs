@@ -20,6 +20,7 @@ pub mod report;
 pub mod solve;
 pub mod testdata;
 pub mod uncertainty;
+#[cfg(feature = "web")]
 pub mod web;
 
 pub use error::{Error, Result};

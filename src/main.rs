@@ -3,10 +3,43 @@
 
 use clap::{Parser, Subcommand};
 use isoverify::cli::{self, EXIT_ERROR, Outcome};
-use isoverify::error::{Error, Result};
 use std::io::Write;
-use std::net::IpAddr;
 use std::process::ExitCode;
+
+/// `isoverify serve`, with the `web` feature (the default).
+#[cfg(feature = "web")]
+mod serve {
+    use isoverify::cli::Outcome;
+    use isoverify::error::{Error, Result};
+    use std::net::IpAddr;
+
+    /// `isoverify serve [--port N] [--bind ADDR] [--open]`: the GUI as a local web application. The
+    /// first line on stdout is the URL to open, with this launch's token.
+    #[derive(Debug, clap::Args)]
+    pub struct Args {
+        /// Port to listen on (0: any free port)
+        #[arg(long, default_value_t = 0)]
+        pub port: u16,
+        /// Address to bind; anything but loopback exposes the GUI to the network (token still needed)
+        #[arg(long, default_value = "127.0.0.1")]
+        pub bind: IpAddr,
+        /// Open the page in the default browser
+        #[arg(long)]
+        pub open: bool,
+    }
+
+    /// The GUI serves the directory it is started in.
+    pub fn run(args: &Args) -> Result<Outcome> {
+        let root = std::env::current_dir().map_err(|e| Error::io(".", e))?;
+        isoverify::web::serve(isoverify::web::Options {
+            bind: args.bind,
+            port: args.port,
+            open: args.open,
+            root,
+        })?;
+        Ok(Outcome::default())
+    }
+}
 
 #[derive(Parser)]
 #[command(
@@ -46,34 +79,8 @@ enum Command {
     /// Optimise the isolators' stiffness, tilt, position or catalogue part against the model's goals
     Optimise(cli::optimise::Args),
     /// The GUI: a local web application over the same model and library
-    Serve(ServeArgs),
-}
-
-/// `isoverify serve [--port N] [--bind ADDR] [--open]`: the GUI as a local web application. The
-/// first line on stdout is the URL to open, with this launch's token.
-#[derive(Debug, clap::Args)]
-struct ServeArgs {
-    /// Port to listen on (0: any free port)
-    #[arg(long, default_value_t = 0)]
-    port: u16,
-    /// Address to bind; anything but loopback exposes the GUI to the network (token still needed)
-    #[arg(long, default_value = "127.0.0.1")]
-    bind: IpAddr,
-    /// Open the page in the default browser
-    #[arg(long)]
-    open: bool,
-}
-
-/// The GUI serves the directory it is started in.
-fn serve(args: &ServeArgs) -> Result<Outcome> {
-    let root = std::env::current_dir().map_err(|e| Error::io(".", e))?;
-    isoverify::web::serve(isoverify::web::Options {
-        bind: args.bind,
-        port: args.port,
-        open: args.open,
-        root,
-    })?;
-    Ok(Outcome::default())
+    #[cfg(feature = "web")]
+    Serve(serve::Args),
 }
 
 fn main() -> ExitCode {
@@ -90,7 +97,8 @@ fn main() -> ExitCode {
         Command::Import(a) => cli::import::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
         Command::Optimise(a) => cli::optimise::run(a),
-        Command::Serve(a) => serve(a),
+        #[cfg(feature = "web")]
+        Command::Serve(a) => serve::run(a),
         Command::Uncertainty(a) => cli::uncertainty::run(a),
     };
     match result {

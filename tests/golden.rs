@@ -10,12 +10,14 @@
 //! that only when a change of output is intended, and say which in the commit.
 
 mod common;
+#[cfg(feature = "web")]
 mod web_server;
 
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+#[cfg(feature = "web")]
 use web_server::Server;
 
 const VANE: &str = "fixtures/vane1958/model.toml";
@@ -352,6 +354,7 @@ fn run_commands(work: &Path, golden: &mut BTreeMap<PathBuf, Vec<u8>>) {
     }
 }
 
+#[cfg(feature = "web")]
 /// Follows a started job's events to its last event (`done`, `refused`), as text.
 fn job_answer(server: &Server, started: &[u8]) -> Vec<u8> {
     let job: serde_json::Value = serde_json::from_slice(started).expect("job id");
@@ -373,6 +376,7 @@ fn job_answer(server: &Server, started: &[u8]) -> Vec<u8> {
         .into_bytes()
 }
 
+#[cfg(feature = "web")]
 fn run_web(work: &Path, golden: &mut BTreeMap<PathBuf, Vec<u8>>) {
     let server = Server::start(work);
     let vane = std::fs::read(work.join(VANE)).unwrap();
@@ -457,6 +461,7 @@ fn outputs_are_the_golden_outputs() {
     copy_tree(&common::fixture(""), &work.join("fixtures"));
     let mut produced = BTreeMap::new();
     run_commands(&work, &mut produced);
+    #[cfg(feature = "web")]
     run_web(&work, &mut produced);
 
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
@@ -471,6 +476,9 @@ fn outputs_are_the_golden_outputs() {
     }
     let mut stored = BTreeMap::new();
     files_under(&golden, &golden, &mut stored);
+    if cfg!(not(feature = "web")) {
+        stored.retain(|path, _| !path.starts_with("web"));
+    }
     let mut differences = Vec::new();
     let paths: std::collections::BTreeSet<&PathBuf> =
         stored.keys().chain(produced.keys()).collect();

@@ -2,6 +2,7 @@
 //! and random answers are byte for byte what the CLI prints, that a refusal names the model key,
 //! that a model document goes back to the same TOML, and that no file outside the start directory
 //! is read.
+#![cfg(feature = "web")]
 
 mod common;
 mod web_server;

@@ -2,6 +2,7 @@
 //! the paper's case through the file input and reads Table 6 from the page; builds the same case
 //! from scratch in the spatial-properties form; edits an isolator's stiffness in the list; takes
 //! a screenshot of each section.
+#![cfg(feature = "web")]
 
 mod common;
 mod web_server;
