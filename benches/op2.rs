@@ -5,7 +5,7 @@
 //! pyNastran's `read_op2` can be timed on the same bytes. Also times the largest sample file,
 //! `fe-corpus/op2/random_test_nx.op2` (3.2 MB). Reports GB/s.
 
-#[path = "../tests/common/op2_writer.rs"]
+#[path = "../tests/suite/common/op2_writer.rs"]
 mod op2_writer;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};

@@ -3,7 +3,7 @@
 //! Cargo.toml), so cargo shows what it prints.
 
 #[allow(dead_code)]
-#[path = "common/skip.rs"]
+#[path = "suite/common/skip.rs"]
 mod skip;
 
 fn main() {

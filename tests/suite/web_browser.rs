@@ -1,0 +1,488 @@
+//! The GUI in a real browser: headless Chromium driven through WebDriver (chromedriver). Loads
+//! the paper's case through the file input and reads Table 6 from the page; builds the same case
+//! from scratch in the spatial-properties form; edits an isolator's stiffness in the list; takes
+//! a screenshot of each section.
+#![cfg(feature = "web")]
+
+use crate::common;
+use crate::web_server;
+
+use common::*;
+use fantoccini::{Client, ClientBuilder, Locator};
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+use web_server::Server;
+
+/// Paper Table 6 (SPEC §5), Hz.
+const TABLE_6: [f64; 6] = [14.99768, 14.99768, 14.99768, 22.18948, 26.10931, 26.15875];
+/// The page shows 7 significant digits: at most half a unit in the 7th digit of a 1x.xxxxx value.
+const SHOWN: f64 = 0.5e-5 / 14.0;
+
+struct Driver(std::process::Child);
+
+impl Drop for Driver {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .expect("a free port")
+}
+
+/// chromedriver on a free port, once it accepts connections.
+fn start_driver(chromedriver: &Path) -> (Driver, u16) {
+    let port = free_port();
+    let child = std::process::Command::new(chromedriver)
+        .arg(format!("--port={port}"))
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("start chromedriver");
+    let driver = Driver(child);
+    let start = Instant::now();
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "chromedriver did not start"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    (driver, port)
+}
+
+async fn js(client: &Client, script: &str) -> Value {
+    client.execute(script, vec![]).await.expect(script)
+}
+
+/// Waits (10 s at most) until the script returns true.
+async fn wait_for(client: &Client, script: &str) {
+    let start = Instant::now();
+    while js(client, script).await != Value::Bool(true) {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "timed out waiting for {script}; page status: {}",
+            js(client, "return document.getElementById('status').textContent + ' ' + document.getElementById('model-error').textContent + ' ' + [...document.querySelectorAll('.field-error')].map(e => e.textContent).join(' | ')").await
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+/// The frequencies in the `frequencies` table, as the page shows them.
+async fn frequencies(client: &Client) -> Vec<f64> {
+    let cells = js(client, "return [...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent)").await;
+    cells
+        .as_array()
+        .expect("rows")
+        .iter()
+        .map(|c| c.as_str().and_then(|s| s.parse().ok()).expect("Hz as text"))
+        .collect()
+}
+
+/// The frequencies column as one text, to see it change.
+const COLUMN: &str = "[...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent).join(' ')";
+
+/// Waits for a solve that shows six modes and a frequencies column other than `before`.
+async fn solved(client: &Client, before: &str) -> Vec<f64> {
+    wait_for(
+        client,
+        &format!("return document.querySelectorAll('[data-testid=frequencies] tbody tr').length === 6 && {COLUMN} !== '{before}' && document.body.dataset.state === 'solved';"),
+    )
+    .await;
+    frequencies(client).await
+}
+
+/// Types into a field and leaves it, so that its change event fires.
+async fn fill(client: &Client, css: &str, text: &str) {
+    let field = client.find(Locator::Css(css)).await.expect(css);
+    field.clear().await.expect("clear");
+    field
+        .send_keys(&format!("{text}\u{E004}"))
+        .await
+        .expect("type");
+}
+
+async fn click(client: &Client, css: &str) {
+    // Into the middle of the window first: at its top the sticky header would take the click.
+    let selector = serde_json::to_string(css).unwrap();
+    js(
+        client,
+        &format!(
+            "document.querySelector({selector}).scrollIntoView({{block: 'center'}}); return true;"
+        ),
+    )
+    .await;
+    client
+        .find(Locator::Css(css))
+        .await
+        .expect(css)
+        .click()
+        .await
+        .expect(css);
+}
+
+async fn choose(client: &Client, css: &str, value: &str) {
+    let select = client.find(Locator::Css(css)).await.expect(css);
+    select.select_by_value(value).await.expect(value);
+}
+
+/// The frequencies `isoverify modes --json` gives for a model text.
+fn cli_frequencies(name: &str, text: &str) -> Vec<f64> {
+    let path = temp_model(name, text);
+    let out = isoverify(&["modes", path.to_str().unwrap(), "--json"]);
+    assert_exit(&out, 0);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect()
+}
+
+fn assert_shown(page: &[f64], expected: &[f64], what: &str) {
+    assert_eq!(page.len(), expected.len(), "{what}: {page:?}");
+    for (p, e) in page.iter().zip(expected) {
+        assert!(
+            rel(*p, *e) <= SHOWN,
+            "{what}: page {page:?} vs {expected:?}"
+        );
+    }
+}
+
+async fn screenshot(client: &Client, section: &str, dir: &Path) {
+    let css = format!("[data-testid=section-{section}]");
+    // Scrolled to just below the sticky header, which would otherwise cover the section's
+    // heading in the picture (the window is tall enough for the rest to fit).
+    let selector = serde_json::to_string(&css).unwrap();
+    js(
+        client,
+        &format!(
+            "const s = document.querySelector({selector}); \
+             const h = document.querySelector('header').offsetHeight; \
+             window.scrollTo(0, s.getBoundingClientRect().top + window.scrollY - h - 8); \
+             return true;"
+        ),
+    )
+    .await;
+    let element = client.find(Locator::Css(&css)).await.expect(section);
+    let png = element.screenshot().await.expect("screenshot");
+    std::fs::write(dir.join(format!("{section}.png")), png).expect("write screenshot");
+}
+
+#[test]
+fn gui_in_headless_chromium() {
+    let how = "`.ci/run` installs Debian's chromium and chromium-driver";
+    let Some(chromium) = skip::env_path("ISOVERIFY_CHROMIUM", "gui_in_headless_chromium", how)
+    else {
+        return;
+    };
+    let Some(chromedriver) =
+        skip::env_path("ISOVERIFY_CHROMEDRIVER", "gui_in_headless_chromium", how)
+    else {
+        return;
+    };
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    runtime.block_on(drive(&chromium, &chromedriver));
+}
+
+async fn drive(chromium: &Path, chromedriver: &Path) {
+    let dir = temp_dir("web-browser");
+    let server = Server::start(&dir);
+    let (_driver, port) = start_driver(chromedriver);
+    let profile = dir.join("profile");
+    // Tall enough that each section fits the window whole for its screenshot.
+    let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|f| f.to_string()).collect();
+    args.extend([
+        "--disable-dev-shm-usage".into(),
+        "--window-size=1400,4000".into(),
+        format!("--user-data-dir={}", profile.display()),
+    ]);
+    let mut capabilities = serde_json::Map::new();
+    capabilities.insert(
+        "goog:chromeOptions".into(),
+        json!({
+            "binary": chromium,
+            "args": args,
+        }),
+    );
+    let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
+        .capabilities(capabilities)
+        .connect(&format!("http://127.0.0.1:{port}"))
+        .await
+        .expect("a WebDriver session");
+    let result = steps(&client, &server).await;
+    client.close().await.expect("close the browser");
+    result
+}
+
+async fn steps(client: &Client, server: &Server) {
+    client.goto(&server.url).await.expect("open the page");
+    wait_for(
+        client,
+        "return !!document.querySelector('[data-testid=history] li');",
+    )
+    .await;
+
+    // 1. The paper's case through the file input: Table 6.
+    let fixture = fixture("vane1958/model.toml").canonicalize().unwrap();
+    let input = client
+        .find(Locator::Css("[data-testid=model-file]"))
+        .await
+        .expect("model-file");
+    input
+        .send_keys(fixture.to_str().unwrap())
+        .await
+        .expect("upload");
+    click(client, "[data-testid=solve]").await;
+    let table6 = solved(client, "").await;
+    assert_shown(&table6, &TABLE_6, "the paper's case opened from its file");
+    wait_for(
+        client,
+        "return document.querySelectorAll('[data-testid=rms] tr').length > 1;",
+    )
+    .await;
+    // Verify against MYSTRAN from the page: its report is shown.
+    if skip::env_path(
+        "ISOVERIFY_MYSTRAN",
+        "gui_in_headless_chromium (verify)",
+        "`.ci/run` installs MYSTRAN",
+    )
+    .is_some()
+    {
+        choose(client, "#verify-solver", "mystran").await;
+        click(client, "#verify-run").await;
+        wait_for(client, "return document.getElementById('verify-report').textContent.includes('Natural frequencies') && !document.getElementById('verify-html').hidden;").await;
+        let report = js(
+            client,
+            "return document.getElementById('verify-report').textContent",
+        )
+        .await;
+        assert!(
+            report
+                .as_str()
+                .unwrap()
+                .contains("| 1 | 1 | 14.997678 | 14.997680 |"),
+            "{report}"
+        );
+    }
+    screenshot(client, "spatial", &screenshots_dir()).await;
+    uncertainty_study(client).await;
+    optimisation(client).await;
+
+    // 2. The same case from scratch: a rectangular prism, CG at its centroid, automatic inertia,
+    // isolators by natural coordinates (see tests/model_validation.rs for the numbers).
+    click(client, "#new-model").await;
+    fill(client, "#job-title", "Vane 1958 from scratch").await;
+    fill(client, "#body-mass", "1.8144").await;
+    choose(client, "#inertia-source", "shape").await;
+    choose(client, "#shape-kind", "rectangular_prism").await;
+    for (i, d) in ["1270", "812.8", "508"].iter().enumerate() {
+        fill(client, &format!("#shape-dim-{i}"), d).await;
+    }
+    choose(client, "#cg-mode", "centroid").await;
+    choose(client, "#iso-coords", "natural").await;
+    for (name, xi, eta) in [
+        ("I", "0.92", "1.1875"),
+        ("II", "-0.92", "1.1875"),
+        ("III", "-0.92", "-1.1875"),
+        ("IV", "0.92", "-1.1875"),
+    ] {
+        fill(client, "#iso-name", name).await;
+        fill(client, "#iso-c0", xi).await;
+        fill(client, "#iso-c1", eta).await;
+        fill(client, "#iso-c2", "0").await;
+        fill(client, "#iso-kaxial", "4027.92").await;
+        fill(client, "#iso-kradial", "4027.92").await;
+        click(client, "#iso-add").await;
+    }
+    click(client, "#solve").await;
+    wait_for(client, "return document.querySelectorAll('#isolators tbody tr').length === 4 && document.body.dataset.state === 'solved';").await;
+    let scratch = solved(client, "").await;
+    let shaped = vane_text()
+        .replace("cg = [635.0, 406.4, 254.0]", "cg = \"centroid\"")
+        .replace(
+            "inertia = { xx = 138906.2888, yy = 282884.9983, zz = 343754.0462, xy = 0.0, xz = 0.0, yz = 0.0 }",
+            "shape = { kind = \"rectangular_prism\", dimensions = [1270.0, 812.8, 508.0] }",
+        );
+    assert_shown(
+        &scratch,
+        &cli_frequencies("web-shaped", &shaped),
+        "from scratch vs the CLI",
+    );
+    // Vane's printed moments came from rounded inch data (2e-5 from the prism's closed form), so
+    // the rotational modes may differ from Table 6 by up to that much.
+    for (s, t) in scratch.iter().zip(TABLE_6) {
+        assert!(rel(*s, t) < 2e-5, "from scratch {scratch:?} vs Table 6");
+    }
+
+    // 3. One isolator's stiffness edited in the list: the table changes and the history says so.
+    let shown_before = js(client, &format!("return {COLUMN}")).await;
+    fill(
+        client,
+        "[data-testid=isolator-I-stiffness-axial]",
+        "8055.84",
+    )
+    .await;
+    let stiffer = solved(client, shown_before.as_str().unwrap()).await;
+    let edited = shaped.replacen(
+        "stiffness = { axial = 4027.92, radial = 4027.92 }",
+        "stiffness = { axial = 8055.84, radial = 4027.92 }",
+        1,
+    );
+    assert_shown(
+        &stiffer,
+        &cli_frequencies("web-stiffer", &edited),
+        "after the edit vs the CLI",
+    );
+    let history = js(
+        client,
+        "return document.querySelector('[data-testid=history]').textContent",
+    )
+    .await;
+    assert!(
+        history
+            .as_str()
+            .unwrap()
+            .contains("isolator I stiffness axial = 8055.84"),
+        "{history}"
+    );
+
+    // 4. A refusal is shown next to the field it names, and goes when the field is put right.
+    fill(client, "#body-mass", "-1").await;
+    wait_for(client, "return document.body.dataset.state === 'refused';").await;
+    let note = js(client, "const n = document.getElementById('body-mass').nextElementSibling; return n && n.classList.contains('field-error') ? n.textContent : '';").await;
+    assert!(
+        note.as_str()
+            .unwrap()
+            .starts_with("body.mass: expected a number > 0"),
+        "{note}"
+    );
+    fill(client, "#body-mass", "1.8144").await;
+    wait_for(client, "return document.body.dataset.state === 'solved' && !document.querySelector('.field-error');").await;
+}
+
+/// A small uncertainty study from the section's example (200 samples): run to completion through
+/// its job, its table the same as `isoverify uncertainty --json` on the same model.
+async fn uncertainty_study(client: &Client) {
+    click(client, "#uncertainty-editor button").await;
+    fill(client, "[data-testid='uncertainty.samples']", "200").await;
+    click(client, "#uncertainty-run").await;
+    wait_for(
+        client,
+        "return !document.getElementById('uncertainty-results').hidden;",
+    )
+    .await;
+    let page = js(client, "return [...document.querySelectorAll('#uncertainty-outputs tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
+    let study = format!(
+        "{}\n[uncertainty]\nsamples = 200\nseed = 1\nmethod = \"monte-carlo\"\n\
+         [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\ntolerance = 0.15\n\
+         [[uncertainty.limit]]\noutput = \"frequency.mode.1\"\nbelow = 14.0\n",
+        vane_text()
+    );
+    let path = temp_model("web-uncertainty", &study);
+    let out = isoverify(&["uncertainty", path.to_str().unwrap(), "--json"]);
+    assert_exit(&out, 0);
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let outputs = cli["outputs"].as_array().unwrap();
+    let page = page.as_array().unwrap();
+    assert_eq!(page.len(), outputs.len());
+    for (p, o) in page.iter().zip(outputs) {
+        assert_eq!(p[0], o["name"]);
+        let mean = o["mean"].as_f64().unwrap();
+        // Shown to 6 significant digits.
+        assert!(rel(p[1].as_f64().unwrap(), mean) <= 5e-6, "{p} vs {o}");
+    }
+    let plots = js(client, "return [...document.querySelectorAll('#uncertainty-plots img')].every(i => i.complete && i.naturalWidth > 0) && document.querySelectorAll('#uncertainty-plots img').length").await;
+    assert!(
+        plots.as_u64().unwrap_or(0) > 0,
+        "the report's plots are shown: {plots}"
+    );
+    let history = js(
+        client,
+        "return document.querySelector('[data-testid=history]').textContent",
+    )
+    .await;
+    assert!(
+        history
+            .as_str()
+            .unwrap()
+            .contains("uncertainty study done: 200 runs"),
+        "{history}"
+    );
+    screenshot(client, "uncertainty", &screenshots_dir()).await;
+}
+
+/// The optimisation section's example (100 evaluations) run to completion through its job, its
+/// variable the same as `isoverify optimise --json` on the same model; "apply" then opens the
+/// optimised model, whose frequencies the table shows.
+async fn optimisation(client: &Client) {
+    click(client, "#optimise-editor button").await;
+    click(client, "#optimise-run").await;
+    wait_for(
+        client,
+        "return !document.getElementById('optimise-results').hidden;",
+    )
+    .await;
+    let page = js(client, "return [...document.querySelectorAll('#optimise-variables tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
+    let problem = format!(
+        "{}\n[optimise]\nmax_evaluations = 100\nseed = 1\n\
+         [[optimise.variable]]\nname = \"scale\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
+         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 20.0\n\
+         [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 10.0\n",
+        vane_text()
+    );
+    let path = temp_model("web-optimise", &problem);
+    let out_dir = path.with_file_name("optimised");
+    let out = isoverify(&[
+        "optimise",
+        path.to_str().unwrap(),
+        "-o",
+        out_dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let page = page.as_array().unwrap();
+    assert_eq!(page.len(), 1, "{page:?}");
+    assert_eq!(page[0][0], cli["variables"][0]["name"]);
+    let scale = cli["variables"][0]["value"].as_f64().unwrap();
+    // Shown to 6 significant digits.
+    assert!(
+        rel(page[0][1].as_f64().unwrap(), scale) <= 5e-6,
+        "{page:?} vs {cli}"
+    );
+    let plots = js(client, "return [...document.querySelectorAll('#optimise-plots img')].every(i => i.complete && i.naturalWidth > 0) && document.querySelectorAll('#optimise-plots img').length").await;
+    assert!(
+        plots.as_u64().unwrap_or(0) > 0,
+        "the report's plots are shown: {plots}"
+    );
+    screenshot(client, "optimisation", &screenshots_dir()).await;
+    // Apply: the page's model becomes the optimised one, its first mode the CLI's.
+    let before = js(client, &format!("return {COLUMN};")).await;
+    click(client, "[data-testid=optimise-apply]").await;
+    let shown = solved(client, before.as_str().unwrap()).await;
+    let expected: Vec<f64> = cli["frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_f64().unwrap())
+        .collect();
+    assert_shown(&shown, &expected, "the optimised model applied");
+}
+
+/// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are
+/// looked at before they are committed), else a temporary directory.
+fn screenshots_dir() -> PathBuf {
+    let dir = if std::env::var_os("ISOVERIFY_UPDATE_GUI_SCREENSHOTS").is_some_and(|v| v == "1") {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/gui")
+    } else {
+        std::env::temp_dir().join("isoverify-gui-screenshots")
+    };
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
