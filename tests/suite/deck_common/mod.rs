@@ -12,11 +12,7 @@ use std::time::Duration;
 
 pub const TIMEOUT: Duration = Duration::from_secs(300);
 
-#[path = "../common/skip.rs"]
-pub mod skip;
-
-#[path = "../common/command.rs"]
-pub mod command;
+pub use crate::common::{command, skip};
 
 /// The executable named by environment variable `var`, or None after a recorded skip.
 pub fn solver(var: &str, test: &str) -> Option<PathBuf> {
