@@ -330,7 +330,7 @@ fn refusals_name_the_card_its_id_and_its_line() {
         (
             "duplicate-id",
             with("CELAS2,43,200.", "CELAS2,42,200."),
-            "line 60: CELAS2 42: duplicate element id 42 (also CELAS2 at line 59)",
+            "line 60: CELAS2 42: duplicate structural element id 42 (also CELAS2 at line 59)",
         ),
         (
             "missing-property",
@@ -358,9 +358,9 @@ fn refusals_name_the_card_its_id_and_its_line() {
 #[test]
 fn units_are_checked_before_anything_is_read() {
     let toml = temp_dir("import-units").join("m.toml");
-    let out = import_cli(&fixture("import/box_four_mounts.bdf"), &toml, "mm,tonne,s");
+    let out = import_cli(&fixture("import/box_four_mounts.bdf"), &toml, "mm,tons,s");
     assert_exit(&out, 2);
-    assert!(stderr(&out).contains("mass \"tonne\": expected Mg, kg or lbf-s2/in"));
+    assert!(stderr(&out).contains("mass \"tons\": expected one of Mg, t, tonne, kg, g"));
     assert!(!Path::new(&toml).exists());
 }
 

@@ -1,10 +1,11 @@
 //! What the comparison needs from parsed FE files: mode frequencies and CG shapes (fitted from
 //! the body's RBE2 grids when the CG grid is not printed), and mass properties.
 
-use super::MassProperties;
 use super::modes::FeMode;
+use super::{Check, MassProperties};
 use crate::error::{Error, Result};
-use crate::model::{Model, sha256_hex};
+use crate::model::deviations::MYSTRAN_GPWG_CONM2_PRODUCTS;
+use crate::model::{GpwgSolver, Model, sha256_hex};
 use crate::nastran::deck::{CG_GRID, body_grid, point_grid};
 use crate::nastran::results::{
     FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file,
@@ -179,31 +180,79 @@ fn fit_rigid_motion(
     Some(std::array::from_fn(|i| x[i]))
 }
 
+/// The GPWG print against what that solver's GPWG prints for the deck it ran. A print about the
+/// imported deck's own GRDPNT is that deck's: its recorded print (`numbering.gpwg`: MYSTRAN's
+/// CONM2 products, masses on ground, scalar masses left out), else the body divided by WTMASS —
+/// a GPWG prints the mass before WTMASS. Any other print is of a deck the harness wrote: one
+/// CONM2 at the CG, whose products MYSTRAN 18 prints with the opposite sign (README "Known
+/// solver deviations").
 pub fn mass_properties(model: &Model, file: &FeFile, g: &GridPointWeight) -> MassProperties {
-    // MYSTRAN prints the products as integrals (+∫xy dm, like CONM2's I21) — seen on a run of
-    // the inclined case, whose frequencies match; Nastran's I(S) is the tensor itself.
-    let integral = file.solver == Solver::Mystran;
-    let tensor = g.inertia_cg.map(|i| {
-        std::array::from_fn(|r| {
-            std::array::from_fn(|c| {
-                if r != c && integral {
-                    -i[r][c]
-                } else {
-                    i[r][c]
-                }
-            })
-        })
-    });
-    let n = model.body.inertia.tensor();
+    let b = &model.body;
+    let kind = match file.solver {
+        Solver::Mystran => Some(GpwgSolver::Mystran),
+        Solver::Msc | Solver::Nx | Solver::Simcenter => Some(GpwgSolver::Nastran),
+        Solver::Nastran95 => None,
+    };
+    let deck = model
+        .numbering
+        .as_ref()
+        .filter(|n| n.grdpnt.is_some() && n.grdpnt == Some(g.reference_point.unwrap_or(0)));
+    let recorded = deck.and_then(|n| n.gpwg.iter().find(|p| Some(p.solver) == kind));
+    let (expected_mass, expected, deviations) = match (deck, recorded) {
+        (_, Some(p)) => (p.mass, p.inertia.tensor(), p.deviations.clone()),
+        (Some(n), None) => (b.mass / n.wtmass, b.inertia.tensor() / n.wtmass, Vec::new()),
+        (None, None) => {
+            let mut tensor = b.inertia.tensor();
+            let mut deviations = Vec::new();
+            let products = Matrix3::from_fn(|r, c| if r == c { 0.0 } else { tensor[(r, c)] });
+            if kind == Some(GpwgSolver::Mystran) && products.amax() > 0.0 {
+                tensor -= products * 2.0;
+                deviations.push(MYSTRAN_GPWG_CONM2_PRODUCTS.to_string());
+            }
+            (b.mass, tensor, deviations)
+        }
+    };
+    let n = b.inertia.tensor();
     MassProperties {
         fe_file: file.path.display().to_string(),
-        native_mass: model.body.mass,
+        native_mass: b.mass,
         fe_mass: g.mass,
         fe_cg: g.cg,
         native_inertia: std::array::from_fn(|r| std::array::from_fn(|c| n[(r, c)])),
-        fe_inertia: tensor,
-        products_printed_as: if integral { "integral" } else { "tensor" },
+        fe_inertia: g.inertia_cg,
+        expected_mass,
+        expected_inertia: std::array::from_fn(|r| std::array::from_fn(|c| expected[(r, c)])),
+        deviations,
     }
+}
+
+/// A solver whose eigen solution of the model's deck departs from the QRG (a known deviation the
+/// import recorded): its failing mode checks name the deviation, and a warning says so. They
+/// still fail — the solver did not solve the deck the QRG defines.
+pub fn name_solution_deviations(
+    model: &Model,
+    file: &FeFile,
+    checks: &mut [Check],
+    warnings: &mut Vec<String>,
+) {
+    let solver = match file.solver {
+        Solver::Mystran => "mystran",
+        _ => return,
+    };
+    let Some(n) = &model.numbering else { return };
+    let entries = crate::model::deviations::of_solver(&n.solution_deviations, solver);
+    if entries.is_empty() {
+        return;
+    }
+    let named = entries.join(", ");
+    for c in checks.iter_mut().filter(|c| !c.pass) {
+        c.deviation = Some(named.clone());
+    }
+    warnings.push(format!(
+        "{}: {} solves this deck's mass differently from the QRG ({named}, README \"Known solver deviations\"); its mode checks are against the QRG and a failure is that deviation",
+        file.path.display(),
+        file.solver
+    ));
 }
 
 /// Reads several FE files, naming the one that fails.

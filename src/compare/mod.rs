@@ -43,6 +43,9 @@ pub struct Check {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub floor: Option<f64>,
     pub pass: bool,
+    /// The README "Known solver deviations" entries the check allows for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub deviation: Option<String>,
 }
 
 impl Check {
@@ -61,6 +64,7 @@ impl Check {
             at_least: false,
             floor,
             pass: value.abs() <= limit,
+            deviation: None,
         }
     }
 
@@ -73,6 +77,7 @@ impl Check {
             at_least: true,
             floor: None,
             pass: value >= limit,
+            deviation: None,
         }
     }
 }
@@ -88,8 +93,13 @@ pub struct MassProperties {
     /// Inertia tensor about the CG (off-diagonal −∫xy dm), the model's and the FE's.
     pub native_inertia: [[f64; 3]; 3],
     pub fe_inertia: Option<[[f64; 3]; 3]>,
-    /// How the solver prints the products of inertia: "tensor" (−∫xy dm) or "integral" (∫xy dm).
-    pub products_printed_as: &'static str,
+    /// What this solver's GPWG prints for the model's deck (before PARAM,WTMASS), which the FE
+    /// print is checked against.
+    pub expected_mass: f64,
+    pub expected_inertia: [[f64; 3]; 3],
+    /// README "Known solver deviations" entries by which the print departs from the solution.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub deviations: Vec<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -155,7 +165,9 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
                 p.frequency_floor_pct += 50.0 / LARGE_MASS_FACTOR;
             }
         }
+        let first = checks.len();
         mode_checks(native, &set, &tol, &mut checks);
+        fe::name_solution_deviations(model, file, &mut checks[first..], &mut warnings);
         mode_sets.push(set);
     }
     let large_mass = mode_sets.iter().any(|s| s.large_mass);
@@ -168,6 +180,13 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     });
     if let Some(mp) = &mass_properties {
         mass_checks(mp, &tol, &mut checks);
+        if !mp.deviations.is_empty() {
+            warnings.push(format!(
+                "{}: its grid point weight print departs from the solver's own solution by known deviations ({}, README \"Known solver deviations\"); the mass properties are checked against the print that solver gives for this deck",
+                mp.fe_file,
+                mp.deviations.join(", ")
+            ));
+        }
     }
 
     let has_curves = files
@@ -284,26 +303,32 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
 /// in a product of inertia (CONM2 I21 is +Ixy) shows even when the products are small.
 fn mass_checks(mp: &MassProperties, tol: &Tolerances, checks: &mut Vec<Check>) {
     let file = file_label(&mp.fe_file);
+    let deviation = (!mp.deviations.is_empty()).then(|| mp.deviations.join(", "));
+    let first = checks.len();
     checks.push(Check::at_most(
         "mass-properties",
         format!("{file}: mass"),
-        (mp.fe_mass - mp.native_mass) / mp.native_mass,
+        (mp.fe_mass - mp.expected_mass) / mp.expected_mass,
         tol.mass_properties,
         Some(print_floor(mp.fe_mass)),
     ));
-    let Some(fe) = mp.fe_inertia else { return };
-    let n = mp.native_inertia;
-    let scale = (0..3).map(|i| n[i][i].abs()).fold(0.0, f64::max);
-    let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
-    let at = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
-    for (name, (i, j)) in names.iter().zip(at) {
-        checks.push(Check::at_most(
-            "mass-properties",
-            format!("{file}: inertia tensor {name} (relative to the largest moment)"),
-            (fe[i][j] - n[i][j]) / scale,
-            tol.mass_properties,
-            Some(print_floor(scale)),
-        ));
+    if let Some(fe) = mp.fe_inertia {
+        let n = mp.expected_inertia;
+        let scale = (0..3).map(|i| n[i][i].abs()).fold(0.0, f64::max);
+        let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
+        let at = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+        for (name, (i, j)) in names.iter().zip(at) {
+            checks.push(Check::at_most(
+                "mass-properties",
+                format!("{file}: inertia tensor {name} (relative to the largest moment)"),
+                (fe[i][j] - n[i][j]) / scale,
+                tol.mass_properties,
+                Some(print_floor(scale)),
+            ));
+        }
+    }
+    for c in &mut checks[first..] {
+        c.deviation.clone_from(&deviation);
     }
 }
 

@@ -142,6 +142,7 @@ fn check(kind: &'static str, subject: &str, value: f64, limit: f64, at_least: bo
         at_least,
         floor: None,
         pass: pass && value.is_finite(),
+        deviation: None,
     }
 }
 

@@ -83,6 +83,20 @@ pub fn constraints(cards: &[Card], case: &CaseControl) -> Result<BTreeMap<i64, B
     Ok(out)
 }
 
+/// The grids with permanent constraints (GRID or GRDSET field 8, PS), each with its components
+/// and the card that sets them.
+pub fn permanent_constraints<'a>(
+    geometry: &Geometry<'a>,
+) -> Result<BTreeMap<i64, (BTreeSet<u8>, &'a Card)>> {
+    let mut out = BTreeMap::new();
+    for (g, card, ps) in geometry.permanent_constraints() {
+        if ps != "0" {
+            out.insert(g, (components(card, 6)?, card));
+        }
+    }
+    Ok(out)
+}
+
 /// A component field such as 123456 as its digits.
 fn components(card: &Card, at: usize) -> Result<BTreeSet<u8>> {
     let text = card.text(at);

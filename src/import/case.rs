@@ -20,6 +20,8 @@ pub struct CaseControl {
     pub selections: BTreeMap<String, i64>,
     /// Grids output is requested for, in the order the requests name them; None for ALL.
     pub output_grids: Option<Vec<i64>>,
+    /// Every output request of the subcase (with the global ones) as written.
+    pub requests: Vec<String>,
 }
 
 impl CaseControl {
@@ -41,6 +43,11 @@ const SELECTION_NAMES: [&str; 7] = [
     "MPC",
 ];
 const OUTPUTS: [&str; 3] = ["DISP", "VELO", "ACCE"];
+/// Output requests kept as what the run was asked for (first four letters).
+const REQUESTS: [&str; 14] = [
+    "DISP", "VELO", "ACCE", "SPCF", "MPCF", "FORC", "ELFO", "STRE", "ELST", "STRA", "ESE", "GPFO",
+    "OLOA", "MEFF",
+];
 
 /// Reads executive and case control; `wanted` chooses a subcase (default: the first).
 pub fn read(
@@ -108,6 +115,7 @@ pub fn read(
             }
             if t.starts_with("XYPRINT") || t.starts_with("XYPUNCH") || t.starts_with("XYPLOT") {
                 xy_grids.extend(xy_request_grids(t));
+                out.requests.push(t.to_string());
                 continue;
             }
             if let Some(rest) = t.strip_prefix("SET ") {
@@ -129,6 +137,13 @@ pub fn read(
             }
             if OUTPUTS.contains(&short.as_str()) {
                 requested.push(value.trim().to_string());
+            }
+            let word: String = key
+                .chars()
+                .take_while(|c| c.is_ascii_alphabetic())
+                .collect();
+            if REQUESTS.iter().any(|r| word.starts_with(r)) {
+                out.requests.push(t.to_string());
             }
         }
     }

@@ -85,6 +85,8 @@ pub struct Geometry<'a> {
     grid_cards: BTreeMap<i64, &'a Card>,
     system_cards: BTreeMap<i64, (&'a Card, usize)>,
     grdset: (i64, i64),
+    /// GRDSET field 8 (PS), the default permanent constraints, and its card.
+    grdset_ps: Option<&'a Card>,
     grids: BTreeMap<i64, Grid>,
     systems: BTreeMap<i64, System>,
 }
@@ -103,6 +105,7 @@ impl<'a> Geometry<'a> {
             grid_cards: BTreeMap::new(),
             system_cards: BTreeMap::new(),
             grdset: (0, 0),
+            grdset_ps: None,
             grids: BTreeMap::new(),
             systems: BTreeMap::new(),
         };
@@ -115,7 +118,8 @@ impl<'a> Geometry<'a> {
                     g.grdset = (
                         card.int_or_blank(1)?.unwrap_or(0),
                         card.int_or_blank(5)?.unwrap_or(0),
-                    )
+                    );
+                    g.grdset_ps = (!card.text(6).is_empty()).then_some(card);
                 }
                 "CORD2R" | "CORD2C" | "CORD2S" => g.add_system(card, 0)?,
                 "CORD1R" | "CORD1C" | "CORD1S" => {
@@ -142,6 +146,19 @@ impl<'a> Geometry<'a> {
             return Err(card.error(format!("duplicate coordinate system id {id}")));
         }
         Ok(())
+    }
+
+    /// The permanent single-point constraints of each grid: GRID field 8 (PS), or GRDSET's when
+    /// that is blank, with the card that sets them.
+    pub fn permanent_constraints(&self) -> Vec<(i64, &'a Card, &'a str)> {
+        self.grid_cards
+            .iter()
+            .filter_map(|(&id, &card)| match (card.text(6), self.grdset_ps) {
+                ("", Some(grdset)) => Some((id, grdset, grdset.text(6))),
+                ("", None) => None,
+                (ps, _) => Some((id, card, ps)),
+            })
+            .collect()
     }
 
     pub fn grid_ids(&self) -> impl Iterator<Item = i64> + '_ {

@@ -13,10 +13,13 @@ pub mod cards;
 mod case;
 mod geometry;
 mod isolators;
+mod mass;
+mod params;
+mod prints;
 mod toml;
 
 use crate::error::{Error, Result};
-use crate::model::{Inertia, Length, Mass, Model, sha256_hex};
+use crate::model::{Inertia, Length, Model, sha256_hex};
 use crate::solve::solve_modes;
 use cards::Card;
 use geometry::Geometry;
@@ -33,18 +36,28 @@ const FLEXIBLE: [&str; 27] = [
     "CGAP", "CVISC", "CWELD", "CFAST", "CELAS3", "CELAS4", "CDAMP3", "CDAMP4",
 ];
 
-/// Cards whose ids share the element id space.
-const ELEMENTS: [&str; 12] = [
-    "CBUSH", "CELAS1", "CELAS2", "CDAMP1", "CDAMP2", "CONM1", "CONM2", "RBE2", "CRBE2", "RBAR",
-    "RBE3", "CMASS2",
+/// The element families whose ids the solvers check for duplicates within the family: a CONM2
+/// may share its id with a CELAS2 or CBUSH, or an RBE2 with a CBUSH (MSC, NX and MYSTRAN 18
+/// accept both; MYSTRAN refuses two CBUSH of one id — tests/import_cards.rs runs it).
+const ELEMENT_FAMILIES: [(&str, &[&str]); 3] = [
+    (
+        "structural",
+        &["CBUSH", "CELAS1", "CELAS2", "CDAMP1", "CDAMP2"],
+    ),
+    (
+        "mass",
+        &["CONM1", "CONM2", "CMASS1", "CMASS2", "CMASS3", "CMASS4"],
+    ),
+    ("rigid", &["RBE2", "CRBE2", "RBAR", "RBE3"]),
 ];
 
 /// Cards the import reads (the others are listed as ignored).
-const READ: [&str; 35] = [
-    "GRID", "GRDSET", "CORD1R", "CORD1C", "CORD1S", "CORD2R", "CORD2C", "CORD2S", "RBE2", "CRBE2",
-    "RBAR", "CONM1", "CONM2", "CBUSH", "PBUSH", "CELAS1", "CELAS2", "PELAS", "CDAMP1", "CDAMP2",
-    "PDAMP", "SPC", "SPC1", "SPCADD", "SPCD", "DAREA", "RLOAD1", "RLOAD2", "TABLED1", "TABDMP1",
-    "TABRND1", "RANDPS", "FREQ", "FREQ1", "FREQ2",
+const READ: [&str; 40] = [
+    "EIGR", "EIGRL", "GRID", "GRDSET", "CORD1R", "CORD1C", "CORD1S", "CORD2R", "CORD2C", "CORD2S",
+    "RBE2", "CRBE2", "RBAR", "CONM1", "CONM2", "CMASS1", "CMASS2", "PMASS", "CBUSH", "PBUSH",
+    "CELAS1", "CELAS2", "PELAS", "CDAMP1", "CDAMP2", "PDAMP", "SPC", "SPC1", "SPCADD", "SPCD",
+    "DAREA", "RLOAD1", "RLOAD2", "TABLED1", "TABDMP1", "TABRND1", "RANDPS", "FREQ", "FREQ1",
+    "FREQ2",
 ];
 
 #[derive(Debug, Clone)]
@@ -54,8 +67,23 @@ pub struct Options {
     pub subcase: Option<i64>,
 }
 
+/// `--units` mass names and the model unit each stands for ("lbm" only with PARAM,WTMASS).
+const MASS_ALIASES: [(&str, &str); 8] = [
+    ("Mg", "Mg"),
+    ("t", "Mg"),
+    ("tonne", "Mg"),
+    ("kg", "kg"),
+    ("g", "g"),
+    ("lbf-s2/in", "lbf-s2/in"),
+    ("slinch", "lbf-s2/in"),
+    ("lbm", "lbm"),
+];
+
+/// 1 lbm in lbf·s²/in: 1/386.0886 (standard gravity in in/s²), the usual WTMASS 0.00259.
+const LBM_IN_SLINCH: f64 = 0.0254 / 9.80665;
+
 impl Options {
-    /// `LENGTH,MASS,TIME`, e.g. `in,lbf-s2/in,s`.
+    /// `LENGTH,MASS,TIME`, e.g. `in,lbf-s2/in,s`; the mass aliases become the model's names.
     pub fn parse_units(text: &str) -> Result<[String; 3]> {
         let parts: Vec<&str> = text.split(',').map(str::trim).collect();
         let bad = |m: String| Error::Unsupported(format!("--units {text}: {m}"));
@@ -65,16 +93,37 @@ impl Options {
         if Length::parse(length).is_none() {
             return Err(bad(format!("length \"{length}\": expected mm, m or in")));
         }
-        if Mass::parse(mass).is_none() {
+        let Some((_, model)) = MASS_ALIASES.iter().find(|(name, _)| *name == mass) else {
+            let names: Vec<&str> = MASS_ALIASES.iter().map(|(n, _)| *n).collect();
             return Err(bad(format!(
-                "mass \"{mass}\": expected Mg, kg or lbf-s2/in"
+                "mass \"{mass}\": expected one of {} (t and tonne are Mg, slinch is lbf-s2/in, lbm needs PARAM,WTMASS)",
+                names.join(", ")
             )));
-        }
+        };
         if time != "s" {
             return Err(bad(format!("time \"{time}\": expected s")));
         }
-        Ok([length.into(), mass.into(), time.into()])
+        Ok([length.into(), (*model).into(), time.into()])
     }
+}
+
+/// The model's units: a deck whose mass cards are in lbm is in lbf·s²/in once WTMASS ≈ 1/386.09
+/// has scaled them.
+fn model_units(deck: &Path, units: &[String; 3], wtmass: f64) -> Result<[String; 3]> {
+    if units[1] != "lbm" {
+        return Ok(units.clone());
+    }
+    if units[0] != "in" || (wtmass / LBM_IN_SLINCH - 1.0).abs() > 1e-2 {
+        return Err(Error::Unsupported(format!(
+            "{}: --units {},lbm,{}: a deck in lbm is consistent only in inches with PARAM,WTMASS ≈ {:.6} (1/386.09, lbm to lbf-s2/in); the deck's WTMASS is {}",
+            deck.display(),
+            units[0],
+            units[2],
+            LBM_IN_SLINCH,
+            toml::number(wtmass)
+        )));
+    }
+    Ok([units[0].clone(), "lbf-s2/in".into(), units[2].clone()])
 }
 
 /// An isolator of the assembled model: its name and what the deck defines.
@@ -118,6 +167,14 @@ pub struct Assembled {
     pub frequencies: Vec<String>,
     pub grids: Vec<BodyGrid>,
     pub notes: Vec<String>,
+    pub wtmass: f64,
+    pub gpwg: Vec<crate::model::GpwgPrint>,
+    pub requested: Option<crate::model::Requested>,
+    pub solution_deviations: Vec<String>,
+    /// PARAM,RMSINT,LOGLOG.
+    pub rms_loglog: bool,
+    /// PARAM,GRDPNT: the reference grid of the deck's GPWG print.
+    pub grdpnt: Option<u32>,
 }
 
 /// What `import` reports.
@@ -159,30 +216,55 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
     }
     let cards = &text.bulk;
     refuse_unrepresented(cards)?;
+    let wtmass = wtmass(cards, &mut notes)?;
+    let units = model_units(deck, &options.units, wtmass)?;
     let mut geometry = Geometry::new(cards)?;
-    let groups = body::rigid_groups(cards, &mut geometry)?;
-    let (body, large) = body_and_base(deck, cards, &groups)?;
-    let (mass, cg, inertia) =
-        body::mass_properties(&body.mass, &body.reference).ok_or_else(|| {
-            cards[body.first_mass.unwrap_or(0)].error(
-            "the body's translational mass differs between directions (a CONM1 no rigid body has)",
-        )
-        })?;
-    let constraints = analysis::constraints(cards, &case)?;
-    for g in &body.grids {
-        if let Some(c) = constraints.get(g) {
-            return Err(Error::Unsupported(format!(
-                "{}: GRID {g} of the rigid body is constrained (SPC components {:?}); a body on isolators is free",
-                deck.display(),
-                c
-            )));
-        }
+    let mut constraints = analysis::constraints(cards, &case)?;
+    let permanent = analysis::permanent_constraints(&geometry)?;
+    for (g, (c, _)) in &permanent {
+        constraints.entry(*g).or_default().extend(c);
     }
-    let mut ground: BTreeSet<i64> = constraints
+    let fixed: BTreeSet<i64> = constraints
         .iter()
         .filter(|(_, c)| c.len() == 6)
         .map(|(g, _)| *g)
         .collect();
+    let groups = body::rigid_groups(cards, &mut geometry, &fixed, wtmass)?;
+    let (grounded, moving): (Vec<&body::Group>, Vec<&body::Group>) = groups
+        .iter()
+        .partition(|g| g.grids.iter().any(|x| fixed.contains(x)));
+    for g in grounded.iter().filter(|g| !g.elements.is_empty()) {
+        notes.push(format!(
+            "{} on grids {:?}, constrained in all six DOF: ground, not part of the body (a GPWG print counts it)",
+            g.elements.join(", "),
+            g.grids
+        ));
+    }
+    let (body, large) = body_and_base(deck, cards, &moving)?;
+    let (mass, cg, inertia) =
+        mass::mass_properties(&body.mass, &body.reference).ok_or_else(|| {
+            cards[body.first_general.or(body.first_mass).unwrap_or(0)].error(
+                "the body's mass matrix is not that of a rigid body (translational mass not the same along x, y and z, or a coupling that is no lever arm — a CMASS on some components only, a general CONM1); the model holds mass, CG and inertia",
+            )
+        })?;
+    for g in &body.grids {
+        if let Some((c, card)) = permanent.get(g) {
+            return Err(card.error(format!(
+                "GRID {g} of the rigid body has permanent constraints PS = {} ({} field 8): the solver removes those DOF from the body, while the model's body is free in all six",
+                digits(c),
+                card.name
+            )));
+        }
+        if let Some(c) = constraints.get(g) {
+            return Err(Error::Unsupported(format!(
+                "{}: GRID {g} of the rigid body is constrained (SPC components {}); a body on isolators is free",
+                deck.display(),
+                digits(c)
+            )));
+        }
+    }
+    params::check(cards, if large.is_some() { 7 } else { 6 }, &mut notes)?;
+    let mut ground = fixed;
     if let Some(l) = large {
         ground.extend(&l.grids);
     }
@@ -240,6 +322,11 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
         });
     }
     note_ignored(cards, &ends, &geometry, &isolators, &mut notes);
+    let gpwg = prints::gpwg(&groups, body, wtmass, cards);
+    let requested = prints::requested(cards, &case)?;
+    let solution_deviations = prints::solution_deviations(body, cards)?;
+    let rms_loglog = rms_loglog(cards)?;
+    let grdpnt = grdpnt(cards)?;
     let assembled = Assembled {
         deck_name: deck.display().to_string(),
         sha256,
@@ -247,7 +334,7 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
             deck.file_stem()
                 .map_or("imported deck".into(), |s| s.to_string_lossy().into_owned())
         }),
-        units: options.units.clone(),
+        units,
         mass,
         cg,
         inertia,
@@ -258,6 +345,12 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
         frequencies,
         grids,
         notes,
+        wtmass,
+        gpwg,
+        requested,
+        solution_deviations,
+        rms_loglog,
+        grdpnt,
     };
     let table = analysis::damping(cards, &case)?;
     let first = toml::write(&assembled, None);
@@ -318,8 +411,13 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
 /// Validates the written text as a model file; a failure here is the import's, so it names the deck.
 fn load(text: String, output: &Path, deck: &Path) -> Result<(String, Model)> {
     let model = Model::from_toml(&text, output, sha256_hex(text.as_bytes())).map_err(|e| {
+        // The model file is not written when it does not validate: name the deck, not it.
+        let why = match e {
+            Error::Model { key, message, .. } => format!("{key}: {message}"),
+            other => other.to_string(),
+        };
         Error::Unsupported(format!(
-            "{}: the imported model does not validate: {e}",
+            "{}: the model imported from it does not validate (nothing written): {why}",
             deck.display()
         ))
     })?;
@@ -340,11 +438,14 @@ fn refuse_unrepresented(cards: &[Card]) -> Result<()> {
                 "{name}: frequency-dependent or nonlinear isolator properties are not represented"
             )));
         }
-        if ELEMENTS.contains(&name) {
+        if let Some((family, _)) = ELEMENT_FAMILIES
+            .iter()
+            .find(|(_, names)| names.contains(&name))
+        {
             let id = card.id()?;
-            if let Some(first) = element_ids.insert(id, card) {
+            if let Some(first) = element_ids.insert((*family, id), card) {
                 return Err(card.error(format!(
-                    "duplicate element id {id} (also {} at line {})",
+                    "duplicate {family} element id {id} (also {} at line {})",
                     first.name, first.line
                 )));
             }
@@ -357,9 +458,13 @@ fn refuse_unrepresented(cards: &[Card]) -> Result<()> {
 fn body_and_base<'a>(
     deck: &Path,
     cards: &[Card],
-    groups: &'a [body::Group],
+    groups: &[&'a body::Group],
 ) -> Result<(&'a body::Group, Option<&'a body::Group>)> {
-    let mut massive: Vec<&body::Group> = groups.iter().filter(|g| g.total_mass() > 0.0).collect();
+    let mut massive: Vec<&body::Group> = groups
+        .iter()
+        .copied()
+        .filter(|g| g.total_mass() > 0.0)
+        .collect();
     massive.sort_by(|a, b| b.total_mass().total_cmp(&a.total_mass()));
     let large = match massive.as_slice() {
         [big, next, ..] if big.total_mass() >= body::LARGE_MASS_RATIO * next.total_mass() => {
@@ -369,7 +474,7 @@ fn body_and_base<'a>(
     };
     match massive.as_slice() {
         [] => Err(Error::Unsupported(format!(
-            "{}: a body without mass: no CONM2 or CONM1 with mass > 0 on the rigid body",
+            "{}: a body without mass: no CONM2, CONM1 or CMASS1/2 with mass > 0 on a grid that moves",
             deck.display()
         ))),
         [body] => Ok((body, large)),
@@ -383,6 +488,66 @@ fn body_and_base<'a>(
             )))
         }
     }
+}
+
+/// Components as the deck writes them, e.g. 123.
+fn digits(c: &BTreeSet<u8>) -> String {
+    c.iter().map(|d| char::from(b'0' + d)).collect()
+}
+
+/// PARAM,WTMASS (default 1): Nastran multiplies all structural mass (CONM2, CONM1, CMASS) by it.
+fn wtmass(cards: &[Card], notes: &mut Vec<String>) -> Result<f64> {
+    let mut out = 1.0;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "WTMASS")
+    {
+        let w = card.real(1)?;
+        if !(w > 0.0 && w.is_finite()) {
+            return Err(card.error(format!("field 3: expected WTMASS > 0, found {w}")));
+        }
+        out = w;
+    }
+    if out != 1.0 {
+        notes.push(format!(
+            "PARAM,WTMASS {} applied: the model's mass is the deck's CONM2, CONM1 and CMASS mass × {}",
+            toml::number(out),
+            toml::number(out)
+        ));
+    }
+    Ok(out)
+}
+
+/// PARAM,GRDPNT (≥ 0; −1, the default, prints no GPWG).
+fn grdpnt(cards: &[Card]) -> Result<Option<u32>> {
+    let mut out = None;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "GRDPNT")
+    {
+        out = u32::try_from(card.int(1)?).ok();
+    }
+    Ok(out)
+}
+
+/// PARAM,RMSINT: LINEAR (the default) or LOGLOG.
+fn rms_loglog(cards: &[Card]) -> Result<bool> {
+    let mut out = false;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "RMSINT")
+    {
+        out = match card.text(1) {
+            "LINEAR" => false,
+            "LOGLOG" => true,
+            other => {
+                return Err(card.error(format!(
+                    "field 3: expected LINEAR or LOGLOG, found \"{other}\""
+                )));
+            }
+        };
+    }
+    Ok(out)
 }
 
 /// The structural damping G: PARAM,G, or one GE shared by every isolator.

@@ -143,6 +143,9 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
             vector(&p.position)
         );
     }
+    if a.rms_loglog {
+        s.push_str("[random]\nrms_rule = \"loglog\"\n\n");
+    }
     for e in &a.excitations {
         let points: Vec<String> = e
             .points
@@ -167,10 +170,22 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
     );
     let _ = writeln!(
         s,
-        "[numbering]\ndeck = {}\nsha256 = {}\n",
+        "[numbering]\ndeck = {}\nsha256 = {}",
         string(&a.deck_name),
         string(&a.sha256)
     );
+    if a.wtmass != 1.0 {
+        let _ = writeln!(s, "wtmass = {}", number(a.wtmass));
+    }
+    if let Some(g) = a.grdpnt {
+        let _ = writeln!(s, "grdpnt = {g}");
+    }
+    if !a.solution_deviations.is_empty() {
+        let list: Vec<String> = a.solution_deviations.iter().map(|d| string(d)).collect();
+        let _ = writeln!(s, "solution_deviations = [{}]", list.join(", "));
+    }
+    s.push('\n');
+    numbering_extras(&mut s, a);
     for g in &a.grids {
         let _ = write!(
             s,
@@ -205,4 +220,42 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
         );
     }
     s.trim_end().to_string() + "\n"
+}
+
+/// The GPWG prints and what the run was asked for, where the deck has them.
+fn numbering_extras(s: &mut String, a: &Assembled) {
+    if let Some(r) = &a.requested {
+        s.push_str("[numbering.requested]\n");
+        if let Some(n) = r.modes {
+            let _ = writeln!(s, "modes = {n}");
+        }
+        if let Some([lo, hi]) = r.range_hz {
+            let hi = if hi.is_finite() {
+                number(hi)
+            } else {
+                "inf".into()
+            };
+            let _ = writeln!(s, "range = [{}, {hi}]", number(lo));
+        }
+        let outputs: Vec<String> = r.outputs.iter().map(|o| string(o)).collect();
+        let _ = writeln!(s, "outputs = [{}]\n", outputs.join(", "));
+    }
+    for g in &a.gpwg {
+        let i = &g.inertia;
+        let deviations: Vec<String> = g.deviations.iter().map(|d| string(d)).collect();
+        let _ = writeln!(
+            s,
+            "[[numbering.gpwg]]\nsolver = {}\nmass = {}\ncg = {}\ninertia = {{ xx = {}, yy = {}, zz = {}, xy = {}, xz = {}, yz = {} }}\ndeviations = [{}]\n",
+            string(g.solver.name()),
+            number(g.mass),
+            vector(&g.cg),
+            number(i.xx),
+            number(i.yy),
+            number(i.zz),
+            number(i.xy),
+            number(i.xz),
+            number(i.yz),
+            deviations.join(", ")
+        );
+    }
 }

@@ -134,6 +134,86 @@ pub struct Numbering {
     pub grids: Vec<NumberedGrid>,
     pub isolators: Vec<NumberedIsolator>,
     pub points: Vec<NumberedPoint>,
+    /// The deck's PARAM,WTMASS (1 without one).
+    #[serde(skip_serializing_if = "is_one")]
+    pub wtmass: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grdpnt: Option<u32>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub gpwg: Vec<GpwgPrint>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub requested: Option<Requested>,
+    /// Where a solver's eigen solution of the deck departs from the QRG ([`deviations`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub solution_deviations: Vec<String>,
+}
+
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
+}
+
+/// The README "Known solver deviations" entries a check can name: where a solver's print or
+/// solution departs from the QRG, each with the test run that shows it.
+pub mod deviations {
+    /// MYSTRAN 18's GPWG takes a CONM2's own I21/I31/I32 with the sign opposite to the QRG's
+    /// (its eigen solution uses the QRG's).
+    pub const MYSTRAN_GPWG_CONM2_PRODUCTS: &str = "mystran-gpwg-conm2-products";
+    /// A GPWG leaves scalar masses (CMASS) out (MYSTRAN 18 measured; MSC/NX per their manuals).
+    pub const GPWG_LEAVES_OUT_CMASS: &str = "gpwg-leaves-out-cmass";
+    /// A GPWG sums the whole model, masses on fully constrained grids too.
+    pub const GPWG_COUNTS_GROUND_MASS: &str = "gpwg-counts-ground-mass";
+    /// MYSTRAN 18's eigen solution of a CONM2 with an offset or CID ≠ 0 departs from the QRG by
+    /// 0.1–0.6 % in frequency (SPEC §10).
+    pub const MYSTRAN_CONM2_OFFSET: &str = "mystran-conm2-offset";
+    /// MYSTRAN 18 puts a CMASS1/CMASS2 mass on component 1 of its grid whatever C1 says, and of
+    /// several on one grid only the first counts.
+    pub const MYSTRAN_CMASS_COMPONENT_1: &str = "mystran-cmass-component-1";
+
+    /// The solution deviations of a solver ("mystran-…" entries are MYSTRAN's).
+    pub fn of_solver<'a>(entries: &'a [String], solver: &str) -> Vec<&'a str> {
+        entries
+            .iter()
+            .map(String::as_str)
+            .filter(|e| e.strip_prefix(solver).is_some_and(|r| r.starts_with('-')))
+            .collect()
+    }
+}
+
+/// What a solver's grid point weight generator prints for the deck (deck units, before WTMASS).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GpwgPrint {
+    pub solver: GpwgSolver,
+    pub mass: f64,
+    pub cg: Vector3<f64>,
+    pub inertia: Inertia,
+    /// Catalogue entries (README "Known solver deviations") that make it depart from the body.
+    pub deviations: Vec<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GpwgSolver {
+    Mystran,
+    /// MSC and NX Nastran.
+    Nastran,
+}
+
+impl GpwgSolver {
+    pub fn name(self) -> &'static str {
+        match self {
+            GpwgSolver::Mystran => "mystran",
+            GpwgSolver::Nastran => "nastran",
+        }
+    }
+}
+
+/// What the deck's run was asked for: they change no physics, but tell a result never requested
+/// from one missing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Requested {
+    pub modes: Option<u32>,
+    pub range_hz: Option<[f64; 2]>,
+    pub outputs: Vec<String>,
 }
 
 /// A grid of the rigid body: its position and the axes (columns, basic) its output is printed in.

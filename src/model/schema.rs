@@ -268,6 +268,53 @@ pub struct NumberingFile {
     pub isolator: Vec<NumberedIsolatorFile>,
     #[serde(default)]
     pub point: Vec<NumberedPointFile>,
+    /// PARAM,WTMASS of the deck (default 1): a GPWG prints the mass before it.
+    #[serde(default)]
+    pub wtmass: Option<f64>,
+    /// PARAM,GRDPNT of the deck: a GPWG print about this grid is the deck's (one about another
+    /// is of a deck the harness wrote from the model).
+    #[serde(default)]
+    pub grdpnt: Option<u32>,
+    /// What a solver's grid point weight generator prints for the deck where that departs from
+    /// the body divided by WTMASS.
+    #[serde(default)]
+    pub gpwg: Vec<GpwgFile>,
+    /// What the deck's run was asked for (EIGR/EIGRL, output requests).
+    #[serde(default)]
+    pub requested: Option<RequestedFile>,
+    /// README "Known solver deviations" entries by which a solver's eigen solution of the deck
+    /// departs from the QRG.
+    #[serde(default)]
+    pub solution_deviations: Vec<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GpwgFile {
+    /// "mystran" or "nastran" (MSC/NX).
+    pub solver: String,
+    pub mass: f64,
+    /// The CG in basic.
+    pub cg: [f64; 3],
+    /// About the CG, as the body's inertia is written (xy = ∫xy dm).
+    pub inertia: InertiaFile,
+    /// README "Known solver deviations": why the print departs from the solution.
+    #[serde(default)]
+    pub deviations: Vec<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RequestedFile {
+    /// The eigenvalue method's number of roots (EIGR ND, EIGRL ND).
+    #[serde(default)]
+    pub modes: Option<u32>,
+    /// Its frequency range in Hz (EIGR F1, F2; EIGRL V1, V2).
+    #[serde(default)]
+    pub range: Option<[f64; 2]>,
+    /// The case control's output requests as written, e.g. "DISPLACEMENT(PRINT) = 11".
+    #[serde(default)]
+    pub outputs: Vec<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -19,6 +19,8 @@ pub enum Mass {
     Tonne,
     #[serde(rename = "kg")]
     Kilogram,
+    #[serde(rename = "g")]
+    Gram,
     #[serde(rename = "lbf-s2/in")]
     PoundForceSecondSquaredPerInch,
 }
@@ -77,6 +79,7 @@ impl Mass {
         match name {
             "Mg" => Some(Mass::Tonne),
             "kg" => Some(Mass::Kilogram),
+            "g" => Some(Mass::Gram),
             "lbf-s2/in" => Some(Mass::PoundForceSecondSquaredPerInch),
             _ => None,
         }
@@ -86,6 +89,7 @@ impl Mass {
         match self {
             Mass::Tonne => "Mg",
             Mass::Kilogram => "kg",
+            Mass::Gram => "g",
             Mass::PoundForceSecondSquaredPerInch => "lbf-s2/in",
         }
     }

@@ -126,7 +126,7 @@ impl Builder<'_> {
             self.err(
                 "units.mass",
                 format!(
-                    "expected \"Mg\", \"kg\" or \"lbf-s2/in\", found \"{}\"",
+                    "expected \"Mg\", \"kg\", \"g\" or \"lbf-s2/in\", found \"{}\"",
                     u.mass
                 ),
             )

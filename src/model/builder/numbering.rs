@@ -55,7 +55,49 @@ impl Builder<'_> {
                 ));
             }
         }
+        let wtmass = n.wtmass.unwrap_or(1.0);
+        if !(wtmass > 0.0 && wtmass.is_finite()) {
+            return Err(self.err("numbering.wtmass", format!("expected > 0, found {wtmass}")));
+        }
+        let mut gpwg = Vec::new();
+        for g in n.gpwg {
+            let solver = match g.solver.as_str() {
+                "mystran" => GpwgSolver::Mystran,
+                "nastran" => GpwgSolver::Nastran,
+                other => {
+                    return Err(self.err(
+                        "numbering.gpwg.solver",
+                        format!("expected \"mystran\" or \"nastran\", found \"{other}\""),
+                    ));
+                }
+            };
+            let i = g.inertia;
+            gpwg.push(GpwgPrint {
+                solver,
+                mass: g.mass,
+                cg: self.vector("numbering.gpwg.cg", g.cg)?,
+                inertia: Inertia {
+                    xx: i.xx,
+                    yy: i.yy,
+                    zz: i.zz,
+                    xy: i.xy,
+                    xz: i.xz,
+                    yz: i.yz,
+                },
+                deviations: g.deviations,
+            });
+        }
+        let requested = n.requested.map(|r| Requested {
+            modes: r.modes,
+            range_hz: r.range,
+            outputs: r.outputs,
+        });
         Ok(Numbering {
+            grdpnt: n.grdpnt,
+            solution_deviations: n.solution_deviations,
+            wtmass,
+            gpwg,
+            requested,
             deck: n.deck,
             sha256: n.sha256,
             grids,

@@ -56,7 +56,10 @@ impl Reader {
             self.rows.clear();
             return;
         }
-        if let Some(point) = integer_after(text, "REFERENCE POINT =") {
+        // MSC/NX `REFERENCE POINT = 1`; MYSTRAN `(reference point is grid point      1)`.
+        if let Some(point) = integer_after(text, "REFERENCE POINT =")
+            .or_else(|| integer_after(text, "reference point is grid point"))
+        {
             self.reference_point = Some(point);
         } else if let Some(mass) = value_after(text, "Total mass =") {
             self.total_mass = Some(mass);
