@@ -454,3 +454,42 @@ fn realworld_ground_conm1_deck_is_refused_for_its_constrained_body() {
         "{message}"
     );
 }
+
+/// A CONM2 offset from its grid (CONM2 2 on the spider's centre with X = (−5, 8, 0), the same
+/// mass where grid 102 holds it otherwise): MYSTRAN's GPWG prints the QRG mass (with its product
+/// sign), but its modes depart from the QRG by 0.2 % to 9 % — the mode checks fail naming
+/// `mystran-conm2-offset`, while the QRG model is the spider's own.
+#[test]
+fn a_conm2_offset_fails_mystrans_modes_by_name() {
+    let edit = (
+        "CONM2,2,102,,0.01,,,,,+M2",
+        "CONM2,2,100,,0.01,-5.,8.,0.,,+M2",
+    );
+    let deck = write_deck("offset", &spider(&[edit]));
+    let (model, _) = imported(&deck, UNITS);
+    let (plain, _) = imported(&write_deck("no-offset", &spider(&[])), UNITS);
+    assert_eq!(model.body.mass, plain.body.mass);
+    assert!((model.body.inertia.tensor() - plain.body.inertia.tensor()).amax() < 1e-14);
+    assert_eq!(
+        model.numbering.as_ref().unwrap().solution_deviations,
+        ["mystran-conm2-offset"]
+    );
+    let Some(exe) = mystran("import cards: CONM2 offset") else {
+        return;
+    };
+    let f06 = solve(&exe, &deck);
+    let (code, json) = compare(&deck.with_extension("toml"), &f06);
+    assert_eq!(code, 1, "{json}");
+    let frequency = checks(&json, "frequency");
+    let worst = frequency
+        .iter()
+        .map(|c| c["value"].as_f64().unwrap().abs())
+        .fold(0.0, f64::max);
+    assert!(worst > 5.0, "{worst}");
+    for c in frequency.iter().filter(|c| c["pass"] == false) {
+        assert_eq!(c["deviation"], "mystran-conm2-offset", "{c}");
+    }
+    for c in checks(&json, "mass-properties") {
+        assert_eq!(c["pass"], true, "{c}");
+    }
+}

@@ -17,9 +17,10 @@ mod mass;
 mod params;
 mod prints;
 mod toml;
+mod units;
 
 use crate::error::{Error, Result};
-use crate::model::{Inertia, Length, Model, sha256_hex};
+use crate::model::{Inertia, Model, sha256_hex};
 use crate::solve::solve_modes;
 use cards::Card;
 use geometry::Geometry;
@@ -65,65 +66,6 @@ pub struct Options {
     /// length, mass, time names of the model's units.
     pub units: [String; 3],
     pub subcase: Option<i64>,
-}
-
-/// `--units` mass names and the model unit each stands for ("lbm" only with PARAM,WTMASS).
-const MASS_ALIASES: [(&str, &str); 8] = [
-    ("Mg", "Mg"),
-    ("t", "Mg"),
-    ("tonne", "Mg"),
-    ("kg", "kg"),
-    ("g", "g"),
-    ("lbf-s2/in", "lbf-s2/in"),
-    ("slinch", "lbf-s2/in"),
-    ("lbm", "lbm"),
-];
-
-/// 1 lbm in lbf·s²/in: 1/386.0886 (standard gravity in in/s²), the usual WTMASS 0.00259.
-const LBM_IN_SLINCH: f64 = 0.0254 / 9.80665;
-
-impl Options {
-    /// `LENGTH,MASS,TIME`, e.g. `in,lbf-s2/in,s`; the mass aliases become the model's names.
-    pub fn parse_units(text: &str) -> Result<[String; 3]> {
-        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-        let bad = |m: String| Error::Unsupported(format!("--units {text}: {m}"));
-        let [length, mass, time] = parts[..] else {
-            return Err(bad("expected LENGTH,MASS,TIME, e.g. mm,Mg,s".into()));
-        };
-        if Length::parse(length).is_none() {
-            return Err(bad(format!("length \"{length}\": expected mm, m or in")));
-        }
-        let Some((_, model)) = MASS_ALIASES.iter().find(|(name, _)| *name == mass) else {
-            let names: Vec<&str> = MASS_ALIASES.iter().map(|(n, _)| *n).collect();
-            return Err(bad(format!(
-                "mass \"{mass}\": expected one of {} (t and tonne are Mg, slinch is lbf-s2/in, lbm needs PARAM,WTMASS)",
-                names.join(", ")
-            )));
-        };
-        if time != "s" {
-            return Err(bad(format!("time \"{time}\": expected s")));
-        }
-        Ok([length.into(), (*model).into(), time.into()])
-    }
-}
-
-/// The model's units: a deck whose mass cards are in lbm is in lbf·s²/in once WTMASS ≈ 1/386.09
-/// has scaled them.
-fn model_units(deck: &Path, units: &[String; 3], wtmass: f64) -> Result<[String; 3]> {
-    if units[1] != "lbm" {
-        return Ok(units.clone());
-    }
-    if units[0] != "in" || (wtmass / LBM_IN_SLINCH - 1.0).abs() > 1e-2 {
-        return Err(Error::Unsupported(format!(
-            "{}: --units {},lbm,{}: a deck in lbm is consistent only in inches with PARAM,WTMASS ≈ {:.6} (1/386.09, lbm to lbf-s2/in); the deck's WTMASS is {}",
-            deck.display(),
-            units[0],
-            units[2],
-            LBM_IN_SLINCH,
-            toml::number(wtmass)
-        )));
-    }
-    Ok([units[0].clone(), "lbf-s2/in".into(), units[2].clone()])
 }
 
 /// An isolator of the assembled model: its name and what the deck defines.
@@ -216,8 +158,8 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
     }
     let cards = &text.bulk;
     refuse_unrepresented(cards)?;
-    let wtmass = wtmass(cards, &mut notes)?;
-    let units = model_units(deck, &options.units, wtmass)?;
+    let wtmass = params::wtmass(cards, &mut notes)?;
+    let units = units::model_units(deck, &options.units, wtmass)?;
     let mut geometry = Geometry::new(cards)?;
     let mut constraints = analysis::constraints(cards, &case)?;
     let permanent = analysis::permanent_constraints(&geometry)?;
@@ -322,11 +264,15 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
         });
     }
     note_ignored(cards, &ends, &geometry, &isolators, &mut notes);
-    let gpwg = prints::gpwg(&groups, body, wtmass, cards);
+    let grdpnt = params::grdpnt(cards)?;
+    // Without PARAM,GRDPNT the solvers print no GPWG.
+    let gpwg = match grdpnt {
+        Some(_) => prints::gpwg(&groups, body, wtmass, cards),
+        None => Vec::new(),
+    };
     let requested = prints::requested(cards, &case)?;
     let solution_deviations = prints::solution_deviations(body, cards)?;
-    let rms_loglog = rms_loglog(cards)?;
-    let grdpnt = grdpnt(cards)?;
+    let rms_loglog = params::rms_loglog(cards)?;
     let assembled = Assembled {
         deck_name: deck.display().to_string(),
         sha256,
@@ -493,61 +439,6 @@ fn body_and_base<'a>(
 /// Components as the deck writes them, e.g. 123.
 fn digits(c: &BTreeSet<u8>) -> String {
     c.iter().map(|d| char::from(b'0' + d)).collect()
-}
-
-/// PARAM,WTMASS (default 1): Nastran multiplies all structural mass (CONM2, CONM1, CMASS) by it.
-fn wtmass(cards: &[Card], notes: &mut Vec<String>) -> Result<f64> {
-    let mut out = 1.0;
-    for card in cards
-        .iter()
-        .filter(|c| c.name == "PARAM" && c.text(0) == "WTMASS")
-    {
-        let w = card.real(1)?;
-        if !(w > 0.0 && w.is_finite()) {
-            return Err(card.error(format!("field 3: expected WTMASS > 0, found {w}")));
-        }
-        out = w;
-    }
-    if out != 1.0 {
-        notes.push(format!(
-            "PARAM,WTMASS {} applied: the model's mass is the deck's CONM2, CONM1 and CMASS mass × {}",
-            toml::number(out),
-            toml::number(out)
-        ));
-    }
-    Ok(out)
-}
-
-/// PARAM,GRDPNT (≥ 0; −1, the default, prints no GPWG).
-fn grdpnt(cards: &[Card]) -> Result<Option<u32>> {
-    let mut out = None;
-    for card in cards
-        .iter()
-        .filter(|c| c.name == "PARAM" && c.text(0) == "GRDPNT")
-    {
-        out = u32::try_from(card.int(1)?).ok();
-    }
-    Ok(out)
-}
-
-/// PARAM,RMSINT: LINEAR (the default) or LOGLOG.
-fn rms_loglog(cards: &[Card]) -> Result<bool> {
-    let mut out = false;
-    for card in cards
-        .iter()
-        .filter(|c| c.name == "PARAM" && c.text(0) == "RMSINT")
-    {
-        out = match card.text(1) {
-            "LINEAR" => false,
-            "LOGLOG" => true,
-            other => {
-                return Err(card.error(format!(
-                    "field 3: expected LINEAR or LOGLOG, found \"{other}\""
-                )));
-            }
-        };
-    }
-    Ok(out)
 }
 
 /// The structural damping G: PARAM,G, or one GE shared by every isolator.

@@ -3,6 +3,7 @@
 //! answer; a PARAM it does not know is refused, since it might.
 
 use super::cards::Card;
+use super::toml::number;
 use crate::error::Result;
 
 /// PARAMs the model applies (read where they are used).
@@ -103,4 +104,59 @@ pub fn check(cards: &[Card], modes: i64, notes: &mut Vec<String>) -> Result<()> 
         ));
     }
     Ok(())
+}
+
+/// PARAM,WTMASS (default 1): Nastran multiplies all structural mass (CONM2, CONM1, CMASS) by it.
+pub fn wtmass(cards: &[Card], notes: &mut Vec<String>) -> Result<f64> {
+    let mut out = 1.0;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "WTMASS")
+    {
+        let w = card.real(1)?;
+        if !(w > 0.0 && w.is_finite()) {
+            return Err(card.error(format!("field 3: expected WTMASS > 0, found {w}")));
+        }
+        out = w;
+    }
+    if out != 1.0 {
+        notes.push(format!(
+            "PARAM,WTMASS {} applied: the model's mass is the deck's CONM2, CONM1 and CMASS mass × {}",
+            number(out),
+            number(out)
+        ));
+    }
+    Ok(out)
+}
+
+/// PARAM,GRDPNT (≥ 0; −1, the default, prints no GPWG).
+pub fn grdpnt(cards: &[Card]) -> Result<Option<u32>> {
+    let mut out = None;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "GRDPNT")
+    {
+        out = u32::try_from(card.int(1)?).ok();
+    }
+    Ok(out)
+}
+
+/// PARAM,RMSINT: LINEAR (the default) or LOGLOG.
+pub fn rms_loglog(cards: &[Card]) -> Result<bool> {
+    let mut out = false;
+    for card in cards
+        .iter()
+        .filter(|c| c.name == "PARAM" && c.text(0) == "RMSINT")
+    {
+        out = match card.text(1) {
+            "LINEAR" => false,
+            "LOGLOG" => true,
+            other => {
+                return Err(card.error(format!(
+                    "field 3: expected LINEAR or LOGLOG, found \"{other}\""
+                )));
+            }
+        };
+    }
+    Ok(out)
 }
