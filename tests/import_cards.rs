@@ -410,13 +410,16 @@ fn unit_aliases_name_the_models_units() {
     );
 }
 
+/// A copy of a realworld/pynastran deck in a fresh directory (the import writes beside it).
 fn corpus_deck(name: &str, test: &str) -> Option<PathBuf> {
     let root = common::skip::env_path(
         "ISOVERIFY_FE_CORPUS",
         test,
         "`.ci/run` sets it to the shared corpus",
     )?;
-    Some(root.join("realworld/pynastran").join(name))
+    let copy = temp_dir(&format!("cards-{name}")).join(name);
+    std::fs::copy(root.join("realworld/pynastran").join(name), &copy).unwrap();
+    Some(copy)
 }
 
 /// pyNastran's cbus129.bdf (MSC SOL 129): its masses are CMASS2 on all six components of three
@@ -427,10 +430,7 @@ fn realworld_cmass2_deck_is_refused_as_three_bodies() {
     let Some(deck) = corpus_deck("cbus129.bdf", "import cards: cbus129") else {
         return;
     };
-    let dir = temp_dir("cards-cbus129");
-    let copy = dir.join("cbus129.bdf");
-    std::fs::copy(&deck, &copy).unwrap();
-    let message = refused(&copy, "m,kg,s");
+    let message = refused(&deck, "m,kg,s");
     assert!(
         message.contains("line 35: CMASS2 221: two bodies not tied together: this mass is on grids {22}, the body's (CMASS2 121, CMASS2 122, CMASS2 123, CMASS2 124, CMASS2 125, CMASS2 126) on {12}"),
         "{message}"
@@ -445,10 +445,7 @@ fn realworld_ground_conm1_deck_is_refused_for_its_constrained_body() {
     let Some(deck) = corpus_deck("z402cdamp1_04.bdf", "import cards: z402cdamp1_04") else {
         return;
     };
-    let dir = temp_dir("cards-z402");
-    let copy = dir.join("z402cdamp1_04.bdf");
-    std::fs::copy(&deck, &copy).unwrap();
-    let message = refused(&copy, "mm,t,s");
+    let message = refused(&deck, "mm,t,s");
     assert!(
         message.contains("GRID 2 of the rigid body is constrained (SPC components 13456)"),
         "{message}"

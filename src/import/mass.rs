@@ -4,7 +4,7 @@
 //! add for it, since those prints depart from the QRG (SPEC §18, README "Known solver deviations").
 
 use super::cards::Card;
-use super::geometry::Geometry;
+use super::geometry::{Geometry, Grid};
 use crate::error::Result;
 use crate::model::Inertia;
 use crate::solve::skew;
@@ -63,9 +63,7 @@ pub fn conm2(
     geometry: &mut Geometry,
     reference: &Vector3<f64>,
 ) -> Result<Contribution> {
-    card.id()?;
-    let g = geometry.grid(card.int(1)?, card)?;
-    let cid = card.int_or_blank(2)?.unwrap_or(0);
+    let (g, cid) = grid_and_system(card, geometry)?;
     let m = card.real(3)?;
     if m < 0.0 {
         return Err(card.error(format!("field 5: expected a mass ≥ 0, found {m}")));
@@ -113,9 +111,7 @@ pub fn conm1(
     geometry: &mut Geometry,
     reference: &Vector3<f64>,
 ) -> Result<Contribution> {
-    card.id()?;
-    let g = geometry.grid(card.int(1)?, card)?;
-    let cid = card.int_or_blank(2)?.unwrap_or(0);
+    let (g, cid) = grid_and_system(card, geometry)?;
     let mut local = Matrix6::zeros();
     // The lower triangle by rows, M11 to M66, in consecutive data fields from field 5.
     let mut k = 3;
@@ -134,6 +130,13 @@ pub fn conm1(
     let b = grid_transfer(&g.position, reference);
     let mass = b.transpose() * t * local * t.transpose() * b;
     Ok(Contribution::rigid(mass, mass))
+}
+
+/// A CONM's grid (field 3) and coordinate system (field 4, blank = 0).
+fn grid_and_system(card: &Card, geometry: &mut Geometry) -> Result<(Grid, i64)> {
+    card.id()?;
+    let g = geometry.grid(card.int(1)?, card)?;
+    Ok((g, card.int_or_blank(2)?.unwrap_or(0)))
 }
 
 /// X_grid = [I skew(g − ref)ᵀ; 0 I]·X_ref: a grid's six motions from the reference point's.

@@ -160,7 +160,7 @@ pub mod deviations {
     pub const MYSTRAN_GPWG_CONM2_PRODUCTS: &str = "mystran-gpwg-conm2-products";
     /// A GPWG leaves scalar masses (CMASS) out (MYSTRAN 18 measured; MSC/NX per their manuals).
     pub const GPWG_LEAVES_OUT_CMASS: &str = "gpwg-leaves-out-cmass";
-    /// A GPWG sums the whole model, masses on fully constrained grids too.
+    /// A GPWG sums the whole model: masses on fully constrained grids (and a large-mass base) too.
     pub const GPWG_COUNTS_GROUND_MASS: &str = "gpwg-counts-ground-mass";
     /// MYSTRAN 18's eigen solution of a CONM2 with an offset or CID ≠ 0 departs from the QRG by
     /// 0.1–0.6 % in frequency (SPEC §10).
