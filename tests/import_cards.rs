@@ -353,7 +353,8 @@ fn permanent_constraints_ground_a_grid_and_are_refused_on_the_body() {
     );
 }
 
-/// PARAMs: one that cannot change a rigid-body answer is noted, one that can is refused by name.
+/// PARAMs: one that cannot change a rigid-body answer is noted, one that can is refused by name;
+/// likewise cards such as DMIG and an MPC selection.
 #[test]
 fn every_param_is_applied_noted_or_refused() {
     let (_, out) = imported(
@@ -386,6 +387,8 @@ fn every_param_is_applied_noted_or_refused() {
         let message = refused(&deck, UNITS);
         assert!(message.contains(expected), "{param}: {message}");
     }
+    let mpc = write_deck("mpc", &spider(&[("SPC = 1\n", "SPC = 1\nMPC = 4\n")]));
+    assert!(refused(&mpc, UNITS).contains("MPC = 4: multipoint constraints are not represented"));
 }
 
 /// The mass names `--units` accepts, and an error that lists them.

@@ -37,6 +37,23 @@ const FLEXIBLE: [&str; 27] = [
     "CGAP", "CVISC", "CWELD", "CFAST", "CELAS3", "CELAS4", "CDAMP3", "CDAMP4",
 ];
 
+/// Cards that change stiffness, mass or constraints in ways a rigid body on isolators cannot
+/// hold, and why.
+const CHANGES_THE_ANSWER: [(&str, &str); 9] = [
+    (
+        "DMIG",
+        "direct matrix input adds to stiffness, mass or damping",
+    ),
+    ("GENEL", "a general element adds stiffness"),
+    ("RBE1", "a rigid element on some DOF only"),
+    ("RSPLINE", "an interpolating constraint"),
+    ("RROD", "a rigid element on one DOF"),
+    ("RTRPLT", "a rigid triangle on some DOF"),
+    ("CDAMP5", "a heat-transfer damper"),
+    ("CBUSH1D", "a one-dimensional bush with its own properties"),
+    ("CBUSH2D", "a two-dimensional bush with its own properties"),
+];
+
 /// The element families whose ids the solvers check for duplicates within the family: a CONM2
 /// may share its id with a CELAS2 or CBUSH, or an RBE2 with a CBUSH (MSC, NX and MYSTRAN 18
 /// accept both; MYSTRAN refuses two CBUSH of one id — tests/import_cards.rs runs it).
@@ -158,6 +175,12 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
     }
     let cards = &text.bulk;
     refuse_unrepresented(cards)?;
+    if let Some(sid) = case.set("MPC") {
+        return Err(Error::Unsupported(format!(
+            "{}: MPC = {sid}: multipoint constraints are not represented",
+            deck.display()
+        )));
+    }
     let wtmass = params::wtmass(cards, &mut notes)?;
     let units = units::model_units(deck, &options.units, wtmass)?;
     let mut geometry = Geometry::new(cards)?;
@@ -378,6 +401,9 @@ fn refuse_unrepresented(cards: &[Card]) -> Result<()> {
             return Err(card.error(format!(
                 "{name} is a flexible element; only a rigid body on isolators is represented (RBE2/RBAR, CONM2/CONM1, CBUSH, CELAS1/2, CDAMP1/2)"
             )));
+        }
+        if let Some((_, why)) = CHANGES_THE_ANSWER.iter().find(|(n, _)| *n == name) {
+            return Err(card.error(format!("{name} is not represented: {why}")));
         }
         if matches!(name, "PBUSHT" | "PELAST" | "PDAMPT" | "PBUSH1D" | "PBUSH2D") {
             return Err(card.error(format!(
