@@ -193,7 +193,8 @@ pub fn mass_properties(model: &Model, file: &FeFile, g: &GridPointWeight) -> Mas
     let kind = match file.solver {
         Solver::Mystran => Some(GpwgSolver::Mystran),
         Solver::Msc | Solver::Nx | Solver::Simcenter => Some(GpwgSolver::Nastran),
-        Solver::Nastran95 => None,
+        // NASTRAN-95 has no recorded print; an unknown program is held to the QRG's definition.
+        Solver::Nastran95 | Solver::Unknown => None,
     };
     let deck = model
         .numbering

@@ -20,6 +20,7 @@ mod deck_mystran;
 mod deck_nastran95;
 mod deck_run;
 mod golden;
+mod import_cards;
 mod import_decks;
 mod import_pynastran;
 mod import_robustness;

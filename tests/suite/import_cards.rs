@@ -5,7 +5,7 @@
 //! their named deviations (README "Known solver deviations"). The real-world decks come from
 //! ISOVERIFY_FE_CORPUS.
 
-mod common;
+use crate::common;
 
 use common::{assert_exit, fixture_text, isoverify, stderr, stdout, temp_dir};
 use isoverify::model::Model;
