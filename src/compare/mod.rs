@@ -1,10 +1,13 @@
-//! Comparison of FE results with the native solution. The native side is evaluated at the FE's
-//! own frequency points with the same integration rule, so a difference measures the model and
-//! the solvers, not the grids. Every delta stands beside its expected floor: what the FE file's
-//! printed digits, a large-mass base drive or a densified ASD table can resolve.
+//! Comparison of FE results with the native solution. The native RMS is taken on the model's own
+//! grid with its rule, and an FE run whose lines do not cover that grid fails
+//! `fe-frequency-lines`, so a difference measures the model and the solvers, not a grid both
+//! sides share; PSDs are compared point by point on the FE's lines. Every delta stands beside
+//! its expected floor: what the FE file's printed digits, a large-mass base drive or a densified
+//! ASD table can resolve.
 
 pub mod case;
 mod fe;
+mod lines;
 mod modes;
 pub mod psd;
 mod random;
@@ -35,7 +38,7 @@ pub enum Verdict {
 pub struct Check {
     /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties,
     /// fe-file-complete (the file ends early), fe-results (a result the run should print is
-    /// missing).
+    /// missing), fe-frequency-lines (the FE lines miss some of the model's grid).
     pub kind: &'static str,
     pub subject: String,
     pub value: f64,
@@ -230,7 +233,12 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         }
         None => None,
     };
-    let random::Curves { rms, psd, missing } = random::compare_curves(
+    let random::Curves {
+        rms,
+        psd,
+        missing,
+        lines,
+    } = random::compare_curves(
         model,
         native,
         default_excitation.as_deref(),
@@ -248,6 +256,21 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
             ),
             0.0,
             1.0,
+        ));
+    }
+    // The share of the model's lines in the excitation band with no FE line: none may be missing.
+    for l in &lines {
+        checks.push(Check::at_most(
+            "fe-frequency-lines",
+            format!(
+                "{}: {}: {}",
+                file_label(&l.fe_file),
+                l.excitation,
+                l.describe()
+            ),
+            l.uncovered_pct(),
+            0.0,
+            None,
         ));
     }
     for r in &rms {

@@ -1,16 +1,19 @@
-//! Random response: RMS and PSD of each FE curve against the native response evaluated on the
-//! curve's own frequencies with the model's integration rule.
+//! Random response: RMS of each FE curve against the native RMS on the model's own grid with
+//! its integration rule — the FE lines are judged against that grid (`lines`), so lines too
+//! coarse for the resonances cannot agree by missing the peaks on both sides — and its PSD
+//! against the native PSD on the curve's own frequencies: that comparison is point by point.
 
 use super::Tolerances;
 use super::fe::FeFile;
+use super::lines::{LineCoverage, coverage};
 use super::modes::print_floor;
 use super::psd::{band_differences, db_difference};
 use crate::error::{Error, Result};
-use crate::model::{Excitation, Model};
+use crate::model::{Excitation, Model, frequency_grid};
 use crate::nastran::deck::{CG_GRID, point_grid};
 use crate::nastran::results::{Curve, Solver};
 use crate::solve::Modes;
-use crate::solve::random::{Quantity, Response, solve_random_on};
+use crate::solve::random::{Quantity, Response, half_power_warnings, solve_random_on};
 use serde::Serialize;
 
 /// The measured perturbation of a large-mass base drive (10⁶ × the body's mass) on RMS values.
@@ -26,7 +29,11 @@ pub struct RmsDelta {
     pub quantity: Quantity,
     pub component: String,
     pub units: String,
+    /// By the model's rule on the model's own grid.
     pub native: f64,
+    /// The native PSD integrated to convergence between the grid's ends (`rms_exact`): what
+    /// `native` tends to when the grid is too coarse for a half-power band.
+    pub native_exact: f64,
     pub fe: f64,
     pub delta_pct: f64,
     /// What the data can resolve, in per cent: the FE's printed digits, a large-mass drive, a
@@ -132,8 +139,19 @@ pub fn compare_curves(
     let mut psd = Vec::new();
     // The excitations with FE curves, and the response grids each has a curve of.
     let mut printed: Vec<(String, Vec<u32>)> = Vec::new();
-    // Native responses per excitation and distinct FE frequency grid (usually one each).
+    // Native responses per excitation and distinct FE frequency grid (usually one each), for
+    // the PSDs, and per excitation on the model's grid, for the RMS.
     let mut cache: Vec<(String, Vec<f64>, Vec<Response>)> = Vec::new();
+    let mut own: Vec<(String, Vec<Response>)> = Vec::new();
+    let mut lines: Vec<LineCoverage> = Vec::new();
+    let random_run = files
+        .iter()
+        .any(|f| f.results.curves.iter().any(|c| c.kind == "PSDF"));
+    let grid = if random_run {
+        model_grid(model, native, warnings)
+    } else {
+        None
+    };
     let extent = body_extent(model);
     for file in files {
         let large_mass = large_mass || file.solver == Solver::Nastran95;
@@ -176,6 +194,13 @@ pub fn compare_curves(
                 .filter(|c| c.points.len() >= 2)
                 .map(|c| c.grid),
         );
+        if let Some(grid) = &grid {
+            if !own.iter().any(|(e, _)| e == name) {
+                let r = solve_random_on(model, native, excitation, grid, model.rms_rule)?;
+                own.push((name.to_string(), r));
+            }
+            lines.extend(file_coverage(file, name, excitation, grid, &curves));
+        }
         for curve in curves {
             let (Some(quantity), Some(point), Some(component)) = (
                 quantity_of(&curve.quantity),
@@ -214,12 +239,18 @@ pub fn compare_curves(
                     &cache[cache.len() - 1].2
                 }
             };
-            let Some(n) = responses
-                .iter()
-                .find(|r| r.point == point && r.quantity == quantity && r.component == component)
-            else {
+            let same = |r: &&Response| {
+                r.point == point && r.quantity == quantity && r.component == component
+            };
+            let Some(n) = responses.iter().find(same) else {
                 continue;
             };
+            // Without a model grid (an imported modes deck's model) the FE's lines stand in.
+            let on_grid = own
+                .iter()
+                .find(|(e, _)| e == name)
+                .and_then(|(_, r)| r.iter().find(same))
+                .unwrap_or(n);
             let fe_rms = curve.rms.unwrap_or_else(|| trapezoid_rms(curve));
             let mut floor = print_floor(fe_rms);
             if large_mass {
@@ -234,7 +265,8 @@ pub fn compare_curves(
                 quantity,
                 component: component.clone(),
                 units: n.units.clone(),
-                native: n.rms,
+                native: on_grid.rms,
+                native_exact: on_grid.rms_exact,
                 fe: fe_rms,
                 // Set against the largest component below, for responses the drive leaves at zero.
                 delta_pct: 0.0,
@@ -267,15 +299,78 @@ pub fn compare_curves(
                 .map(move |(point, grid)| format!("{excitation}: {point} (grid {grid})"))
         })
         .collect();
-    Ok(Curves { rms, psd, missing })
+    Ok(Curves {
+        rms,
+        psd,
+        missing,
+        lines,
+    })
 }
 
-/// What the FE random files gave: RMS and PSD deltas, and the model's response points they hold
-/// no curve of (`excitation: point (grid n)`).
+/// What the FE random files gave: RMS and PSD deltas, the model's response points they hold
+/// no curve of (`excitation: point (grid n)`), and how each file's lines cover the model's grid.
 pub struct Curves {
     pub rms: Vec<RmsDelta>,
     pub psd: Vec<PsdDelta>,
     pub missing: Vec<String>,
+    pub lines: Vec<LineCoverage>,
+}
+
+/// The model's own analysis grid, with its too-few-lines-per-half-power-band warnings; None,
+/// said in a warning, when the model has no `[frequencies]`.
+fn model_grid(model: &Model, native: &Modes, warnings: &mut Vec<String>) -> Option<Vec<f64>> {
+    if model.frequencies.is_empty() {
+        warnings.push(
+            "the model has no [frequencies]: the native RMS is taken on the FE's own lines, \
+             which therefore cannot be judged"
+                .into(),
+        );
+        return None;
+    }
+    let grid = frequency_grid(&model.frequencies, &native.frequencies_hz());
+    warnings.extend(
+        half_power_warnings(model, native, &grid)
+            .into_iter()
+            .map(|w| format!("the model's grid, on which the native RMS is taken: {w}")),
+    );
+    Some(grid)
+}
+
+/// How each distinct set of lines among a file's curves covers the model's grid inside the
+/// excitation band (where the ASD is defined and positive).
+fn file_coverage(
+    file: &FeFile,
+    excitation_name: &str,
+    excitation: &Excitation,
+    grid: &[f64],
+    curves: &[&Curve],
+) -> Vec<LineCoverage> {
+    let band: Vec<f64> = grid
+        .iter()
+        .copied()
+        .filter(|&f| excitation.asd.level(f).is_some_and(|s| s > 0.0))
+        .collect();
+    let mut seen: Vec<Vec<f64>> = Vec::new();
+    for c in curves.iter().filter(|c| c.points.len() >= 2) {
+        let mut fe: Vec<f64> = c.points.iter().map(|p| p[0]).collect();
+        fe.sort_by(f64::total_cmp);
+        if !seen.contains(&fe) {
+            seen.push(fe);
+        }
+    }
+    seen.iter()
+        .map(|fe| {
+            let (uncovered, worst) = coverage(grid, &band, fe);
+            LineCoverage {
+                fe_file: file.path.display().to_string(),
+                excitation: excitation_name.to_string(),
+                model_lines: band.len(),
+                uncovered,
+                fe_span_hz: [fe[0], fe[fe.len() - 1]],
+                worst,
+            }
+        })
+        .collect()
 }
 
 /// The response points every random deck of the model asks for, with their grids: an imported

@@ -100,20 +100,22 @@ fn sig(v: f64) -> String {
     }
 }
 
-/// Paper Table 8: RMS FE vs native with the difference and its floor.
+/// Paper Table 8: RMS FE vs native (on the model's grid, and integrated to convergence) with the
+/// difference and its floor.
 pub fn rms_table(c: &Comparison) -> String {
     markdown_table(
-        "| excitation | point | quantity | component | units | native | FE | difference [%] | floor [%] |",
-        "|---|---|---|---|---|---:|---:|---:|---:|",
+        "| excitation | point | quantity | component | units | native | native exact | FE | difference [%] | floor [%] |",
+        "|---|---|---|---|---|---:|---:|---:|---:|---:|",
         c.rms.iter().map(|r| {
             format!(
-                "| {} | {} | {} | {} | {} | {:.7e} | {:.7e} | {} | {:.1e} |",
+                "| {} | {} | {} | {} | {} | {:.7e} | {:.7e} | {:.7e} | {} | {:.1e} |",
                 r.excitation,
                 r.point,
                 r.quantity.name(),
                 r.component,
                 r.units,
                 r.native,
+                r.native_exact,
                 r.fe,
                 pct(r.delta_pct),
                 r.floor_pct

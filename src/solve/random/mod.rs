@@ -301,8 +301,8 @@ pub fn solve_random(model: &Model, modes: &Modes) -> Result<RandomSolution> {
             )),
         }
     }
+    warnings.extend(half_power_warnings(model, modes, &grid));
     let zeta = transfer::modal_damping(model, modes);
-    warnings.extend(half_power_warnings(modes, &zeta, &grid));
     Ok(RandomSolution {
         frequencies_hz: grid,
         rms_rule: model.rms_rule,
@@ -532,12 +532,13 @@ fn refuse_undamped(model: &Model, modes: &Modes, zeta: &[f64; 6]) -> Result<()> 
 
 /// One warning per mode inside the grid whose half-power band f_r(1 ± ζ_r) holds fewer than
 /// [`MIN_POINTS_PER_HALF_POWER_BAND`] analysis frequencies.
-fn half_power_warnings(modes: &Modes, zeta: &[f64; 6], grid: &[f64]) -> Vec<String> {
+pub fn half_power_warnings(model: &Model, modes: &Modes, grid: &[f64]) -> Vec<String> {
+    let zeta = transfer::modal_damping(model, modes);
     let (lo, hi) = (grid[0], grid[grid.len() - 1]);
     modes
         .modes
         .iter()
-        .zip(zeta)
+        .zip(&zeta)
         .filter(|(m, _)| m.frequency_hz >= lo && m.frequency_hz <= hi)
         .filter_map(|(m, z)| {
             let (a, b) = (m.frequency_hz * (1.0 - z), m.frequency_hz * (1.0 + z));
