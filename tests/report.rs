@@ -229,7 +229,7 @@ fn check_summarises_into_a_log_and_prints_tables_with_full() {
     assert_exit(&out, 0);
     let text = stdout(&out);
     assert!(
-        text.contains("verdict: PASS (86 checks, 0 failed)"),
+        text.contains("verdict: PASS (87 checks, 0 failed)"),
         "{text}"
     );
     let kinds: Vec<&str> = text
@@ -247,6 +247,7 @@ fn check_summarises_into_a_log_and_prints_tables_with_full() {
             "generalized-mass",
             "cross-orthogonality",
             "mass-properties",
+            "fe-frequency-lines",
             "rms",
             "psd",
             "psd-band"
