@@ -2,15 +2,13 @@
 //! evaluated on lines too coarse for the resonances miss the peaks together and agree, so the
 //! native RMS is taken on the model's grid and the FE lines are judged against it.
 
-use serde::Serialize;
-
 /// An FE line stands for a model line within this share of its frequency: the solvers print
 /// frequencies to 7 significant digits (OP2: float32), and the narrowest half-power band 2ζf a
 /// model has (ζ ≥ 0.1 %) is 20 times wider.
 pub const LINE_TOLERANCE: f64 = 1e-4;
 
 /// How the FE lines of one file cover the model's grid inside the excitation band.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LineCoverage {
     pub fe_file: String,
     pub excitation: String,
@@ -21,12 +19,11 @@ pub struct LineCoverage {
     /// The first and last FE line.
     pub fe_span_hz: [f64; 2],
     /// The widest gap between FE lines over an uncovered model line.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub worst: Option<Gap>,
 }
 
 /// An uncovered model line between two FE lines, and the model's spacing there.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Gap {
     pub model_hz: f64,
     pub fe_hz: [f64; 2],
