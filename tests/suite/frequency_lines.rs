@@ -4,7 +4,7 @@
 //! would miss the peaks together and agree; on the model's grid the RMS checks show the
 //! difference and `fe-frequency-lines` names what is missing.
 
-mod common;
+use crate::common;
 use common::*;
 use isoverify::nastran::run::run_nastran95;
 use std::time::Duration;
