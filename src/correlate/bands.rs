@@ -1,15 +1,7 @@
-//! The small pure functions of a test–analysis curve comparison: trapezoid integrals, decibels,
-//! the measurement's noise floor and dynamic range, FRAC and peak picking (the 1/3-octave bands
+//! The small pure functions of a test–analysis curve comparison: decibels, the measurement's
+//! noise floor and dynamic range, FRAC and peak picking (the 1/3-octave bands
 //! are compare's, [`crate::compare::psd`]). Each works on plain slices of frequency and value,
 //! so they can serve any comparison.
-
-/// ∫y dx by the trapezoid rule over the given lines (the rule Nastran and the paper use).
-pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
-    x.windows(2)
-        .zip(y.windows(2))
-        .map(|(x, y)| 0.5 * (y[0] + y[1]) * (x[1] - x[0]))
-        .sum()
-}
 
 /// 10·log10(a/b), the dB difference of two powers (PSDs, mean squares).
 pub fn power_db(a: f64, b: f64) -> f64 {
@@ -89,12 +81,6 @@ pub fn peak(x: &[f64], y: &[f64]) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn trapezoid() {
-        // ∫ 2 df from 0 to 10 = 20.
-        assert!((super::trapezoid(&[0.0, 5.0, 10.0], &[2.0, 2.0, 2.0]) - 20.0).abs() < 1e-12);
-    }
 
     #[test]
     fn frac_and_peak() {

@@ -205,7 +205,7 @@ impl Curve {
     /// Derived figures once the data is in: the RMS of a PSD.
     fn finish(&mut self) {
         self.rms = self.is_psd().then(|| {
-            crate::correlate::bands::trapezoid(&self.abscissa, &self.values.real_parts()).sqrt()
+            crate::solve::random::trapezoid(&self.abscissa, &self.values.real_parts()).sqrt()
         });
     }
 }

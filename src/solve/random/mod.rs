@@ -17,7 +17,7 @@ pub mod repeated;
 mod statistics;
 mod transfer;
 
-pub use statistics::expected_peak;
+pub use statistics::{expected_peak, trapezoid};
 
 use crate::error::{Error, Result};
 use crate::model::{Excitation, Model, RmsRule, frequency_grid};

@@ -27,7 +27,7 @@ fn moments_avx2(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
 #[inline(always)]
 fn moments_portable(frequencies: &[f64], y: &[f64], rule: RmsRule) -> (f64, f64) {
     match rule {
-        RmsRule::Trapezoid => sum_segments(frequencies, y, trapezoid),
+        RmsRule::Trapezoid => sum_segments(frequencies, y, trapezoid_segment),
         RmsRule::Loglog => sum_segments(frequencies, y, power_law),
     }
 }
@@ -88,15 +88,24 @@ fn lane_sums(
 }
 
 #[inline(always)]
-fn trapezoid(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
+fn trapezoid_segment(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
     0.5 * (y0 + y1) * (f1 - f0)
+}
+
+/// ∫y dx by the trapezoid rule over the given lines (the rule Nastran and the paper use), for a
+/// tabulated curve such as a measured PSD.
+pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
+    x.windows(2)
+        .zip(y.windows(2))
+        .map(|(x, y)| trapezoid_segment(x[0], x[1], y[0], y[1]))
+        .sum()
 }
 
 /// Exact integral of the straight line through (f0, y0), (f1, y1) on log-log axes:
 /// y = y0 (f/f0)^n gives (y1 f1 − y0 f0)/(n + 1). A zero end has no logarithm: trapezoid there.
 fn power_law(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
     if y0 <= 0.0 || y1 <= 0.0 {
-        return trapezoid(f0, f1, y0, y1);
+        return trapezoid_segment(f0, f1, y0, y1);
     }
     let span = (f1 / f0).ln();
     let n1 = (y1 / y0).ln() / span + 1.0;
@@ -300,6 +309,13 @@ pub fn outside(asd: &Asd, f: f64) -> Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn trapezoid_of_a_tabulated_curve() {
+        // ∫ 2 df from 0 to 10 = 20; ∫ f df from 0 to 4 on lines 0, 1, 4 = 0.5 + 7.5.
+        assert!((trapezoid(&[0.0, 5.0, 10.0], &[2.0, 2.0, 2.0]) - 20.0).abs() < 1e-12);
+        assert!((trapezoid(&[0.0, 1.0, 4.0], &[0.0, 1.0, 4.0]) - 8.0).abs() < 1e-12);
+    }
 
     #[test]
     fn kronrod_15_and_gauss_7_are_exact_to_their_degrees() {
