@@ -182,14 +182,23 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     if files.iter().any(|f| modes_run(&f))
         && files.iter().all(|f| f.results.eigenvectors.is_empty())
     {
-        checks.push(Check::at_least(
-            "fe-results",
-            "eigenvalues without eigenvectors: the FE files print no mode shapes, so MAC and \
+        if let Some(outputs) = shapes_never_requested(model) {
+            // The analyst's deck asked for none: a result never requested is not a missing one.
+            warnings.push(format!(
+                "the deck's case control asks for no mode shapes ({outputs}): MAC and \
+                 cross-orthogonality are not checked (add DISPLACEMENT = ALL, or a SET of the \
+                 body grids, to check them)"
+            ));
+        } else {
+            checks.push(Check::at_least(
+                "fe-results",
+                "eigenvalues without eigenvectors: the FE files print no mode shapes, so MAC and \
              cross-orthogonality cannot be checked"
-                .into(),
-            0.0,
-            1.0,
-        ));
+                    .into(),
+                0.0,
+                1.0,
+            ));
+        }
     }
 
     let mut mode_sets = Vec::new();
@@ -370,6 +379,28 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         mass_properties,
         checks,
         warnings,
+    })
+}
+
+/// For an imported deck whose case control requests no displacement output (`DISPLACEMENT`,
+/// `VECTOR` and their abbreviations, other than `= NONE`), the requests it does hold, to name
+/// in a warning; None when shapes were requested or the model records no requests (a deck the
+/// harness wrote asks for them).
+fn shapes_never_requested(model: &Model) -> Option<String> {
+    let requested = model.numbering.as_ref()?.requested.as_ref()?;
+    let asks_shapes = requested.outputs.iter().any(|o| {
+        let o = o.to_ascii_uppercase();
+        let name = o.split(['(', '=']).next().unwrap_or("").trim();
+        let value = o.rsplit('=').next().unwrap_or("").trim();
+        (name.starts_with("DISP") || name.starts_with("VECT")) && value != "NONE"
+    });
+    if asks_shapes {
+        return None;
+    }
+    Some(if requested.outputs.is_empty() {
+        "no output requests".to_string()
+    } else {
+        requested.outputs.join(", ")
     })
 }
 

@@ -493,3 +493,46 @@ fn a_conm2_offset_fails_mystrans_modes_by_name() {
         assert_eq!(c["pass"], true, "{c}");
     }
 }
+
+/// An analyst's deck that asks for no mode shapes: its f06 has eigenvalues only. Compared with
+/// the model imported from that deck, the missing shapes are a result never requested — a
+/// warning names the requests and MAC is not checked; compared with the model of the same deck
+/// that did request DISPLACEMENT, the same f06 lacks a requested result and fails `fe-results`.
+#[test]
+fn mode_shapes_never_requested_are_a_warning_not_a_failure() {
+    let text = fixture_text("import/box_four_mounts.bdf");
+    let asked = "  DISPLACEMENT(PRINT) = 11\n";
+    assert!(text.contains(asked));
+    let deck = write_deck("no-shapes", &text.replacen(asked, "", 1));
+    let (model, _) = imported(&deck, "mm,Mg,s");
+    assert_eq!(
+        model.numbering.unwrap().requested.unwrap().outputs,
+        Vec::<String>::new()
+    );
+    let Some(exe) = mystran("import cards: no displacement request") else {
+        return;
+    };
+    let f06 = solve(&exe, &deck);
+    let fe = parse_file(&f06, &ParseOptions::default()).unwrap();
+    assert_eq!((fe.eigenvalues.len(), fe.eigenvectors.len()), (6, 0));
+
+    let (code, json) = compare(&deck.with_extension("toml"), &f06);
+    assert_eq!(code, 0, "{json}");
+    assert!(checks(&json, "fe-results").is_empty(), "{json}");
+    assert_eq!(checks(&json, "frequency").len(), 6);
+    assert!(
+        json["warnings"].as_array().unwrap().iter().any(|w| w
+            .as_str()
+            .unwrap()
+            .contains("asks for no mode shapes (no output requests)")),
+        "{json}"
+    );
+
+    let requested = write_deck("shapes", &text);
+    imported(&requested, "mm,Mg,s");
+    let (code, json) = compare(&requested.with_extension("toml"), &f06);
+    assert_eq!(code, 1, "{json}");
+    let missing = checks(&json, "fe-results");
+    assert_eq!(missing.len(), 1, "{json}");
+    assert_eq!(missing[0]["pass"], false);
+}
