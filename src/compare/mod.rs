@@ -73,6 +73,11 @@ impl Check {
         }
     }
 
+    /// A result the FE files should hold and do not: a failed check by construction.
+    fn missing(kind: &'static str, subject: String) -> Self {
+        Check::at_least(kind, subject, 0.0, 1.0)
+    }
+
     fn at_least(kind: &'static str, subject: String, value: f64, limit: f64) -> Self {
         Check {
             kind,
@@ -163,11 +168,9 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
                 .map(|w| format!("{label}: {w}")),
         );
         if let Some(why) = &file.results.incomplete {
-            checks.push(Check::at_least(
+            checks.push(Check::missing(
                 "fe-file-complete",
                 format!("{label}: {why}"),
-                0.0,
-                1.0,
             ));
         }
     }
@@ -190,13 +193,11 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
                  body grids, to check them)"
             ));
         } else {
-            checks.push(Check::at_least(
+            checks.push(Check::missing(
                 "fe-results",
                 "eigenvalues without eigenvectors: the FE files print no mode shapes, so MAC and \
-             cross-orthogonality cannot be checked"
+                 cross-orthogonality cannot be checked"
                     .into(),
-                0.0,
-                1.0,
             ));
         }
     }
@@ -277,13 +278,11 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     )?;
     // A response the deck asks for and the FE run did not print is a failure, not a shorter list.
     for point in missing {
-        checks.push(Check::at_least(
+        checks.push(Check::missing(
             "fe-results",
             format!(
                 "{point}: the model asks a response of this point; the FE files print no PSD of it"
             ),
-            0.0,
-            1.0,
         ));
     }
     // The share of the model's lines in the excitation band with no FE line: none may be missing.

@@ -7,7 +7,7 @@ use super::cards::Card;
 use super::geometry::{Geometry, Grid};
 use crate::error::Result;
 use crate::model::Inertia;
-use crate::solve::skew;
+use crate::solve::{rigid_transfer, skew};
 use nalgebra::{Matrix3, Matrix6, RowVector6, Vector3};
 use std::collections::BTreeMap;
 
@@ -140,10 +140,11 @@ fn grid_and_system(card: &Card, geometry: &mut Geometry) -> Result<(Grid, i64)> 
 }
 
 /// X_grid = [I skew(g − ref)ᵀ; 0 I]·X_ref: a grid's six motions from the reference point's.
+/// The translations are the rigid transfer the isolators use; rotations are the body's.
 fn grid_transfer(grid: &Vector3<f64>, reference: &Vector3<f64>) -> Matrix6<f64> {
     let mut b = Matrix6::identity();
-    b.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&skew(&(grid - reference)).transpose());
+    b.fixed_view_mut::<3, 6>(0, 0)
+        .copy_from(&rigid_transfer(grid, reference));
     b
 }
 

@@ -1,9 +1,9 @@
 //! The model file as written by the user, the studies' sections included: every table refuses
 //! unknown keys, so a misspelt key is an error naming the key rather than a silently ignored
 //! setting, and every key has a type here. Conversion into the validated
-//! [`crate::model::Model`] happens in `model/mod.rs`; `crate::optimise` and `crate::uncertainty`
-//! validate their sections from [`optimise`] and [`uncertainty`]. This module depends on no
-//! study.
+//! [`crate::model::Model`] happens in `model/mod.rs`; the optimisation and uncertainty
+//! studies validate their sections from [`optimise`] and [`uncertainty`]. This module depends
+//! on no study.
 
 pub mod optimise;
 pub mod uncertainty;
@@ -39,7 +39,7 @@ pub struct ModelFile {
     /// The numbering of the deck the model was imported from.
     #[serde(default)]
     pub numbering: Option<NumberingFile>,
-    /// Checked here so a misspelt key fails `Model::load`; read by `crate::optimise`.
+    /// Checked here so a misspelt key fails `Model::load`; read by the optimisation study.
     #[serde(default, rename = "optimise")]
     pub _optimise: Option<optimise::OptimiseFile>,
     /// Checked for unknown keys here; validated and used by `isoverify uncertainty`.

@@ -1,6 +1,6 @@
 //! The `[optimise]` section as written by the user. Every table refuses unknown keys, so a
 //! misspelt key is an error naming it; which keys a `kind` takes is checked by
-//! `crate::optimise` (`problem.rs`, `goal_rules.rs`).
+//! the optimisation study (`optimise/problem.rs`, `goal_rules.rs`).
 
 use serde::Deserialize;
 

@@ -1,4 +1,4 @@
-//! The `[uncertainty]` section as written in the model file; `crate::uncertainty` validates it
+//! The `[uncertainty]` section as written in the model file; the uncertainty study validates it
 //! into a study.
 
 use serde::Deserialize;
