@@ -2,6 +2,10 @@
 //! evaluated on lines too coarse for the resonances miss the peaks together and agree, so the
 //! native RMS is taken on the model's grid and the FE lines are judged against it.
 
+use super::fe::FeFile;
+use crate::model::Excitation;
+use crate::nastran::results::Curve;
+
 /// An FE line stands for a model line within this share of its frequency: the solvers print
 /// frequencies to 7 significant digits (OP2: float32), and the narrowest half-power band 2ζf a
 /// model has (ζ ≥ 0.1 %) is 20 times wider.
@@ -104,6 +108,43 @@ pub fn coverage(grid: &[f64], band: &[f64], fe: &[f64]) -> (usize, Option<Gap>) 
         }
     }
     (uncovered, worst)
+}
+
+/// How each distinct set of lines among a file's curves covers the model's grid inside the
+/// excitation band (where the ASD is defined and positive).
+pub fn file_coverage(
+    file: &FeFile,
+    excitation_name: &str,
+    excitation: &Excitation,
+    grid: &[f64],
+    curves: &[&Curve],
+) -> Vec<LineCoverage> {
+    let band: Vec<f64> = grid
+        .iter()
+        .copied()
+        .filter(|&f| excitation.asd.level(f).is_some_and(|s| s > 0.0))
+        .collect();
+    let mut seen: Vec<Vec<f64>> = Vec::new();
+    for c in curves.iter().filter(|c| c.points.len() >= 2) {
+        let mut fe: Vec<f64> = c.points.iter().map(|p| p[0]).collect();
+        fe.sort_by(f64::total_cmp);
+        if !seen.contains(&fe) {
+            seen.push(fe);
+        }
+    }
+    seen.iter()
+        .map(|fe| {
+            let (uncovered, worst) = coverage(grid, &band, fe);
+            LineCoverage {
+                fe_file: file.path.display().to_string(),
+                excitation: excitation_name.to_string(),
+                model_lines: band.len(),
+                uncovered,
+                fe_span_hz: [fe[0], fe[fe.len() - 1]],
+                worst,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

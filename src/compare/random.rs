@@ -5,7 +5,7 @@
 
 use super::Tolerances;
 use super::fe::FeFile;
-use super::lines::{LineCoverage, coverage};
+use super::lines::{LineCoverage, file_coverage};
 use super::modes::print_floor;
 use super::psd::{band_differences, db_difference};
 use crate::error::{Error, Result};
@@ -139,10 +139,9 @@ pub fn compare_curves(
     let mut psd = Vec::new();
     // The excitations with FE curves, and the response grids each has a curve of.
     let mut printed: Vec<(String, Vec<u32>)> = Vec::new();
-    // Native responses per excitation and distinct FE frequency grid (usually one each), for
-    // the PSDs, and per excitation on the model's grid, for the RMS.
-    let mut cache: Vec<(String, Vec<f64>, Vec<Response>)> = Vec::new();
-    let mut own: Vec<(String, Vec<Response>)> = Vec::new();
+    // Native responses per excitation and distinct frequency grid: the FE's lines, for the
+    // PSDs, and the model's grid, for the RMS (one solution when the FE printed that grid).
+    let mut cache = NativeCache::default();
     let mut lines: Vec<LineCoverage> = Vec::new();
     let random_run = files
         .iter()
@@ -194,13 +193,13 @@ pub fn compare_curves(
                 .filter(|c| c.points.len() >= 2)
                 .map(|c| c.grid),
         );
-        if let Some(grid) = &grid {
-            if !own.iter().any(|(e, _)| e == name) {
-                let r = solve_random_on(model, native, excitation, grid, model.rms_rule)?;
-                own.push((name.to_string(), r));
+        let on_grid = match &grid {
+            Some(grid) => {
+                lines.extend(file_coverage(file, name, excitation, grid, &curves));
+                Some(cache.solve(model, native, name, excitation, grid)?)
             }
-            lines.extend(file_coverage(file, name, excitation, grid, &curves));
-        }
+            None => None,
+        };
         for curve in curves {
             let (Some(quantity), Some(point), Some(component)) = (
                 quantity_of(&curve.quantity),
@@ -227,29 +226,16 @@ pub fn compare_curves(
                 ));
                 continue;
             }
-            let cached = cache
-                .iter()
-                .position(|(e, f, _)| e == name && *f == frequencies);
-            let responses = match cached {
-                Some(i) => &cache[i].2,
-                None => {
-                    let r =
-                        solve_random_on(model, native, excitation, &frequencies, model.rms_rule)?;
-                    cache.push((name.to_string(), frequencies.clone(), r));
-                    &cache[cache.len() - 1].2
-                }
-            };
+            let on_lines = cache.solve(model, native, name, excitation, &frequencies)?;
             let same = |r: &&Response| {
                 r.point == point && r.quantity == quantity && r.component == component
             };
-            let Some(n) = responses.iter().find(same) else {
+            let Some(n) = cache.responses(on_lines).iter().find(same) else {
                 continue;
             };
             // Without a model grid (an imported modes deck's model) the FE's lines stand in.
-            let on_grid = own
-                .iter()
-                .find(|(e, _)| e == name)
-                .and_then(|(_, r)| r.iter().find(same))
+            let on_grid = on_grid
+                .and_then(|i| cache.responses(i).iter().find(same))
                 .unwrap_or(n);
             let fe_rms = curve.rms.unwrap_or_else(|| trapezoid_rms(curve));
             let mut floor = print_floor(fe_rms);
@@ -274,7 +260,7 @@ pub fn compare_curves(
                 fe_file: file.path.display().to_string(),
                 grid: curve.grid,
             });
-            let largest_peak = largest_at_point(responses, n, extent);
+            let largest_peak = largest_at_point(cache.responses(on_lines), n, extent);
             let delta = psd_delta(
                 curve,
                 n,
@@ -307,6 +293,37 @@ pub fn compare_curves(
     })
 }
 
+/// Native random responses, solved once per excitation and frequency grid.
+#[derive(Default)]
+struct NativeCache(Vec<(String, Vec<f64>, Vec<Response>)>);
+
+impl NativeCache {
+    /// The index of the responses to `excitation` on `frequencies`, solving them the first time.
+    fn solve(
+        &mut self,
+        model: &Model,
+        native: &Modes,
+        name: &str,
+        excitation: &Excitation,
+        frequencies: &[f64],
+    ) -> Result<usize> {
+        if let Some(i) = self
+            .0
+            .iter()
+            .position(|(e, f, _)| e == name && f == frequencies)
+        {
+            return Ok(i);
+        }
+        let r = solve_random_on(model, native, excitation, frequencies, model.rms_rule)?;
+        self.0.push((name.to_string(), frequencies.to_vec(), r));
+        Ok(self.0.len() - 1)
+    }
+
+    fn responses(&self, at: usize) -> &[Response] {
+        &self.0[at].2
+    }
+}
+
 /// What the FE random files gave: RMS and PSD deltas, the model's response points they hold
 /// no curve of (`excitation: point (grid n)`), and how each file's lines cover the model's grid.
 pub struct Curves {
@@ -334,43 +351,6 @@ fn model_grid(model: &Model, native: &Modes, warnings: &mut Vec<String>) -> Opti
             .map(|w| format!("the model's grid, on which the native RMS is taken: {w}")),
     );
     Some(grid)
-}
-
-/// How each distinct set of lines among a file's curves covers the model's grid inside the
-/// excitation band (where the ASD is defined and positive).
-fn file_coverage(
-    file: &FeFile,
-    excitation_name: &str,
-    excitation: &Excitation,
-    grid: &[f64],
-    curves: &[&Curve],
-) -> Vec<LineCoverage> {
-    let band: Vec<f64> = grid
-        .iter()
-        .copied()
-        .filter(|&f| excitation.asd.level(f).is_some_and(|s| s > 0.0))
-        .collect();
-    let mut seen: Vec<Vec<f64>> = Vec::new();
-    for c in curves.iter().filter(|c| c.points.len() >= 2) {
-        let mut fe: Vec<f64> = c.points.iter().map(|p| p[0]).collect();
-        fe.sort_by(f64::total_cmp);
-        if !seen.contains(&fe) {
-            seen.push(fe);
-        }
-    }
-    seen.iter()
-        .map(|fe| {
-            let (uncovered, worst) = coverage(grid, &band, fe);
-            LineCoverage {
-                fe_file: file.path.display().to_string(),
-                excitation: excitation_name.to_string(),
-                model_lines: band.len(),
-                uncovered,
-                fe_span_hz: [fe[0], fe[fe.len() - 1]],
-                worst,
-            }
-        })
-        .collect()
 }
 
 /// The response points every random deck of the model asks for, with their grids: an imported
