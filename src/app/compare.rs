@@ -8,6 +8,7 @@ use crate::compare::{
 use crate::error::Result;
 use crate::model::Model;
 use crate::report::json::ComparisonJson;
+use crate::report::junit::JUnit;
 use crate::report::write_report;
 use crate::solve::{Modes, solve_modes};
 use serde::{Serialize, Serializer};
@@ -69,6 +70,13 @@ impl Compared {
         let mut warnings = self.native.warnings.clone();
         warnings.extend(self.comparison.warnings.iter().cloned());
         warnings
+    }
+
+    /// Writes the checks as JUnit XML to `path`, one suite per FE file; `command` names the run.
+    pub fn write_junit(&mut self, path: &Path, command: &str) -> Result<()> {
+        JUnit::of_comparison(command, &self.model, &self.comparison).write(path)?;
+        self.written.push(path.to_path_buf());
+        Ok(())
     }
 
     /// Writes the report (Markdown, HTML, JSON, plots) into `dir`; `command` is its provenance.

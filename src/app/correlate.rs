@@ -2,14 +2,14 @@
 //! correlate`.
 
 use crate::correlate::plan::LoadedPlan;
-use crate::correlate::report::{Json, write};
+use crate::correlate::report::{Json, junit, write};
 use crate::correlate::{Correlation, Tolerances, correlate as correlate_plan};
 use crate::error::Result;
 use crate::model::Model;
 use crate::report::json::summary;
 use crate::solve::solve_modes;
 use serde::{Serialize, Serializer};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone)]
 pub struct CorrelateOptions {
@@ -46,6 +46,13 @@ impl Serialize for Correlated {
 impl Correlated {
     pub fn exit_code(&self) -> u8 {
         super::exit_code(self.correlation.verdict)
+    }
+
+    /// Writes the checks as JUnit XML to `path`, one suite per channel; `command` names the run.
+    pub fn write_junit(&mut self, path: &Path, command: &str) -> Result<()> {
+        junit(command, &self.model, &self.correlation).write(path)?;
+        self.written.push(path.to_path_buf());
+        Ok(())
     }
 }
 

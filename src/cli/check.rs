@@ -25,6 +25,9 @@ pub struct Args {
     /// Print every table (the default on a terminal)
     #[arg(long)]
     pub full: bool,
+    /// Also write the checks as JUnit XML (one suite per FE file), on a pass and on a failure
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -35,9 +38,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else {
         tables(&c)
     };
+    let command = format!("isoverify check {}", args.case_dir.display());
     if let Some(dir) = &args.output {
-        let command = format!("isoverify check {}", args.case_dir.display());
         c.write_report(dir, &command)?;
+    }
+    if let Some(path) = &args.junit {
+        c.write_junit(path, &command)?;
     }
     Ok(outcome(&c, text))
 }

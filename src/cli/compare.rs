@@ -46,6 +46,9 @@ pub struct Args {
     /// Print JSON instead of tables
     #[arg(long)]
     pub json: bool,
+    /// Also write the checks as JUnit XML (one suite per FE file), on a pass and on a failure
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
 }
 
 /// `text` (the comparison's tables or summary), then the report's files; the native solution's
@@ -65,7 +68,17 @@ pub fn tables(c: &Compared) -> String {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let c = compare(&args.inputs.to_app())?;
+    let mut c = compare(&args.inputs.to_app())?;
+    if let Some(path) = &args.junit {
+        let i = &args.inputs;
+        let files: Vec<String> = i.fe_files.iter().map(|f| f.display().to_string()).collect();
+        let command = format!(
+            "isoverify compare {} {}",
+            i.model.display(),
+            files.join(" ")
+        );
+        c.write_junit(path, &command)?;
+    }
     if !args.json {
         return Ok(outcome(&c, tables(&c)));
     }

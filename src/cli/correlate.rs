@@ -25,6 +25,9 @@ pub struct Args {
     /// Write the correlation report (Markdown, HTML, JSON, overlay PNGs) into this directory
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: Option<PathBuf>,
+    /// Also write the checks as JUnit XML (one suite per channel), on a pass and on a failure
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -36,13 +39,16 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if let Some(t) = &args.tolerances {
         command.push_str(&format!(" --tolerances {t}"));
     }
-    let c = correlate(&CorrelateOptions {
+    let mut c = correlate(&CorrelateOptions {
         model: args.model.clone(),
         plan: args.plan.clone(),
         tolerances: args.tolerances.clone(),
         output: args.output.clone(),
         command: command.clone(),
     })?;
+    if let Some(path) = &args.junit {
+        c.write_junit(path, &command)?;
+    }
     let stdout = if args.json {
         to_json(&c)
     } else {

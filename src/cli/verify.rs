@@ -32,10 +32,13 @@ pub struct Args {
     /// Case directory to write: model.toml, decks and results per solver, manifest.toml
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: PathBuf,
+    /// Also write the checks as JUnit XML (one suite per FE file), on a pass and on a failure
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let verified = verify(&VerifyOptions {
+    let mut verified = verify(&VerifyOptions {
         model: args.model.clone(),
         solver: Solver::parse(&args.solver)?,
         exe: args.exe.clone(),
@@ -44,6 +47,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
         tolerances: args.tolerances.clone(),
         output: args.output.clone(),
     })?;
+    if let Some(path) = &args.junit {
+        let command = format!(
+            "isoverify verify {} --solver {}",
+            args.model.display(),
+            args.solver
+        );
+        verified.compared.write_junit(path, &command)?;
+    }
     Ok(outcome(&verified))
 }
 

@@ -44,6 +44,9 @@ pub struct Check {
     pub value: f64,
     /// The check passes when `value` is within `limit` (≤ for deltas, ≥ for MAC-like values).
     pub limit: f64,
+    /// Unit of `value`, `limit` and `floor`, in ASCII: "%", "dB", or "" for a MAC, a ratio or a
+    /// count.
+    pub unit: &'static str,
     pub at_least: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub floor: Option<f64>,
@@ -51,14 +54,19 @@ pub struct Check {
     /// The README "Known solver deviations" entries the check allows for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub deviation: Option<String>,
+    /// The FE file the check judges; None for a check over all of them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fe_file: Option<String>,
 }
 
 impl Check {
-    fn at_most(
+    /// |value| ≤ limit (a NaN value fails).
+    pub(crate) fn at_most(
         kind: &'static str,
         subject: String,
         value: f64,
         limit: f64,
+        unit: &'static str,
         floor: Option<f64>,
     ) -> Self {
         Check {
@@ -66,29 +74,46 @@ impl Check {
             subject,
             value,
             limit,
+            unit,
             at_least: false,
             floor,
             pass: value.abs() <= limit,
             deviation: None,
+            fe_file: None,
         }
     }
 
     /// A result the FE files should hold and do not: a failed check by construction.
     fn missing(kind: &'static str, subject: String) -> Self {
-        Check::at_least(kind, subject, 0.0, 1.0)
+        Check::at_least(kind, subject, 0.0, 1.0, "")
     }
 
-    fn at_least(kind: &'static str, subject: String, value: f64, limit: f64) -> Self {
+    /// value ≥ limit (a NaN value fails).
+    pub(crate) fn at_least(
+        kind: &'static str,
+        subject: String,
+        value: f64,
+        limit: f64,
+        unit: &'static str,
+    ) -> Self {
         Check {
             kind,
             subject,
             value,
             limit,
+            unit,
             at_least: true,
             floor: None,
             pass: value >= limit,
             deviation: None,
+            fe_file: None,
         }
+    }
+
+    /// The check judges this FE file.
+    fn in_file(mut self, fe_file: &str) -> Self {
+        self.fe_file = Some(fe_file.to_string());
+        self
     }
 }
 
@@ -168,10 +193,9 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
                 .map(|w| format!("{label}: {w}")),
         );
         if let Some(why) = &file.results.incomplete {
-            checks.push(Check::missing(
-                "fe-file-complete",
-                format!("{label}: {why}"),
-            ));
+            let path = file.path.display().to_string();
+            checks
+                .push(Check::missing("fe-file-complete", format!("{label}: {why}")).in_file(&path));
         }
     }
     // A modes run (eigenvalues, no response curves: a random run prints its modal basis's
@@ -287,41 +311,53 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     }
     // The share of the model's lines in the excitation band with no FE line: none may be missing.
     for l in &lines {
-        checks.push(Check::at_most(
-            "fe-frequency-lines",
-            format!(
-                "{}: {}: {}",
-                file_label(&l.fe_file),
-                l.excitation,
-                l.describe()
-            ),
-            l.uncovered_pct(),
-            0.0,
-            None,
-        ));
+        checks.push(
+            Check::at_most(
+                "fe-frequency-lines",
+                format!(
+                    "{}: {}: {}",
+                    file_label(&l.fe_file),
+                    l.excitation,
+                    l.describe()
+                ),
+                l.uncovered_pct(),
+                0.0,
+                "%",
+                None,
+            )
+            .in_file(&l.fe_file),
+        );
     }
     for r in &rms {
-        checks.push(Check::at_most(
-            "rms",
-            subject(&r.excitation, &r.point, r.quantity, &r.component),
-            r.delta_pct,
-            tol.rms_pct,
-            Some(r.floor_pct),
-        ));
+        checks.push(
+            Check::at_most(
+                "rms",
+                subject(&r.excitation, &r.point, r.quantity, &r.component),
+                r.delta_pct,
+                tol.rms_pct,
+                "%",
+                Some(r.floor_pct),
+            )
+            .in_file(&r.fe_file),
+        );
     }
     // A curve at round-off is judged by its RMS check alone.
     for p in psd.iter().filter(|p| !p.round_off) {
         let subject = subject(&p.excitation, &p.point, p.quantity, &p.component);
-        checks.push(Check::at_most(
-            "psd",
-            format!(
-                "{subject} (within {} dB of its peak; worst at {:.1} Hz)",
-                p.dynamic_range_db, p.max_at_hz
-            ),
-            p.max_db,
-            tol.psd_db,
-            Some(p.floor_db),
-        ));
+        checks.push(
+            Check::at_most(
+                "psd",
+                format!(
+                    "{subject} (within {} dB of its peak; worst at {:.1} Hz)",
+                    p.dynamic_range_db, p.max_at_hz
+                ),
+                p.max_db,
+                tol.psd_db,
+                "dB",
+                Some(p.floor_db),
+            )
+            .in_file(&p.fe_file),
+        );
         if p.bands > 0 {
             checks.push(Check::at_most(
                 "psd-band",
@@ -331,8 +367,10 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
                 ),
                 p.band_db,
                 tol.psd_db,
+                "dB",
                 Some(p.floor_db),
-            ));
+            )
+            .in_file(&p.fe_file));
         }
     }
 
@@ -414,6 +452,7 @@ fn mass_checks(mp: &MassProperties, tol: &Tolerances, checks: &mut Vec<Check>) {
         format!("{file}: mass"),
         (mp.fe_mass - mp.expected_mass) / mp.expected_mass,
         tol.mass_properties,
+        "",
         Some(print_floor(mp.fe_mass)),
     ));
     if let Some(fe) = mp.fe_inertia {
@@ -427,12 +466,14 @@ fn mass_checks(mp: &MassProperties, tol: &Tolerances, checks: &mut Vec<Check>) {
                 format!("{file}: inertia tensor {name} (relative to the largest moment)"),
                 (fe[i][j] - n[i][j]) / scale,
                 tol.mass_properties,
+                "",
                 Some(print_floor(scale)),
             ));
         }
     }
     for c in &mut checks[first..] {
         c.deviation.clone_from(&deviation);
+        c.fe_file = Some(mp.fe_file.clone());
     }
 }
 
@@ -440,6 +481,7 @@ fn mass_checks(mp: &MassProperties, tol: &Tolerances, checks: &mut Vec<Check>) {
 /// cross-orthogonality.
 fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &mut Vec<Check>) {
     let file = file_label(&set.fe_file);
+    let first = checks.len();
     for p in &set.pairs {
         let subject = format!(
             "{file}: native mode {} / FE mode {}",
@@ -450,10 +492,11 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
             subject.clone(),
             p.delta_pct,
             tol.frequency_pct,
+            "%",
             Some(p.frequency_floor_pct),
         ));
         if let Some(m) = p.effective_mac() {
-            checks.push(Check::at_least("mac", subject.clone(), m, tol.mac_min));
+            checks.push(Check::at_least("mac", subject.clone(), m, tol.mac_min, ""));
         }
         if let Some(g) = p.generalized_mass {
             checks.push(Check::at_most(
@@ -461,6 +504,7 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
                 subject,
                 g - 1.0,
                 tol.generalized_mass,
+                "",
                 Some(print_floor(g)),
             ));
         }
@@ -479,6 +523,7 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
             ),
             0.0,
             1.0,
+            "",
         ));
     }
     for s in &set.subspaces {
@@ -490,10 +535,14 @@ fn mode_checks(native: &Modes, set: &ModeComparison, tol: &Tolerances, checks: &
             ),
             s.mac,
             tol.mac_min,
+            "",
         ));
     }
     if let Some(x) = &set.cross_orthogonality {
         cross_orthogonality_checks(native, set, x, tol, &mut *checks);
+    }
+    for c in &mut checks[first..] {
+        c.fe_file = Some(set.fe_file.clone());
     }
 }
 
@@ -540,12 +589,14 @@ fn cross_orthogonality_checks(
                 format!("{subject} (repeated root: subspace cosine)"),
                 s.mac.sqrt(),
                 tol.cross_orthogonality_diagonal_min,
+                "",
             )),
             None => checks.push(Check::at_least(
                 "cross-orthogonality",
                 subject,
                 x[a][a].abs(),
                 tol.cross_orthogonality_diagonal_min,
+                "",
             )),
         }
         for (b, pb) in modes.pairs.iter().enumerate() {
@@ -570,6 +621,7 @@ fn cross_orthogonality_checks(
             subject,
             v,
             tol.cross_orthogonality_off_diagonal_max,
+            "",
             None,
         ));
     }

@@ -79,6 +79,7 @@ pub struct PsdDelta {
     pub floor_db: f64,
     /// Frequencies compared dB by dB.
     pub points: usize,
+    pub fe_file: String,
     /// Frequencies, native PSD and FE PSD, for plots.
     #[serde(skip)]
     pub curve: Vec<[f64; 3]>,
@@ -268,6 +269,7 @@ pub fn compare_curves(
                 floor,
                 largest_peak,
                 tolerances,
+                file.path.display().to_string(),
             );
             // A response the drive leaves at zero has no PSD to compare in dB.
             if delta.points > 0 || delta.round_off {
@@ -442,6 +444,7 @@ fn psd_delta(
     floor: f64,
     largest_peak: f64,
     tolerances: &Tolerances,
+    fe_file: String,
 ) -> PsdDelta {
     let range = tolerances.psd_dynamic_range_db;
     let n = curve.points.len().min(native.psd.len());
@@ -490,6 +493,7 @@ fn psd_delta(
         },
         floor_db: 10.0 * (1.0 + 2.0 * floor + point_floor).log10(),
         points: db.compared,
+        fe_file,
         curve: frequencies
             .iter()
             .zip(reference.iter().zip(&fe))
@@ -539,7 +543,15 @@ mod tests {
         assert!((largest - 8e-6).abs() < 1e-20);
         let point = ("cg".to_string(), "R1".to_string());
         let tolerances = Tolerances::identical_model();
-        let d = psd_delta(&curve, &responses[1], point, 0.0, largest, &tolerances);
+        let d = psd_delta(
+            &curve,
+            &responses[1],
+            point,
+            0.0,
+            largest,
+            &tolerances,
+            "f.pch".into(),
+        );
         (d.round_off, d.max_db)
     }
 

@@ -128,25 +128,6 @@ pub struct Correlation {
     pub warnings: Vec<String>,
 }
 
-/// A check whose value must stay within ±limit (`at_least` false) or reach it (true).
-fn check(kind: &'static str, subject: &str, value: f64, limit: f64, at_least: bool) -> Check {
-    let pass = if at_least {
-        value >= limit
-    } else {
-        value.abs() <= limit
-    };
-    Check {
-        kind,
-        subject: subject.to_string(),
-        value,
-        limit,
-        at_least,
-        floor: None,
-        pass: pass && value.is_finite(),
-        deviation: None,
-    }
-}
-
 /// The model output a channel measures.
 fn output_of<'a>(all: &'a [Output], ch: &Channel) -> Option<&'a Output> {
     all.iter().find(|o| {
@@ -416,13 +397,21 @@ fn channel(
     let amplification_db = 20.0 * (q_analysis / q_test).log10();
     let subject = format!("{} {} {}", ch.point, ch.quantity, ch.component);
     let mut checks = vec![
-        check("peak-frequency", &subject, peak_pct, t.frequency_pct, false),
-        check(
+        Check::at_most(
+            "peak-frequency",
+            subject.clone(),
+            peak_pct,
+            t.frequency_pct,
+            "%",
+            None,
+        ),
+        Check::at_most(
             "amplification",
-            &subject,
+            subject.clone(),
             amplification_db,
             t.amplification_db,
-            false,
+            "dB",
+            None,
         ),
     ];
     let frac_value = frac(&test, &analysis, &in_range);
@@ -472,7 +461,14 @@ fn channel(
         let db = 20.0 * (ga / gt).log10();
         grms_db = Some(db);
         grms_pct = Some((ga - gt) / gt * 100.0);
-        checks.push(check("grms", &subject, db, t.grms_db, false));
+        checks.push(Check::at_most(
+            "grms",
+            subject.clone(),
+            db,
+            t.grms_db,
+            "dB",
+            None,
+        ));
         let within = third_octave_bands_within(frequencies[0], frequencies[frequencies.len() - 1]);
         let test_ms = band_mean_squares(&frequencies, &test, &within);
         let analysis_ms = band_mean_squares(&frequencies, &analysis, &within);
@@ -503,10 +499,23 @@ fn channel(
             .map(|b| b.db)
             .max_by(|a, b| a.abs().total_cmp(&b.abs()));
         if let Some(w) = worst {
-            checks.push(check("band-psd", &subject, w, t.band_psd_db, false));
+            checks.push(Check::at_most(
+                "band-psd",
+                subject.clone(),
+                w,
+                t.band_psd_db,
+                "dB",
+                None,
+            ));
         }
     }
-    checks.push(check("frac", &subject, frac_value, t.frac_min, true));
+    checks.push(Check::at_least(
+        "frac",
+        subject.clone(),
+        frac_value,
+        t.frac_min,
+        "",
+    ));
     let fe_column = fe.map(|(file, grid, _)| {
         let (peak_hz, q) =
             peak(&frequencies, &transmissibility(&fe_curve)).unwrap_or((f64::NAN, f64::NAN));

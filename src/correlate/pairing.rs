@@ -11,7 +11,7 @@
 //! a mix — the pairing flags such a pair instead of trusting it.
 
 use super::plan::{Channel, Kind, LoadedPlan};
-use super::{ControlSummary, Tolerances, bands::peak, check, output_of};
+use super::{ControlSummary, Tolerances, bands::peak, output_of};
 use crate::compare::Check;
 use crate::solve::{Modes, Output};
 use crate::testdata::Values;
@@ -303,13 +303,14 @@ fn pair(modes: &Modes, excitation: &str, measured: &[Measured], t: &Tolerances) 
         let pct = (analysis_hz - p.hz) / p.hz * 100.0;
         let subject = format!("{excitation} test mode {} ({:.4} Hz)", n + 1, p.hz);
         let checks = vec![
-            check("pairing-mac", &subject, mac_value, t.pairing_mac, true),
-            check(
+            Check::at_least("pairing-mac", subject.clone(), mac_value, t.pairing_mac, ""),
+            Check::at_most(
                 "pairing-frequency",
-                &subject,
+                subject,
                 pct,
                 t.pairing_frequency_percent,
-                false,
+                "%",
+                None,
             ),
         ];
         pairs.push(PairedMode {

@@ -8,6 +8,7 @@ use crate::error::Result;
 use crate::model::Model;
 use crate::report::html::page;
 use crate::report::json::{summary, to_json};
+use crate::report::junit::{JUnit, Suite};
 use crate::report::plots::Plot;
 use crate::report::tables::markdown_table;
 use crate::report::write_files;
@@ -310,4 +311,27 @@ pub struct Json<'a> {
     pub model: crate::report::json::ModelSummary<'a>,
     #[serde(flatten)]
     pub correlation: &'a Correlation,
+}
+
+/// The correlation's checks as JUnit: one suite per measured channel, then one per
+/// excitation's test modes.
+pub fn junit<'a>(name: &str, model: &Model, correlation: &'a Correlation) -> JUnit<'a> {
+    let mut junit = JUnit::new(name, model);
+    for channel in &correlation.channels {
+        junit.suites.push(Suite {
+            name: channel.name.clone(),
+            checks: channel.checks.iter().collect(),
+        });
+    }
+    for mode in &correlation.modes {
+        let name = format!("test modes: {}", mode.excitation);
+        match junit.suites.iter_mut().find(|s| s.name == name) {
+            Some(suite) => suite.checks.extend(&mode.checks),
+            None => junit.suites.push(Suite {
+                name,
+                checks: mode.checks.iter().collect(),
+            }),
+        }
+    }
+    junit
 }

@@ -173,18 +173,19 @@ pub fn comparison_summary(model: &Model, c: &Comparison) -> String {
     let _ = writeln!(s, "{}\n", verdict_line(c));
     let _ = writeln!(
         s,
-        "{:<20} {:>6} {:>6} {:>14} {:>12}  worst",
-        "check", "count", "failed", "worst value", "limit"
+        "{:<20} {:>6} {:>6} {:>14} {:>12} {:<4}  worst",
+        "check", "count", "failed", "worst value", "limit", "unit"
     );
     for k in worst_per_kind(c) {
         let _ = writeln!(
             s,
-            "{:<20} {:>6} {:>6} {:>14.6e} {:>12}  {}",
+            "{:<20} {:>6} {:>6} {:>14.6e} {:>12} {:<4}  {}",
             k.kind,
             k.checks,
             k.failed,
             k.worst.value,
             limit_text(k.worst),
+            k.worst.unit,
             k.worst.subject
         );
     }

@@ -65,17 +65,18 @@ fn summary(s: &mut String, r: &Report) {
     let c = r.comparison;
     let _ = writeln!(
         s,
-        "## Summary\n\n| check | count | failed | worst value | limit | where |\n|---|---:|---:|---:|---:|---|"
+        "## Summary\n\n| check | count | failed | worst value | limit | unit | where |\n|---|---:|---:|---:|---:|---|---|"
     );
     for k in tables::worst_per_kind(c) {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.3e} | {} | {} |",
+            "| {} | {} | {} | {:.3e} | {} | {} | {} |",
             k.kind,
             k.checks,
             k.failed,
             k.worst.value,
             tables::limit_text(k.worst),
+            k.worst.unit,
             k.worst.subject
         );
     }

@@ -4,6 +4,7 @@
 pub mod console;
 pub(crate) mod html;
 pub mod json;
+pub mod junit;
 mod markdown;
 pub mod optimise;
 pub mod optimise_plots;

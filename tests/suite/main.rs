@@ -27,6 +27,7 @@ mod import_pynastran;
 mod import_robustness;
 mod import_rotational;
 mod import_roundtrip;
+mod junit;
 mod model_validation;
 mod modes;
 mod op2;

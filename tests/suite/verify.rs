@@ -32,6 +32,7 @@ fn verify_inclined_with_both_solvers_then_check() {
     let case = temp_dir("verify-inclined");
     let model = fixture("inclined/model.toml");
     for (name, exe) in [("mystran", &mystran), ("nastran95", &nastran95)] {
+        let junit = case.join(format!("junit-{name}.xml"));
         let out = isoverify(&[
             "verify",
             model.to_str().unwrap(),
@@ -41,6 +42,8 @@ fn verify_inclined_with_both_solvers_then_check() {
             exe.to_str().unwrap(),
             "-o",
             case.to_str().unwrap(),
+            "--junit",
+            junit.to_str().unwrap(),
         ]);
         assert_eq!(
             out.status.code(),
@@ -52,6 +55,11 @@ fn verify_inclined_with_both_solvers_then_check() {
         let text = stdout(&out);
         assert!(text.contains("verdict: PASS"), "{text}");
         assert!(case.join(name).join("report/report.html").exists());
+        // One suite per FE file of this solver's run, every check a pass.
+        crate::junit::validates(&junit, "verify_inclined_with_both_solvers_then_check");
+        let xml = std::fs::read_to_string(&junit).unwrap();
+        assert!(xml.contains(" failures=\"0\" "), "{xml}");
+        assert!(xml.contains(&format!("<testsuite name=\"{}", case.join(name).display())));
     }
     let manifest = std::fs::read_to_string(case.join("manifest.toml")).unwrap();
     // MYSTRAN modes; NASTRAN-95 modes and one random run per excitation.
