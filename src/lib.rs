@@ -16,6 +16,7 @@ pub mod model;
 pub mod nastran;
 pub mod optimise;
 pub mod progress;
+pub mod qualify;
 pub mod report;
 pub mod solve;
 pub mod testdata;

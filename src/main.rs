@@ -78,6 +78,8 @@ enum Command {
     Uncertainty(cli::uncertainty::Args),
     /// Optimise the isolators' stiffness, tilt, position or catalogue part against the model's goals
     Optimise(cli::optimise::Args),
+    /// The tool's own qualification kit: requirements, verification cases, configuration index
+    Qualify(cli::qualify::Args),
     /// The GUI: a local web application over the same model and library
     #[cfg(feature = "web")]
     Serve(serve::Args),
@@ -97,6 +99,7 @@ fn main() -> ExitCode {
         Command::Import(a) => cli::import::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
         Command::Optimise(a) => cli::optimise::run(a),
+        Command::Qualify(a) => cli::qualify::run(a),
         #[cfg(feature = "web")]
         Command::Serve(a) => serve::run(a),
         Command::Uncertainty(a) => cli::uncertainty::run(a),

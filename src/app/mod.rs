@@ -12,6 +12,7 @@ pub mod decks;
 pub mod import;
 pub mod modes;
 pub mod optimise;
+pub mod qualify;
 pub mod random;
 pub mod uncertainty;
 pub mod verify;

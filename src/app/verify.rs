@@ -107,7 +107,9 @@ impl Solver {
         self != Solver::Mystran
     }
 
-    fn executable(self, given: Option<&Path>) -> PathBuf {
+    /// The executable `verify` runs: `given`, else the solver's environment variable, else its
+    /// usual name on PATH.
+    pub fn executable(self, given: Option<&Path>) -> PathBuf {
         if let Some(p) = given {
             return p.to_path_buf();
         }

@@ -11,6 +11,7 @@ mod measured;
 pub mod modes;
 pub mod optimise;
 pub mod parse;
+pub mod qualify;
 pub mod random;
 pub mod report;
 pub mod uncertainty;

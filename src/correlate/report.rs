@@ -316,21 +316,18 @@ pub struct Json<'a> {
 /// The correlation's checks as JUnit: one suite per measured channel, then one per
 /// excitation's test modes.
 pub fn junit<'a>(name: &str, model: &Model, correlation: &'a Correlation) -> JUnit<'a> {
-    let mut junit = JUnit::new(name, model);
+    let mut junit = JUnit::of_model(name, model);
     for channel in &correlation.channels {
-        junit.suites.push(Suite {
-            name: channel.name.clone(),
-            checks: channel.checks.iter().collect(),
-        });
+        let checks = channel.checks.iter().collect();
+        junit.suites.push(Suite::new(channel.name.clone(), checks));
     }
     for mode in &correlation.modes {
         let name = format!("test modes: {}", mode.excitation);
         match junit.suites.iter_mut().find(|s| s.name == name) {
             Some(suite) => suite.checks.extend(&mode.checks),
-            None => junit.suites.push(Suite {
-                name,
-                checks: mode.checks.iter().collect(),
-            }),
+            None => junit
+                .suites
+                .push(Suite::new(name, mode.checks.iter().collect())),
         }
     }
     junit

@@ -13,10 +13,21 @@ use std::path::Path;
 /// The suite of checks that no single FE file owns (a response no file prints).
 const ALL_FILES: &str = "all FE files";
 
-/// The checks of one FE file or channel.
+/// The checks of one FE file or channel, and the cases that could not run (name, why).
 pub struct Suite<'a> {
     pub name: String,
     pub checks: Vec<&'a Check>,
+    pub not_run: Vec<(String, String)>,
+}
+
+impl<'a> Suite<'a> {
+    pub fn new(name: String, checks: Vec<&'a Check>) -> Self {
+        Suite {
+            name,
+            checks,
+            not_run: Vec::new(),
+        }
+    }
 }
 
 /// A JUnit document: the run's provenance as properties, then its suites.
@@ -28,35 +39,44 @@ pub struct JUnit<'a> {
 }
 
 impl<'a> JUnit<'a> {
-    /// A document with no suites yet, its properties the tool's version and commit and the
-    /// model's path and sha256.
-    pub fn new(name: &str, model: &Model) -> Self {
+    /// A document with no suites yet, its properties the tool's version and commit, then
+    /// `more`.
+    pub fn new(name: &str, more: Vec<(&'static str, String)>) -> Self {
+        let mut properties = vec![
+            ("isoverify.version", env!("CARGO_PKG_VERSION").to_string()),
+            ("isoverify.commit", env!("ISOVERIFY_GIT_COMMIT").to_string()),
+        ];
+        properties.extend(more);
         JUnit {
             name: name.to_string(),
-            properties: vec![
-                ("isoverify.version", env!("CARGO_PKG_VERSION").to_string()),
-                ("isoverify.commit", env!("ISOVERIFY_GIT_COMMIT").to_string()),
+            properties,
+            suites: Vec::new(),
+        }
+    }
+
+    /// A document for checks of `model`: its path and sha256 among the properties.
+    pub fn of_model(name: &str, model: &Model) -> Self {
+        JUnit::new(
+            name,
+            vec![
                 ("model.path", model.source.path.display().to_string()),
                 ("model.sha256", model.source.sha256.clone()),
             ],
-            suites: Vec::new(),
-        }
+        )
     }
 
     /// A comparison's checks, one suite per FE file in the order given, then the checks over
     /// all of them.
     pub fn of_comparison(name: &str, model: &Model, comparison: &'a Comparison) -> Self {
-        let mut junit = JUnit::new(name, model);
+        let mut junit = JUnit::of_model(name, model);
         for file in &comparison.fe_files {
             let path = file.path.display().to_string();
-            junit.suites.push(Suite {
-                checks: comparison
-                    .checks
-                    .iter()
-                    .filter(|c| c.fe_file.as_deref() == Some(path.as_str()))
-                    .collect(),
-                name: path,
-            });
+            let checks = comparison
+                .checks
+                .iter()
+                .filter(|c| c.fe_file.as_deref() == Some(path.as_str()))
+                .collect();
+            junit.suites.push(Suite::new(path, checks));
         }
         let unowned: Vec<&Check> = comparison
             .checks
@@ -64,10 +84,9 @@ impl<'a> JUnit<'a> {
             .filter(|c| c.fe_file.is_none())
             .collect();
         if !unowned.is_empty() {
-            junit.suites.push(Suite {
-                name: ALL_FILES.to_string(),
-                checks: unowned,
-            });
+            junit
+                .suites
+                .push(Suite::new(ALL_FILES.to_string(), unowned));
         }
         junit
     }
@@ -79,21 +98,23 @@ impl<'a> JUnit<'a> {
                 .map(|s| s.checks.iter().filter(|c| f(c)).count())
                 .sum()
         };
+        let not_run: usize = self.suites.iter().map(|s| s.not_run.len()).sum();
         let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         let _ = writeln!(
             x,
-            "<testsuites name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"0\">",
+            "<testsuites name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{not_run}\" time=\"0\">",
             escape(&self.name),
-            count(&|_| true),
+            count(&|_| true) + not_run,
             count(&|c| !c.pass)
         );
         for suite in &self.suites {
             let failures = suite.checks.iter().filter(|c| !c.pass).count();
             let _ = writeln!(
                 x,
-                "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{failures}\" errors=\"0\" skipped=\"0\" time=\"0\">",
+                "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{failures}\" errors=\"0\" skipped=\"{}\" time=\"0\">",
                 escape(&suite.name),
-                suite.checks.len()
+                suite.checks.len() + suite.not_run.len(),
+                suite.not_run.len()
             );
             x.push_str("    <properties>\n");
             for (name, value) in &self.properties {
@@ -121,6 +142,15 @@ impl<'a> JUnit<'a> {
                         escape(&failure_text(check))
                     );
                 }
+            }
+            for (name, why) in &suite.not_run {
+                let _ = writeln!(
+                    x,
+                    "    <testcase classname=\"{}\" name=\"{}\" time=\"0\">\n      <skipped message=\"{}\"/>\n    </testcase>",
+                    escape(&suite.name),
+                    escape(name),
+                    escape(why)
+                );
             }
             x.push_str("  </testsuite>\n");
         }

@@ -37,6 +37,7 @@ mod parse_cli;
 mod parse_corpus;
 mod parse_robustness;
 mod psd_checks;
+mod qualify;
 mod random_cli;
 mod random_damping;
 mod random_reference;
