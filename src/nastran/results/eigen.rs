@@ -11,18 +11,16 @@
 //!   forces and stresses of that mode); no frequency: it comes from the eigenvalue table.
 
 use super::Eigenvalue;
-use super::number::{all_numbers, integer_after, value_after};
+use super::number::{Row, integer_after, value_after};
 
 pub const EIGENVALUE_HEADING: &str = "R E A L   E I G E N V A L U E S";
 const EIGENVECTOR_HEADING: &str = "R E A L   E I G E N V E C T O R   N O .";
 const MYSTRAN_EIGENVECTOR_HEADING: &str = "OUTPUT FOR EIGENVECTOR";
 
 /// `mode order eigenvalue radians cycles mass stiffness`.
-pub fn eigenvalue_row(body: &str) -> Option<Eigenvalue> {
-    let v = all_numbers(body)?;
-    let [mode, order, eigenvalue, radians, cycles, mass, stiffness] = v[..] else {
-        return None;
-    };
+pub fn eigenvalue_row(body: &str, row: &mut Row) -> Option<Eigenvalue> {
+    row.read(body.as_bytes(), 0).ok()?;
+    let [mode, order, eigenvalue, radians, cycles, mass, stiffness] = row.exactly()?;
     let whole =
         |x: f64| (x >= 1.0 && x.fract() == 0.0 && x <= f64::from(u32::MAX)).then_some(x as u32);
     Some(Eigenvalue {
@@ -91,15 +89,15 @@ mod tests {
     #[test]
     fn rows_of_the_three_layouts() {
         let msc = "        1         1        8.232777E+06        2.869282E+03        4.566603E+02        8.801022E-03        7.245685E+04";
-        let row = eigenvalue_row(msc);
+        let row = eigenvalue_row(msc, &mut Row::default());
         assert_eq!(
             row.as_ref().map(|r| (r.mode, r.frequency_hz)),
             Some((1, 4.566603E+02))
         );
         let n95 = "        1         2        3.237408E+01        5.689823E+00        9.055634E-01        1.030220E+04        3.335242E+05             ";
-        assert_eq!(eigenvalue_row(n95).map(|r| r.extraction_order), Some(2));
-        assert!(eigenvalue_row("   MODE    EXTRACTION      EIGENVALUE").is_none());
-        assert!(eigenvalue_row("   1   2   3").is_none());
+        assert_eq!(eigenvalue_row(n95, &mut Row::default()).map(|r| r.extraction_order), Some(2));
+        assert!(eigenvalue_row("   MODE    EXTRACTION      EIGENVALUE", &mut Row::default()).is_none());
+        assert!(eigenvalue_row("   1   2   3", &mut Row::default()).is_none());
     }
 
     #[test]

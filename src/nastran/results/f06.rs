@@ -14,7 +14,10 @@ use super::eigen::{
 };
 use super::lines::Lines;
 use super::number::{integer_after, value_after};
-use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
+use super::number::Row;
+use super::table::{
+    Columns, GridRow, NotARow, grid_row, values_of_point, values_row, vector_heading,
+};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
@@ -59,7 +62,14 @@ struct Reader {
     /// Whether the current table has had a row (lines before the first row are headings).
     rows_started: bool,
     columns: Columns,
-    scratch: Vec<(usize, f64)>,
+    row: Row,
+    /// The line being read, and the width of its carriage control (to name columns).
+    line_no: u64,
+    cc_width: usize,
+    /// Rows that start as grid rows but that the grammar refuses: how many, and the first
+    /// few named by line and column.
+    malformed_rows: u64,
+    malformed_first: Vec<String>,
     subcase: Option<u32>,
     /// `SUPERELEMENT n` at the right of the page header's subtitle line.
     superelement: Option<u32>,
@@ -94,7 +104,11 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         table: Table::None,
         rows_started: false,
         columns: Columns::default(),
-        scratch: Vec::with_capacity(8),
+        row: Row::default(),
+        line_no: 0,
+        cc_width: 0,
+        malformed_rows: 0,
+        malformed_first: Vec::new(),
         subcase: None,
         superelement: None,
         part: None,
@@ -127,6 +141,8 @@ impl Reader {
             Some(&c) if c.is_ascii() => (c, line.get(1..).unwrap_or("")),
             _ => (b' ', line),
         };
+        self.line_no = line_no;
+        self.cc_width = line.len() - body.len();
         self.banner.observe(line_no, cc, body);
         if cc == b'1' {
             self.end_table();
@@ -157,14 +173,16 @@ impl Reader {
 
     /// Offers the line to the current table; true when it was taken.
     fn table_row(&mut self, body: &str) -> bool {
-        // MYSTRAN has no pages: its `>> LINK … END` lines close whatever table was open.
-        if body.trim_start().starts_with(">>") {
+        // MYSTRAN has no pages: its `>> LINK … END` lines close whatever table was open. (No
+        // row starts so, so rows are read before this is looked at.)
+        let link_line = |body: &str| body.trim_start().starts_with(">>");
+        if matches!(self.table, Table::XySummary(_) | Table::Gpwg(_)) && link_line(body) {
             self.end_table();
             return false;
         }
         let taken = match &mut self.table {
             Table::None => return false,
-            Table::Eigenvalues => match eigenvalue_row(body) {
+            Table::Eigenvalues => match eigenvalue_row(body, &mut self.row) {
                 Some(row) => {
                     self.results.eigenvalues.push(Eigenvalue {
                         superelement: self.superelement,
@@ -175,8 +193,8 @@ impl Reader {
                 None => false,
             },
             Table::Eigenvector(index, continued) => {
-                match grid_row(body, &self.columns, &mut self.scratch) {
-                    Some(row) => {
+                match grid_row(body, &self.columns, &mut self.row) {
+                    Ok(row) => {
                         // A continued heading whose first grid the vector already holds prints
                         // the mode again (another part, or a repeat): a vector of its own.
                         if std::mem::take(continued)
@@ -201,25 +219,25 @@ impl Reader {
                             None => false,
                         }
                     }
-                    None => false,
+                    Err(not_a_row) => self.malformed(not_a_row),
                 }
             }
             Table::RealVectors(index) => {
                 let index = *index;
-                match grid_row(body, &self.columns, &mut self.scratch) {
-                    Some(row) => match self.results.real_vectors.get_mut(index) {
+                match grid_row(body, &self.columns, &mut self.row) {
+                    Ok(row) => match self.results.real_vectors.get_mut(index) {
                         Some(vectors) => {
                             push_points(&row, &mut vectors.points);
                             true
                         }
                         None => false,
                     },
-                    None => false,
+                    Err(not_a_row) => self.malformed(not_a_row),
                 }
             }
             Table::Complex(table) => {
                 if table.first.is_some() {
-                    match values_row(body, &self.columns, &mut self.scratch) {
+                    match values_row(body, &self.columns, &mut self.row) {
                         Some(second) => {
                             if let Some(first) = table.first.take() {
                                 push_complex(
@@ -235,18 +253,18 @@ impl Reader {
                         None => false,
                     }
                 } else {
-                    match grid_row(body, &self.columns, &mut self.scratch) {
-                        Some(first) => {
+                    match grid_row(body, &self.columns, &mut self.row) {
+                        Ok(first) => {
                             table.first = Some(first);
                             true
                         }
-                        None => false,
+                        Err(not_a_row) => self.malformed(not_a_row),
                     }
                 }
             }
             Table::XyData(index) => {
                 let index = *index;
-                match (data_row(body), self.results.curves.get_mut(index)) {
+                match (data_row(body, &mut self.row), self.results.curves.get_mut(index)) {
                     (Some(pair), Some(curve)) => {
                         curve.points.push(pair);
                         true
@@ -279,6 +297,10 @@ impl Reader {
             self.rows_started = true;
             return true;
         }
+        if link_line(body) {
+            self.end_table();
+            return false;
+        }
         let text = body.trim();
         if let Some(columns) = Columns::from_heading(body) {
             self.columns = columns;
@@ -297,6 +319,25 @@ impl Reader {
             self.end_table();
         }
         false
+    }
+
+    /// A line the grid-row grammar refused: a malformed row is warned of and skipped (the table
+    /// reads on); any other line is not taken.
+    fn malformed(&mut self, not_a_row: NotARow) -> bool {
+        let NotARow::Malformed(refusal) = not_a_row else {
+            return false;
+        };
+        const NAMED: usize = 5;
+        self.malformed_rows += 1;
+        if self.malformed_first.len() < NAMED {
+            self.malformed_first.push(format!(
+                "line {}, column {}: expected {}",
+                self.line_no,
+                refusal.offset + self.cc_width + 1,
+                refusal.expected
+            ));
+        }
+        true
     }
 
     /// Headings, messages and the lines above headings.
@@ -515,6 +556,19 @@ impl Reader {
                 "MYSTRAN printed {} under its OUTPUT FOR EIGENVECTOR headings: per-mode forces and \
                  stresses, not mode shapes, so not read",
                 blocks.join(", ")
+            ));
+        }
+        if self.malformed_rows > 0 {
+            let more = self.malformed_rows - self.malformed_first.len() as u64;
+            r.warnings.push(format!(
+                "{} grid row(s) the table grammar refuses were skipped: {}{}",
+                self.malformed_rows,
+                self.malformed_first.join("; "),
+                if more > 0 {
+                    format!("; and {more} more")
+                } else {
+                    String::new()
+                }
             ));
         }
         if self.repeated_grid_rows > 0 {

@@ -6,13 +6,14 @@
 //! exponent starts the next number.
 
 use nom::branch::alt;
+use nom::bytes::complete::take_while;
 use nom::character::complete::{char, digit0, digit1, one_of};
 use nom::combinator::{opt, value};
 use nom::{IResult, Parser};
 
 /// One number: `[sign] mantissa [exponent]`, where the exponent is `E|D [sign] digits` or a bare
-/// `sign digits`. Returns the text it covers; `to_f64` turns it into a value.
-pub fn fortran_number(input: &str) -> IResult<&str, &str> {
+/// `sign digits`. Returns the bytes it covers; `to_f64` turns them into a value.
+pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
     let mantissa = alt((
         value((), (digit1, opt((char('.'), digit0)))),
         value((), (char('.'), digit1)),
@@ -27,12 +28,16 @@ pub fn fortran_number(input: &str) -> IResult<&str, &str> {
     Ok((rest, &input[..input.len() - rest.len()]))
 }
 
+/// Blanks between printed fields.
+fn blanks(input: &[u8]) -> IResult<&[u8], &[u8]> {
+    take_while(|b: u8| b.is_ascii_whitespace())(input)
+}
+
 /// `[-]d.ddddddE±dd` as printed in tables, read exactly: when the digits form an integer
 /// below 2^53 and the power of ten is at most 22, both are exact doubles and one
 /// multiplication or division rounds once, which gives the same double as the standard
 /// library's parser. Anything else returns `None` for that parser to read.
-fn table_decimal(text: &str) -> Option<f64> {
-    let bytes = text.as_bytes();
+fn table_decimal(bytes: &[u8]) -> Option<f64> {
     let (negative, mut i) = match bytes.first()? {
         b'-' => (true, 1),
         b'+' => (false, 1),
@@ -95,37 +100,50 @@ fn table_decimal(text: &str) -> Option<f64> {
     Some(if negative { -value } else { value })
 }
 
-/// The value of a [`fortran_number`] text.
-pub fn to_f64(text: &str) -> Option<f64> {
+/// The value of a [`fortran_number`] text, without allocating for any printed number.
+pub fn to_f64(text: &[u8]) -> Option<f64> {
     // Common case first: table decimals, then what the standard library reads directly.
     if let Some(v) = table_decimal(text) {
         return Some(v);
     }
-    if let Ok(v) = text.parse::<f64>() {
+    let as_str = std::str::from_utf8(text).ok()?;
+    if let Ok(v) = as_str.parse::<f64>() {
         return Some(v);
     }
-    // Rewrite `D` to `E` and insert the missing `E` before a bare exponent sign.
-    let mut normal = String::with_capacity(text.len() + 1);
-    for (i, c) in text.char_indices() {
-        match c {
-            'D' | 'd' => normal.push('E'),
-            '+' | '-' if i > 0 && text.as_bytes()[i - 1].is_ascii_digit() => {
-                normal.push('E');
-                normal.push(c);
-            }
-            _ => normal.push(c),
-        }
+    // Rewrite `D` to `E` and insert the missing `E` before a bare exponent sign, in a buffer
+    // on the stack (a printed number is far shorter than it).
+    let mut normal = [0u8; 64];
+    let mut len = 0;
+    for (i, &c) in text.iter().enumerate() {
+        let bare_sign = matches!(c, b'+' | b'-') && i > 0 && text[i - 1].is_ascii_digit();
+        let out: &[u8] = match c {
+            b'D' | b'd' => b"E",
+            b'+' if bare_sign => b"E+",
+            b'-' if bare_sign => b"E-",
+            _ => std::slice::from_ref(&text[i]),
+        };
+        normal.get_mut(len..len + out.len())?.copy_from_slice(out);
+        len += out.len();
     }
-    normal.parse::<f64>().ok()
+    std::str::from_utf8(&normal[..len]).ok()?.parse::<f64>().ok()
+}
+
+/// One number and its value at the start of `input` (the grammar of a printed value).
+pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
+    let (rest, text) = fortran_number(input)?;
+    match to_f64(text) {
+        Some(v) => Ok((rest, v)),
+        None => Err(nom::Err::Error(nom::error::Error::new(
+            input,
+            nom::error::ErrorKind::Float,
+        ))),
+    }
 }
 
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
-    if let Some(value) = table_decimal(field) {
-        return Some(value);
-    }
-    match fortran_number(field) {
-        Ok(("", text)) => to_f64(text),
+    match fortran_value(field.as_bytes()) {
+        Ok((rest, v)) if rest.is_empty() => Some(v),
         _ => None,
     }
 }
@@ -169,50 +187,102 @@ pub fn fields(line: &str) -> impl Iterator<Item = Field<'_>> {
     })
 }
 
+/// Why the grammar refused a row: the byte offset in the line where it stopped and what it
+/// expected there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Refusal {
+    pub offset: usize,
+    pub expected: &'static str,
+}
+
+/// The grammar of printed numbers from byte `from` of `line`: fields separated by blanks, and
+/// touching numbers split after the exponent. Each number goes to `take` with the offset of its
+/// middle (to place it under a column heading); reading stops at the first text that is not a
+/// number, or when `take` refuses one.
+pub fn numbers(
+    line: &[u8],
+    from: usize,
+    mut take: impl FnMut(usize, f64) -> Result<(), &'static str>,
+) -> Result<(), Refusal> {
+    let mut rest = line.get(from..).unwrap_or_default();
+    loop {
+        if let Ok((after, _)) = blanks(rest) {
+            rest = after;
+        }
+        if rest.is_empty() {
+            return Ok(());
+        }
+        let offset = line.len() - rest.len();
+        let refuse = |expected| Refusal { offset, expected };
+        let (after, value) = fortran_value(rest).map_err(|_| refuse("a number"))?;
+        take(offset + (rest.len() - after.len()) / 2, value).map_err(refuse)?;
+        rest = after;
+    }
+}
+
+/// The numbers of one printed row with the offsets of their middles, held without allocating.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Row {
+    items: [(usize, f64); Row::CAPACITY],
+    len: usize,
+}
+
+impl Row {
+    /// The eigenvalue table's seven numbers, and one more to tell a longer row.
+    pub const CAPACITY: usize = 8;
+
+    /// Reads the numbers of `line` from byte `from` (see [`numbers`]).
+    pub fn read(&mut self, line: &[u8], from: usize) -> Result<(), Refusal> {
+        self.len = 0;
+        numbers(line, from, |centre, value| {
+            let slot = self
+                .items
+                .get_mut(self.len)
+                .ok_or("no more than eight numbers")?;
+            *slot = (centre, value);
+            self.len += 1;
+            Ok(())
+        })
+    }
+
+    /// (offset of the middle, value) of each number.
+    pub fn items(&self) -> &[(usize, f64)] {
+        &self.items[..self.len]
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// The values when the row holds exactly `N` numbers.
+    pub fn exactly<const N: usize>(&self) -> Option<[f64; N]> {
+        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1))
+    }
+}
+
 /// Splits a field into the numbers it holds (touching numbers), each with the column of its
 /// middle. Returns false, leaving `out` as it was, when any part of the field is not a number.
 pub fn push_numbers(field: Field<'_>, out: &mut Vec<(usize, f64)>) -> bool {
-    // Most fields are one number in E format, which the standard library reads directly; only
-    // Fortran forms and touching numbers need the grammar. (The first and last bytes keep
-    // `inf` and `NaN` out.)
-    if field
-        .text
-        .starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.')
-        && field
-            .text
-            .ends_with(|c: char| c.is_ascii_digit() || c == '.')
-        && let Some(value) = table_decimal(field.text).or_else(|| field.text.parse::<f64>().ok())
-    {
-        out.push((field.centre(), value));
-        return true;
-    }
     let before = out.len();
-    let mut rest = field.text;
-    while !rest.is_empty() {
-        let Ok((after, text)) = fortran_number(rest) else {
-            out.truncate(before);
-            return false;
-        };
-        let Some(value) = to_f64(text) else {
-            out.truncate(before);
-            return false;
-        };
-        let start = field.start + (field.text.len() - rest.len());
-        out.push((start + text.len() / 2, value));
-        rest = after;
+    let read = numbers(field.text.as_bytes(), 0, |centre, value| {
+        out.push((field.start + centre, value));
+        Ok(())
+    });
+    if read.is_err() {
+        out.truncate(before);
     }
-    true
+    read.is_ok()
 }
 
 /// Every field of `line` read as numbers; `None` if any field is not numeric.
 pub fn all_numbers(line: &str) -> Option<Vec<f64>> {
     let mut out = Vec::new();
-    for field in fields(line) {
-        if !push_numbers(field, &mut out) {
-            return None;
-        }
-    }
-    Some(out.into_iter().map(|(_, v)| v).collect())
+    numbers(line.as_bytes(), 0, |_, value| {
+        out.push(value);
+        Ok(())
+    })
+    .ok()?;
+    Some(out)
 }
 
 /// The number printed after `key` (`EIGENVALUE =  8.23E+06`), if any.
@@ -270,7 +340,7 @@ mod tests {
                 mantissa / 1_000_000,
                 mantissa % 1_000_000
             );
-            assert_eq!(to_f64(&text), text.parse::<f64>().ok(), "{text}");
+            assert_eq!(to_f64(text.as_bytes()), text.parse::<f64>().ok(), "{text}");
         }
         for text in [
             "0.0",
@@ -283,7 +353,7 @@ mod tests {
             "1.0E+1234",
             "1.0EE5",
         ] {
-            let fast = table_decimal(text);
+            let fast = table_decimal(text.as_bytes());
             assert!(fast.is_none() || fast == text.parse::<f64>().ok(), "{text}");
         }
     }

@@ -6,7 +6,9 @@
 //! gaps). When a row has fewer than six values, each value goes to the column whose heading
 //! (`T1` … `R3`) is nearest to it; without a heading the values fill T1, T2, … in order.
 
-use super::number::{Field, fields, number, push_numbers};
+use super::number::{Refusal, Row, fields, fortran_value};
+use nom::Parser;
+use nom::bytes::complete::{take_while, take_while1};
 
 /// Centres of the T1 … R3 headings.
 #[derive(Debug, Clone, Copy, Default)]
@@ -27,7 +29,7 @@ impl Columns {
     }
 
     /// Puts up to six (centre, value) pairs into their columns; blank columns are 0.
-    pub fn place(&self, values: &[(usize, f64)]) -> Option<[f64; 6]> {
+    fn place(&self, values: &[(usize, f64)]) -> Option<[f64; 6]> {
         let mut out = [0.0; 6];
         if values.len() == 6 || (self.0.is_none() && values.len() <= 6) {
             for (slot, (_, v)) in out.iter_mut().zip(values) {
@@ -121,51 +123,62 @@ pub fn values_of_point(values: &[f64; 6], column: Option<usize>) -> [f64; 6] {
     }
 }
 
-/// `ID TYPE values…` or `ID CSYS values…`; `scratch` is reused between rows.
-pub fn grid_row(body: &str, columns: &Columns, scratch: &mut Vec<(usize, f64)>) -> Option<GridRow> {
-    let mut parts = fields(body);
-    let id = number(parts.next()?.text)?;
-    let second = parts.next()?.text;
-    let kind = if let [letter] = second.as_bytes()
-        && letter.is_ascii_uppercase()
-    {
-        PointKind::Type(char::from(*letter))
-    } else {
-        PointKind::CoordinateSystem(second.parse().ok()?)
+/// Why a line is not a grid row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NotARow {
+    /// It does not start as one (`ID TYPE`): a heading, a footer, text.
+    Other,
+    /// It starts as a row, but the grammar stopped there: a malformed row.
+    Malformed(Refusal),
+}
+
+/// The grammar of a grid row: `ID TYPE values…` or `ID CSYS values…`, up to six values placed
+/// under their column headings. `row` is reused between rows.
+pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow, NotARow> {
+    let line = body.as_bytes();
+    let field = |input| take_while1(|b: u8| !b.is_ascii_whitespace()).parse(input);
+    let blanks = |input| take_while(|b: u8| b.is_ascii_whitespace()).parse(input);
+    let (rest, (_, id, _, second)) = (blanks, field, blanks, field)
+        .parse(line)
+        .map_err(|_: nom::Err<nom::error::Error<&[u8]>>| NotARow::Other)?;
+    let id = match fortran_value(id) {
+        Ok((after, id)) if after.is_empty() => id,
+        _ => return Err(NotARow::Other),
     };
-    let values = values_of(parts, columns, scratch)?;
-    Some(GridRow {
+    let kind = match second {
+        [letter] if letter.is_ascii_uppercase() => PointKind::Type(char::from(*letter)),
+        digits => std::str::from_utf8(digits)
+            .ok()
+            .and_then(|d| d.parse().ok())
+            .map(PointKind::CoordinateSystem)
+            .ok_or(NotARow::Other)?,
+    };
+    let from = line.len() - rest.len();
+    let values = values_of(line, from, columns, row)?;
+    Ok(GridRow {
         id,
         kind,
         values,
-        printed: scratch.len(),
+        printed: row.len(),
     })
 }
 
 /// A line of values only (the imaginary or phase line of complex output).
-pub fn values_row(
-    body: &str,
-    columns: &Columns,
-    scratch: &mut Vec<(usize, f64)>,
-) -> Option<[f64; 6]> {
-    values_of(fields(body), columns, scratch)
+pub fn values_row(body: &str, columns: &Columns, row: &mut Row) -> Option<[f64; 6]> {
+    values_of(body.as_bytes(), 0, columns, row).ok()
 }
 
-fn values_of<'a>(
-    parts: impl Iterator<Item = Field<'a>>,
-    columns: &Columns,
-    scratch: &mut Vec<(usize, f64)>,
-) -> Option<[f64; 6]> {
-    scratch.clear();
-    for field in parts {
-        if !push_numbers(field, scratch) || scratch.len() > 6 {
-            return None;
-        }
+/// One to six values from byte `from`, under their column headings.
+fn values_of(line: &[u8], from: usize, columns: &Columns, row: &mut Row) -> Result<[f64; 6], NotARow> {
+    let malformed = |offset, expected| NotARow::Malformed(Refusal { offset, expected });
+    row.read(line, from).map_err(NotARow::Malformed)?;
+    match row.len() {
+        0 => Err(malformed(line.len(), "a value (T1)")),
+        7.. => Err(malformed(row.items()[6].0, "no more than six values (T1 … R3)")),
+        _ => columns
+            .place(row.items())
+            .ok_or_else(|| malformed(from, "one value under each of the T1 … R3 headings")),
     }
-    if scratch.is_empty() {
-        return None;
-    }
-    columns.place(scratch)
 }
 
 /// The quantity a vector-table heading names, and whether the table is complex:
@@ -193,44 +206,44 @@ mod tests {
     #[test]
     fn full_row_and_blank_columns() {
         let columns = Columns::from_heading(MSC_HEADING).unwrap_or_default();
-        let mut scratch = Vec::new();
+        let mut scratch = Row::default();
         let row = grid_row(
             "            2      G      1.500483E-18  -3.315288E-03   1.857573E-02   5.360878E-18  -3.055872E-02  -5.453943E-03",
             &columns,
             &mut scratch,
         );
-        assert_eq!(row.as_ref().and_then(GridRow::grid), Some(2));
-        assert_eq!(row.map(|r| r.values[4]), Some(-3.055872E-02));
+        assert_eq!(row.as_ref().ok().and_then(GridRow::grid), Some(2));
+        assert_eq!(row.ok().map(|r| r.values[4]), Some(-3.055872E-02));
         // T2 and R1 blank (issue #143 style).
         let gappy = "            7      G      1.0E+00                       3.0E+00                       5.0E+00        6.0E+00";
         let row = grid_row(gappy, &columns, &mut scratch);
-        assert_eq!(row.map(|r| r.values), Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0]));
+        assert_eq!(row.ok().map(|r| r.values), Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0]));
         // A scalar point prints T1 only.
         let scalar = "         1001      S      8.589310E-04";
         assert_eq!(
-            grid_row(scalar, &columns, &mut scratch).map(|r| r.values[0]),
+            grid_row(scalar, &columns, &mut scratch).ok().map(|r| r.values[0]),
             Some(8.589310E-04)
         );
     }
 
     #[test]
     fn mystran_row_and_non_rows() {
-        let mut scratch = Vec::new();
+        let mut scratch = Row::default();
         let row = grid_row(
             "            11        0 -8.231205E-01  9.964090E-01  0.0           0.0           0.0           1.705596E-03",
             &Columns::default(),
             &mut scratch,
         );
-        assert_eq!(row.as_ref().and_then(GridRow::coordinate_system), Some(0));
-        assert_eq!(row.map(|r| r.values[1]), Some(9.964090E-01));
+        assert_eq!(row.as_ref().ok().and_then(GridRow::coordinate_system), Some(0));
+        assert_eq!(row.ok().map(|r| r.values[1]), Some(9.964090E-01));
         assert!(
             grid_row(
                 "               MAX* :    7.423923E-01  0.0",
                 &Columns::default(),
                 &mut scratch
             )
-            .is_none()
+            .is_err()
         );
-        assert!(grid_row("   POINT ID.   TYPE  T1", &Columns::default(), &mut scratch).is_none());
+        assert!(grid_row("   POINT ID.   TYPE  T1", &Columns::default(), &mut scratch).is_err());
     }
 }

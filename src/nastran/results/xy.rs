@@ -12,7 +12,7 @@
 //! ```
 
 use super::Curve;
-use super::number::{all_numbers, integer_after, value_after};
+use super::number::{Row, integer_after, value_after};
 
 pub const SUMMARY_HEADING: &str = "X Y - O U T P U T   S U M M A R Y";
 
@@ -76,10 +76,10 @@ pub fn data_heading(body: &str) -> Option<(String, u32, u32)> {
 }
 
 /// `print-number  x  y  [card-number]` → (x, y).
-pub fn data_row(body: &str) -> Option<[f64; 2]> {
-    let v = all_numbers(body)?;
-    match v[..] {
-        [n, x, y] | [n, x, y, _] if n.fract() == 0.0 => Some([x, y]),
+pub fn data_row(body: &str, row: &mut Row) -> Option<[f64; 2]> {
+    row.read(body.as_bytes(), 0).ok()?;
+    match *row.items() {
+        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.fract() == 0.0 => Some([x, y]),
         _ => None,
     }
 }
@@ -138,10 +138,11 @@ mod tests {
         assert_eq!(data_heading(heading), Some(("ACCELERATION".into(), 1, 3)));
         assert_eq!(
             data_row(
-                "                                  2             2.000000E+00         3.997454E+01"
+                "                                  2             2.000000E+00         3.997454E+01",
+                &mut Row::default()
             ),
             Some([2.0, 39.97454])
         );
-        assert_eq!(data_row("  PRINT NUMBER   X-VALUE"), None);
+        assert_eq!(data_row("  PRINT NUMBER   X-VALUE", &mut Row::default()), None);
     }
 }
