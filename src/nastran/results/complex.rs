@@ -5,6 +5,7 @@
 //! (`COMPLEX EIGENVALUE = re, im`) per table; SORT2 tables (`FREQUENCY` column) hold one point
 //! (`POINT-ID = …`) per table.
 
+use super::needle::Needle;
 use super::number::{fields, number};
 
 /// How a complex table is printed.
@@ -54,7 +55,8 @@ impl Form {
 
 /// `COMPLEX EIGENVALUE =  0.000000E+00, -4.633926E-01`.
 pub fn complex_eigenvalue(body: &str) -> Option<[f64; 2]> {
-    let (_, rest) = body.split_once("COMPLEX EIGENVALUE =")?;
+    static KEY: Needle = Needle::new("COMPLEX EIGENVALUE =");
+    let (_, rest) = KEY.split_once(body)?;
     let mut parts = fields(rest).map(|f| f.text.trim_end_matches(','));
     let re = number(parts.next()?)?;
     let im = number(parts.next()?)?;

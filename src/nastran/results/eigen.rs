@@ -11,11 +11,12 @@
 //!   forces and stresses of that mode); no frequency: it comes from the eigenvalue table.
 
 use super::Eigenvalue;
+use super::needle::Needle;
 use super::number::{Row, integer_after, value_after};
 
-pub const EIGENVALUE_HEADING: &str = "R E A L   E I G E N V A L U E S";
-const EIGENVECTOR_HEADING: &str = "R E A L   E I G E N V E C T O R   N O .";
-const MYSTRAN_EIGENVECTOR_HEADING: &str = "OUTPUT FOR EIGENVECTOR";
+pub static EIGENVALUE_HEADING: Needle = Needle::new("R E A L   E I G E N V A L U E S");
+static EIGENVECTOR_HEADING: Needle = Needle::new("R E A L   E I G E N V E C T O R   N O .");
+static MYSTRAN_EIGENVECTOR_HEADING: Needle = Needle::new("OUTPUT FOR EIGENVECTOR");
 
 /// `mode order eigenvalue radians cycles mass stiffness`.
 pub fn eigenvalue_row(body: &str, row: &mut Row) -> Option<Eigenvalue> {
@@ -43,9 +44,9 @@ pub struct EigenvectorHeading {
 }
 
 pub fn eigenvector_heading(body: &str) -> Option<EigenvectorHeading> {
-    if body.contains(EIGENVECTOR_HEADING) {
+    if EIGENVECTOR_HEADING.is_in(body) {
         return Some(EigenvectorHeading {
-            mode: integer_after(body, EIGENVECTOR_HEADING)?,
+            mode: integer_after(body, EIGENVECTOR_HEADING.text)?,
             cycles: value_after(body, "CYCLES ="),
         });
     }
@@ -55,8 +56,9 @@ pub fn eigenvector_heading(body: &str) -> Option<EigenvectorHeading> {
 /// MYSTRAN's `OUTPUT FOR EIGENVECTOR n`: the mode of the blocks that follow (eigenvector, SPC and
 /// MPC forces, element forces, stresses).
 pub fn mystran_output_for(body: &str) -> Option<u32> {
-    body.contains(MYSTRAN_EIGENVECTOR_HEADING)
-        .then(|| integer_after(body, MYSTRAN_EIGENVECTOR_HEADING))
+    MYSTRAN_EIGENVECTOR_HEADING
+        .is_in(body)
+        .then(|| integer_after(body, MYSTRAN_EIGENVECTOR_HEADING.text))
         .flatten()
 }
 

@@ -12,6 +12,7 @@ mod f06;
 mod gpwg;
 mod lines;
 mod messages;
+mod needle;
 mod number;
 pub mod op2;
 mod punch;

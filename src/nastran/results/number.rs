@@ -7,24 +7,28 @@
 
 use nom::branch::alt;
 use nom::bytes::complete::take_while;
-use nom::character::complete::{char, digit0, digit1, one_of};
+use nom::character::complete::{char, digit0, digit1, satisfy};
 use nom::combinator::{opt, value};
 use nom::{IResult, Parser};
 
 /// One number: `[sign] mantissa [exponent]`, where the exponent is `E|D [sign] digits` or a bare
 /// `sign digits`. Returns the bytes it covers; `to_f64` turns them into a value.
 pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
+    let sign = || satisfy(|c| c == '+' || c == '-');
     let mantissa = alt((
         value((), (digit1, opt((char('.'), digit0)))),
         value((), (char('.'), digit1)),
     ));
     let exponent = alt((
-        value((), (one_of("EeDd"), opt(one_of("+-")), digit1)),
-        value((), (one_of("+-"), digit1)),
+        value(
+            (),
+            (satisfy(|c| matches!(c, 'E' | 'e' | 'D' | 'd')), opt(sign()), digit1),
+        ),
+        value((), (sign(), digit1)),
     ));
     // The covered text is measured from what is left (nom 8's `recognize` over these
     // sequences returned a shortened text).
-    let (rest, _) = (opt(one_of("+-")), mantissa, opt(exponent)).parse(input)?;
+    let (rest, _) = (opt(sign()), mantissa, opt(exponent)).parse(input)?;
     Ok((rest, &input[..input.len() - rest.len()]))
 }
 
@@ -38,6 +42,15 @@ fn blanks(input: &[u8]) -> IResult<&[u8], &[u8]> {
 /// multiplication or division rounds once, which gives the same double as the standard
 /// library's parser. Anything else returns `None` for that parser to read.
 fn table_decimal(bytes: &[u8]) -> Option<f64> {
+    table_decimal_prefix(bytes)
+        .filter(|&(_, len)| len == bytes.len())
+        .map(|(value, _)| value)
+}
+
+/// A table decimal at the start of `bytes`, read in one pass: its value and length. `None`
+/// where [`fortran_number`] would read further (a Fortran exponent follows) or the value is
+/// not exact this way, so the grammar and the standard library read it.
+fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
     let (negative, mut i) = match bytes.first()? {
         b'-' => (true, 1),
         b'+' => (false, 1),
@@ -66,25 +79,27 @@ fn table_decimal(bytes: &[u8]) -> Option<f64> {
         return None;
     }
     let mut exponent: i32 = 0;
-    if let Some(b'E' | b'e') = bytes.get(i) {
-        let sign = match bytes.get(i + 1)? {
-            b'-' => -1,
-            b'+' => 1,
-            _ => return None,
-        };
-        let exponent_digits = bytes.get(i + 2..)?;
-        if exponent_digits.is_empty()
-            || exponent_digits.len() > 3
-            || !exponent_digits.iter().all(u8::is_ascii_digit)
-        {
-            return None;
+    match bytes.get(i) {
+        Some(b'E' | b'e') => {
+            let sign = match bytes.get(i + 1)? {
+                b'-' => -1,
+                b'+' => 1,
+                _ => return None,
+            };
+            i += 2;
+            let start = i;
+            while let Some(d) = bytes.get(i).filter(|d| d.is_ascii_digit()) {
+                exponent = exponent * 10 + i32::from(d - b'0');
+                i += 1;
+            }
+            if i == start || i - start > 3 {
+                return None;
+            }
+            exponent *= sign;
         }
-        exponent = sign
-            * exponent_digits
-                .iter()
-                .fold(0, |e, d| e * 10 + i32::from(d - b'0'));
-    } else if i != bytes.len() {
-        return None;
+        // A D exponent or a bare exponent sign: the Fortran forms.
+        Some(b'D' | b'd' | b'+' | b'-') => return None,
+        _ => {}
     }
     const POWERS: [f64; 23] = [
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
@@ -97,7 +112,7 @@ fn table_decimal(bytes: &[u8]) -> Option<f64> {
     } else {
         magnitude / *POWERS.get(power.unsigned_abs() as usize)?
     };
-    Some(if negative { -value } else { value })
+    Some((if negative { -value } else { value }, i))
 }
 
 /// The value of a [`fortran_number`] text, without allocating for any printed number.
@@ -130,6 +145,10 @@ pub fn to_f64(text: &[u8]) -> Option<f64> {
 
 /// One number and its value at the start of `input` (the grammar of a printed value).
 pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
+    // Most printed values are table decimals, read in one pass; the grammar reads the rest.
+    if let Some((value, len)) = table_decimal_prefix(input) {
+        return Ok((&input[len..], value));
+    }
     let (rest, text) = fortran_number(input)?;
     match to_f64(text) {
         Some(v) => Ok((rest, v)),
@@ -308,6 +327,29 @@ pub fn integer_after(line: &str, key: &str) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_one_pass_read_is_the_grammar() {
+        for text in [
+            "-1.234567E+01 ",
+            "1.000000E+00-2.500000E-01",
+            "1.0-3-2.0-4",
+            "1.8144+6",
+            "4.12087860D+04",
+            "1.0E5",
+            "1.0E+1234",
+            "1.0.5",
+            ".5,",
+            "7)",
+            "123456789012345678.0",
+        ] {
+            let input = text.as_bytes();
+            let grammar = fortran_number(input)
+                .ok()
+                .and_then(|(rest, text)| Some((rest, to_f64(text)?)));
+            assert_eq!(fortran_value(input).ok(), grammar, "{text}");
+        }
+    }
 
     #[test]
     fn fortran_forms() {

@@ -6,6 +6,7 @@
 //! gaps). When a row has fewer than six values, each value goes to the column whose heading
 //! (`T1` … `R3`) is nearest to it; without a heading the values fill T1, T2, … in order.
 
+use super::needle::Needle;
 use super::number::{Refusal, Row, fields, fortran_value};
 use nom::Parser;
 use nom::bytes::complete::{take_while, take_while1};
@@ -185,16 +186,26 @@ fn values_of(line: &[u8], from: usize, columns: &Columns, row: &mut Row) -> Resu
 /// `C O M P L E X   D I S P L A C E M E N T   V E C T O R`, `V E L O C I T Y   V E C T O R`,
 /// `C O M P L E X   E I G E N V E C T O R   NO. 1`, …
 pub fn vector_heading(body: &str) -> Option<(&'static str, bool)> {
-    const QUANTITIES: [(&str, &str); 4] = [
-        ("D I S P L A C E M E N T   V E C T O R", "DISPLACEMENT"),
-        ("V E L O C I T Y   V E C T O R", "VELOCITY"),
-        ("A C C E L E R A T I O N   V E C T O R", "ACCELERATION"),
-        ("C O M P L E X   E I G E N V E C T O R", "EIGENVECTOR"),
+    static QUANTITIES: [(Needle, &str); 4] = [
+        (
+            Needle::new("D I S P L A C E M E N T   V E C T O R"),
+            "DISPLACEMENT",
+        ),
+        (Needle::new("V E L O C I T Y   V E C T O R"), "VELOCITY"),
+        (
+            Needle::new("A C C E L E R A T I O N   V E C T O R"),
+            "ACCELERATION",
+        ),
+        (
+            Needle::new("C O M P L E X   E I G E N V E C T O R"),
+            "EIGENVECTOR",
+        ),
     ];
+    static COMPLEX: Needle = Needle::new("C O M P L E X");
     let (_, quantity) = QUANTITIES
         .iter()
-        .find(|(heading, _)| body.contains(heading))?;
-    Some((quantity, body.contains("C O M P L E X")))
+        .find(|(heading, _)| heading.is_in(body))?;
+    Some((quantity, COMPLEX.is_in(body)))
 }
 
 #[cfg(test)]

@@ -12,9 +12,11 @@
 //! ```
 
 use super::Curve;
+use super::needle::Needle;
 use super::number::{Row, integer_after, value_after};
 
-pub const SUMMARY_HEADING: &str = "X Y - O U T P U T   S U M M A R Y";
+pub static SUMMARY_HEADING: Needle = Needle::new("X Y - O U T P U T   S U M M A R Y");
+static CURVE: Needle = Needle::new(" CURVE ");
 
 /// What the summary says before it names the curve.
 #[derive(Debug, Default)]
@@ -56,7 +58,7 @@ impl Summary {
 /// `DISPLACEMENT    CURVE        6( 3)` → (quantity, grid, component). A curve on half a
 /// frame prints `6(--, 3)` or `6( 3,--)`.
 fn curve_name(text: &str) -> Option<(String, u32, u32)> {
-    let (quantity, rest) = text.split_once(" CURVE ")?;
+    let (quantity, rest) = CURVE.split_once(text)?;
     let (grid, component) = rest.trim().split_once('(')?;
     let component = component.trim().strip_suffix(')')?;
     let component = component.trim_matches(|c: char| c == '-' || c == ',' || c == ' ');
@@ -69,7 +71,7 @@ fn curve_name(text: &str) -> Option<(String, u32, u32)> {
 
 /// `DISPLACEMENT    CURVE   ID =        6     COMPONENT =  3     WHOLE FRAME`.
 pub fn data_heading(body: &str) -> Option<(String, u32, u32)> {
-    let (quantity, _) = body.split_once(" CURVE ")?;
+    let (quantity, _) = CURVE.split_once(body)?;
     let grid = integer_after(body, "ID =")?;
     let component = integer_after(body, "COMPONENT =")?;
     Some((quantity.trim().to_string(), grid, component))

@@ -7,22 +7,22 @@
 //! pages; its tables end at their footers (`------`, `MAX* :`) or at `>> LINK … END`.
 //! Rows are only read after a table's heading, so numeric lines elsewhere are never taken.
 
-use super::complex::{Form, complex_eigenvalue};
+mod headings;
+
+use super::complex::Form;
 use super::detect::Banner;
-use super::eigen::{
-    EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading, mystran_output_for, spaced_heading,
-};
+use super::eigen::eigenvalue_row;
 use super::lines::Lines;
-use super::number::{integer_after, value_after};
 use super::number::Row;
 use super::table::{
-    Columns, GridRow, NotARow, grid_row, values_of_point, values_row, vector_heading,
+    Columns, GridRow, NotARow, grid_row, values_of_point, values_row,
 };
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
     gpwg, messages,
 };
+use headings::is_end_of_job;
 use std::collections::BTreeMap;
 use std::io::{self, BufRead};
 
@@ -274,7 +274,7 @@ impl Reader {
             }
             Table::XySummary(summary) => {
                 // A summary without a curve name line ends where the printed data starts.
-                if data_heading(body).is_some() || body.contains(SUMMARY_HEADING) {
+                if data_heading(body).is_some() || SUMMARY_HEADING.is_in(body) {
                     self.end_table();
                     return false;
                 }
@@ -338,154 +338,6 @@ impl Reader {
             ));
         }
         true
-    }
-
-    /// Headings, messages and the lines above headings.
-    fn outside_rows(&mut self, cc: u8, body: &str) {
-        if is_end_of_job(body) {
-            self.end_of_job = true;
-            return;
-        }
-        if body.contains("JOB TERMINATED") {
-            self.terminated
-                .get_or_insert_with(|| body.trim().to_string());
-            return;
-        }
-        if let Some((message, text_below)) = messages::message(cc, body) {
-            self.results.messages.push(message);
-            if text_below {
-                self.message_text_below = Some(self.results.messages.len() - 1);
-            }
-            return;
-        }
-        if body.contains(EIGENVALUE_HEADING) {
-            self.start_table(Table::Eigenvalues);
-            return;
-        }
-        if let Some(mode) = mystran_output_for(body) {
-            self.end_table();
-            self.mystran_layout = true;
-            self.mystran_mode_above = Some(mode);
-            return;
-        }
-        if let Some(mode) = self.mystran_mode_above
-            && let Some(block) = spaced_heading(body)
-        {
-            self.mystran_mode_above = None;
-            if block == "EIGENVECTOR" {
-                self.start_eigenvector(mode, None, false);
-            } else {
-                *self.mystran_blocks_skipped.entry(block).or_default() += 1;
-            }
-            return;
-        }
-        if let Some(heading) = eigenvector_heading(body) {
-            self.start_eigenvector(heading.mode, heading.cycles, true);
-            return;
-        }
-        if let Some((quantity, complex)) = vector_heading(body) {
-            if complex {
-                let sort2_point = self.point_above.take();
-                let table = ComplexTable {
-                    quantity,
-                    form: Form::RealImaginary,
-                    point: sort2_point,
-                    frequency_hz: if sort2_point.is_some() {
-                        None
-                    } else {
-                        self.frequency_above.take()
-                    },
-                    mode: (quantity == "EIGENVECTOR")
-                        .then(|| integer_after(body, "NO."))
-                        .flatten(),
-                    eigenvalue: self.complex_eigenvalue_above.take(),
-                    first: None,
-                };
-                self.start_table(Table::Complex(table));
-            } else {
-                let index = self.results.real_vectors_index(quantity, self.subcase);
-                self.start_table(Table::RealVectors(index));
-            }
-            return;
-        }
-        if body.contains("W E I G H T   G E N E R A T O R") {
-            self.gpwg_count += 1;
-            // Only the first (the whole model); later ones are per superelement or repeats.
-            if self.gpwg_count == 1 {
-                self.start_table(Table::Gpwg(Box::default()));
-            }
-            return;
-        }
-        if body.contains(SUMMARY_HEADING) {
-            self.start_table(Table::XySummary(Summary::default()));
-            return;
-        }
-        if let Some((quantity, grid, component)) = data_heading(body) {
-            let same = self.results.curves.last().is_some_and(|c| {
-                c.quantity == quantity && c.grid == grid && c.component == component
-            });
-            if !same {
-                self.results.curves.push(super::Curve {
-                    kind: "XY".into(),
-                    quantity,
-                    grid,
-                    component,
-                    rms: None,
-                    zero_crossings_hz: None,
-                    points: Vec::new(),
-                });
-            }
-            let index = self.results.curves.len() - 1;
-            self.start_table(Table::XyData(index));
-            return;
-        }
-        self.line_above_heading(body);
-    }
-
-    /// Values printed above a table heading, kept for the heading that follows.
-    fn line_above_heading(&mut self, body: &str) {
-        let text = body.trim_start();
-        if let Some(value) = complex_eigenvalue(text) {
-            self.complex_eigenvalue_above = Some(value);
-        } else if text.starts_with("EIGENVALUE =") {
-            self.eigenvalue_above = value_after(text, "EIGENVALUE =");
-            self.frequency_above = value_after(text, "CYCLIC FREQUENCY =");
-        } else if let Some(point) =
-            integer_after(text, "POINT-ID =").filter(|_| text.starts_with("POINT-ID"))
-        {
-            self.point_above = Some(point);
-        } else if text.starts_with("FREQUENCY =") {
-            self.frequency_above = value_after(text, "FREQUENCY =");
-        } else if let Some(subcase) = title_right(body, "SUBCASE ").and_then(|n| n.parse().ok()) {
-            self.subcase = Some(subcase);
-        } else if let Some(id) = title_right(body, "SUPERELEMENT ").and_then(|n| n.parse().ok()) {
-            self.superelement = Some(id);
-        } else if let Some(part) = title_right(body, "COMPONENT ") {
-            self.part = Some(part.to_string());
-        }
-    }
-
-    /// An eigenvector table of `mode`; `cycles` from its heading. Where `may_continue` (paged
-    /// output), the same mode, subcase and part as the last vector continue it past a page break.
-    fn start_eigenvector(&mut self, mode: u32, cycles: Option<f64>, may_continue: bool) {
-        let frequency_hz = cycles.or(self.frequency_above.take());
-        let eigenvalue = self.eigenvalue_above.take();
-        let same = may_continue
-            && self.results.eigenvectors.last().is_some_and(|v| {
-                v.mode == mode && v.subcase == self.subcase && v.part == self.part
-            });
-        if !same {
-            self.results.eigenvectors.push(Eigenvector {
-                mode,
-                frequency_hz,
-                eigenvalue,
-                subcase: self.subcase,
-                part: self.part.clone(),
-                points: Vec::new(),
-            });
-        }
-        let index = self.results.eigenvectors.len() - 1;
-        self.start_table(Table::Eigenvector(index, same));
     }
 
     fn start_table(&mut self, table: Table) {
@@ -600,21 +452,6 @@ impl Reader {
         }
         Some(self.results)
     }
-}
-
-/// MSC, NX, Simcenter and NASTRAN-95 close with `* * * END OF JOB * * *`, MYSTRAN with
-/// `>> MYSTRAN END`; without it the file was cut short.
-fn is_end_of_job(body: &str) -> bool {
-    body.contains("* * * END OF JOB * * *") || body.trim_start().starts_with(">> MYSTRAN END")
-}
-
-/// The word after `key` (`SUBCASE 3`, `COMPONENT DHUB`) at the right of the title line under a
-/// page header — not in the case control echo, where the line starts with its command count.
-fn title_right<'a>(body: &'a str, key: &str) -> Option<&'a str> {
-    let (before, after) = body.trim_end().rsplit_once(key)?;
-    let word = after.trim();
-    let one_word = !word.is_empty() && !word.contains(' ');
-    (before.ends_with(' ') && before.len() > 60 && one_word).then_some(word)
 }
 
 fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
