@@ -2,6 +2,14 @@
 //! tables (about 120 MB), with a page header and the repeated table heading every 50 rows as
 //! MSC prints them. Reports MB/s from memory and from a file on disk; the file stays at the
 //! printed path so `grep -c` can be timed on the same bytes.
+//!
+//! With `ISOVERIFY_FE_CORPUS` set, also a real NASTRAN-95 random run's output
+//! (`nastran95/vane1958_random.out`, 1.3 MB: complex SORT2 acceleration and PSD curves)
+//! repeated 80 times into a 106 MB file in the temp directory, never in the repo. Time the
+//! command on it beside `wc -l` on the same file, as the issue's goal is stated:
+//! `hyperfine 'wc -l FILE' 'isoverify parse FILE > /dev/null'`.
+//! Issue 21 (2 cores, busy; CPU seconds user+sys, as wall time shared the cores with builds):
+//! before 1.06 s (100 MB/s), after 0.40 s (265 MB/s); `wc -l` 0.02 s.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
@@ -91,6 +99,44 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let r = parse_file(&path, &ParseOptions::default());
             black_box(r.map(|r| r.eigenvectors.len()).unwrap_or(0))
+        })
+    });
+    group.finish();
+    vane_random_repeated(c);
+}
+
+/// The corpus' NASTRAN-95 random run repeated to about 100 MB, parsed from the file.
+fn vane_random_repeated(c: &mut Criterion) {
+    const COPIES: usize = 80;
+    let Some(corpus) = std::env::var_os("ISOVERIFY_FE_CORPUS") else {
+        eprintln!("ISOVERIFY_FE_CORPUS not set: the repeated NASTRAN-95 f06 bench is skipped");
+        return;
+    };
+    let source = Path::new(&corpus).join("nastran95/vane1958_random.out");
+    let one = match std::fs::read(&source) {
+        Ok(bytes) => bytes,
+        Err(e) => {
+            eprintln!("cannot read {}: {e}", source.display());
+            return;
+        }
+    };
+    let path = std::env::temp_dir().join("isoverify-bench-vane1958-random-x80.f06");
+    if let Err(e) = std::fs::write(&path, one.repeat(COPIES)) {
+        eprintln!("cannot write {}: {e}", path.display());
+        return;
+    }
+    eprintln!(
+        "repeated f06: {} ({:.1} MB); compare: hyperfine 'wc -l {0}' 'isoverify parse {0} > /dev/null'",
+        path.display(),
+        (one.len() * COPIES) as f64 / 1e6,
+    );
+    let mut group = c.benchmark_group("parse");
+    group.sample_size(10);
+    group.throughput(Throughput::Bytes((one.len() * COPIES) as u64));
+    group.bench_function("nastran95_vane1958_random_x80_file", |b| {
+        b.iter(|| {
+            let r = parse_file(&path, &ParseOptions::default());
+            black_box(r.map(|r| r.curves.len()).unwrap_or(0))
         })
     });
     group.finish();

@@ -507,3 +507,43 @@ fn damaged_op2_files_never_panic() {
         }
     }
 }
+
+/// The grid-row grammar refuses a malformed row, naming its line and column and what it
+/// expected there, and reads on: the rows before and after it are kept.
+#[test]
+fn a_malformed_row_is_refused_with_its_line_and_column() {
+    let f06 = [
+        "1    GRAMMAR TEST                                                          DECEMBER  29, 2015  MSC.NASTRAN  6/17/05   PAGE     1",
+        "0                                                                                                            SUBCASE 1",
+        "      EIGENVALUE =  3.947842E+03",
+        "          CYCLES =  1.000000E+01         R E A L   E I G E N V E C T O R   N O .          1",
+        " ",
+        "      POINT ID.   TYPE          T1             T2             T3             R1             R2             R3",
+        "             1      G      1.000000E+00   0.0            0.0            0.0            0.0            0.0",
+        "             2      G      2.000000E+00   0.0            0.0            0.0            0.0            0.0",
+        // Line 9: T3 (from column 58) is not a number.
+        "             3      G      3.000000E+00   0.0            X.000000E+00   0.0            0.0            0.0",
+        "             4      G      4.000000E+00   0.0            0.0            0.0            0.0            0.0",
+        "1                                        * * * END OF JOB * * *",
+    ]
+    .join("\n");
+    let r = match parse_bytes(f06.as_bytes(), "grammar.f06") {
+        Ok(r) => r,
+        Err(e) => panic!("{e}"),
+    };
+    let grids: Vec<(u32, f64)> = r.eigenvectors[0]
+        .points
+        .iter()
+        .map(|p| (p.grid, p.values[0]))
+        .collect();
+    assert_eq!(grids, [(1, 1.0), (2, 2.0), (4, 4.0)]);
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("1 grid row(s)") && w.contains("line 9, column 58: expected a number")),
+        "{:?}",
+        r.warnings
+    );
+    // Nothing readable at all is an error, not empty results.
+    assert!(parse_bytes(b"not a solver's output\nat all\n", "text.f06").is_err());
+}

@@ -1,5 +1,7 @@
 //! Line-by-line reading with a bounded buffer: CR/LF and LF line ends, invalid UTF-8 replaced,
-//! over-long lines cut (a multi-GB file without newlines must not become one String).
+//! over-long lines cut (a multi-GB file without newlines must not become one String). A line
+//! that lies whole in the reader's buffer is handed out from it, found with memchr and not
+//! copied; only a line across the buffer's end is gathered into a line buffer.
 
 use std::io::{self, BufRead};
 
@@ -11,6 +13,8 @@ pub struct Lines<R> {
     buf: Vec<u8>,
     /// A line read ahead by `peek_first_text`, handed out again by the first `next_line`.
     pending: Option<Vec<u8>>,
+    /// Bytes of the reader's buffer handed out as the last line, consumed at the next read.
+    handed_out: usize,
     pub clipped_lines: u64,
 }
 
@@ -20,14 +24,26 @@ impl<R: BufRead> Lines<R> {
             reader,
             buf: Vec::with_capacity(256),
             pending: None,
+            handed_out: 0,
             clipped_lines: 0,
         }
     }
 
     /// The next line without its line end, or `None` at the end of the input.
     pub fn next_line(&mut self) -> io::Result<Option<&str>> {
+        self.reader.consume(std::mem::take(&mut self.handed_out));
         if let Some(line) = self.pending.take() {
             self.buf = line;
+        } else if let Some(end) = first_line_end(self.reader.fill_buf()?) {
+            self.handed_out = end + 1;
+            // The buffer is not read again before `consume`, so this is the same bytes.
+            let available = self.reader.fill_buf()?;
+            let line = available[..end].strip_suffix(b"\r").unwrap_or(&available[..end]);
+            if let Ok(text) = std::str::from_utf8(line) {
+                return Ok(Some(text));
+            }
+            self.buf.clear();
+            self.buf.extend_from_slice(line);
         } else if !self.read_raw()? {
             return Ok(None);
         }
@@ -40,6 +56,7 @@ impl<R: BufRead> Lines<R> {
     /// Reads ahead to the first line that is not blank and returns it; every line read stays
     /// available to `next_line` except leading blank lines, which no reader needs.
     pub fn peek_first_text(&mut self) -> io::Result<Option<&str>> {
+        self.reader.consume(std::mem::take(&mut self.handed_out));
         loop {
             if !self.read_raw()? {
                 return Ok(None);
@@ -83,6 +100,13 @@ impl<R: BufRead> Lines<R> {
         }
         Ok(true)
     }
+}
+
+/// Where the first line of `available` ends, when it is shorter than [`MAX_LINE`] with its
+/// line end (a longer one is cut by `read_raw`).
+fn first_line_end(available: &[u8]) -> Option<usize> {
+    memchr::memchr(b'\n', available.get(..MAX_LINE).unwrap_or(available))
+        .filter(|&end| end < MAX_LINE)
 }
 
 #[cfg(test)]
