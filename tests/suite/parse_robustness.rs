@@ -540,7 +540,8 @@ fn a_malformed_row_is_refused_with_its_line_and_column() {
     assert!(
         r.warnings
             .iter()
-            .any(|w| w.contains("1 grid row(s)") && w.contains("line 9, column 58: expected a number")),
+            .any(|w| w.contains("1 grid row(s)")
+                && w.contains("line 9, column 58: expected a number")),
         "{:?}",
         r.warnings
     );

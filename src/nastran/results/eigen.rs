@@ -97,8 +97,13 @@ mod tests {
             Some((1, 4.566603E+02))
         );
         let n95 = "        1         2        3.237408E+01        5.689823E+00        9.055634E-01        1.030220E+04        3.335242E+05             ";
-        assert_eq!(eigenvalue_row(n95, &mut Row::default()).map(|r| r.extraction_order), Some(2));
-        assert!(eigenvalue_row("   MODE    EXTRACTION      EIGENVALUE", &mut Row::default()).is_none());
+        assert_eq!(
+            eigenvalue_row(n95, &mut Row::default()).map(|r| r.extraction_order),
+            Some(2)
+        );
+        assert!(
+            eigenvalue_row("   MODE    EXTRACTION      EIGENVALUE", &mut Row::default()).is_none()
+        );
         assert!(eigenvalue_row("   1   2   3", &mut Row::default()).is_none());
     }
 

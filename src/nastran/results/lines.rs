@@ -38,7 +38,9 @@ impl<R: BufRead> Lines<R> {
             self.handed_out = end + 1;
             // The buffer is not read again before `consume`, so this is the same bytes.
             let available = self.reader.fill_buf()?;
-            let line = available[..end].strip_suffix(b"\r").unwrap_or(&available[..end]);
+            let line = available[..end]
+                .strip_suffix(b"\r")
+                .unwrap_or(&available[..end]);
             if let Ok(text) = std::str::from_utf8(line) {
                 return Ok(Some(text));
             }

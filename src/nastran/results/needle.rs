@@ -48,7 +48,10 @@ mod tests {
         static KEY: Needle = Needle::new("ID =");
         assert!(KEY.is_in("CURVE ID = 1"));
         assert_eq!(KEY.split_once("a ID = b ID = c"), Some(("a ", " b ID = c")));
-        assert_eq!(KEY.rsplit_once("a ID = b ID = c"), Some(("a ID = b ", " c")));
+        assert_eq!(
+            KEY.rsplit_once("a ID = b ID = c"),
+            Some(("a ID = b ", " c"))
+        );
         assert_eq!(KEY.split_once("nothing"), None);
     }
 }

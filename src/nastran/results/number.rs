@@ -22,7 +22,11 @@ pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
     let exponent = alt((
         value(
             (),
-            (satisfy(|c| matches!(c, 'E' | 'e' | 'D' | 'd')), opt(sign()), digit1),
+            (
+                satisfy(|c| matches!(c, 'E' | 'e' | 'D' | 'd')),
+                opt(sign()),
+                digit1,
+            ),
         ),
         value((), (sign(), digit1)),
     ));
@@ -56,28 +60,28 @@ fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
         b'+' => (false, 1),
         _ => (false, 0),
     };
+    // Digits before and after the point; more than 15 are not read this way (the wrapping
+    // arithmetic only keeps a long run of digits from overflowing before that is seen).
     let mut digits: u64 = 0;
-    let mut count = 0;
-    let mut fraction_digits: i32 = 0;
-    let mut seen_point = false;
-    while let Some(&b) = bytes.get(i) {
-        match b {
-            b'0'..=b'9' => {
-                count += 1;
-                if count > 15 {
-                    return None;
-                }
-                digits = digits * 10 + u64::from(b - b'0');
-                fraction_digits += i32::from(seen_point);
-            }
-            b'.' if !seen_point => seen_point = true,
-            _ => break,
+    let mut digit_run = |i: &mut usize| {
+        let start = *i;
+        while let Some(d) = bytes.get(*i).filter(|d| d.is_ascii_digit()) {
+            digits = digits.wrapping_mul(10).wrapping_add(u64::from(d - b'0'));
+            *i += 1;
         }
+        *i - start
+    };
+    let whole_digits = digit_run(&mut i);
+    let mut fraction_digits = 0;
+    if bytes.get(i) == Some(&b'.') {
         i += 1;
+        fraction_digits = digit_run(&mut i);
     }
-    if count == 0 {
+    let count = whole_digits + fraction_digits;
+    if count == 0 || count > 15 {
         return None;
     }
+    let fraction_digits = fraction_digits as i32;
     let mut exponent: i32 = 0;
     match bytes.get(i) {
         Some(b'E' | b'e') => {
@@ -140,7 +144,10 @@ pub fn to_f64(text: &[u8]) -> Option<f64> {
         normal.get_mut(len..len + out.len())?.copy_from_slice(out);
         len += out.len();
     }
-    std::str::from_utf8(&normal[..len]).ok()?.parse::<f64>().ok()
+    std::str::from_utf8(&normal[..len])
+        .ok()?
+        .parse::<f64>()
+        .ok()
 }
 
 /// One number and its value at the start of `input` (the grammar of a printed value).
@@ -279,20 +286,6 @@ impl Row {
     }
 }
 
-/// Splits a field into the numbers it holds (touching numbers), each with the column of its
-/// middle. Returns false, leaving `out` as it was, when any part of the field is not a number.
-pub fn push_numbers(field: Field<'_>, out: &mut Vec<(usize, f64)>) -> bool {
-    let before = out.len();
-    let read = numbers(field.text.as_bytes(), 0, |centre, value| {
-        out.push((field.start + centre, value));
-        Ok(())
-    });
-    if read.is_err() {
-        out.truncate(before);
-    }
-    read.is_ok()
-}
-
 /// Every field of `line` read as numbers; `None` if any field is not numeric.
 pub fn all_numbers(line: &str) -> Option<Vec<f64>> {
     let mut out = Vec::new();
@@ -402,25 +395,19 @@ mod tests {
 
     #[test]
     fn touching_fields_split_after_the_exponent() {
-        let mut out = Vec::new();
-        let field = Field {
-            start: 10,
-            text: "1.000000E+00-2.500000E-01",
-        };
-        assert!(push_numbers(field, &mut out));
-        let values: Vec<f64> = out.iter().map(|(_, v)| *v).collect();
+        let mut row = Row::default();
+        assert!(row.read(b"          1.000000E+00-2.500000E-01", 0).is_ok());
+        let values: Vec<f64> = row.items().iter().map(|(_, v)| *v).collect();
         assert_eq!(values, vec![1.0, -0.25]);
-        assert_eq!(out[1].0, 28);
-        out.clear();
-        assert!(push_numbers(
-            Field {
-                start: 0,
-                text: "1.0-3-2.0-4"
-            },
-            &mut out
-        ));
-        let values: Vec<f64> = out.iter().map(|(_, v)| *v).collect();
-        assert_eq!(values, vec![1.0e-3, -2.0e-4]);
+        assert_eq!(row.items()[1].0, 28);
+        assert_eq!(all_numbers("1.0-3-2.0-4"), Some(vec![1.0e-3, -2.0e-4]));
+        assert_eq!(
+            row.read(b"  1.0  2.0x", 0),
+            Err(Refusal {
+                offset: 10,
+                expected: "a number"
+            })
+        );
     }
 
     #[test]

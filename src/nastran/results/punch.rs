@@ -14,7 +14,7 @@
 
 use super::complex::Form;
 use super::lines::Lines;
-use super::number::{all_numbers, fields, integer_after, number, push_numbers, value_after};
+use super::number::{all_numbers, fields, integer_after, number, numbers, value_after};
 use super::{ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, Solver};
 use std::collections::BTreeSet;
 use std::io::{self, BufRead};
@@ -73,7 +73,6 @@ struct Reader<'a> {
     /// The index of the last XY pair, to see a new curve start.
     last_xy_index: Option<f64>,
     start_new_curve: bool,
-    scratch: Vec<(usize, f64)>,
     /// Names of the bulk data entries met outside any result table (a SOL 200 punch).
     bulk_cards: BTreeSet<String>,
 }
@@ -96,7 +95,6 @@ pub fn parse<R: BufRead>(
         short_points: 0,
         last_xy_index: None,
         start_new_curve: true,
-        scratch: Vec::new(),
         bulk_cards: BTreeSet::new(),
     };
     let mut headers = 0u64;
@@ -169,7 +167,7 @@ impl Reader<'_> {
                 let rest = data
                     .get(parts.next().map_or(data.len(), |f| f.start)..)
                     .unwrap_or("");
-                if self.numbers(rest, &mut values) {
+                if Self::numbers(rest, &mut values) {
                     self.point = Some(Point {
                         id,
                         point_type: Some(point_type),
@@ -189,22 +187,25 @@ impl Reader<'_> {
 
     fn continuation(&mut self, rest: &str) {
         let mut values = Vec::new();
-        let ok = self.numbers(rest, &mut values);
+        let ok = Self::numbers(rest, &mut values);
         match &mut self.point {
             Some(point) if ok => point.values.extend(values),
             _ => {}
         }
     }
 
-    fn numbers(&mut self, text: &str, out: &mut Vec<f64>) -> bool {
-        self.scratch.clear();
-        for field in fields(text) {
-            if !push_numbers(field, &mut self.scratch) {
-                return false;
-            }
+    /// Every field of `text` read as numbers onto `out`; false, leaving `out` as it was, when
+    /// one is not a number.
+    fn numbers(text: &str, out: &mut Vec<f64>) -> bool {
+        let before = out.len();
+        let read = numbers(text.as_bytes(), 0, |_, value| {
+            out.push(value);
+            Ok(())
+        });
+        if read.is_err() {
+            out.truncate(before);
         }
-        out.extend(self.scratch.iter().map(|(_, v)| *v));
-        true
+        read.is_ok()
     }
 
     /// Stores the point read so far, now that its last `-CONT-` line has passed.

@@ -170,12 +170,20 @@ pub fn values_row(body: &str, columns: &Columns, row: &mut Row) -> Option<[f64; 
 }
 
 /// One to six values from byte `from`, under their column headings.
-fn values_of(line: &[u8], from: usize, columns: &Columns, row: &mut Row) -> Result<[f64; 6], NotARow> {
+fn values_of(
+    line: &[u8],
+    from: usize,
+    columns: &Columns,
+    row: &mut Row,
+) -> Result<[f64; 6], NotARow> {
     let malformed = |offset, expected| NotARow::Malformed(Refusal { offset, expected });
     row.read(line, from).map_err(NotARow::Malformed)?;
     match row.len() {
         0 => Err(malformed(line.len(), "a value (T1)")),
-        7.. => Err(malformed(row.items()[6].0, "no more than six values (T1 … R3)")),
+        7.. => Err(malformed(
+            row.items()[6].0,
+            "no more than six values (T1 … R3)",
+        )),
         _ => columns
             .place(row.items())
             .ok_or_else(|| malformed(from, "one value under each of the T1 … R3 headings")),
@@ -202,9 +210,7 @@ pub fn vector_heading(body: &str) -> Option<(&'static str, bool)> {
         ),
     ];
     static COMPLEX: Needle = Needle::new("C O M P L E X");
-    let (_, quantity) = QUANTITIES
-        .iter()
-        .find(|(heading, _)| heading.is_in(body))?;
+    let (_, quantity) = QUANTITIES.iter().find(|(heading, _)| heading.is_in(body))?;
     Some((quantity, COMPLEX.is_in(body)))
 }
 
@@ -228,11 +234,16 @@ mod tests {
         // T2 and R1 blank (issue #143 style).
         let gappy = "            7      G      1.0E+00                       3.0E+00                       5.0E+00        6.0E+00";
         let row = grid_row(gappy, &columns, &mut scratch);
-        assert_eq!(row.ok().map(|r| r.values), Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0]));
+        assert_eq!(
+            row.ok().map(|r| r.values),
+            Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0])
+        );
         // A scalar point prints T1 only.
         let scalar = "         1001      S      8.589310E-04";
         assert_eq!(
-            grid_row(scalar, &columns, &mut scratch).ok().map(|r| r.values[0]),
+            grid_row(scalar, &columns, &mut scratch)
+                .ok()
+                .map(|r| r.values[0]),
             Some(8.589310E-04)
         );
     }
@@ -245,7 +256,10 @@ mod tests {
             &Columns::default(),
             &mut scratch,
         );
-        assert_eq!(row.as_ref().ok().and_then(GridRow::coordinate_system), Some(0));
+        assert_eq!(
+            row.as_ref().ok().and_then(GridRow::coordinate_system),
+            Some(0)
+        );
         assert_eq!(row.ok().map(|r| r.values[1]), Some(9.964090E-01));
         assert!(
             grid_row(

@@ -145,6 +145,9 @@ mod tests {
             ),
             Some([2.0, 39.97454])
         );
-        assert_eq!(data_row("  PRINT NUMBER   X-VALUE", &mut Row::default()), None);
+        assert_eq!(
+            data_row("  PRINT NUMBER   X-VALUE", &mut Row::default()),
+            None
+        );
     }
 }

@@ -180,11 +180,10 @@ impl Reader {
         let Some((quantity, grid, component)) = data_heading(body) else {
             return false;
         };
-        let same = self
-            .results
-            .curves
-            .last()
-            .is_some_and(|c| c.quantity == quantity && c.grid == grid && c.component == component);
+        let same =
+            self.results.curves.last().is_some_and(|c| {
+                c.quantity == quantity && c.grid == grid && c.component == component
+            });
         if !same {
             self.results.curves.push(Curve {
                 kind: "XY".into(),

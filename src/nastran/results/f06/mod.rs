@@ -14,9 +14,7 @@ use super::detect::Banner;
 use super::eigen::eigenvalue_row;
 use super::lines::Lines;
 use super::number::Row;
-use super::table::{
-    Columns, GridRow, NotARow, grid_row, values_of_point, values_row,
-};
+use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
@@ -264,7 +262,10 @@ impl Reader {
             }
             Table::XyData(index) => {
                 let index = *index;
-                match (data_row(body, &mut self.row), self.results.curves.get_mut(index)) {
+                match (
+                    data_row(body, &mut self.row),
+                    self.results.curves.get_mut(index),
+                ) {
                     (Some(pair), Some(curve)) => {
                         curve.points.push(pair);
                         true
