@@ -169,7 +169,7 @@ pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
     match fortran_value(field.as_bytes()) {
-        Ok((rest, v)) if rest.is_empty() => Some(v),
+        Ok((b"", v)) => Some(v),
         _ => None,
     }
 }

@@ -143,7 +143,7 @@ pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow,
         .parse(line)
         .map_err(|_: nom::Err<nom::error::Error<&[u8]>>| NotARow::Other)?;
     let id = match fortran_value(id) {
-        Ok((after, id)) if after.is_empty() => id,
+        Ok((b"", id)) => id,
         _ => return Err(NotARow::Other),
     };
     let kind = match second {
