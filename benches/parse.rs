@@ -8,8 +8,11 @@
 //! repeated 80 times into a 106 MB file in the temp directory, never in the repo. Time the
 //! command on it beside `wc -l` on the same file, as the issue's goal is stated:
 //! `hyperfine 'wc -l FILE' 'isoverify parse FILE > /dev/null'`.
-//! Issue 21 (2 cores, busy; CPU seconds user+sys, as wall time shared the cores with builds):
-//! before 1.06 s (100 MB/s), after 0.40 s (265 MB/s); `wc -l` 0.02 s.
+//! Issue 21, one hyperfine run (10 runs each, 2 cores at load 11, so wall time is about twice
+//! the CPU time): old reader 1.30 s wall / 0.62 s CPU (82 / 171 MB/s), new 0.73 s / 0.36 s
+//! (145 / 293 MB/s), `wc -l` 0.061 s / 0.031 s: 12x `wc -l` (was 21x). Peak RSS 56 MB both
+//! (the results: the compact model of issue 21's third part is not done). A 105 MB punch
+//! (`msc/fsi.pch` x 860): old 1.07 s / 0.49 s, new 0.59 s / 0.38 s, `wc -l` 0.057 s.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
