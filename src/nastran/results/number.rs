@@ -6,80 +6,104 @@
 //! exponent starts the next number.
 
 use nom::branch::alt;
-use nom::character::complete::{char, digit0, digit1, one_of};
+use nom::bytes::complete::take_while;
+use nom::character::complete::{char, digit0, digit1, satisfy};
 use nom::combinator::{opt, value};
 use nom::{IResult, Parser};
 
 /// One number: `[sign] mantissa [exponent]`, where the exponent is `E|D [sign] digits` or a bare
-/// `sign digits`. Returns the text it covers; `to_f64` turns it into a value.
-pub fn fortran_number(input: &str) -> IResult<&str, &str> {
+/// `sign digits`. Returns the bytes it covers; `to_f64` turns them into a value.
+pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
+    let sign = || satisfy(|c| c == '+' || c == '-');
     let mantissa = alt((
         value((), (digit1, opt((char('.'), digit0)))),
         value((), (char('.'), digit1)),
     ));
     let exponent = alt((
-        value((), (one_of("EeDd"), opt(one_of("+-")), digit1)),
-        value((), (one_of("+-"), digit1)),
+        value(
+            (),
+            (
+                satisfy(|c| matches!(c, 'E' | 'e' | 'D' | 'd')),
+                opt(sign()),
+                digit1,
+            ),
+        ),
+        value((), (sign(), digit1)),
     ));
     // The covered text is measured from what is left (nom 8's `recognize` over these
     // sequences returned a shortened text).
-    let (rest, _) = (opt(one_of("+-")), mantissa, opt(exponent)).parse(input)?;
+    let (rest, _) = (opt(sign()), mantissa, opt(exponent)).parse(input)?;
     Ok((rest, &input[..input.len() - rest.len()]))
+}
+
+/// Blanks between printed fields.
+fn blanks(input: &[u8]) -> IResult<&[u8], &[u8]> {
+    take_while(|b: u8| b.is_ascii_whitespace())(input)
 }
 
 /// `[-]d.ddddddE±dd` as printed in tables, read exactly: when the digits form an integer
 /// below 2^53 and the power of ten is at most 22, both are exact doubles and one
 /// multiplication or division rounds once, which gives the same double as the standard
 /// library's parser. Anything else returns `None` for that parser to read.
-fn table_decimal(text: &str) -> Option<f64> {
-    let bytes = text.as_bytes();
+fn table_decimal(bytes: &[u8]) -> Option<f64> {
+    table_decimal_prefix(bytes)
+        .filter(|&(_, len)| len == bytes.len())
+        .map(|(value, _)| value)
+}
+
+/// A table decimal at the start of `bytes`, read in one pass: its value and length. `None`
+/// where [`fortran_number`] would read further (a Fortran exponent follows) or the value is
+/// not exact this way, so the grammar and the standard library read it.
+fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
     let (negative, mut i) = match bytes.first()? {
         b'-' => (true, 1),
         b'+' => (false, 1),
         _ => (false, 0),
     };
+    // Digits before and after the point; more than 15 are not read this way (the wrapping
+    // arithmetic only keeps a long run of digits from overflowing before that is seen).
     let mut digits: u64 = 0;
-    let mut count = 0;
-    let mut fraction_digits: i32 = 0;
-    let mut seen_point = false;
-    while let Some(&b) = bytes.get(i) {
-        match b {
-            b'0'..=b'9' => {
-                count += 1;
-                if count > 15 {
-                    return None;
-                }
-                digits = digits * 10 + u64::from(b - b'0');
-                fraction_digits += i32::from(seen_point);
-            }
-            b'.' if !seen_point => seen_point = true,
-            _ => break,
+    let mut digit_run = |i: &mut usize| {
+        let start = *i;
+        while let Some(d) = bytes.get(*i).filter(|d| d.is_ascii_digit()) {
+            digits = digits.wrapping_mul(10).wrapping_add(u64::from(d - b'0'));
+            *i += 1;
         }
+        *i - start
+    };
+    let whole_digits = digit_run(&mut i);
+    let mut fraction_digits = 0;
+    if bytes.get(i) == Some(&b'.') {
         i += 1;
+        fraction_digits = digit_run(&mut i);
     }
-    if count == 0 {
+    let count = whole_digits + fraction_digits;
+    if count == 0 || count > 15 {
         return None;
     }
+    let fraction_digits = fraction_digits as i32;
     let mut exponent: i32 = 0;
-    if let Some(b'E' | b'e') = bytes.get(i) {
-        let sign = match bytes.get(i + 1)? {
-            b'-' => -1,
-            b'+' => 1,
-            _ => return None,
-        };
-        let exponent_digits = bytes.get(i + 2..)?;
-        if exponent_digits.is_empty()
-            || exponent_digits.len() > 3
-            || !exponent_digits.iter().all(u8::is_ascii_digit)
-        {
-            return None;
+    match bytes.get(i) {
+        Some(b'E' | b'e') => {
+            let sign = match bytes.get(i + 1)? {
+                b'-' => -1,
+                b'+' => 1,
+                _ => return None,
+            };
+            i += 2;
+            let start = i;
+            while let Some(d) = bytes.get(i).filter(|d| d.is_ascii_digit()) {
+                exponent = exponent * 10 + i32::from(d - b'0');
+                i += 1;
+            }
+            if i == start || i - start > 3 {
+                return None;
+            }
+            exponent *= sign;
         }
-        exponent = sign
-            * exponent_digits
-                .iter()
-                .fold(0, |e, d| e * 10 + i32::from(d - b'0'));
-    } else if i != bytes.len() {
-        return None;
+        // A D exponent or a bare exponent sign: the Fortran forms.
+        Some(b'D' | b'd' | b'+' | b'-') => return None,
+        _ => {}
     }
     const POWERS: [f64; 23] = [
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
@@ -92,40 +116,60 @@ fn table_decimal(text: &str) -> Option<f64> {
     } else {
         magnitude / *POWERS.get(power.unsigned_abs() as usize)?
     };
-    Some(if negative { -value } else { value })
+    Some((if negative { -value } else { value }, i))
 }
 
-/// The value of a [`fortran_number`] text.
-pub fn to_f64(text: &str) -> Option<f64> {
+/// The value of a [`fortran_number`] text, without allocating for any printed number.
+pub fn to_f64(text: &[u8]) -> Option<f64> {
     // Common case first: table decimals, then what the standard library reads directly.
     if let Some(v) = table_decimal(text) {
         return Some(v);
     }
-    if let Ok(v) = text.parse::<f64>() {
+    let as_str = std::str::from_utf8(text).ok()?;
+    if let Ok(v) = as_str.parse::<f64>() {
         return Some(v);
     }
-    // Rewrite `D` to `E` and insert the missing `E` before a bare exponent sign.
-    let mut normal = String::with_capacity(text.len() + 1);
-    for (i, c) in text.char_indices() {
-        match c {
-            'D' | 'd' => normal.push('E'),
-            '+' | '-' if i > 0 && text.as_bytes()[i - 1].is_ascii_digit() => {
-                normal.push('E');
-                normal.push(c);
-            }
-            _ => normal.push(c),
-        }
+    // Rewrite `D` to `E` and insert the missing `E` before a bare exponent sign, in a buffer
+    // on the stack (a printed number is far shorter than it).
+    let mut normal = [0u8; 64];
+    let mut len = 0;
+    for (i, &c) in text.iter().enumerate() {
+        let bare_sign = matches!(c, b'+' | b'-') && i > 0 && text[i - 1].is_ascii_digit();
+        let out: &[u8] = match c {
+            b'D' | b'd' => b"E",
+            b'+' if bare_sign => b"E+",
+            b'-' if bare_sign => b"E-",
+            _ => std::slice::from_ref(&text[i]),
+        };
+        normal.get_mut(len..len + out.len())?.copy_from_slice(out);
+        len += out.len();
     }
-    normal.parse::<f64>().ok()
+    std::str::from_utf8(&normal[..len])
+        .ok()?
+        .parse::<f64>()
+        .ok()
+}
+
+/// One number and its value at the start of `input` (the grammar of a printed value).
+pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
+    // Most printed values are table decimals, read in one pass; the grammar reads the rest.
+    if let Some((value, len)) = table_decimal_prefix(input) {
+        return Ok((&input[len..], value));
+    }
+    let (rest, text) = fortran_number(input)?;
+    match to_f64(text) {
+        Some(v) => Ok((rest, v)),
+        None => Err(nom::Err::Error(nom::error::Error::new(
+            input,
+            nom::error::ErrorKind::Float,
+        ))),
+    }
 }
 
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
-    if let Some(value) = table_decimal(field) {
-        return Some(value);
-    }
-    match fortran_number(field) {
-        Ok(("", text)) => to_f64(text),
+    match fortran_value(field.as_bytes()) {
+        Ok((b"", v)) => Some(v),
         _ => None,
     }
 }
@@ -169,50 +213,88 @@ pub fn fields(line: &str) -> impl Iterator<Item = Field<'_>> {
     })
 }
 
-/// Splits a field into the numbers it holds (touching numbers), each with the column of its
-/// middle. Returns false, leaving `out` as it was, when any part of the field is not a number.
-pub fn push_numbers(field: Field<'_>, out: &mut Vec<(usize, f64)>) -> bool {
-    // Most fields are one number in E format, which the standard library reads directly; only
-    // Fortran forms and touching numbers need the grammar. (The first and last bytes keep
-    // `inf` and `NaN` out.)
-    if field
-        .text
-        .starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.')
-        && field
-            .text
-            .ends_with(|c: char| c.is_ascii_digit() || c == '.')
-        && let Some(value) = table_decimal(field.text).or_else(|| field.text.parse::<f64>().ok())
-    {
-        out.push((field.centre(), value));
-        return true;
-    }
-    let before = out.len();
-    let mut rest = field.text;
-    while !rest.is_empty() {
-        let Ok((after, text)) = fortran_number(rest) else {
-            out.truncate(before);
-            return false;
-        };
-        let Some(value) = to_f64(text) else {
-            out.truncate(before);
-            return false;
-        };
-        let start = field.start + (field.text.len() - rest.len());
-        out.push((start + text.len() / 2, value));
+/// Why the grammar refused a row: the byte offset in the line where it stopped and what it
+/// expected there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Refusal {
+    pub offset: usize,
+    pub expected: &'static str,
+}
+
+/// The grammar of printed numbers from byte `from` of `line`: fields separated by blanks, and
+/// touching numbers split after the exponent. Each number goes to `take` with the offset of its
+/// middle (to place it under a column heading); reading stops at the first text that is not a
+/// number, or when `take` refuses one.
+pub fn numbers(
+    line: &[u8],
+    from: usize,
+    mut take: impl FnMut(usize, f64) -> Result<(), &'static str>,
+) -> Result<(), Refusal> {
+    let mut rest = line.get(from..).unwrap_or_default();
+    loop {
+        if let Ok((after, _)) = blanks(rest) {
+            rest = after;
+        }
+        if rest.is_empty() {
+            return Ok(());
+        }
+        let offset = line.len() - rest.len();
+        let refuse = |expected| Refusal { offset, expected };
+        let (after, value) = fortran_value(rest).map_err(|_| refuse("a number"))?;
+        take(offset + (rest.len() - after.len()) / 2, value).map_err(refuse)?;
         rest = after;
     }
-    true
+}
+
+/// The numbers of one printed row with the offsets of their middles, held without allocating.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Row {
+    items: [(usize, f64); Row::CAPACITY],
+    len: usize,
+}
+
+impl Row {
+    /// The eigenvalue table's seven numbers, and one more to tell a longer row.
+    pub const CAPACITY: usize = 8;
+
+    /// Reads the numbers of `line` from byte `from` (see [`numbers`]).
+    pub fn read(&mut self, line: &[u8], from: usize) -> Result<(), Refusal> {
+        self.len = 0;
+        numbers(line, from, |centre, value| {
+            let slot = self
+                .items
+                .get_mut(self.len)
+                .ok_or("no more than eight numbers")?;
+            *slot = (centre, value);
+            self.len += 1;
+            Ok(())
+        })
+    }
+
+    /// (offset of the middle, value) of each number.
+    pub fn items(&self) -> &[(usize, f64)] {
+        &self.items[..self.len]
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// The values when the row holds exactly `N` numbers.
+    pub fn exactly<const N: usize>(&self) -> Option<[f64; N]> {
+        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1))
+    }
 }
 
 /// Every field of `line` read as numbers; `None` if any field is not numeric.
 pub fn all_numbers(line: &str) -> Option<Vec<f64>> {
     let mut out = Vec::new();
-    for field in fields(line) {
-        if !push_numbers(field, &mut out) {
-            return None;
-        }
-    }
-    Some(out.into_iter().map(|(_, v)| v).collect())
+    numbers(line.as_bytes(), 0, |_, value| {
+        out.push(value);
+        Ok(())
+    })
+    .ok()?;
+    Some(out)
 }
 
 /// The number printed after `key` (`EIGENVALUE =  8.23E+06`), if any.
@@ -238,6 +320,29 @@ pub fn integer_after(line: &str, key: &str) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_one_pass_read_is_the_grammar() {
+        for text in [
+            "-1.234567E+01 ",
+            "1.000000E+00-2.500000E-01",
+            "1.0-3-2.0-4",
+            "1.8144+6",
+            "4.12087860D+04",
+            "1.0E5",
+            "1.0E+1234",
+            "1.0.5",
+            ".5,",
+            "7)",
+            "123456789012345678.0",
+        ] {
+            let input = text.as_bytes();
+            let grammar = fortran_number(input)
+                .ok()
+                .and_then(|(rest, text)| Some((rest, to_f64(text)?)));
+            assert_eq!(fortran_value(input).ok(), grammar, "{text}");
+        }
+    }
 
     #[test]
     fn fortran_forms() {
@@ -270,7 +375,7 @@ mod tests {
                 mantissa / 1_000_000,
                 mantissa % 1_000_000
             );
-            assert_eq!(to_f64(&text), text.parse::<f64>().ok(), "{text}");
+            assert_eq!(to_f64(text.as_bytes()), text.parse::<f64>().ok(), "{text}");
         }
         for text in [
             "0.0",
@@ -283,32 +388,26 @@ mod tests {
             "1.0E+1234",
             "1.0EE5",
         ] {
-            let fast = table_decimal(text);
+            let fast = table_decimal(text.as_bytes());
             assert!(fast.is_none() || fast == text.parse::<f64>().ok(), "{text}");
         }
     }
 
     #[test]
     fn touching_fields_split_after_the_exponent() {
-        let mut out = Vec::new();
-        let field = Field {
-            start: 10,
-            text: "1.000000E+00-2.500000E-01",
-        };
-        assert!(push_numbers(field, &mut out));
-        let values: Vec<f64> = out.iter().map(|(_, v)| *v).collect();
+        let mut row = Row::default();
+        assert!(row.read(b"          1.000000E+00-2.500000E-01", 0).is_ok());
+        let values: Vec<f64> = row.items().iter().map(|(_, v)| *v).collect();
         assert_eq!(values, vec![1.0, -0.25]);
-        assert_eq!(out[1].0, 28);
-        out.clear();
-        assert!(push_numbers(
-            Field {
-                start: 0,
-                text: "1.0-3-2.0-4"
-            },
-            &mut out
-        ));
-        let values: Vec<f64> = out.iter().map(|(_, v)| *v).collect();
-        assert_eq!(values, vec![1.0e-3, -2.0e-4]);
+        assert_eq!(row.items()[1].0, 28);
+        assert_eq!(all_numbers("1.0-3-2.0-4"), Some(vec![1.0e-3, -2.0e-4]));
+        assert_eq!(
+            row.read(b"  1.0  2.0x", 0),
+            Err(Refusal {
+                offset: 10,
+                expected: "a number"
+            })
+        );
     }
 
     #[test]

@@ -12,9 +12,11 @@
 //! ```
 
 use super::Curve;
-use super::number::{all_numbers, integer_after, value_after};
+use super::needle::Needle;
+use super::number::{Row, integer_after, value_after};
 
-pub const SUMMARY_HEADING: &str = "X Y - O U T P U T   S U M M A R Y";
+pub static SUMMARY_HEADING: Needle = Needle::new("X Y - O U T P U T   S U M M A R Y");
+static CURVE: Needle = Needle::new(" CURVE ");
 
 /// What the summary says before it names the curve.
 #[derive(Debug, Default)]
@@ -56,7 +58,7 @@ impl Summary {
 /// `DISPLACEMENT    CURVE        6( 3)` → (quantity, grid, component). A curve on half a
 /// frame prints `6(--, 3)` or `6( 3,--)`.
 fn curve_name(text: &str) -> Option<(String, u32, u32)> {
-    let (quantity, rest) = text.split_once(" CURVE ")?;
+    let (quantity, rest) = CURVE.split_once(text)?;
     let (grid, component) = rest.trim().split_once('(')?;
     let component = component.trim().strip_suffix(')')?;
     let component = component.trim_matches(|c: char| c == '-' || c == ',' || c == ' ');
@@ -69,17 +71,17 @@ fn curve_name(text: &str) -> Option<(String, u32, u32)> {
 
 /// `DISPLACEMENT    CURVE   ID =        6     COMPONENT =  3     WHOLE FRAME`.
 pub fn data_heading(body: &str) -> Option<(String, u32, u32)> {
-    let (quantity, _) = body.split_once(" CURVE ")?;
+    let (quantity, _) = CURVE.split_once(body)?;
     let grid = integer_after(body, "ID =")?;
     let component = integer_after(body, "COMPONENT =")?;
     Some((quantity.trim().to_string(), grid, component))
 }
 
 /// `print-number  x  y  [card-number]` → (x, y).
-pub fn data_row(body: &str) -> Option<[f64; 2]> {
-    let v = all_numbers(body)?;
-    match v[..] {
-        [n, x, y] | [n, x, y, _] if n.fract() == 0.0 => Some([x, y]),
+pub fn data_row(body: &str, row: &mut Row) -> Option<[f64; 2]> {
+    row.read(body.as_bytes(), 0).ok()?;
+    match *row.items() {
+        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.fract() == 0.0 => Some([x, y]),
         _ => None,
     }
 }
@@ -138,10 +140,14 @@ mod tests {
         assert_eq!(data_heading(heading), Some(("ACCELERATION".into(), 1, 3)));
         assert_eq!(
             data_row(
-                "                                  2             2.000000E+00         3.997454E+01"
+                "                                  2             2.000000E+00         3.997454E+01",
+                &mut Row::default()
             ),
             Some([2.0, 39.97454])
         );
-        assert_eq!(data_row("  PRINT NUMBER   X-VALUE"), None);
+        assert_eq!(
+            data_row("  PRINT NUMBER   X-VALUE", &mut Row::default()),
+            None
+        );
     }
 }

@@ -7,19 +7,20 @@
 //! pages; its tables end at their footers (`------`, `MAX* :`) or at `>> LINK … END`.
 //! Rows are only read after a table's heading, so numeric lines elsewhere are never taken.
 
-use super::complex::{Form, complex_eigenvalue};
+mod headings;
+
+use super::complex::Form;
 use super::detect::Banner;
-use super::eigen::{
-    EIGENVALUE_HEADING, eigenvalue_row, eigenvector_heading, mystran_output_for, spaced_heading,
-};
+use super::eigen::eigenvalue_row;
 use super::lines::Lines;
-use super::number::{integer_after, value_after};
-use super::table::{Columns, GridRow, grid_row, values_of_point, values_row, vector_heading};
+use super::number::Row;
+use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
     gpwg, messages,
 };
+use headings::is_end_of_job;
 use std::collections::BTreeMap;
 use std::io::{self, BufRead};
 
@@ -59,7 +60,14 @@ struct Reader {
     /// Whether the current table has had a row (lines before the first row are headings).
     rows_started: bool,
     columns: Columns,
-    scratch: Vec<(usize, f64)>,
+    row: Row,
+    /// The line being read, and the width of its carriage control (to name columns).
+    line_no: u64,
+    cc_width: usize,
+    /// Rows that start as grid rows but that the grammar refuses: how many, and the first
+    /// few named by line and column.
+    malformed_rows: u64,
+    malformed_first: Vec<String>,
     subcase: Option<u32>,
     /// `SUPERELEMENT n` at the right of the page header's subtitle line.
     superelement: Option<u32>,
@@ -94,7 +102,11 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         table: Table::None,
         rows_started: false,
         columns: Columns::default(),
-        scratch: Vec::with_capacity(8),
+        row: Row::default(),
+        line_no: 0,
+        cc_width: 0,
+        malformed_rows: 0,
+        malformed_first: Vec::new(),
         subcase: None,
         superelement: None,
         part: None,
@@ -127,6 +139,8 @@ impl Reader {
             Some(&c) if c.is_ascii() => (c, line.get(1..).unwrap_or("")),
             _ => (b' ', line),
         };
+        self.line_no = line_no;
+        self.cc_width = line.len() - body.len();
         self.banner.observe(line_no, cc, body);
         if cc == b'1' {
             self.end_table();
@@ -157,14 +171,16 @@ impl Reader {
 
     /// Offers the line to the current table; true when it was taken.
     fn table_row(&mut self, body: &str) -> bool {
-        // MYSTRAN has no pages: its `>> LINK … END` lines close whatever table was open.
-        if body.trim_start().starts_with(">>") {
+        // MYSTRAN has no pages: its `>> LINK … END` lines close whatever table was open. (No
+        // row starts so, so rows are read before this is looked at.)
+        let link_line = |body: &str| body.trim_start().starts_with(">>");
+        if matches!(self.table, Table::XySummary(_) | Table::Gpwg(_)) && link_line(body) {
             self.end_table();
             return false;
         }
         let taken = match &mut self.table {
             Table::None => return false,
-            Table::Eigenvalues => match eigenvalue_row(body) {
+            Table::Eigenvalues => match eigenvalue_row(body, &mut self.row) {
                 Some(row) => {
                     self.results.eigenvalues.push(Eigenvalue {
                         superelement: self.superelement,
@@ -175,8 +191,8 @@ impl Reader {
                 None => false,
             },
             Table::Eigenvector(index, continued) => {
-                match grid_row(body, &self.columns, &mut self.scratch) {
-                    Some(row) => {
+                match grid_row(body, &self.columns, &mut self.row) {
+                    Ok(row) => {
                         // A continued heading whose first grid the vector already holds prints
                         // the mode again (another part, or a repeat): a vector of its own.
                         if std::mem::take(continued)
@@ -201,25 +217,25 @@ impl Reader {
                             None => false,
                         }
                     }
-                    None => false,
+                    Err(not_a_row) => self.malformed(not_a_row),
                 }
             }
             Table::RealVectors(index) => {
                 let index = *index;
-                match grid_row(body, &self.columns, &mut self.scratch) {
-                    Some(row) => match self.results.real_vectors.get_mut(index) {
+                match grid_row(body, &self.columns, &mut self.row) {
+                    Ok(row) => match self.results.real_vectors.get_mut(index) {
                         Some(vectors) => {
                             push_points(&row, &mut vectors.points);
                             true
                         }
                         None => false,
                     },
-                    None => false,
+                    Err(not_a_row) => self.malformed(not_a_row),
                 }
             }
             Table::Complex(table) => {
                 if table.first.is_some() {
-                    match values_row(body, &self.columns, &mut self.scratch) {
+                    match values_row(body, &self.columns, &mut self.row) {
                         Some(second) => {
                             if let Some(first) = table.first.take() {
                                 push_complex(
@@ -235,18 +251,21 @@ impl Reader {
                         None => false,
                     }
                 } else {
-                    match grid_row(body, &self.columns, &mut self.scratch) {
-                        Some(first) => {
+                    match grid_row(body, &self.columns, &mut self.row) {
+                        Ok(first) => {
                             table.first = Some(first);
                             true
                         }
-                        None => false,
+                        Err(not_a_row) => self.malformed(not_a_row),
                     }
                 }
             }
             Table::XyData(index) => {
                 let index = *index;
-                match (data_row(body), self.results.curves.get_mut(index)) {
+                match (
+                    data_row(body, &mut self.row),
+                    self.results.curves.get_mut(index),
+                ) {
                     (Some(pair), Some(curve)) => {
                         curve.points.push(pair);
                         true
@@ -256,7 +275,7 @@ impl Reader {
             }
             Table::XySummary(summary) => {
                 // A summary without a curve name line ends where the printed data starts.
-                if data_heading(body).is_some() || body.contains(SUMMARY_HEADING) {
+                if data_heading(body).is_some() || SUMMARY_HEADING.is_in(body) {
                     self.end_table();
                     return false;
                 }
@@ -279,6 +298,10 @@ impl Reader {
             self.rows_started = true;
             return true;
         }
+        if link_line(body) {
+            self.end_table();
+            return false;
+        }
         let text = body.trim();
         if let Some(columns) = Columns::from_heading(body) {
             self.columns = columns;
@@ -299,152 +322,23 @@ impl Reader {
         false
     }
 
-    /// Headings, messages and the lines above headings.
-    fn outside_rows(&mut self, cc: u8, body: &str) {
-        if is_end_of_job(body) {
-            self.end_of_job = true;
-            return;
+    /// A line the grid-row grammar refused: a malformed row is warned of and skipped (the table
+    /// reads on); any other line is not taken.
+    fn malformed(&mut self, not_a_row: NotARow) -> bool {
+        let NotARow::Malformed(refusal) = not_a_row else {
+            return false;
+        };
+        const NAMED: usize = 5;
+        self.malformed_rows += 1;
+        if self.malformed_first.len() < NAMED {
+            self.malformed_first.push(format!(
+                "line {}, column {}: expected {}",
+                self.line_no,
+                refusal.offset + self.cc_width + 1,
+                refusal.expected
+            ));
         }
-        if body.contains("JOB TERMINATED") {
-            self.terminated
-                .get_or_insert_with(|| body.trim().to_string());
-            return;
-        }
-        if let Some((message, text_below)) = messages::message(cc, body) {
-            self.results.messages.push(message);
-            if text_below {
-                self.message_text_below = Some(self.results.messages.len() - 1);
-            }
-            return;
-        }
-        if body.contains(EIGENVALUE_HEADING) {
-            self.start_table(Table::Eigenvalues);
-            return;
-        }
-        if let Some(mode) = mystran_output_for(body) {
-            self.end_table();
-            self.mystran_layout = true;
-            self.mystran_mode_above = Some(mode);
-            return;
-        }
-        if let Some(mode) = self.mystran_mode_above
-            && let Some(block) = spaced_heading(body)
-        {
-            self.mystran_mode_above = None;
-            if block == "EIGENVECTOR" {
-                self.start_eigenvector(mode, None, false);
-            } else {
-                *self.mystran_blocks_skipped.entry(block).or_default() += 1;
-            }
-            return;
-        }
-        if let Some(heading) = eigenvector_heading(body) {
-            self.start_eigenvector(heading.mode, heading.cycles, true);
-            return;
-        }
-        if let Some((quantity, complex)) = vector_heading(body) {
-            if complex {
-                let sort2_point = self.point_above.take();
-                let table = ComplexTable {
-                    quantity,
-                    form: Form::RealImaginary,
-                    point: sort2_point,
-                    frequency_hz: if sort2_point.is_some() {
-                        None
-                    } else {
-                        self.frequency_above.take()
-                    },
-                    mode: (quantity == "EIGENVECTOR")
-                        .then(|| integer_after(body, "NO."))
-                        .flatten(),
-                    eigenvalue: self.complex_eigenvalue_above.take(),
-                    first: None,
-                };
-                self.start_table(Table::Complex(table));
-            } else {
-                let index = self.results.real_vectors_index(quantity, self.subcase);
-                self.start_table(Table::RealVectors(index));
-            }
-            return;
-        }
-        if body.contains("W E I G H T   G E N E R A T O R") {
-            self.gpwg_count += 1;
-            // Only the first (the whole model); later ones are per superelement or repeats.
-            if self.gpwg_count == 1 {
-                self.start_table(Table::Gpwg(Box::default()));
-            }
-            return;
-        }
-        if body.contains(SUMMARY_HEADING) {
-            self.start_table(Table::XySummary(Summary::default()));
-            return;
-        }
-        if let Some((quantity, grid, component)) = data_heading(body) {
-            let same = self.results.curves.last().is_some_and(|c| {
-                c.quantity == quantity && c.grid == grid && c.component == component
-            });
-            if !same {
-                self.results.curves.push(super::Curve {
-                    kind: "XY".into(),
-                    quantity,
-                    grid,
-                    component,
-                    rms: None,
-                    zero_crossings_hz: None,
-                    points: Vec::new(),
-                });
-            }
-            let index = self.results.curves.len() - 1;
-            self.start_table(Table::XyData(index));
-            return;
-        }
-        self.line_above_heading(body);
-    }
-
-    /// Values printed above a table heading, kept for the heading that follows.
-    fn line_above_heading(&mut self, body: &str) {
-        let text = body.trim_start();
-        if let Some(value) = complex_eigenvalue(text) {
-            self.complex_eigenvalue_above = Some(value);
-        } else if text.starts_with("EIGENVALUE =") {
-            self.eigenvalue_above = value_after(text, "EIGENVALUE =");
-            self.frequency_above = value_after(text, "CYCLIC FREQUENCY =");
-        } else if let Some(point) =
-            integer_after(text, "POINT-ID =").filter(|_| text.starts_with("POINT-ID"))
-        {
-            self.point_above = Some(point);
-        } else if text.starts_with("FREQUENCY =") {
-            self.frequency_above = value_after(text, "FREQUENCY =");
-        } else if let Some(subcase) = title_right(body, "SUBCASE ").and_then(|n| n.parse().ok()) {
-            self.subcase = Some(subcase);
-        } else if let Some(id) = title_right(body, "SUPERELEMENT ").and_then(|n| n.parse().ok()) {
-            self.superelement = Some(id);
-        } else if let Some(part) = title_right(body, "COMPONENT ") {
-            self.part = Some(part.to_string());
-        }
-    }
-
-    /// An eigenvector table of `mode`; `cycles` from its heading. Where `may_continue` (paged
-    /// output), the same mode, subcase and part as the last vector continue it past a page break.
-    fn start_eigenvector(&mut self, mode: u32, cycles: Option<f64>, may_continue: bool) {
-        let frequency_hz = cycles.or(self.frequency_above.take());
-        let eigenvalue = self.eigenvalue_above.take();
-        let same = may_continue
-            && self.results.eigenvectors.last().is_some_and(|v| {
-                v.mode == mode && v.subcase == self.subcase && v.part == self.part
-            });
-        if !same {
-            self.results.eigenvectors.push(Eigenvector {
-                mode,
-                frequency_hz,
-                eigenvalue,
-                subcase: self.subcase,
-                part: self.part.clone(),
-                points: Vec::new(),
-            });
-        }
-        let index = self.results.eigenvectors.len() - 1;
-        self.start_table(Table::Eigenvector(index, same));
+        true
     }
 
     fn start_table(&mut self, table: Table) {
@@ -517,6 +411,19 @@ impl Reader {
                 blocks.join(", ")
             ));
         }
+        if self.malformed_rows > 0 {
+            let more = self.malformed_rows - self.malformed_first.len() as u64;
+            r.warnings.push(format!(
+                "{} grid row(s) the table grammar refuses were skipped: {}{}",
+                self.malformed_rows,
+                self.malformed_first.join("; "),
+                if more > 0 {
+                    format!("; and {more} more")
+                } else {
+                    String::new()
+                }
+            ));
+        }
         if self.repeated_grid_rows > 0 {
             r.warnings.push(format!(
                 "{} eigenvector row(s) of a grid already printed in the same vector, with \
@@ -546,21 +453,6 @@ impl Reader {
         }
         Some(self.results)
     }
-}
-
-/// MSC, NX, Simcenter and NASTRAN-95 close with `* * * END OF JOB * * *`, MYSTRAN with
-/// `>> MYSTRAN END`; without it the file was cut short.
-fn is_end_of_job(body: &str) -> bool {
-    body.contains("* * * END OF JOB * * *") || body.trim_start().starts_with(">> MYSTRAN END")
-}
-
-/// The word after `key` (`SUBCASE 3`, `COMPONENT DHUB`) at the right of the title line under a
-/// page header — not in the case control echo, where the line starts with its command count.
-fn title_right<'a>(body: &'a str, key: &str) -> Option<&'a str> {
-    let (before, after) = body.trim_end().rsplit_once(key)?;
-    let word = after.trim();
-    let one_word = !word.is_empty() && !word.contains(' ');
-    (before.ends_with(' ') && before.len() > 60 && one_word).then_some(word)
 }
 
 fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
