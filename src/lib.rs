@@ -17,6 +17,7 @@ pub mod nastran;
 pub mod optimise;
 pub mod progress;
 pub mod report;
+pub mod shock;
 pub mod solve;
 pub mod testdata;
 pub mod uncertainty;

@@ -7,11 +7,13 @@ mod excitation;
 mod frequencies;
 pub mod schema;
 mod shape;
+mod shock;
 mod units;
 
 pub use excitation::{Asd, AsdUnit, Excitation, Extrapolation, MIL_STD_810G_JET, PROFILES};
 pub use frequencies::{FrequencySpec, frequency_grid};
 pub use shape::{Shape, ShapeKind};
+pub use shock::{Pulse, PulseShape, Segment, Shock, SrsSpec, Sustained};
 pub use units::{Length, Mass, Units};
 
 use crate::error::{Error, Result};
@@ -66,6 +68,10 @@ pub struct Isolator {
     pub rotational: [f64; 3],
     /// Viscous dampers cp, cq, cr, if any.
     pub damping: Option<[f64; 3]>,
+    /// Rated load along p, q, r (force), for margins.
+    pub rated_load: Option<[f64; 3]>,
+    /// Allowed deflection (stroke) along p, q, r (length), for margins.
+    pub allowed_deflection: Option<[f64; 3]>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -113,6 +119,10 @@ pub struct Model {
     pub isolators: Vec<Isolator>,
     pub points: Vec<Point>,
     pub excitations: Vec<Excitation>,
+    /// Base acceleration pulses (`[[shock]]`).
+    pub shocks: Vec<Shock>,
+    /// Sustained load factors on the body (`[[sustained]]`).
+    pub sustained: Vec<Sustained>,
     pub frequencies: Vec<FrequencySpec>,
     pub rms_rule: RmsRule,
     /// The `[uncertainty]` section as written, checked for unknown keys; `isoverify

@@ -41,6 +41,7 @@ mod random_damping;
 mod random_reference;
 mod realworld_results;
 mod report;
+mod shock;
 mod uff;
 mod uncertainty;
 mod uncertainty_report;

@@ -2,7 +2,7 @@
 
 use super::Builder;
 use crate::error::{Error, Result};
-use crate::model::schema::IsolatorFile;
+use crate::model::schema::{IsolatorFile, PqrFile};
 use crate::model::*;
 use nalgebra::{Matrix3, Vector3};
 
@@ -45,7 +45,7 @@ impl Builder<'_> {
         };
         let rotational = [s.rp, s.rq, s.rr].map(|k| k.unwrap_or(0.0));
         let damping = iso.damping.as_ref().map(|d| [d.p, d.q, d.r]);
-        self.isolator_from_parts(
+        let mut isolator = self.isolator_from_parts(
             &name,
             &key,
             Springs {
@@ -56,7 +56,18 @@ impl Builder<'_> {
                 rotational,
                 damping,
             },
-        )
+        )?;
+        let limit = |k: &str, v: Option<&PqrFile>| -> Result<Option<[f64; 3]>> {
+            let Some(v) = v else { return Ok(None) };
+            let values = [v.p, v.q, v.r];
+            for (i, axis) in ["p", "q", "r"].iter().enumerate() {
+                self.positive(&key(&format!("{k}.{axis}")), values[i])?;
+            }
+            Ok(Some(values))
+        };
+        isolator.rated_load = limit("rated_load", iso.rated_load.as_ref())?;
+        isolator.allowed_deflection = limit("allowed_deflection", iso.allowed_deflection.as_ref())?;
+        Ok(isolator)
     }
 
     fn isolator_from_parts(
@@ -112,6 +123,8 @@ impl Builder<'_> {
             stiffness,
             rotational,
             damping,
+            rated_load: None,
+            allowed_deflection: None,
         })
     }
 

@@ -10,6 +10,7 @@ mod excitation;
 mod frequencies;
 mod isolators;
 mod numbering;
+mod shock;
 
 use super::schema::{ModelFile, UnitsFile};
 use super::*;
@@ -65,6 +66,22 @@ impl Builder<'_> {
                 format!("duplicate excitation name \"{n}\""),
             )
         })?;
+        let mut shocks = Vec::new();
+        for s in &raw.shock {
+            shocks.push(self.shock(s, &units)?);
+        }
+        unique_names(shocks.iter().map(|s| s.name.as_str()))
+            .map_err(|n| self.err("shock.name", format!("duplicate shock name \"{n}\"")))?;
+        let mut sustained = Vec::new();
+        for s in &raw.sustained {
+            sustained.push(self.sustained(s, &units)?);
+        }
+        unique_names(sustained.iter().map(|s| s.name.as_str())).map_err(|n| {
+            self.err(
+                "sustained.name",
+                format!("duplicate sustained name \"{n}\""),
+            )
+        })?;
         let frequencies = match raw.frequencies {
             None => Vec::new(),
             Some(f) => {
@@ -104,6 +121,8 @@ impl Builder<'_> {
             isolators,
             points,
             excitations,
+            shocks,
+            sustained,
             frequencies,
             rms_rule,
             uncertainty: raw.uncertainty,

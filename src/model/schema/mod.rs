@@ -33,6 +33,10 @@ pub struct ModelFile {
     #[serde(default)]
     pub excitation: Vec<ExcitationFile>,
     #[serde(default)]
+    pub shock: Vec<ShockFile>,
+    #[serde(default)]
+    pub sustained: Vec<SustainedFile>,
+    #[serde(default)]
     pub frequencies: Option<OneOrMany<FrequenciesFile>>,
     #[serde(default)]
     pub random: Option<RandomFile>,
@@ -152,7 +156,13 @@ pub struct IsolatorFile {
     pub radial: Option<[f64; 3]>,
     pub stiffness: StiffnessFile,
     #[serde(default)]
-    pub damping: Option<DamperFile>,
+    pub damping: Option<PqrFile>,
+    /// The isolator's rated load along p, q, r (force units of the model), for margins.
+    #[serde(default)]
+    pub rated_load: Option<PqrFile>,
+    /// The stroke the isolator allows along p, q, r (length units of the model), for margins.
+    #[serde(default)]
+    pub allowed_deflection: Option<PqrFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -177,9 +187,10 @@ pub struct StiffnessFile {
     pub rr: Option<f64>,
 }
 
+/// One value per isolator axis p, q, r (dampers, rated loads, allowed deflections).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct DamperFile {
+pub struct PqrFile {
     pub p: f64,
     pub q: f64,
     pub r: f64,
@@ -200,6 +211,73 @@ pub struct ExcitationFile {
     pub asd: AsdFile,
     #[serde(default)]
     pub duration_s: Option<f64>,
+}
+
+/// A base acceleration pulse along a direction (SPEC §16).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShockFile {
+    pub name: String,
+    pub direction: [f64; 3],
+    pub pulse: PulseFile,
+    /// Response time after t = 0 (default: the pulse plus ten periods of mode 1).
+    #[serde(default)]
+    pub window_s: Option<f64>,
+    #[serde(default)]
+    pub srs: Option<SrsFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PulseFile {
+    /// "half-sine", "terminal-peak-sawtooth", "initial-peak-sawtooth", "trapezoid" or "table".
+    pub shape: String,
+    #[serde(default)]
+    pub peak: Option<f64>,
+    /// "g" (default) or "accel" (length/time² in the model's units).
+    #[serde(default)]
+    pub unit: Option<String>,
+    #[serde(default)]
+    pub duration_ms: Option<f64>,
+    /// Trapezoid: the rise and the fall inside `duration_ms`.
+    #[serde(default)]
+    pub rise_ms: Option<f64>,
+    #[serde(default)]
+    pub fall_ms: Option<f64>,
+    /// Table: CSV of time in s and acceleration in `unit`, relative to the model file.
+    #[serde(default)]
+    pub file: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SrsFile {
+    #[serde(default)]
+    pub q: Option<f64>,
+    #[serde(default)]
+    pub octave_fraction: Option<u32>,
+    #[serde(default)]
+    pub min_hz: Option<f64>,
+    #[serde(default)]
+    pub max_hz: Option<f64>,
+}
+
+/// A sustained load factor on the body (crash safety).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SustainedFile {
+    pub name: String,
+    pub acceleration: LoadFactorFile,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadFactorFile {
+    /// "g" (default) or "accel".
+    #[serde(default)]
+    pub unit: Option<String>,
+    /// The inertia load on the body along the model's x, y, z.
+    pub value: [f64; 3],
 }
 
 #[derive(Debug, Deserialize)]

@@ -15,7 +15,7 @@
 
 pub mod repeated;
 mod statistics;
-mod transfer;
+pub(crate) mod transfer;
 
 pub use statistics::{expected_peak, trapezoid};
 

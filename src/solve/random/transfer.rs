@@ -6,7 +6,7 @@ use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::matrices::{isolator_damping_matrix, mass_matrix, stiffness_matrix};
 use crate::solve::modal::rows;
-use nalgebra::{Complex, Vector6};
+use nalgebra::{Complex, Matrix6, Vector6};
 
 mod weighted;
 pub use weighted::WeightedGrid;
@@ -74,9 +74,7 @@ impl Transfer {
     ) -> Transfer {
         let m = mass_matrix(model);
         let k = stiffness_matrix(model);
-        let damping = &model.damping;
-        let (alpha, beta) = damping.rayleigh.unwrap_or((0.0, 0.0));
-        let g = damping.structural.unwrap_or(0.0);
+        let g = model.damping.structural.unwrap_or(0.0);
         let t = Vector6::new(direction.x, direction.y, direction.z, 0.0, 0.0, 0.0);
         let mt = m * t;
 
@@ -119,14 +117,7 @@ impl Transfer {
 
         let has_dampers = model.isolators.iter().any(|i| i.damping.is_some());
         let path = if has_dampers {
-            // Modal ratios enter C as M Φ diag(2ζ_rω_r) Φᵀ M, so the direct path sees them too.
-            let mut c = isolator_damping_matrix(model) + m * alpha + k * beta;
-            for r in 0..6 {
-                let m_phi = m * phi[r];
-                c += m_phi
-                    * m_phi.transpose()
-                    * (2.0 * damping.modal_ratio_of(r) * omega2[r].sqrt());
-            }
+            let c = viscous_damping_matrix(model, modes, 0.0);
             Path::Direct(Box::new(Matrices {
                 m: rows(&m),
                 k: rows(&k),
@@ -284,6 +275,23 @@ fn solve_in_place(d: &mut [[Complex<f64>; 6]; 6], b: &mut [Complex<f64>; 6]) -> 
         b[col] = sum / d[col][col];
     }
     true
+}
+
+/// C of the isolator dampers, Rayleigh and modal damping, with modal ratios entering as
+/// M Φ diag(2ζ_rω_r) Φᵀ M (so the direct path sees them too); `structural` G adds ζ = G/2 at each
+/// mode (the transient's equivalent of K(1 + iG)), 0 where G stays hysteretic.
+pub fn viscous_damping_matrix(model: &Model, modes: &Modes, structural: f64) -> Matrix6<f64> {
+    let m = mass_matrix(model);
+    let k = stiffness_matrix(model);
+    let damping = &model.damping;
+    let (alpha, beta) = damping.rayleigh.unwrap_or((0.0, 0.0));
+    let mut c = isolator_damping_matrix(model) + m * alpha + k * beta;
+    for mode in &modes.modes {
+        let m_phi = m * Vector6::from(mode.shape);
+        let zeta = damping.modal_ratio_of(mode.number - 1) + structural / 2.0;
+        c += m_phi * m_phi.transpose() * (2.0 * zeta * mode.eigenvalue.sqrt());
+    }
+    c
 }
 
 /// φ_rᵀ C φ_r of the proportional damping: 2ζ_rω_r + α + βω_r² (modal ratio and Rayleigh are
