@@ -76,6 +76,8 @@ enum Command {
     Correlate(cli::correlate::Args),
     /// Monte Carlo and Sobol sensitivity over the model's [uncertainty] tolerances
     Uncertainty(cli::uncertainty::Args),
+    /// Shock pulses, SRS and sustained crash loads with the isolators' margins (exit 1 when a margin is negative, 2 on bad input)
+    Shock(cli::shock::Args),
     /// Optimise the isolators' stiffness, tilt, position or catalogue part against the model's goals
     Optimise(cli::optimise::Args),
     /// The GUI: a local web application over the same model and library
@@ -96,6 +98,7 @@ fn main() -> ExitCode {
         Command::Check(a) => cli::check::run(a),
         Command::Import(a) => cli::import::run(a),
         Command::Correlate(a) => cli::correlate::run(a),
+        Command::Shock(a) => cli::shock::run(a),
         Command::Optimise(a) => cli::optimise::run(a),
         #[cfg(feature = "web")]
         Command::Serve(a) => serve::run(a),

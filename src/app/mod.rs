@@ -13,6 +13,7 @@ pub mod import;
 pub mod modes;
 pub mod optimise;
 pub mod random;
+pub mod shock;
 pub mod uncertainty;
 pub mod verify;
 

@@ -442,6 +442,7 @@ fn build_report(
         });
     }
     Ok(OptimiseReport {
+        kind: "Optimisation",
         title: model.title.clone(),
         command: command.into(),
         model_file: model.source.path.display().to_string(),

@@ -13,6 +13,7 @@ pub mod optimise;
 pub mod parse;
 pub mod random;
 pub mod report;
+pub mod shock;
 pub mod uncertainty;
 pub mod verify;
 

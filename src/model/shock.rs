@@ -60,6 +60,10 @@ impl PulseShape {
         "table",
     ];
 
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
     pub fn parse(name: &str) -> Option<PulseShape> {
         let all = [
             PulseShape::HalfSine,

@@ -8,6 +8,7 @@ mod markdown;
 pub mod optimise;
 pub mod optimise_plots;
 pub mod plots;
+pub mod shock;
 pub mod tables;
 mod ticks;
 pub mod uncertainty;

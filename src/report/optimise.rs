@@ -1,4 +1,4 @@
-//! The optimisation report: `report.md` and a self-contained `report.html` (plots embedded),
+//! The optimisation (and shock) report: `report.md` and a self-contained `report.html` (plots embedded),
 //! with the PNGs beside them. The command assembles the rows; this file lays them out.
 
 use super::plots::Plot;
@@ -18,6 +18,8 @@ pub struct Table {
 }
 
 pub struct OptimiseReport {
+    /// What the report is of: "Optimisation", "Shock".
+    pub kind: &'static str,
     pub title: String,
     pub command: String,
     pub model_file: String,
@@ -30,7 +32,7 @@ pub struct OptimiseReport {
 
 fn markdown(r: &OptimiseReport) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "# Optimisation report: {}\n", r.title);
+    let _ = writeln!(md, "# {} report: {}\n", r.kind, r.title);
     let _ = writeln!(
         md,
         "Command `{}` on `{}` (sha256 `{}`).\n",
@@ -75,8 +77,9 @@ fn html(r: &OptimiseReport, md: &str) -> String {
         .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;");
+    let kind = r.kind;
     format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Optimisation report: {title}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#111}}table{{border-collapse:collapse;margin:1em 0;font-size:0.9em}}th,td{{border:1px solid #bbb;padding:2px 6px}}th{{background:#eef}}td{{font-variant-numeric:tabular-nums}}img{{max-width:100%;border:1px solid #ddd}}code{{font-size:0.85em;word-break:break-all}}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{kind} report: {title}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#111}}table{{border-collapse:collapse;margin:1em 0;font-size:0.9em}}th,td{{border:1px solid #bbb;padding:2px 6px}}th{{background:#eef}}td{{font-variant-numeric:tabular-nums}}img{{max-width:100%;border:1px solid #ddd}}code{{font-size:0.85em;word-break:break-all}}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
     )
 }
 

@@ -265,7 +265,9 @@ fn peaks(
     };
     let (t_max, max) = equations.refine(history, c, arg(|a, b| a > b), 1.0);
     let (t_min, min) = equations.refine(history, c, arg(|a, b| a < b), -1.0);
-    let (peak, time_of_peak_s) = if max.abs() >= min.abs() {
+    let (peak, time_of_peak_s) = if max == 0.0 && min == 0.0 {
+        (0.0, 0.0)
+    } else if max.abs() >= min.abs() {
         (max.abs(), t_max)
     } else {
         (min.abs(), t_min)

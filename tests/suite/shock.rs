@@ -4,7 +4,7 @@
 
 use crate::common;
 use isoverify::model::Model;
-use isoverify::shock::{solve_shock, solve_sustained, srs};
+use isoverify::shock::{solve_shock, solve_sustained};
 use isoverify::solve::{Quantity, solve_modes};
 use std::f64::consts::PI;
 
@@ -155,4 +155,206 @@ fn half_sine_srs_has_the_shape_spec_16_gives_and_matches_an_sdof() {
             input[k][1]
         );
     }
+}
+
+#[test]
+fn sustained_forces_balance_the_load_factor() {
+    for case in ["vane1958-shock/model.toml", "asymmetric-shock/model.toml"] {
+        let model = Model::load(&common::fixture(case)).unwrap();
+        for load in &model.sustained {
+            let s = solve_sustained(&model, load).unwrap();
+            // Σ λ·F over the isolators = m·a, and Σ (P − CG) × λ·F = 0 (no moment on the CG).
+            let mut force = nalgebra::Vector3::zeros();
+            let mut moment = nalgebra::Vector3::zeros();
+            for (iso, r) in model.isolators.iter().zip(&s.isolators) {
+                let f = iso.axes * nalgebra::Vector3::new(r.force.p, r.force.q, r.force.r);
+                force += f;
+                moment += (iso.position - model.body.cg).cross(&f);
+            }
+            let expected = load.acceleration * model.body.mass;
+            assert!(
+                (force - expected).norm() < 1e-9 * expected.norm(),
+                "{case} {}: {force} vs {expected}",
+                load.name
+            );
+            assert!(moment.norm() < 1e-9 * expected.norm() * 100.0, "{moment}");
+            // The load pushes the body along it.
+            let cg: nalgebra::Vector3<f64> = nalgebra::Vector3::new(
+                s.points[0].displacement[0],
+                s.points[0].displacement[1],
+                s.points[0].displacement[2],
+            );
+            assert!(cg.dot(&load.acceleration) > 0.0);
+        }
+    }
+    // The paper's case, 9 g forward: each of the four radial springs carries m·9g/4 along x.
+    let model = vane_shock();
+    let s = solve_sustained(&model, &model.sustained[0]).unwrap();
+    let quarter = 1.8144 * 9.0 * 9806.65 / 4.0;
+    for r in &s.isolators {
+        let along_x = r.force.q.abs().max(r.force.r.abs());
+        assert!((along_x / quarter - 1.0).abs() < 1e-12, "{along_x}");
+        assert!((r.deflection.q.abs().max(r.deflection.r.abs()) - quarter / 4027.92).abs() < 1e-9);
+    }
+    // Margins: allowable/actual − 1 against the isolator's rated load.
+    let m = s
+        .margins
+        .iter()
+        .find(|m| m.quantity == Quantity::Force && m.margin.is_some())
+        .unwrap();
+    assert!((m.margin.unwrap() - (60000.0 / quarter - 1.0)).abs() < 1e-12);
+}
+
+#[test]
+fn direct_path_with_dampers_matches_the_modal_path_when_the_dampers_are_proportional() {
+    // Dampers c = β·k on every spring make C = β·K: proportional, so the direct 6×6 path and the
+    // modal path (ζ_r = βω_r/2) must agree.
+    let beta = 2e-4;
+    let text = common::fixture_text("vane1958-shock/model.toml");
+    let with_dampers = text.replace("modal_ratio = 0.05", "").replace(
+        "stiffness = { axial = 4027.92, radial = 4027.92 }\n",
+        &format!(
+            "stiffness = {{ axial = 4027.92, radial = 4027.92 }}\ndamping = {{ p = {c}, q = {c}, r = {c} }}\n",
+            c = beta * 4027.92
+        ),
+    );
+    let without = text.replace(
+        "modal_ratio = 0.05",
+        &format!("rayleigh = {{ alpha = 0.0, beta = {beta} }}"),
+    );
+    let a = common::temp_model("shock-direct", &with_dampers);
+    let b = common::temp_model("shock-rayleigh", &without);
+    let (a, b) = (Model::load(&a).unwrap(), Model::load(&b).unwrap());
+    let direct = {
+        let modes = solve_modes(&a).unwrap();
+        solve_shock(&a, &modes, &a.shocks[1]).unwrap()
+    };
+    let modal = {
+        let modes = solve_modes(&b).unwrap();
+        solve_shock(&b, &modes, &b.shocks[1]).unwrap()
+    };
+    assert_eq!(direct.path, "direct");
+    assert_eq!(modal.path, "modal");
+    for (d, m) in direct.responses.iter().zip(&modal.responses) {
+        if m.quantity == Quantity::Force {
+            continue; // the dampers carry force, Rayleigh damping does not
+        }
+        assert!(
+            (d.peak - m.peak).abs() <= 1e-7 * m.peak.max(1e-6),
+            "{} {:?} {}: {} vs {}",
+            d.point,
+            d.quantity,
+            d.component,
+            d.peak,
+            m.peak
+        );
+    }
+}
+
+/// The shock fixture with `from` replaced by `to` must be refused naming `key`.
+fn refused(from: &str, to: &str, key: &str, why: &str) {
+    let text = common::fixture_text("vane1958-shock/model.toml");
+    assert!(text.contains(from), "{from}");
+    let path = common::temp_model("shock-refused", &text.replacen(from, to, 1));
+    let out = common::isoverify(&["shock", path.to_str().unwrap()]);
+    let err = common::stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains(key), "{key}: {err}");
+    assert!(err.contains(why), "{why}: {err}");
+}
+
+#[test]
+fn bad_pulses_are_refused_naming_the_key() {
+    let half_sine =
+        r#"pulse = { shape = "half-sine", peak = 6.0, unit = "g", duration_ms = 11.0 }"#;
+    refused(
+        half_sine,
+        r#"pulse = { shape = "half-sine", peak = 6.0, unit = "g" }"#,
+        "shock.half-sine-z.pulse.duration_ms",
+        "missing",
+    );
+    refused(
+        half_sine,
+        r#"pulse = { shape = "square", peak = 6.0, duration_ms = 11.0 }"#,
+        "shock.half-sine-z.pulse.shape",
+        "terminal-peak-sawtooth",
+    );
+    refused(
+        "window_s = 0.5",
+        "window_s = 0.005",
+        "shock.half-sine-z.window_s",
+        "at least as long as the pulse",
+    );
+    refused(
+        half_sine,
+        r#"pulse = { shape = "half-sine", peak = 6.0, unit = "furlong", duration_ms = 11.0 }"#,
+        "shock.half-sine-z.pulse.unit",
+        "\"g\" or \"accel\"",
+    );
+    refused(
+        half_sine,
+        r#"pulse = { shape = "trapezoid", peak = 6.0, duration_ms = 11.0, rise_ms = 6.0, fall_ms = 6.0 }"#,
+        "shock.half-sine-z.pulse.duration_ms",
+        "rise_ms + fall_ms",
+    );
+    refused(
+        "allowed_deflection = { p = 12.0, q = 12.0, r = 12.0 }",
+        "allowed_deflection = { p = 12.0, q = -1.0, r = 12.0 }",
+        "isolator.I.allowed_deflection.q",
+        "> 0",
+    );
+    // A table not monotonic in time, refused naming the file and the line.
+    let dir = common::temp_dir("shock-table");
+    std::fs::write(dir.join("pulse.csv"), "0.0,0.0\n0.002,3.0\n0.001,1.0\n").unwrap();
+    let text = common::fixture_text("vane1958-shock/model.toml").replacen(
+        half_sine,
+        r#"pulse = { shape = "table", file = "pulse.csv" }"#,
+        1,
+    );
+    std::fs::write(dir.join("model.toml"), text).unwrap();
+    let out = common::isoverify(&["shock", dir.join("model.toml").to_str().unwrap()]);
+    let err = common::stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("pulse.csv") && err.contains("line 3"), "{err}");
+    assert!(err.contains("strictly increase"), "{err}");
+}
+
+#[test]
+fn exit_code_is_one_when_a_margin_is_negative() {
+    let vane = common::isoverify(&[
+        "shock",
+        common::fixture("vane1958-shock/model.toml")
+            .to_str()
+            .unwrap(),
+        "--json",
+    ]);
+    assert_eq!(vane.status.code(), Some(0), "{}", common::stderr(&vane));
+    let json: serde_json::Value = serde_json::from_slice(&vane.stdout).unwrap();
+    let shock = &json["shocks"][0];
+    assert_eq!(shock["name"], "half-sine-z");
+    let r = &shock["responses"][0];
+    for key in [
+        "point",
+        "quantity",
+        "component",
+        "peak",
+        "max",
+        "min",
+        "time_of_peak_s",
+        "unit",
+        "frame",
+    ] {
+        assert!(r.get(key).is_some(), "{key}");
+    }
+    assert_eq!(r["frame"], "relative");
+    assert!(shock["srs"]["input"][0].as_array().unwrap().len() == 2);
+    assert!(json["sustained"][0]["isolators"][0]["force"]["p"].is_number());
+    let asym = common::isoverify(&[
+        "shock",
+        common::fixture("asymmetric-shock/model.toml")
+            .to_str()
+            .unwrap(),
+    ]);
+    assert_eq!(asym.status.code(), Some(1), "{}", common::stderr(&asym));
+    assert!(String::from_utf8_lossy(&asym.stdout).contains("FAIL"));
 }
