@@ -69,8 +69,10 @@ pub struct Isolator {
     /// Viscous dampers cp, cq, cr, if any.
     pub damping: Option<[f64; 3]>,
     /// Rated load along p, q, r (force), for margins.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub rated_load: Option<[f64; 3]>,
     /// Allowed deflection (stroke) along p, q, r (length), for margins.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub allowed_deflection: Option<[f64; 3]>,
 }
 
@@ -120,8 +122,10 @@ pub struct Model {
     pub points: Vec<Point>,
     pub excitations: Vec<Excitation>,
     /// Base acceleration pulses (`[[shock]]`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub shocks: Vec<Shock>,
     /// Sustained load factors on the body (`[[sustained]]`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sustained: Vec<Sustained>,
     pub frequencies: Vec<FrequencySpec>,
     pub rms_rule: RmsRule,

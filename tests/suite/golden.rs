@@ -164,6 +164,19 @@ fn cases() -> Vec<(&'static str, Vec<&'static str>)> {
                 "out/optimise-summary",
             ],
         ),
+        (
+            "shock-json",
+            vec!["shock", "fixtures/vane1958-shock/model.toml", "--json"],
+        ),
+        (
+            "shock-asymmetric",
+            vec![
+                "shock",
+                "fixtures/asymmetric-shock/model.toml",
+                "-o",
+                "out/shock-asymmetric",
+            ],
+        ),
     ];
     for (name, deck, extra) in [
         ("import-box", "box_four_mounts.bdf", "--json"),
