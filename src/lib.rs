@@ -18,6 +18,7 @@ pub mod optimise;
 pub mod progress;
 pub mod qualify;
 pub mod report;
+pub mod shock;
 pub mod solve;
 pub mod testdata;
 pub mod uncertainty;

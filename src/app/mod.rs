@@ -14,6 +14,7 @@ pub mod modes;
 pub mod optimise;
 pub mod qualify;
 pub mod random;
+pub mod shock;
 pub mod uncertainty;
 pub mod verify;
 

@@ -14,6 +14,7 @@ pub mod parse;
 pub mod qualify;
 pub mod random;
 pub mod report;
+pub mod shock;
 pub mod uncertainty;
 pub mod verify;
 
