@@ -52,6 +52,20 @@ pub fn load(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
     Model::from_toml(text, &name, sha256_hex(text.as_bytes()))
 }
 
+/// The model for the solve (modes, random response, decks): as [`load`], except that a problem
+/// in `[optimise]` or `[uncertainty]` belongs to that section (`/api/sections` tells it) and does
+/// not stop the solve.
+pub fn solve_model(app: &App, name: Option<&str>, text: &str) -> Result<Model> {
+    load(app, name, text).or_else(|e| {
+        let Some(rest) = document::without_studies(text) else {
+            return Err(e);
+        };
+        let path = model_name(name)?;
+        check_files(&rest, &path, &app.root)?;
+        Model::from_toml(&rest, &path, sha256_hex(text.as_bytes())).map_err(|_| e)
+    })
+}
+
 /// Runs `work` off the async threads; answers its JSON text, or the error as 422 JSON.
 pub async fn answer(work: impl FnOnce() -> Result<String> + Send + 'static) -> Response {
     match tokio::task::spawn_blocking(work).await {
@@ -133,7 +147,7 @@ async fn to_toml(json: String) -> Response {
 /// bounding box, for the 3-D view and the ASD plot.
 async fn model_view(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
-        let model = load(&app, q.name.as_deref(), &text)?;
+        let model = solve_model(&app, q.name.as_deref(), &text)?;
         #[derive(Serialize)]
         struct View<'a> {
             model: &'a Model,
@@ -153,7 +167,7 @@ async fn model_view(State(app): State<Arc<App>>, Query(q): Query<Named>, text: S
 
 async fn modes(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
-        let model = load(&app, q.name.as_deref(), &text)?;
+        let model = solve_model(&app, q.name.as_deref(), &text)?;
         Ok(to_json(&crate::app::modes::modes(model)?))
     })
     .await
@@ -161,7 +175,7 @@ async fn modes(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String
 
 async fn random(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
-        let model = load(&app, q.name.as_deref(), &text)?;
+        let model = solve_model(&app, q.name.as_deref(), &text)?;
         Ok(to_json(&crate::app::random::random(
             model,
             &Default::default(),
@@ -173,7 +187,7 @@ async fn random(State(app): State<Arc<App>>, Query(q): Query<Named>, text: Strin
 /// Every PSD curve on the analysis grid (what `random --psd-csv` writes), for the plots.
 async fn psd(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     answer(move || {
-        let model = load(&app, q.name.as_deref(), &text)?;
+        let model = solve_model(&app, q.name.as_deref(), &text)?;
         Ok(to_json(
             &crate::app::random::random(model, &Default::default())?.curves(),
         ))
@@ -194,7 +208,7 @@ struct DeckQuery {
 /// The decks `isoverify deck` would write, as text for the page to offer as downloads.
 async fn deck(State(app): State<Arc<App>>, Query(q): Query<DeckQuery>, text: String) -> Response {
     answer(move || {
-        let model = load(&app, q.name.as_deref(), &text)?;
+        let model = solve_model(&app, q.name.as_deref(), &text)?;
         let request = DeckRequest::from_names(
             &q.dialect,
             &q.analysis,
@@ -210,6 +224,8 @@ async fn deck(State(app): State<Arc<App>>, Query(q): Query<DeckQuery>, text: Str
 struct VerifyQuery {
     name: Option<String>,
     solver: String,
+    /// The solver executable; none: found as `isoverify verify` finds it.
+    exe: Option<String>,
 }
 
 /// Starts `isoverify verify` on the model as a job, its case kept in `isoverify-gui/verify/` of
@@ -229,7 +245,11 @@ async fn verify(
         std::fs::create_dir_all(&case).map_err(|e| Error::io(&case, e))?;
         let model = case.join(crate::compare::case::MODEL);
         crate::files::write_atomic(&model, text.as_bytes())?;
-        let verified = crate::app::verify::verify(&VerifyOptions::defaults(model, solver, case))?;
+        let options = VerifyOptions {
+            exe: q.exe.filter(|e| !e.trim().is_empty()).map(PathBuf::from),
+            ..VerifyOptions::defaults(model, solver, case)
+        };
+        let verified = crate::app::verify::verify(&options)?;
         let c = &verified.compared;
         let mut report = comparison_text(&c.model, &c.native, &c.comparison);
         report.push_str(&wrote_lines(&c.written));

@@ -4,21 +4,6 @@
 use crate::error::{Error, Result};
 use std::path::{Component, Path, PathBuf};
 
-/// Keys whose values the model reads as integers (counts, seeds, mode numbers; an array of them
-/// too); every other number in a document is a float, even when JSON (and so JavaScript) wrote
-/// it without a decimal point. A new integer key in the schema belongs here.
-const INTEGER_KEYS: [&str; 9] = [
-    "points",
-    "points_per_mode",
-    "samples",
-    "seed",
-    "max_evaluations",
-    "population",
-    "pareto_points",
-    "mode",
-    "modes",
-];
-
 /// The TOML text as a JSON object (key order kept).
 pub fn to_json(text: &str, name: &Path) -> Result<String> {
     let table: toml::Table =
@@ -30,7 +15,7 @@ pub fn to_json(text: &str, name: &Path) -> Result<String> {
 pub fn to_toml(json: &str) -> Result<String> {
     let mut value: toml::Value = serde_json::from_str(json)
         .map_err(|e| Error::model("(page)", "(document)", format!("not a model document: {e}")))?;
-    floats_except_counts(&mut value, None);
+    super::numbers::type_by_schema(&mut value);
     let toml::Value::Table(table) = value else {
         return Err(Error::model(
             "(page)",
@@ -39,28 +24,6 @@ pub fn to_toml(json: &str) -> Result<String> {
         ));
     };
     toml::to_string(&table).map_err(|e| Error::model("(page)", "(document)", e.to_string()))
-}
-
-fn floats_except_counts(value: &mut toml::Value, key: Option<&str>) {
-    match value {
-        toml::Value::Integer(i) if !key.is_some_and(|k| INTEGER_KEYS.contains(&k)) => {
-            *value = toml::Value::Float(*i as f64);
-        }
-        toml::Value::Array(items) => {
-            // Numbers right inside the array share its key (`modes = [1, 2]`); deeper ones do
-            // not (ASD `points = [[f, S], …]` are floats).
-            for item in items {
-                let inner = if item.is_array() { None } else { key };
-                floats_except_counts(item, inner);
-            }
-        }
-        toml::Value::Table(table) => {
-            for (k, v) in table.iter_mut() {
-                floats_except_counts(v, Some(k));
-            }
-        }
-        _ => {}
-    }
 }
 
 /// The model's name as the page gives it (the uploaded file's name, or a path relative to the
@@ -79,9 +42,8 @@ pub fn model_name(name: Option<&str>) -> Result<PathBuf> {
     Ok(name.to_path_buf())
 }
 
-/// Refuses a model whose CSV files (`isolators`, `excitation.*.asd.csv`,
-/// `optimise.variable.*.catalogue`) lie outside `root`, the
-/// directory the server was started in (and its working directory).
+/// Refuses a model whose own CSV files (`isolators`, `excitation.*.asd.csv`) lie outside
+/// `root`, the directory the server was started in (and its working directory).
 pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
     let Ok(table) = toml::from_str::<toml::Table>(text) else {
         return Ok(()); // the model loader reports the syntax error with its line
@@ -105,16 +67,31 @@ pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
             named.push((format!("excitation.{label}.asd.csv"), csv));
         }
     }
+    all_inside(named, name, root)
+}
+
+/// As [`check_files`] for the optimisation's catalogues (`optimise.variable.*.catalogue`): a
+/// problem of the `[optimise]` section, not of the model.
+pub fn check_catalogues(text: &str, name: &Path, root: &Path) -> Result<()> {
+    let Ok(table) = toml::from_str::<toml::Table>(text) else {
+        return Ok(());
+    };
     let variables = table
         .get("optimise")
         .and_then(|o| o.get("variable"))
         .and_then(|v| v.as_array());
+    let mut named: Vec<(String, &str)> = Vec::new();
     for v in variables.into_iter().flatten() {
         let label = v.get("name").and_then(|v| v.as_str()).unwrap_or("?");
         if let Some(csv) = v.get("catalogue").and_then(|v| v.as_str()) {
             named.push((format!("optimise.variable.{label}.catalogue"), csv));
         }
     }
+    all_inside(named, name, root)
+}
+
+/// Each `(key, file)`, relative to the model's folder, resolves to a file inside `root`.
+fn all_inside(named: Vec<(String, &str)>, name: &Path, root: &Path) -> Result<()> {
     let base = root.join(name.parent().unwrap_or(Path::new("")));
     for (key, file) in named {
         let inside = base
@@ -135,24 +112,51 @@ pub fn check_files(text: &str, name: &Path, root: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The model text without its study sections (`[optimise]`, `[uncertainty]`), if it has any.
+pub fn without_studies(text: &str) -> Option<String> {
+    let mut table: toml::Table = toml::from_str(text).ok()?;
+    let optimise = table.remove("optimise");
+    let uncertainty = table.remove("uncertainty");
+    if optimise.is_none() && uncertainty.is_none() {
+        return None;
+    }
+    toml::to_string(&table).ok()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn numbers_keep_their_kind() {
-        let text = "title = \"t\"\n[frequencies]\nstart = 10.0\npoints = 50\n\
-                    [[excitation]]\nasd = { points = [[1.0, 0.5], [2.0, 0.5]] }\n\
-                    [[optimise.constraint]]\nmodes = [1, 2]\nat_least_hz = 15.0\n";
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/vane1958/model.toml");
+        let text = &(std::fs::read_to_string(path).unwrap()
+            + "[optimise]\n[[optimise.constraint]]\nkind = \"band\"\nmodes = [1, 2]\nat_least_hz = 15.0\n");
         let json = to_json(text, Path::new("m.toml")).unwrap();
         // What JavaScript's JSON.stringify writes back for 10.0.
         let edited = json
             .replace(".0,", ",")
             .replace(".0]", "]")
             .replace(".0}", "}");
-        assert!(edited.contains("[[1,0.5],[2,0.5]]"), "{edited}");
+        assert!(edited.contains("\"start\":10,"), "{edited}");
         let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
         let original: toml::Table = toml::from_str(text).unwrap();
+        assert_eq!(back, original);
+    }
+
+    /// The imported fixture's `[numbering]` (grid ids are `u32`) and the uncertainty and
+    /// optimisation counts come back as integers, its floats as floats: the schema types them.
+    #[test]
+    fn the_schema_types_every_number() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/import/box_four_mounts.toml");
+        let text = std::fs::read_to_string(path).unwrap()
+            + "[uncertainty]\nsamples = 20\n[optimise]\nmax_evaluations = 50\n\
+               [[optimise.constraint]]\nkind = \"band\"\nmodes = [1, 2]\nat_least_hz = 20.0\n";
+        let json = to_json(&text, Path::new("m.toml")).unwrap();
+        let edited = json.replace(".0,", ",").replace(".0]", "]").replace(".0}", "}");
+        assert!(edited.contains("\"id\":5001"), "{edited}");
+        let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
+        let original: toml::Table = toml::from_str(&text).unwrap();
         assert_eq!(back, original);
     }
 
@@ -166,7 +170,8 @@ mod tests {
         let err = check_files(text, Path::new("m.toml"), &root).unwrap_err();
         assert!(err.to_string().contains("excitation.z.asd.csv"), "{err}");
         let text = "[optimise]\n[[optimise.variable]]\nkind = \"catalogue\"\ncatalogue = \"/etc/passwd\"\n";
-        let err = check_files(text, Path::new("m.toml"), &root).unwrap_err();
+        assert!(check_files(text, Path::new("m.toml"), &root).is_ok());
+        let err = check_catalogues(text, Path::new("m.toml"), &root).unwrap_err();
         assert!(
             err.to_string().contains("optimise.variable.?.catalogue"),
             "{err}"

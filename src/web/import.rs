@@ -1,9 +1,11 @@
-//! Import by upload: the deck the page uploads is kept in `isoverify-gui/import/` of the start
-//! directory and read by the same library call as `isoverify import`; the answer is the model
-//! TOML (for the page to load) and the import summary (`import --json`).
+//! Import by upload or by path: the deck the page uploads is kept in `isoverify-gui/import/` of
+//! the start directory, a deck named by its path is read where it lies (so that its INCLUDEs
+//! resolve); either is read by the same library call as `isoverify import`. The answer is the
+//! model TOML (for the page to load) and the import summary (`import --json`).
 
 use super::api::answer;
 use super::document::model_name;
+use super::files::inside;
 use super::server::App;
 use crate::app::import::{Options, Summary, import};
 use crate::error::{Error, Result};
@@ -21,7 +23,9 @@ use std::sync::Arc;
 const IMPORT_DIR: &str = "isoverify-gui/import";
 
 pub fn routes() -> Router<Arc<App>> {
-    Router::new().route("/api/import", post(upload))
+    Router::new()
+        .route("/api/import", post(upload))
+        .route("/api/import-path", post(by_path))
 }
 
 #[derive(Deserialize)]
@@ -29,6 +33,14 @@ struct ImportQuery {
     /// The deck's file name as uploaded.
     name: String,
     /// LENGTH,MASS,TIME as `--units` takes them.
+    units: String,
+    subcase: Option<i64>,
+}
+
+#[derive(Deserialize)]
+struct PathQuery {
+    /// The deck's path relative to the start directory.
+    path: String,
     units: String,
     subcase: Option<i64>,
 }
@@ -51,22 +63,35 @@ async fn upload(
         let Some(file) = file.file_name().map(PathBuf::from) else {
             return Err(Error::model(&q.name, "(name)", "expected a deck file name"));
         };
-        let options = Options {
-            units: Options::parse_units(&q.units)?,
-            subcase: q.subcase,
-        };
         // Relative to the start directory, the server's working directory, as the CLI names it.
         let kept = Path::new(IMPORT_DIR).join(&file);
         let dir = app.root.join(IMPORT_DIR);
         std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
         write_atomic(&app.root.join(&kept), &deck)?;
-        let name = file.with_extension("toml");
-        let imported = import(&kept, &name, &options)?;
-        Ok(crate::report::json::to_json(&Imported {
-            name: name.display().to_string(),
-            toml: &imported.toml,
-            summary: &imported.summary,
-        }))
+        imported(&kept, file.with_extension("toml"), &q.units, q.subcase)
     };
     answer(work).await
+}
+
+async fn by_path(State(app): State<Arc<App>>, Query(q): Query<PathQuery>) -> Response {
+    answer(move || {
+        let deck = inside(&app.root, &q.path)?;
+        let name = deck.with_extension("toml");
+        imported(&deck, name, &q.units, q.subcase)
+    })
+    .await
+}
+
+/// `isoverify import DECK -o NAME --units UNITS --json`, its model kept in memory as `NAME`.
+fn imported(deck: &Path, name: PathBuf, units: &str, subcase: Option<i64>) -> Result<String> {
+    let options = Options {
+        units: Options::parse_units(units)?,
+        subcase,
+    };
+    let imported = import(deck, &name, &options)?;
+    Ok(crate::report::json::to_json(&Imported {
+        name: name.display().to_string(),
+        toml: &imported.toml,
+        summary: &imported.summary,
+    }))
 }

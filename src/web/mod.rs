@@ -9,15 +9,19 @@
 //! - `document`: the model file as a JSON document for the page, and back to TOML;
 //! - `jobs`: long runs, followed through server-sent events and cancellable;
 //! - `studies`: the uncertainty study and the optimisation as jobs, their reports served;
-//! - `import`: a Nastran deck uploaded and imported as a model;
+//! - `numbers`: the document's integers and floats as the model's schema reads them;
+//! - `files`: the model files and decks under the start directory, opened by path;
+//! - `import`: a Nastran deck uploaded or named by path and imported as a model;
 //! - `assets`: the page itself, embedded in the binary.
 
 mod api;
 mod assets;
 mod auth;
 mod document;
+mod files;
 mod import;
 mod jobs;
+mod numbers;
 mod server;
 mod studies;
 

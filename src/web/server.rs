@@ -1,6 +1,6 @@
 //! Binding, the per-launch token and the router.
 
-use super::{api, assets, auth, import, jobs, studies};
+use super::{api, assets, auth, files, import, jobs, studies};
 use crate::error::{Error, Result};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -72,6 +72,7 @@ async fn run(options: Options) -> Result<()> {
         .merge(jobs::routes())
         .merge(studies::routes())
         .merge(import::routes())
+        .merge(files::routes())
         .layer(middleware::from_fn_with_state(app.clone(), auth::check))
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
         .with_state(app);

@@ -2,8 +2,8 @@
 //! `isoverify uncertainty` and `isoverify optimise`, their reports written into `isoverify-gui/`
 //! of the start directory and served from there.
 
-use super::api::{Named, load, refusal};
-use super::document::model_name;
+use super::api::{Named, answer, load, refusal, refusal_json, solve_model};
+use super::document::{check_catalogues, model_name};
 use super::jobs;
 use super::server::App;
 use crate::app::optimise::optimise as run_search;
@@ -30,6 +30,36 @@ pub fn routes() -> Router<Arc<App>> {
     Router::new()
         .route("/api/uncertainty", post(uncertainty))
         .route("/api/optimise", post(optimise))
+        .route("/api/sections", post(sections))
+}
+
+/// A problem of each study section, if it has one (`{optimise, uncertainty}`, each a refusal or
+/// null), so that the page shows it in that section while the model itself still solves.
+async fn sections(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
+    answer(move || {
+        let name = q.name.as_deref();
+        let problem = |section: &str, check: &dyn Fn(&crate::model::Model) -> Result<()>| {
+            let table: toml::Table = toml::from_str(&text).ok()?;
+            table.get(section)?;
+            let refused = match load(&app, name, &text) {
+                Ok(model) => check(&model).err()?,
+                // The section's own problem when the model loads without the study sections.
+                Err(e) => {
+                    solve_model(&app, name, &text).ok()?;
+                    e
+                }
+            };
+            serde_json::from_str::<serde_json::Value>(&refusal_json(&refused)).ok()
+        };
+        let optimise = problem("optimise", &|model| {
+            let path = model_name(name)?;
+            check_catalogues(&text, &path, &app.root)?;
+            Problem::from_toml(&text, &path, model).map(|_| ())
+        });
+        let uncertainty = problem("uncertainty", &|model| Study::of(model).map(|_| ()));
+        Ok(serde_json::json!({ "optimise": optimise, "uncertainty": uncertainty }).to_string())
+    })
+    .await
 }
 
 /// What a finished study answers: `uncertainty --json`, and the report's pages and plots.
@@ -89,6 +119,7 @@ fn study_job(
 async fn optimise(State(app): State<Arc<App>>, Query(q): Query<Named>, text: String) -> Response {
     let problem = load(&app, q.name.as_deref(), &text).and_then(|m| {
         let name = model_name(q.name.as_deref())?;
+        check_catalogues(&text, &name, &app.root)?;
         Ok((Problem::from_toml(&text, &name, &m)?, m, name))
     });
     let (problem, model, name) = match problem {

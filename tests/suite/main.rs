@@ -48,3 +48,4 @@ mod verify;
 mod verify_op2;
 mod web_api;
 mod web_browser;
+mod web_workflows;

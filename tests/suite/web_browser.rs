@@ -8,182 +8,20 @@ use crate::common;
 use crate::web_server;
 
 use common::*;
-use fantoccini::{Client, ClientBuilder, Locator};
-use serde_json::{Value, json};
+use fantoccini::{Client, Locator};
+use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
 use web_server::Server;
+use web_server::browser::{
+    COLUMN, assert_shown, browser, choose, cli_frequencies, click, fill, js, open_page,
+    screenshot, solved, tools, wait_for,
+};
 
 /// Paper Table 6 (SPEC §5), Hz.
 const TABLE_6: [f64; 6] = [14.99768, 14.99768, 14.99768, 22.18948, 26.10931, 26.15875];
-/// The page shows 7 significant digits: at most half a unit in the 7th digit of a 1x.xxxxx value.
-const SHOWN: f64 = 0.5e-5 / 14.0;
-
-struct Driver(std::process::Child);
-
-impl Drop for Driver {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .and_then(|l| l.local_addr())
-        .map(|a| a.port())
-        .expect("a free port")
-}
-
-/// chromedriver on a free port, once it accepts connections.
-fn start_driver(chromedriver: &Path) -> (Driver, u16) {
-    let port = free_port();
-    let child = std::process::Command::new(chromedriver)
-        .arg(format!("--port={port}"))
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .expect("start chromedriver");
-    let driver = Driver(child);
-    let start = Instant::now();
-    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "chromedriver did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    (driver, port)
-}
-
-async fn js(client: &Client, script: &str) -> Value {
-    client.execute(script, vec![]).await.expect(script)
-}
-
-/// Waits (10 s at most) until the script returns true.
-async fn wait_for(client: &Client, script: &str) {
-    let start = Instant::now();
-    while js(client, script).await != Value::Bool(true) {
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "timed out waiting for {script}; page status: {}",
-            js(client, "return document.getElementById('status').textContent + ' ' + document.getElementById('model-error').textContent + ' ' + [...document.querySelectorAll('.field-error')].map(e => e.textContent).join(' | ')").await
-        );
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-}
-
-/// The frequencies in the `frequencies` table, as the page shows them.
-async fn frequencies(client: &Client) -> Vec<f64> {
-    let cells = js(client, "return [...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent)").await;
-    cells
-        .as_array()
-        .expect("rows")
-        .iter()
-        .map(|c| c.as_str().and_then(|s| s.parse().ok()).expect("Hz as text"))
-        .collect()
-}
-
-/// The frequencies column as one text, to see it change.
-const COLUMN: &str = "[...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent).join(' ')";
-
-/// Waits for a solve that shows six modes and a frequencies column other than `before`.
-async fn solved(client: &Client, before: &str) -> Vec<f64> {
-    wait_for(
-        client,
-        &format!("return document.querySelectorAll('[data-testid=frequencies] tbody tr').length === 6 && {COLUMN} !== '{before}' && document.body.dataset.state === 'solved';"),
-    )
-    .await;
-    frequencies(client).await
-}
-
-/// Types into a field and leaves it, so that its change event fires.
-async fn fill(client: &Client, css: &str, text: &str) {
-    let field = client.find(Locator::Css(css)).await.expect(css);
-    field.clear().await.expect("clear");
-    field
-        .send_keys(&format!("{text}\u{E004}"))
-        .await
-        .expect("type");
-}
-
-async fn click(client: &Client, css: &str) {
-    // Into the middle of the window first: at its top the sticky header would take the click.
-    let selector = serde_json::to_string(css).unwrap();
-    js(
-        client,
-        &format!(
-            "document.querySelector({selector}).scrollIntoView({{block: 'center'}}); return true;"
-        ),
-    )
-    .await;
-    client
-        .find(Locator::Css(css))
-        .await
-        .expect(css)
-        .click()
-        .await
-        .expect(css);
-}
-
-async fn choose(client: &Client, css: &str, value: &str) {
-    let select = client.find(Locator::Css(css)).await.expect(css);
-    select.select_by_value(value).await.expect(value);
-}
-
-/// The frequencies `isoverify modes --json` gives for a model text.
-fn cli_frequencies(name: &str, text: &str) -> Vec<f64> {
-    let path = temp_model(name, text);
-    let out = isoverify(&["modes", path.to_str().unwrap(), "--json"]);
-    assert_exit(&out, 0);
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
-    v["modes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|m| m["frequency_hz"].as_f64().unwrap())
-        .collect()
-}
-
-fn assert_shown(page: &[f64], expected: &[f64], what: &str) {
-    assert_eq!(page.len(), expected.len(), "{what}: {page:?}");
-    for (p, e) in page.iter().zip(expected) {
-        assert!(
-            rel(*p, *e) <= SHOWN,
-            "{what}: page {page:?} vs {expected:?}"
-        );
-    }
-}
-
-async fn screenshot(client: &Client, section: &str, dir: &Path) {
-    let css = format!("[data-testid=section-{section}]");
-    // Scrolled to just below the sticky header, which would otherwise cover the section's
-    // heading in the picture (the window is tall enough for the rest to fit).
-    let selector = serde_json::to_string(&css).unwrap();
-    js(
-        client,
-        &format!(
-            "const s = document.querySelector({selector}); \
-             const h = document.querySelector('header').offsetHeight; \
-             window.scrollTo(0, s.getBoundingClientRect().top + window.scrollY - h - 8); \
-             return true;"
-        ),
-    )
-    .await;
-    let element = client.find(Locator::Css(&css)).await.expect(section);
-    let png = element.screenshot().await.expect("screenshot");
-    std::fs::write(dir.join(format!("{section}.png")), png).expect("write screenshot");
-}
-
 #[test]
 fn gui_in_headless_chromium() {
-    let how = "`.ci/run` installs Debian's chromium and chromium-driver";
-    let Some(chromium) = skip::env_path("ISOVERIFY_CHROMIUM", "gui_in_headless_chromium", how)
-    else {
-        return;
-    };
-    let Some(chromedriver) =
-        skip::env_path("ISOVERIFY_CHROMEDRIVER", "gui_in_headless_chromium", how)
-    else {
+    let Some((chromium, chromedriver)) = tools("gui_in_headless_chromium") else {
         return;
     };
     let runtime = tokio::runtime::Runtime::new().unwrap();
@@ -193,40 +31,14 @@ fn gui_in_headless_chromium() {
 async fn drive(chromium: &Path, chromedriver: &Path) {
     let dir = temp_dir("web-browser");
     let server = Server::start(&dir);
-    let (_driver, port) = start_driver(chromedriver);
-    let profile = dir.join("profile");
     // Tall enough that each section fits the window whole for its screenshot.
-    let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|f| f.to_string()).collect();
-    args.extend([
-        "--disable-dev-shm-usage".into(),
-        "--window-size=1400,4000".into(),
-        format!("--user-data-dir={}", profile.display()),
-    ]);
-    let mut capabilities = serde_json::Map::new();
-    capabilities.insert(
-        "goog:chromeOptions".into(),
-        json!({
-            "binary": chromium,
-            "args": args,
-        }),
-    );
-    let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
-        .capabilities(capabilities)
-        .connect(&format!("http://127.0.0.1:{port}"))
-        .await
-        .expect("a WebDriver session");
-    let result = steps(&client, &server).await;
-    client.close().await.expect("close the browser");
-    result
+    let session = browser(chromium, chromedriver, &dir, 1400, 4000).await;
+    steps(&session.client, &server).await;
+    session.client.close().await.expect("close the browser");
 }
 
 async fn steps(client: &Client, server: &Server) {
-    client.goto(&server.url).await.expect("open the page");
-    wait_for(
-        client,
-        "return !!document.querySelector('[data-testid=history] li');",
-    )
-    .await;
+    open_page(client, &server.url).await;
 
     // 1. The paper's case through the file input: Table 6.
     let fixture = fixture("vane1958/model.toml").canonicalize().unwrap();
@@ -257,6 +69,9 @@ async fn steps(client: &Client, server: &Server) {
         choose(client, "#verify-solver", "mystran").await;
         click(client, "#verify-run").await;
         wait_for(client, "return document.getElementById('verify-report').textContent.includes('Natural frequencies') && !document.getElementById('verify-html').hidden;").await;
+        // The verdict beside the button, green: the identical model is within tolerance.
+        let verdict = js(client, "const v = document.querySelector('[data-testid=verify-status]'); return [v.textContent, v.classList.contains('pass')]").await;
+        assert_eq!(verdict, serde_json::json!(["within tolerance", true]), "{verdict}");
         let report = js(
             client,
             "return document.getElementById('verify-report').textContent",
@@ -270,7 +85,7 @@ async fn steps(client: &Client, server: &Server) {
             "{report}"
         );
     }
-    screenshot(client, "spatial", &screenshots_dir()).await;
+    screenshot(client, "spatial", &screenshots_dir(), "spatial-1400.png").await;
     uncertainty_study(client).await;
     optimisation(client).await;
 
@@ -414,7 +229,7 @@ async fn uncertainty_study(client: &Client) {
             .contains("uncertainty study done: 200 runs"),
         "{history}"
     );
-    screenshot(client, "uncertainty", &screenshots_dir()).await;
+    screenshot(client, "uncertainty", &screenshots_dir(), "uncertainty-1400.png").await;
 }
 
 /// The optimisation section's example (100 evaluations) run to completion through its job, its
@@ -461,7 +276,7 @@ async fn optimisation(client: &Client) {
         plots.as_u64().unwrap_or(0) > 0,
         "the report's plots are shown: {plots}"
     );
-    screenshot(client, "optimisation", &screenshots_dir()).await;
+    screenshot(client, "optimisation", &screenshots_dir(), "optimisation-1400.png").await;
     // Apply: the page's model becomes the optimised one, its first mode the CLI's.
     let before = js(client, &format!("return {COLUMN};")).await;
     click(client, "[data-testid=optimise-apply]").await;
@@ -477,7 +292,7 @@ async fn optimisation(client: &Client) {
 
 /// Where the screenshots go: reports/gui/ when ISOVERIFY_UPDATE_GUI_SCREENSHOTS=1 (they are
 /// looked at before they are committed), else a temporary directory.
-fn screenshots_dir() -> PathBuf {
+pub fn screenshots_dir() -> PathBuf {
     let dir = if std::env::var_os("ISOVERIFY_UPDATE_GUI_SCREENSHOTS").is_some_and(|v| v == "1") {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/gui")
     } else {

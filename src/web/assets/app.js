@@ -15,11 +15,15 @@ const App = {
 
 const $ = (id) => document.getElementById(id);
 
+// One line of the history, its time as HH:MM:SS; the list scrolls inside itself, never the page.
 function log(text) {
   const li = document.createElement("li");
-  li.textContent = `${new Date().toISOString().slice(11, 19)}  ${text}`;
-  $("history").appendChild(li);
-  li.scrollIntoView({ block: "nearest" });
+  const now = new Date();
+  const time = [now.getHours(), now.getMinutes(), now.getSeconds()].map((n) => String(n).padStart(2, "0")).join(":");
+  li.textContent = `${time}  ${text}`;
+  const history = $("history");
+  history.appendChild(li);
+  history.scrollTop = history.scrollHeight;
 }
 
 function status(text) {
@@ -72,6 +76,7 @@ async function solve() {
     App.psd = random ? await api("/api/psd", text) : null;
     Results.show(App);
     Form.showResolved(App.view);
+    await showSectionProblems(text);
     status(`solved: ${App.modes.modes.length} modes`);
     state("solved");
   } catch (e) {
@@ -113,14 +118,27 @@ function showError(e) {
     note.textContent = `${e.key}: ${e.message}`;
     best.insertAdjacentElement("afterend", note);
   } else {
+    // A block, the message's own lines kept: toml's caret points into the quoted line.
     $("model-error").textContent = e.error || String(e);
     $("model-error").hidden = false;
   }
-  log(`refused: ${e.error || e}`);
+  log(`refused: ${(e.error || String(e)).split("\n")[0]}`);
+}
+
+// A problem of the [optimise] or [uncertainty] section, shown in that section: the model solves.
+async function showSectionProblems(text) {
+  const problems = await api("/api/sections", text);
+  for (const section of ["optimise", "uncertainty"]) {
+    const box = $(`${section}-problem`);
+    const p = problems[section];
+    box.textContent = p ? `[${section}] ${p.error}` : "";
+    box.hidden = !p;
+  }
 }
 
 async function openText(name, text) {
   App.name = name;
+  $("model-name").textContent = name;
   try {
     App.doc = await api("/api/document", text);
   } catch (e) {
@@ -136,6 +154,7 @@ async function openText(name, text) {
 
 function newModel() {
   App.name = "model.toml";
+  $("model-name").textContent = "model.toml (new)";
   App.doc = {
     title: "new job",
     units: { length: "mm", mass: "Mg", time: "s" },
@@ -184,7 +203,51 @@ async function start() {
   });
   $("deck-write").addEventListener("click", writeDecks);
   $("verify-run").addEventListener("click", verify);
+  $("files-refresh").addEventListener("click", (ev) => {
+    ev.preventDefault();
+    listFiles();
+  });
   newModel();
+  await listFiles();
+}
+
+// The model files and decks under the start directory, each a button that opens (or imports)
+// it by its path, so that the files it names resolve against its own folder.
+async function listFiles() {
+  const files = await (await fetch("/api/files")).json();
+  const entry = (path, testid, open) => {
+    const b = document.createElement("button");
+    b.textContent = path;
+    b.dataset.testid = testid;
+    b.dataset.path = path;
+    b.addEventListener("click", () => open(path));
+    const li = document.createElement("li");
+    li.append(b);
+    return li;
+  };
+  $("model-list").replaceChildren(...files.models.map((p) => entry(p, "model-entry", openPath)));
+  $("deck-list").replaceChildren(...files.decks.map((p) => entry(p, "deck-entry", importPath)));
+  const none = (text) => Object.assign(document.createElement("li"), { textContent: text });
+  if (!files.models.length) $("model-list").append(none("no model files here"));
+  if (!files.decks.length) $("deck-list").append(none("no decks here"));
+  document.body.dataset.files = "listed";
+}
+
+async function openPath(path) {
+  const response = await fetch(`/api/file?${new URLSearchParams({ path })}`);
+  if (!response.ok) return showError(await response.json());
+  await openText(path, await response.text());
+}
+
+async function importPath(path) {
+  const units = $("import-units").value;
+  log(`import ${path} (units ${units})`);
+  try {
+    const imported = await api("/api/import-path", "", { path, units });
+    await openText(imported.name, imported.toml);
+  } catch (e) {
+    showError(e);
+  }
 }
 
 // Uploads a Nastran deck to `isoverify import`'s library call and opens the model it gives.
@@ -213,7 +276,7 @@ async function writeDecks() {
 
 // Follows a job started by `path` (a POST answering {job}): a progress bar, a cancel button,
 // then `onDone(answer)`. Resolves when the job is over.
-async function runJob(path, params, progress, cancel, onDone) {
+async function runJob(path, params, progress, cancel, onDone, onRefused = showError) {
   const { job } = await api(path, await modelText(), params);
   return new Promise((resolve) => {
     const events = new EventSource(`/api/jobs/${job}/events`);
@@ -238,7 +301,7 @@ async function runJob(path, params, progress, cancel, onDone) {
       over("done");
     });
     events.addEventListener("refused", (ev) => {
-      showError(JSON.parse(ev.data));
+      onRefused(JSON.parse(ev.data));
       over("refused");
     });
     events.addEventListener("cancelled", () => over("cancelled"));
@@ -246,24 +309,36 @@ async function runJob(path, params, progress, cancel, onDone) {
   });
 }
 
+// Verify: progress and any refusal beside its button, the report page shown once (the console
+// text folded under it), the verdict green when within tolerance and red when not.
 async function verify() {
   const solver = $("verify-solver").value;
-  log(`verify with ${solver}`);
-  status(`running ${solver}…`);
+  const exe = $("verify-exe").value.trim();
+  const verdict = (text, kind) => {
+    $("verify-status").textContent = text;
+    $("verify-status").className = `verdict ${kind}`;
+  };
+  log(`verify with ${solver}${exe ? ` (${exe})` : ""}`);
+  verdict(`running ${solver}…`, "");
   $("verify-report").textContent = "";
   $("verify-html").hidden = true;
+  const params = exe ? { solver, exe } : { solver };
   try {
-    const how = await runJob("/api/verify", { solver }, $("verify-progress"), $("verify-cancel"), (v) => {
+    const how = await runJob("/api/verify", params, $("verify-progress"), $("verify-cancel"), (v) => {
       $("verify-report").textContent = v.report + v.warnings.map((w) => `warning: ${w}\n`).join("");
       $("verify-html").src = v.html;
       $("verify-html").hidden = false;
-      log(`verify with ${solver}: ${v.exit === 0 ? "within tolerance" : "out of tolerance"}`);
-    });
-    if (how !== "done") log(`verify with ${solver}: ${how}`);
-    status(`verify ${how}`);
+      const pass = v.exit === 0;
+      verdict(pass ? "within tolerance" : "out of tolerance", pass ? "pass" : "fail");
+      log(`verify with ${solver}: ${pass ? "within tolerance" : "out of tolerance"}`);
+    }, (e) => verdict(`refused: ${e.error}`, "fail"));
+    if (how !== "done" && how !== "refused") {
+      verdict(`verify ${how}`, "fail");
+      log(`verify with ${solver}: ${how}`);
+    }
   } catch (e) {
+    verdict(`refused: ${e.error || e}`, "fail");
     showError(e);
-    status("verify refused");
   }
 }
 

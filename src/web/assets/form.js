@@ -61,15 +61,30 @@ const Form = (() => {
     const v = get(app.doc, path);
     for (let i = 0; i < 3; i++) {
       span.append(
+        `${"xyz"[i]} `,
         numberInput(Array.isArray(v) ? v[i] : "", (x) => {
           const cur = get(app.doc, path);
           const next = Array.isArray(cur) ? [...cur] : [0, 0, 0];
           next[i] = x;
           set(app.doc, path, next);
           changed(`${path} = [${next.join(", ")}]`);
-        }, { id: `${span.id}-${i}`, size: 7 }),
+        }, { id: `${span.id}-${i}`, size: 7, "aria-label": `${path} ${"xyz"[i]}` }),
+        " ",
       );
     }
+  }
+
+  // The model's units for each kind of input: force from the consistent set (N for mm, Mg, s
+  // and for m, kg, s; lbf for in, lbf-s²/in, s).
+  function units() {
+    const u = app.doc.units ?? {};
+    const length = u.length ?? "mm", mass = u.mass ?? "Mg";
+    const force = length === "in" ? "lbf" : "N";
+    return { length, mass, stiffness: `${force}/${length}`, inertia: `${mass}·${length}²` };
+  }
+  function showUnits() {
+    const u = units();
+    for (const span of document.querySelectorAll("[data-unit]")) span.textContent = u[span.dataset.unit] ?? "";
   }
 
   // A list row's remove button: takes item `index` out of the document's `list`.
@@ -103,6 +118,10 @@ const Form = (() => {
           v = undefined;
         }
         set(app.doc, path, v);
+        if (path.startsWith("units.")) {
+          renderBody();
+          showUnits();
+        }
         changed(`${path} = ${JSON.stringify(v ?? null)}`);
       });
     }
@@ -153,6 +172,7 @@ const Form = (() => {
     renderPoints();
     renderExcitations();
     renderFrequencies();
+    showUnits();
   }
 
   function renderBody() {
@@ -173,7 +193,7 @@ const Form = (() => {
       vecInputs(document.getElementById("shape-origin"), "body.shape.origin");
       const choice = app.catalogue.shapes.find((s) => s.kind === body.shape.kind);
       const dims = document.getElementById("shape-dims");
-      dims.replaceChildren(el("span", {}, `dimensions ${choice ? choice.help : ""} `));
+      dims.replaceChildren(el("span", {}, `dimensions ${choice ? choice.help : ""} [${units().length}] `));
       (body.shape.dimensions ?? []).forEach((d, i) =>
         dims.append(numberInput(d, (v) => {
           body.shape.dimensions[i] = v;
@@ -181,7 +201,7 @@ const Form = (() => {
         }, { id: `shape-dim-${i}`, size: 7 })));
     } else {
       const box = document.getElementById("inertia-fields");
-      box.replaceChildren("inertia at the CG ");
+      box.replaceChildren(`inertia at the CG [${units().inertia}] `);
       for (const k of ["xx", "yy", "zz", "xy", "xz", "yz"]) {
         box.append(el("label", {}, `I${k} `, numberInput(body.inertia?.[k] ?? "", (v) => {
           body.inertia[k] = v;

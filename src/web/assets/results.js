@@ -10,8 +10,51 @@ const Results = (() => {
 
   function init(app) {
     view3d = new View3D(document.getElementById("view3d"));
-    document.getElementById("view-mode").addEventListener("change", (ev) => view3d.setMode(Number(ev.target.value)));
+    document.getElementById("view-mode").addEventListener("change", (ev) => chooseMode(app, Number(ev.target.value)));
     document.getElementById("psd-curve").addEventListener("change", () => showPsd(app));
+    document.getElementById("psd-all").addEventListener("change", () => show(app));
+    const play = document.getElementById("view-play");
+    play.addEventListener("click", () => {
+      view3d.playing = !view3d.playing;
+      play.textContent = view3d.playing ? "Pause" : "Play";
+    });
+    document.getElementById("view-amplitude").addEventListener("input", (ev) => (view3d.scale = Number(ev.target.value)));
+    const psd = document.getElementById("psd-plot");
+    Plot.cursor(psd, document.getElementById("psd-cursor"));
+    document.getElementById("psd-png").addEventListener("click", () => psd.toBlob((b) => b && saveBlob("psd.png", b)));
+    document.getElementById("psd-csv").addEventListener("click", () => {
+      const text = Plot.csv(psd);
+      if (text) saveBlob("psd.csv", new Blob([text], { type: "text/csv" }));
+    });
+    // Canvases follow their container's width.
+    let resizing = null;
+    window.addEventListener("resize", () => {
+      clearTimeout(resizing);
+      resizing = setTimeout(() => {
+        showPsd(app);
+        showAsd(app);
+      }, 150);
+    });
+  }
+
+  function saveBlob(name, blob) {
+    const a = document.createElement("a");
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }
+
+  // The mode shown in the 3-D view, its row marked in Table 6, its kinetic energy by direction.
+  function chooseMode(app, index) {
+    const modes = app.modes ? app.modes.modes : [];
+    document.getElementById("view-mode").value = index;
+    view3d.setMode(index);
+    document.querySelectorAll("#frequencies tbody tr").forEach((tr, i) => tr.classList.toggle("chosen", i === index));
+    const m = modes[index];
+    document.getElementById("view-ke").textContent = m
+      ? `kinetic energy: ${DOF.map((d, k) => `${d} ${pct(m.kinetic_energy_fraction[k])} %`).join(", ")}`
+      : "";
   }
 
   function row(cells, tag = "td") {
@@ -34,10 +77,7 @@ const Results = (() => {
     const tbody = document.querySelector("#frequencies tbody");
     tbody.replaceChildren(...modes.map((m) => {
       const tr = row([m.number, fmt(m.frequency_hz), ...m.shape.map((v) => fmt(v, 6))]);
-      tr.addEventListener("click", () => {
-        document.getElementById("view-mode").value = m.number - 1;
-        view3d.setMode(m.number - 1);
-      });
+      tr.addEventListener("click", () => chooseMode(app, m.number - 1));
       return tr;
     }));
     const fractions = (key) => modes.map((m) => [m.number, fmt(m.frequency_hz, 6), ...m[key].map(pct)]);
@@ -49,6 +89,7 @@ const Results = (() => {
     select.replaceChildren(...modes.map((m, i) => new Option(`mode ${m.number}: ${fmt(m.frequency_hz, 6)} Hz`, i)));
     select.value = chosen;
     view3d.setModel(app.view, modes, chosen);
+    chooseMode(app, chosen);
 
     const responses = app.random ? app.random.responses : [];
     // Round-off (1e-17 mm where the drive cannot reach) would bury Table 8: a response is listed
@@ -64,14 +105,19 @@ const Results = (() => {
 
     const curves = document.getElementById("psd-curve");
     const previous = curves.value;
-    const list = app.psd ? app.psd.curves : [];
-    curves.replaceChildren(...list.map((c, i) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component}`, i)));
-    if (previous && Number(previous) < list.length) curves.value = previous;
+    // The same rule for the curves: round-off ones are offered only when asked for.
+    const all = document.getElementById("psd-all").checked;
+    const peak = (c) => Math.max(0, ...c.psd.map(Math.abs));
+    const largestPsd = {};
+    for (const c of app.psd ? app.psd.curves : []) largestPsd[c.units] = Math.max(largestPsd[c.units] ?? 0, peak(c));
+    const list = (app.psd ? app.psd.curves : []).map((c, i) => [c, i]).filter(([c]) => all || peak(c) > 1e-18 * largestPsd[c.units]);
+    curves.replaceChildren(...list.map(([c, i]) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component} [${c.units}]`, i)));
+    if (previous && list.some(([, i]) => String(i) === previous)) curves.value = previous;
     else {
       // The CG acceleration with the largest RMS: the curve a reader of Table 8 looks for first.
       const same = (r, c) => r.excitation === c.excitation && r.point === c.point && r.quantity === c.quantity && r.component === c.component;
       const rmsOf = (c) => (responses.find((r) => same(r, c)) ?? { rms: 0 }).rms;
-      const indexed = list.map((c, i) => [c, i]);
+      const indexed = list;
       const atCg = indexed.filter(([c]) => c.point === "cg" && c.quantity === "acceleration");
       const pool = atCg.length ? atCg : indexed;
       curves.value = pool.length ? pool.reduce((a, b) => (rmsOf(b[0]) > rmsOf(a[0]) ? b : a))[1] : 0;

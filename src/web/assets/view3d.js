@@ -1,6 +1,6 @@
 // The animated mode shape: the body's bounding box and the isolators, moved by the rigid-body
 // displacement u + θ × (p − cg) of the chosen mode, drawn in an orthographic view on a canvas.
-// Drag to rotate, wheel to zoom.
+// Drag to rotate, wheel to zoom; play/pause and an amplitude factor.
 "use strict";
 
 class View3D {
@@ -9,6 +9,11 @@ class View3D {
     this.yaw = -0.6;
     this.pitch = 0.45;
     this.zoom = 1;
+    this.playing = true;
+    this.scale = 1; // the user's amplitude factor on the 8 % default
+    this.time = 0;
+    this.w = 400;
+    this.h = 250;
     this.geometry = null;
     this.shape = null;
     let drag = null;
@@ -24,8 +29,11 @@ class View3D {
       e.preventDefault();
       this.zoom = Math.max(0.2, Math.min(8, this.zoom * Math.exp(-e.deltaY * 0.001)));
     }, { passive: false });
+    let last = null;
     const frame = (t) => {
-      this.draw(t / 1000);
+      if (this.playing && last !== null) this.time += (t - last) / 1000;
+      last = t;
+      this.draw(this.time);
       requestAnimationFrame(frame);
     };
     requestAnimationFrame(frame);
@@ -88,21 +96,22 @@ class View3D {
     const cy = Math.cos(this.yaw), sy = Math.sin(this.yaw), cp = Math.cos(this.pitch), sp = Math.sin(this.pitch);
     const x1 = x * cy - y * sy, y1 = x * sy + y * cy;
     const z2 = y1 * sp + z * cp;
-    const s = (0.6 * Math.min(this.canvas.width, this.canvas.height) * this.zoom) / g.size;
-    return [this.canvas.width / 2 + s * x1, this.canvas.height / 2 - s * z2];
+    const s = (0.6 * Math.min(this.w, this.h) * this.zoom) / g.size;
+    return [this.w / 2 + s * x1, this.h / 2 - s * z2];
   }
 
   draw(t) {
-    const g = this.canvas.getContext("2d");
-    g.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    const { g, w, h } = Plot.fit(this.canvas);
+    this.w = w;
+    this.h = h;
     if (!this.geometry) {
       g.fillStyle = "#777";
       g.font = "13px sans-serif";
-      g.fillText("solve a valid model to see its mode shapes", 20, this.canvas.height / 2);
+      g.fillText("solve a valid model to see its mode shapes", 20, h / 2);
       return;
     }
     const geo = this.geometry;
-    const phase = this.shape ? Math.sin(2 * Math.PI * 0.5 * t) * this.amplitude : 0;
+    const phase = this.shape ? Math.sin(2 * Math.PI * 0.5 * t) * this.amplitude * this.scale : 0;
     const moved = (p) => (this.shape ? p.map((v, k) => v + this.displacement(p, phase)[k]) : p);
     const EDGES = [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]];
     const line = (a, b) => {
@@ -145,8 +154,8 @@ class View3D {
       const dx = tx - o[0], dy = ty - o[1];
       g.strokeStyle = g.fillStyle = ["#c0392b", "#2e8b57", "#1f5fa8"][k];
       g.lineWidth = 1.5;
-      g.beginPath(); g.moveTo(40, this.canvas.height - 40); g.lineTo(40 + dx * 0.5, this.canvas.height - 40 + dy * 0.5); g.stroke();
-      g.fillText(name, 42 + dx * 0.55, this.canvas.height - 38 + dy * 0.55);
+      g.beginPath(); g.moveTo(40, h - 40); g.lineTo(40 + dx * 0.5, h - 40 + dy * 0.5); g.stroke();
+      g.fillText(name, 42 + dx * 0.55, h - 38 + dy * 0.55);
     });
   }
 }

@@ -2,6 +2,8 @@
 //! choosing, stopped when dropped, and plain HTTP/1.0 requests to it with any headers.
 #![allow(dead_code)]
 
+pub mod browser;
+
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::path::Path;
