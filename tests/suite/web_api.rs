@@ -350,3 +350,59 @@ fn an_uploaded_deck_imports_as_the_cli_imports_it() {
     let (status, body) = server.post("/api/import?name=box_four_mounts.bdf&units=mm,Mg", &deck);
     assert_eq!(status, 422, "{}", String::from_utf8_lossy(&body));
 }
+
+/// A problem of the `[optimise]` section is that section's: the model still solves (the same
+/// modes as the CLI prints for the model without it), and `/api/sections` names the key.
+#[test]
+fn a_study_section_problem_does_not_stop_the_solve() {
+    let (server, dir) = started("web-sections");
+    let text = format!("{}\n[optimise]\nmax_evaluatons = 10\n", vane_text());
+    let page = server.post_json("/api/modes?name=model.toml", text.as_bytes());
+    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args(["modes", "model.toml", "--json"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_exit(&cli, 0);
+    let cli: serde_json::Value = serde_json::from_slice(&cli.stdout).unwrap();
+    assert_eq!(page["modes"], cli["modes"]);
+    let problems = server.post_json("/api/sections?name=model.toml", text.as_bytes());
+    assert!(problems["uncertainty"].is_null(), "{problems}");
+    let error = problems["optimise"]["error"].as_str().unwrap_or_default();
+    assert!(error.contains("max_evaluatons"), "{problems}");
+    // A catalogue outside the start directory is the optimisation's refusal, not the model's.
+    let outside = format!(
+        "{}\n[optimise]\n[[optimise.variable]]\nname = \"m\"\nkind = \"catalogue\"\n\
+         isolators = [\"I\"]\ncatalogue = \"/etc/passwd\"\n",
+        vane_text()
+    );
+    let (status, _) = server.post("/api/modes?name=model.toml", outside.as_bytes());
+    assert_eq!(status, 200);
+    let problems = server.post_json("/api/sections?name=model.toml", outside.as_bytes());
+    assert_eq!(problems["optimise"]["key"], "optimise.variable.m.catalogue", "{problems}");
+}
+
+/// Open and import by path read only files inside the start directory.
+#[test]
+fn paths_stay_inside_the_start_directory() {
+    let (server, dir) = started("web-paths");
+    let (status, text) = server.get("/api/file?path=model.toml");
+    assert_eq!(status, 200);
+    assert_eq!(String::from_utf8(text).unwrap(), vane_text());
+    for path in ["../model.toml", "/etc/passwd", "missing.toml"] {
+        let (status, _) = server.get(&format!("/api/file?path={path}"));
+        assert_eq!(status, 422, "{path}");
+        let (status, _) = server.post(&format!("/api/import-path?path={path}&units=mm,Mg,s"), b"");
+        assert_eq!(status, 422, "{path}");
+    }
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink("/etc/hostname", dir.join("link.toml")).unwrap();
+        let (status, _) = server.get("/api/file?path=link.toml");
+        assert_eq!(status, 422, "a link out of the start directory");
+    }
+    let (status, listing) = server.get("/api/files");
+    assert_eq!(status, 200);
+    let listing: serde_json::Value = serde_json::from_slice(&listing).unwrap();
+    assert_eq!(listing["models"], serde_json::json!(["model.toml"]), "{listing}");
+}

@@ -243,9 +243,10 @@ async fn layout(client: &Client, server: &Server, width: u32) {
     let sizes = js(client, "return [document.documentElement.scrollWidth, window.innerWidth, window.scrollY, document.getElementById('psd-plot').getBoundingClientRect().width, document.getElementById('psd-plot').parentElement.getBoundingClientRect().width, document.getElementById('psd-plot').width]").await;
     let [scroll, inner, y, canvas, container, pixels] =
         [0, 1, 2, 3, 4, 5].map(|i| sizes[i].as_f64().unwrap());
-    assert_eq!(inner, f64::from(width), "{sizes}");
-    if scroll > inner {
-        let wide = js(client, "return [...document.querySelectorAll('body *')].filter(e => e.getBoundingClientRect().right > window.innerWidth + 0.5 && ![...e.children].some(c => c.getBoundingClientRect().right > window.innerWidth + 0.5)).slice(0, 12).map(e => `${e.tagName}#${e.id}.${e.className} ${Math.round(e.getBoundingClientRect().right)}`)").await;
+    // A phone widens its layout to whatever overflows: innerWidth is the width itself only when
+    // nothing does.
+    if scroll > inner || inner != f64::from(width) {
+        let wide = js(client, &format!("return [...document.querySelectorAll('body *')].filter(e => e.getBoundingClientRect().right > {width}.5 && ![...e.children].some(c => c.getBoundingClientRect().right > {width}.5)).slice(0, 12).map(e => `${{e.tagName}}#${{e.id}}.${{e.className}} ${{Math.round(e.getBoundingClientRect().right)}}`)")).await;
         panic!("horizontal overflow at {width} px: {sizes}; widest: {wide}");
     }
     // The page opens at its top: no log line scrolls it.
