@@ -148,12 +148,18 @@ mod tests {
     /// optimisation counts come back as integers, its floats as floats: the schema types them.
     #[test]
     fn the_schema_types_every_number() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/import/box_four_mounts.toml");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fixtures/import/box_four_mounts.toml"
+        );
         let text = std::fs::read_to_string(path).unwrap()
             + "[uncertainty]\nsamples = 20\n[optimise]\nmax_evaluations = 50\n\
                [[optimise.constraint]]\nkind = \"band\"\nmodes = [1, 2]\nat_least_hz = 20.0\n";
         let json = to_json(&text, Path::new("m.toml")).unwrap();
-        let edited = json.replace(".0,", ",").replace(".0]", "]").replace(".0}", "}");
+        let edited = json
+            .replace(".0,", ",")
+            .replace(".0]", "]")
+            .replace(".0}", "}");
         assert!(edited.contains("\"id\":5001"), "{edited}");
         let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
         let original: toml::Table = toml::from_str(&text).unwrap();

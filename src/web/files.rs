@@ -108,7 +108,11 @@ fn is_model(path: &Path) -> bool {
 
 fn is_deck(path: &Path) -> bool {
     std::fs::read(path)
-        .map(|b| String::from_utf8_lossy(&b).to_ascii_uppercase().contains("BEGIN BULK"))
+        .map(|b| {
+            String::from_utf8_lossy(&b)
+                .to_ascii_uppercase()
+                .contains("BEGIN BULK")
+        })
         .unwrap_or(false)
 }
 

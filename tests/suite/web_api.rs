@@ -379,7 +379,10 @@ fn a_study_section_problem_does_not_stop_the_solve() {
     let (status, _) = server.post("/api/modes?name=model.toml", outside.as_bytes());
     assert_eq!(status, 200);
     let problems = server.post_json("/api/sections?name=model.toml", outside.as_bytes());
-    assert_eq!(problems["optimise"]["key"], "optimise.variable.m.catalogue", "{problems}");
+    assert_eq!(
+        problems["optimise"]["key"], "optimise.variable.m.catalogue",
+        "{problems}"
+    );
 }
 
 /// Open and import by path read only files inside the start directory.
@@ -404,5 +407,9 @@ fn paths_stay_inside_the_start_directory() {
     let (status, listing) = server.get("/api/files");
     assert_eq!(status, 200);
     let listing: serde_json::Value = serde_json::from_slice(&listing).unwrap();
-    assert_eq!(listing["models"], serde_json::json!(["model.toml"]), "{listing}");
+    assert_eq!(
+        listing["models"],
+        serde_json::json!(["model.toml"]),
+        "{listing}"
+    );
 }

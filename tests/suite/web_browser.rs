@@ -13,8 +13,8 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use web_server::Server;
 use web_server::browser::{
-    COLUMN, assert_shown, browser, choose, cli_frequencies, click, fill, js, open_page,
-    screenshot, solved, tools, wait_for,
+    COLUMN, assert_shown, browser, choose, cli_frequencies, click, fill, js, open_page, screenshot,
+    solved, tools, wait_for,
 };
 
 /// Paper Table 6 (SPEC §5), Hz.
@@ -71,7 +71,11 @@ async fn steps(client: &Client, server: &Server) {
         wait_for(client, "return document.getElementById('verify-report').textContent.includes('Natural frequencies') && !document.getElementById('verify-html').hidden;").await;
         // The verdict beside the button, green: the identical model is within tolerance.
         let verdict = js(client, "const v = document.querySelector('[data-testid=verify-status]'); return [v.textContent, v.classList.contains('pass')]").await;
-        assert_eq!(verdict, serde_json::json!(["within tolerance", true]), "{verdict}");
+        assert_eq!(
+            verdict,
+            serde_json::json!(["within tolerance", true]),
+            "{verdict}"
+        );
         let report = js(
             client,
             "return document.getElementById('verify-report').textContent",
@@ -229,7 +233,13 @@ async fn uncertainty_study(client: &Client) {
             .contains("uncertainty study done: 200 runs"),
         "{history}"
     );
-    screenshot(client, "uncertainty", &screenshots_dir(), "uncertainty-1400.png").await;
+    screenshot(
+        client,
+        "uncertainty",
+        &screenshots_dir(),
+        "uncertainty-1400.png",
+    )
+    .await;
 }
 
 /// The optimisation section's example (100 evaluations) run to completion through its job, its
@@ -276,7 +286,13 @@ async fn optimisation(client: &Client) {
         plots.as_u64().unwrap_or(0) > 0,
         "the report's plots are shown: {plots}"
     );
-    screenshot(client, "optimisation", &screenshots_dir(), "optimisation-1400.png").await;
+    screenshot(
+        client,
+        "optimisation",
+        &screenshots_dir(),
+        "optimisation-1400.png",
+    )
+    .await;
     // Apply: the page's model becomes the optimised one, its first mode the CLI's.
     let before = js(client, &format!("return {COLUMN};")).await;
     click(client, "[data-testid=optimise-apply]").await;

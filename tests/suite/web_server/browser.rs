@@ -23,7 +23,13 @@ pub struct Browser {
 }
 
 /// A headless Chromium of `width` x `height` CSS pixels, its profile in `dir`.
-pub async fn browser(chromium: &Path, chromedriver: &Path, dir: &Path, width: u32, height: u32) -> Browser {
+pub async fn browser(
+    chromium: &Path,
+    chromedriver: &Path,
+    dir: &Path,
+    width: u32,
+    height: u32,
+) -> Browser {
     let (driver, port) = start_driver(chromedriver);
     let profile = dir.join(format!("profile-{width}"));
     let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|f| f.to_string()).collect();
@@ -172,7 +178,6 @@ pub async fn screenshot(client: &Client, section: &str, dir: &Path, file: &str) 
     std::fs::write(dir.join(file), png).expect("write screenshot");
 }
 
-
 /// The page shows 7 significant digits: at most half a unit in the 7th digit of a 1x.xxxxx value.
 pub const SHOWN: f64 = 0.5e-5 / 14.0;
 
@@ -223,4 +228,3 @@ pub fn assert_shown(page: &[f64], expected: &[f64], what: &str) {
         );
     }
 }
-
