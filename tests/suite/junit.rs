@@ -174,8 +174,8 @@ fn a_stiffer_model_fails_with_value_limit_and_unit() {
     assert!(failing.len() >= 6, "six frequencies at least");
     assert_eq!(count(&xml, "testsuites", "failures"), failing.len());
     assert_eq!(xml.matches("<failure ").count(), failing.len());
-    // The messages in the order of the checks: the frequencies' name the value to 1e-12 (the
-    // JSON reader here rounds the last digit), the limit and the unit.
+    // The messages in the order of the checks: the frequencies' name the value (as the JSON
+    // gives it), the limit and the unit.
     let messages: Vec<&str> = xml
         .split("<failure message=\"")
         .skip(1)
