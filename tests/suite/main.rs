@@ -19,6 +19,7 @@ mod deck_msc;
 mod deck_mystran;
 mod deck_nastran95;
 mod deck_run;
+mod f06_large_shape;
 mod frequency_lines;
 mod golden;
 mod import_cards;

@@ -21,7 +21,7 @@ use super::{
     gpwg, messages,
 };
 use headings::is_end_of_job;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::io::{self, BufRead};
 
 /// The table rows are being read into.
@@ -86,6 +86,8 @@ struct Reader {
     terminated: Option<String>,
     /// Eigenvector rows of a grid already in the vector, that disagree with the first row.
     repeated_grid_rows: u64,
+    /// Where each grid of the mode shape being read sits in its points.
+    shape_grids: ShapeGrids,
     mystran_layout: bool,
     /// The mode of MYSTRAN's last `OUTPUT FOR EIGENVECTOR n`, until its block's heading.
     mystran_mode_above: Option<u32>,
@@ -118,6 +120,7 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         end_of_job: false,
         terminated: None,
         repeated_grid_rows: 0,
+        shape_grids: ShapeGrids::default(),
         mystran_layout: false,
         mystran_mode_above: None,
         mystran_blocks_skipped: BTreeMap::new(),
@@ -197,9 +200,11 @@ impl Reader {
                         // the mode again (another part, or a repeat): a vector of its own.
                         if std::mem::take(continued)
                             && let Some(vector) = self.results.eigenvectors.get(*index)
-                            && row
-                                .points()
-                                .any(|(grid, _)| vector.points.iter().any(|p| p.grid == grid))
+                            && row.points().any(|(grid, _)| {
+                                self.shape_grids
+                                    .of(*index, &vector.points)
+                                    .contains_key(&grid)
+                            })
                         {
                             let again = Eigenvector {
                                 points: Vec::new(),
@@ -210,8 +215,9 @@ impl Reader {
                         }
                         match self.results.eigenvectors.get_mut(*index) {
                             Some(vector) => {
+                                let grids = self.shape_grids.of(*index, &vector.points);
                                 self.repeated_grid_rows +=
-                                    push_shape_points(&row, &mut vector.points);
+                                    push_shape_points(&row, &mut vector.points, grids);
                                 true
                             }
                             None => false,
@@ -469,17 +475,24 @@ fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
 /// Adds a row to a mode shape. A grid already in it takes the row's components when the two
 /// rows print no component both (NASTRAN-95 substructuring splits a grid's degrees of freedom
 /// over two rows); otherwise the first row stands. Returns the rows not taken.
-fn push_shape_points(row: &GridRow, out: &mut Vec<PointValues>) -> u64 {
+fn push_shape_points(
+    row: &GridRow,
+    out: &mut Vec<PointValues>,
+    grids: &mut HashMap<u32, usize>,
+) -> u64 {
     let mut rejected = 0;
     for (grid, column) in row.points() {
         let values = values_of_point(&row.values, column);
-        match out.iter_mut().find(|p| p.grid == grid) {
-            None => out.push(PointValues {
-                grid,
-                point_type: row.point_type(),
-                coordinate_system: row.coordinate_system(),
-                values,
-            }),
+        match grids.get(&grid).and_then(|&i| out.get_mut(i)) {
+            None => {
+                grids.insert(grid, out.len());
+                out.push(PointValues {
+                    grid,
+                    point_type: row.point_type(),
+                    coordinate_system: row.coordinate_system(),
+                    values,
+                });
+            }
             Some(first) => {
                 let overlap = (0..6).any(|i| first.values[i] != 0.0 && values[i] != 0.0);
                 if overlap {
@@ -532,5 +545,28 @@ fn push_complex(
             }
         }
         None => {}
+    }
+}
+
+/// The grid -> position map of one mode shape, so a row finds its grid in constant time
+/// instead of by a search of the whole shape (which made a shape quadratic in its grids).
+/// Kept for the vector last read; rebuilt when rows go to another vector.
+#[derive(Default)]
+struct ShapeGrids {
+    vector: Option<usize>,
+    positions: HashMap<u32, usize>,
+}
+
+impl ShapeGrids {
+    fn of(&mut self, vector: usize, points: &[PointValues]) -> &mut HashMap<u32, usize> {
+        if self.vector != Some(vector) || self.positions.len() != points.len() {
+            self.vector = Some(vector);
+            self.positions.clear();
+            // The first point of a grid is the one rows add to.
+            for (i, p) in points.iter().enumerate().rev() {
+                self.positions.insert(p.grid, i);
+            }
+        }
+        &mut self.positions
     }
 }
