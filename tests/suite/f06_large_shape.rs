@@ -50,7 +50,11 @@ fn synthetic_f06() -> String {
                     "1    LARGE SHAPE                                                          DECEMBER  29, 2015  MSC.NASTRAN  6/17/05   PAGE {page:>5}"
                 );
                 s.push_str("0                                                                                                            SUBCASE 1\n");
-                let _ = writeln!(s, "      EIGENVALUE =  {}", e15(f64::from(mode * mode)).trim());
+                let _ = writeln!(
+                    s,
+                    "      EIGENVALUE =  {}",
+                    e15(f64::from(mode * mode)).trim()
+                );
                 let _ = writeln!(
                     s,
                     "          CYCLES =  {}         R E A L   E I G E N V E C T O R   N O . {mode:>10}",
