@@ -13,6 +13,9 @@
 //! (145 / 293 MB/s), `wc -l` 0.061 s / 0.031 s: 12x `wc -l` (was 21x). Peak RSS 56 MB both
 //! (the results: the compact model of issue 21's third part is not done). A 105 MB punch
 //! (`msc/fsi.pch` x 860): old 1.07 s / 0.49 s, new 0.59 s / 0.38 s, `wc -l` 0.057 s.
+//! The synthetic mode shapes: a row's grid was found by a search of the whole shape (about 53 s
+//! per parse); by a grid map now 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
+//! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
