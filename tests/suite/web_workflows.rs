@@ -235,9 +235,7 @@ fn gui_layout_fits_a_desktop_and_a_phone() {
     runtime.block_on(async {
         let dir = start_directory("web-layout");
         let server = Server::start(&dir);
-        // 390 x 844 still overflows (the isolator table's row widens the layout to 990 px):
-        // issue 25, left open; add (390, 844) here once it fits.
-        for (width, height) in [(1400, 1000)] {
+        for (width, height) in [(1400, 1000), (390, 844)] {
             let session = browser(&chromium, &chromedriver, &dir, width, height).await;
             layout(&session.client, &server, width).await;
             session.client.close().await.expect("close the browser");

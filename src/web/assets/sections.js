@@ -83,7 +83,9 @@ class SectionEditor {
   table(data, list, fresh) {
     const rows = data[list] ?? [];
     const keys = [...new Set([...Object.keys(fresh), ...rows.flatMap((r) => Object.keys(r))])];
+    // The grid scrolls inside its own box: a wide row never widens a phone's page.
     const box = document.createElement("div");
+    box.className = "scroll";
     const title = document.createElement("h4");
     title.textContent = `[[${this.section}.${list}]]`;
     const t = document.createElement("table");
