@@ -132,16 +132,22 @@ mod tests {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/vane1958/model.toml");
         let text = &(std::fs::read_to_string(path).unwrap()
             + "[optimise]\n[[optimise.constraint]]\nkind = \"band\"\nmodes = [1, 2]\nat_least_hz = 15.0\n");
+        let edited = through_the_browser(text);
+        assert!(edited.contains("\"start\":10,"), "{edited}");
+    }
+
+    /// The model as the page sends it back: JSON with whole floats written as JavaScript's
+    /// JSON.stringify writes them (10.0 as 10), which must come back to the same TOML.
+    fn through_the_browser(text: &str) -> String {
         let json = to_json(text, Path::new("m.toml")).unwrap();
-        // What JavaScript's JSON.stringify writes back for 10.0.
         let edited = json
             .replace(".0,", ",")
             .replace(".0]", "]")
             .replace(".0}", "}");
-        assert!(edited.contains("\"start\":10,"), "{edited}");
         let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
         let original: toml::Table = toml::from_str(text).unwrap();
         assert_eq!(back, original);
+        edited
     }
 
     /// The imported fixture's `[numbering]` (grid ids are `u32`) and the uncertainty and
@@ -155,15 +161,8 @@ mod tests {
         let text = std::fs::read_to_string(path).unwrap()
             + "[uncertainty]\nsamples = 20\n[optimise]\nmax_evaluations = 50\n\
                [[optimise.constraint]]\nkind = \"band\"\nmodes = [1, 2]\nat_least_hz = 20.0\n";
-        let json = to_json(&text, Path::new("m.toml")).unwrap();
-        let edited = json
-            .replace(".0,", ",")
-            .replace(".0]", "]")
-            .replace(".0}", "}");
+        let edited = through_the_browser(&text);
         assert!(edited.contains("\"id\":5001"), "{edited}");
-        let back: toml::Table = toml::from_str(&to_toml(&edited).unwrap()).unwrap();
-        let original: toml::Table = toml::from_str(&text).unwrap();
-        assert_eq!(back, original);
     }
 
     #[test]

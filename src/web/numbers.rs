@@ -181,6 +181,13 @@ impl<'de> de::Deserializer<'de> for Probe<'_> {
     }
 }
 
+/// The path of an array item or a table entry inside `path`.
+fn below(path: &[Step], step: Step) -> Vec<Step> {
+    let mut path = path.to_vec();
+    path.push(step);
+    path
+}
+
 struct Seq<'a> {
     items: std::iter::Enumerate<std::slice::IterMut<'a, Value>>,
     path: Vec<Step>,
@@ -197,11 +204,9 @@ impl<'de> de::SeqAccess<'de> for Seq<'_> {
         let Some((i, value)) = self.items.next() else {
             return Ok(None);
         };
-        let mut path = self.path.clone();
-        path.push(Step::Index(i));
         seed.deserialize(Probe {
             value,
-            path,
+            path: below(&self.path, Step::Index(i)),
             untyped: self.untyped,
         })
         .map(Some)
@@ -225,9 +230,7 @@ impl<'de> de::MapAccess<'de> for Map<'_> {
         let Some((key, value)) = self.entries.next() else {
             return Ok(None);
         };
-        let mut path = self.path.clone();
-        path.push(Step::Key(key.clone()));
-        self.value = Some((path, value));
+        self.value = Some((below(&self.path, Step::Key(key.clone())), value));
         let key: StringDeserializer<Error> = key.clone().into_deserializer();
         seed.deserialize(key).map(Some)
     }
