@@ -11,8 +11,11 @@
 use crate::error::{Error, Result};
 use crate::model::Segment;
 use nalgebra::{Matrix6, SMatrix, SVector, Vector6};
+use std::collections::HashMap;
 
 pub type State = SVector<f64, 12>;
+/// The substeps (t, z) across the step ending at each sample refined so far, by sample.
+pub type Substeps = HashMap<usize, Vec<(f64, State)>>;
 type System = SMatrix<f64, 12, 12>;
 
 /// The equations of motion in state form.
@@ -24,6 +27,8 @@ pub struct Equations {
     /// A⁻¹·b and A⁻¹·A⁻¹·b: the ramp's particular solution.
     w1: State,
     w2: State,
+    /// K and D are diagonal: the modes are uncoupled.
+    uncoupled: bool,
 }
 
 /// Substeps per sample step when a peak is refined between samples.
@@ -86,7 +91,10 @@ impl Equations {
                 "the stiffness matrix is singular: a mechanism has no shock response".into(),
             )
         })?;
+        let diagonal =
+            |m: &Matrix6<f64>| (0..6).all(|i| (0..6).all(|j| i == j || m[(i, j)] == 0.0));
         Ok(Equations {
+            uncoupled: diagonal(stiffness) && diagonal(damping),
             stiffness: *stiffness,
             damping: *damping,
             a,
@@ -99,6 +107,22 @@ impl Equations {
     /// K and D, acting on u.
     pub fn blocks(&self) -> (Matrix6<f64>, Matrix6<f64>) {
         (self.stiffness, self.damping)
+    }
+
+    /// P·z. With K and D diagonal (the modal path) P = exp(A·h) couples each u_i only with its
+    /// own u̇_i, the other entries are exact zeros, so the 2×2 blocks give the same sums as the
+    /// full product in a sixth of the work.
+    fn step(&self, p: &System, z: &State) -> State {
+        if !self.uncoupled {
+            return p * z;
+        }
+        let mut out = State::zeros();
+        for i in 0..6 {
+            let j = i + 6;
+            out[i] = p[(i, i)] * z[i] + p[(i, j)] * z[j];
+            out[j] = p[(j, i)] * z[i] + p[(j, j)] * z[j];
+        }
+        out
     }
 
     fn propagator(&self, h: f64) -> System {
@@ -198,10 +222,10 @@ impl Equations {
                 };
                 let z = states[states.len() - 1];
                 let next = match piece {
-                    None => p * z,
+                    None => self.step(&p, &z),
                     Some(i) => {
                         let before = times[times.len() - 1];
-                        p * (z - self.particular(&pieces[i], before))
+                        self.step(&p, &(z - self.particular(&pieces[i], before)))
                             + self.particular(&pieces[i], t)
                     }
                 };
@@ -219,6 +243,19 @@ impl Equations {
         })
     }
 
+    fn cached_substeps<'a>(
+        &self,
+        history: &History,
+        substeps: &'a mut Substeps,
+        k: usize,
+    ) -> &'a [(f64, State)] {
+        substeps.entry(k).or_insert_with(|| {
+            let mut out = Vec::with_capacity(REFINE);
+            self.substeps(history, k, &mut out);
+            out
+        })
+    }
+
     /// The exact states at REFINE substeps across the step that ends at sample k.
     fn substeps(&self, history: &History, k: usize, out: &mut Vec<(f64, State)>) {
         let span = &history.spans[history.span_of[k]];
@@ -227,10 +264,11 @@ impl Equations {
         for n in 1..=REFINE {
             let (before, t) = (t0 + h * (n - 1) as f64, t0 + h * n as f64);
             z = match span.piece {
-                None => span.sub * z,
+                None => self.step(&span.sub, &z),
                 Some(i) => {
                     let piece = &history.pieces[i];
-                    span.sub * (z - self.particular(piece, before)) + self.particular(piece, t)
+                    self.step(&span.sub, &(z - self.particular(piece, before)))
+                        + self.particular(piece, t)
                 }
             };
             out.push((t, z));
@@ -240,16 +278,25 @@ impl Equations {
     /// The extremum of c·z near sample k (a sampled maximum when `sign` is 1, a minimum when −1),
     /// refined between the samples: exact substeps across the two neighbouring steps, then the
     /// vertex of the parabola through the best substep and its neighbours. Returns (t, value).
-    pub fn refine(&self, history: &History, c: &State, k: usize, sign: f64) -> (f64, f64) {
+    /// `substeps` keeps the substeps of every step refined so far: they depend on the step
+    /// alone, and the outputs of one shock mostly peak at the same few samples.
+    pub fn refine(
+        &self,
+        history: &History,
+        substeps: &mut Substeps,
+        c: &State,
+        k: usize,
+        sign: f64,
+    ) -> (f64, f64) {
         let mut points = Vec::with_capacity(2 * REFINE + 1);
         if k > 0 {
             points.push((history.times[k - 1], history.states[k - 1]));
-            self.substeps(history, k, &mut points);
+            points.extend_from_slice(self.cached_substeps(history, substeps, k));
         } else {
             points.push((history.times[0], history.states[0]));
         }
         if k + 1 < history.times.len() {
-            self.substeps(history, k + 1, &mut points);
+            points.extend_from_slice(self.cached_substeps(history, substeps, k + 1));
         }
         let values: Vec<f64> = points.iter().map(|(_, z)| sign * c.dot(z)).collect();
         let best = (0..values.len())

@@ -24,7 +24,7 @@ use crate::solve::Modes;
 use crate::solve::matrices::{mass_matrix, stiffness_matrix};
 use crate::solve::random::transfer::{modal_damping, viscous_damping_matrix};
 use crate::solve::{Quantity, outputs};
-use integrate::{Equations, History, State};
+use integrate::{Equations, History, State, Substeps};
 use nalgebra::{Matrix6, Vector6};
 use serde::Serialize;
 
@@ -167,6 +167,7 @@ pub fn solve_shock(model: &Model, modes: &Modes, shock: &Shock) -> Result<ShockS
 
     let mut responses = Vec::new();
     let mut margins = Vec::new();
+    let mut substeps = Substeps::new();
     for o in outputs(model) {
         let k = o.kinematics();
         let rs = Vector6::from(k.row).transpose() * shapes;
@@ -177,10 +178,11 @@ pub fn solve_shock(model: &Model, modes: &Modes, shock: &Shock) -> Result<ShockS
             Quantity::Force => (rs * k.spring[0], rs * k.spring[1]),
         };
         let c = State::from_fn(|i, _| if i < 6 { a[i] } else { b[i - 6] });
+        let mut refine = |k, sign| equations.refine(&history, &mut substeps, &c, k, sign);
         let response = peaks(
-            &equations,
             &history,
             &c,
+            &mut refine,
             o.point,
             k.quantity,
             o.component,
@@ -243,11 +245,11 @@ pub fn solve_shock(model: &Model, modes: &Modes, shock: &Shock) -> Result<ShockS
     })
 }
 
-/// One output's history, its sampled extremes refined between samples.
+/// One output's history, its sampled extremes refined between samples by `refine(k, sign)`.
 fn peaks(
-    equations: &Equations,
     history: &History,
     c: &State,
+    refine: &mut impl FnMut(usize, f64) -> (f64, f64),
     point: String,
     quantity: Quantity,
     component: String,
@@ -263,8 +265,8 @@ fn peaks(
             }
         })
     };
-    let (t_max, max) = equations.refine(history, c, arg(|a, b| a > b), 1.0);
-    let (t_min, min) = equations.refine(history, c, arg(|a, b| a < b), -1.0);
+    let (t_max, max) = refine(arg(|a, b| a > b), 1.0);
+    let (t_min, min) = refine(arg(|a, b| a < b), -1.0);
     let (peak, time_of_peak_s) = if max == 0.0 && min == 0.0 {
         (0.0, 0.0)
     } else if max.abs() >= min.abs() {

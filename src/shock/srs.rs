@@ -8,6 +8,9 @@
 use crate::model::SrsSpec;
 use std::f64::consts::PI;
 
+/// Distinct step lengths whose propagators one SDOF keeps while it runs over a signal.
+const PROPAGATORS_KEPT: usize = 8;
+
 /// The 1/n-octave frequencies from `min_hz` (exactly) up to `max_hz`.
 pub fn frequencies(spec: &SrsSpec) -> Vec<f64> {
     let step = 2f64.powf(1.0 / spec.octave_fraction as f64);
@@ -83,17 +86,25 @@ impl Sdof {
     fn maximax(&self, times: &[f64], values: &[f64]) -> f64 {
         let (mut q, mut v) = (0.0, 0.0);
         let mut peak: f64 = 0.0;
-        let mut cache: Option<(f64, [[f64; 2]; 2])> = None;
+        // Equal steps differ in their last bits (t0 + i·h rounds), so a run of "equal" steps
+        // takes a few distinct h: keep the last few propagators, not only the last one.
+        let mut cache: Vec<(f64, [[f64; 2]; 2])> = Vec::with_capacity(PROPAGATORS_KEPT);
+        let mut oldest = 0;
         for i in 1..times.len() {
             let h = times[i] - times[i - 1];
             if h <= 0.0 {
                 continue;
             }
-            let p = match cache {
-                Some((k, p)) if k == h => p,
-                _ => {
+            let p = match cache.iter().find(|(k, _)| *k == h) {
+                Some(&(_, p)) => p,
+                None => {
                     let p = self.propagator(h);
-                    cache = Some((h, p));
+                    if cache.len() < PROPAGATORS_KEPT {
+                        cache.push((h, p));
+                    } else {
+                        cache[oldest] = (h, p);
+                        oldest = (oldest + 1) % PROPAGATORS_KEPT;
+                    }
                     p
                 }
             };
