@@ -39,5 +39,12 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+// No plots: criterion's plotters backend draws its figures with a system font, and where none is
+// installed (this build machine, CI images) it panics with FontError(FontUnavailable) after the
+// measurements. The numbers and the saved baselines do not need the plots.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
 criterion_main!(benches);
