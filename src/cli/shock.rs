@@ -12,7 +12,8 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model file (TOML) with [[shock]] and/or [[sustained]]
+    // The help as an attribute: rustdoc would read the TOML table names as links.
+    #[arg(help = "Model file (TOML) with [[shock]] and/or [[sustained]]")]
     pub model: PathBuf,
     /// Print JSON instead of tables
     #[arg(long)]

@@ -5,7 +5,7 @@
 //! Relative coordinates y = X − T·x_b: M·ÿ + C·ẏ + K·y = −M·T·a_b(t). Without isolator dampers the
 //! six modes are uncoupled, q̈ + 2ζωq̇ + ω²q = −Γ·a_b, with ζ from
 //! `solve::random::transfer::modal_damping` (structural G as ζ = G/2); with dampers the 6×6
-//! system itself is integrated. Either way each step is exact ([`integrate`]).
+//! system itself is integrated. Either way each step is exact (`integrate.rs`).
 //! Outputs, in the order and with the names of `random` (`solve::outputs`): absolute acceleration
 //! −S(K·u + D·u̇) (the base term cancels), displacement and velocity relative to the base, an
 //! isolator's deflection λᵀ·B·y along p, q, r and its force k·δ + c·δ̇.
