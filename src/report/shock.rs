@@ -7,6 +7,7 @@ use super::plots::{FONT, Plot, png, render_error};
 use crate::error::Result;
 use crate::model::Model;
 use crate::shock::{Margin, ShockSolution, SustainedSolution};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 
@@ -218,24 +219,10 @@ fn time_history(file_name: &str, s: &ShockSolution) -> Result<Plot> {
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
-        for (i, (name, values)) in curves.iter().enumerate() {
-            let colour = COLOURS[i % COLOURS.len()];
-            chart
-                .draw_series(LineSeries::new(
-                    s.times_s.iter().copied().zip(values.iter().copied()),
-                    colour.stroke_width(2),
-                ))
-                .map_err(render_error)?
-                .label(name.as_str())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour));
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 14))
-            .draw()
-            .map_err(render_error)
+        let series = curves
+            .iter()
+            .map(|(name, values)| (name, s.times_s.iter().copied().zip(values.iter().copied())));
+        draw_curves(&mut chart, series, None)
     })?;
     Ok(Plot {
         file_name: file_name.into(),
@@ -278,31 +265,42 @@ fn srs_plot(file_name: &str, s: &ShockSolution) -> Result<Plot> {
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
-        for (i, (name, curve)) in curves.iter().enumerate() {
-            let colour = COLOURS[i % COLOURS.len()];
-            chart
-                .draw_series(LineSeries::new(
-                    curve.iter().map(|p| (log(p[0]), log(p[1]).max(y0))),
-                    colour.stroke_width(2),
-                ))
-                .map_err(render_error)?
-                .label(name.as_str())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour));
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 14))
-            .draw()
-            .map_err(render_error)
+        let series = curves
+            .iter()
+            .map(|(name, curve)| (name, curve.iter().map(|p| (log(p[0]), log(p[1]).max(y0)))));
+        draw_curves(&mut chart, series, Some(SeriesLabelPosition::LowerRight))
     })?;
     Ok(Plot {
         file_name: file_name.into(),
         title,
         png,
     })
+}
+
+/// Each named curve in the next colour, then the legend (at `position`, else plotters' own).
+fn draw_curves<'a, 'c, 'b: 'c, P: Iterator<Item = (f64, f64)>>(
+    chart: &mut ChartContext<'c, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    curves: impl Iterator<Item = (&'a String, P)>,
+    position: Option<SeriesLabelPosition>,
+) -> Result<()> {
+    for (i, (name, points)) in curves.enumerate() {
+        let colour = COLOURS[i % COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+            .map_err(render_error)?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour));
+    }
+    let mut labels = chart.configure_series_labels();
+    if let Some(position) = position {
+        labels.position(position);
+    }
+    labels
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .draw()
+        .map_err(render_error)
 }
 
 /// A label on a log axis drawn linearly: whole numbers from 10 up, three digits below.

@@ -19,6 +19,11 @@ impl Builder<'_> {
         }
     }
 
+    /// An optional key: absent stays None, given must be > 0.
+    pub(super) fn optional_positive(&self, key: &str, v: Option<f64>) -> Result<Option<f64>> {
+        v.map(|v| self.positive(key, v)).transpose()
+    }
+
     pub(super) fn positive(&self, key: &str, v: f64) -> Result<f64> {
         let v = self.finite(key, v)?;
         if v > 0.0 {

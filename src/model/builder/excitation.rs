@@ -73,10 +73,7 @@ impl Builder<'_> {
                 ));
             }
         };
-        let duration_s = e
-            .duration_s
-            .map(|d| self.positive(&key("duration_s"), d))
-            .transpose()?;
+        let duration_s = self.optional_positive(&key("duration_s"), e.duration_s)?;
         Ok(Excitation {
             name,
             direction,

@@ -12,10 +12,7 @@ impl Builder<'_> {
         let key = |k: &str| format!("shock.{name}.{k}");
         let direction = self.unit_vector(&key("direction"), s.direction)?;
         let pulse = self.pulse(s, &key, units)?;
-        let window_s = s
-            .window_s
-            .map(|w| self.positive(&key("window_s"), w))
-            .transpose()?;
+        let window_s = self.optional_positive(&key("window_s"), s.window_s)?;
         if let Some(w) = window_s
             && w < pulse.duration_s
         {
@@ -233,10 +230,7 @@ impl Builder<'_> {
     fn srs(&self, s: Option<&SrsFile>, key: &dyn Fn(&str) -> String) -> Result<SrsSpec> {
         let d = SrsSpec::default();
         let Some(s) = s else { return Ok(d) };
-        let q =
-            s.q.map(|q| self.positive(&key("srs.q"), q))
-                .transpose()?
-                .unwrap_or(d.q);
+        let q = self.optional_positive(&key("srs.q"), s.q)?.unwrap_or(d.q);
         if q <= 0.5 {
             return Err(self.err(
                 key("srs.q"),
@@ -250,15 +244,11 @@ impl Builder<'_> {
                 format!("expected 1 to 48 (12 for 1/12 octave), found {octave_fraction}"),
             ));
         }
-        let min_hz = s
-            .min_hz
-            .map(|f| self.positive(&key("srs.min_hz"), f))
-            .transpose()?
+        let min_hz = self
+            .optional_positive(&key("srs.min_hz"), s.min_hz)?
             .unwrap_or(d.min_hz);
-        let max_hz = s
-            .max_hz
-            .map(|f| self.positive(&key("srs.max_hz"), f))
-            .transpose()?
+        let max_hz = self
+            .optional_positive(&key("srs.max_hz"), s.max_hz)?
             .unwrap_or(d.max_hz);
         if max_hz <= min_hz {
             return Err(self.err(
