@@ -15,7 +15,7 @@ use crate::qualify::closed_form::{
 use crate::qualify::configuration::{Configuration, SolverConfiguration};
 use crate::qualify::{CaseResult, Qualification, REQUIREMENTS, Requirement, Status, document};
 use crate::solve::random::Quantity;
-use crate::solve::{solve_modes, solve_random};
+use crate::solve::{RandomSolution, solve_modes, solve_random};
 use std::path::{Path, PathBuf};
 
 /// The paper's case and its stored solver output, as committed in `fixtures/vane1958`.
@@ -198,11 +198,20 @@ fn paper_frequencies(id: &'static str, vane: &Inputs) -> CaseResult {
     run().unwrap_or_else(|e| CaseResult::failed(id, name, e.to_string()))
 }
 
+/// The paper's case and its random response.
+fn paper_random(vane: &Inputs) -> Result<(Model, RandomSolution)> {
+    let model = Model::load(&vane.model)?;
+    let random = solve_random(&model, &solve_modes(&model)?)?;
+    Ok((model, random))
+}
+
 /// The RMS at the CG along z of the paper's flat 0.01 g²/Hz drive: by the model's rule on its
 /// grid, exact between the grid's ends, and those ends (Hz).
-fn cg_z(model: &Model, quantity: Quantity) -> Result<(f64, f64, [f64; 2])> {
-    let modes = solve_modes(model)?;
-    let random = solve_random(model, &modes)?;
+fn cg_z(
+    model: &Model,
+    random: &RandomSolution,
+    quantity: Quantity,
+) -> Result<(f64, f64, [f64; 2])> {
     let grid = &random.frequencies_hz;
     let ends = [grid[0], grid[grid.len() - 1]];
     random
@@ -218,8 +227,8 @@ fn cg_z(model: &Model, quantity: Quantity) -> Result<(f64, f64, [f64; 2])> {
 fn band_limited_white_noise(id: &'static str, vane: &Inputs) -> CaseResult {
     let name = "paper's case: exact CG z acceleration RMS against the band integral";
     let run = || -> Result<CaseResult> {
-        let model = Model::load(&vane.model)?;
-        let (_, exact, [f1, f2]) = cg_z(&model, Quantity::Acceleration)?;
+        let (model, random) = paper_random(vane)?;
+        let (_, exact, [f1, f2]) = cg_z(&model, &random, Quantity::Acceleration)?;
         let g = model.units.gravity;
         let asd = 0.01 * g * g;
         let zeta = model.damping.modal_ratio_of(0);
@@ -245,6 +254,8 @@ fn band_limited_white_noise(id: &'static str, vane: &Inputs) -> CaseResult {
 
 /// TOR-4: SPEC §5's grid figures, to half a unit of their last printed digit.
 fn paper_table_8(id: &'static str, vane: &Inputs) -> Vec<CaseResult> {
+    // Solved once for the three quantities.
+    let paper = paper_random(vane);
     [
         (Quantity::Displacement, 1.77427, 5e-6, "mm"),
         (Quantity::Velocity, 159.586, 5e-4, "mm/s"),
@@ -253,15 +264,20 @@ fn paper_table_8(id: &'static str, vane: &Inputs) -> Vec<CaseResult> {
     .into_iter()
     .map(|(quantity, printed, digit, unit)| {
         let name = format!("paper's case: CG {} RMS on the 1 Hz grid", quantity.name());
-        let run = || -> Result<CaseResult> {
-            let (rms, _, _) = cg_z(&Model::load(&vane.model)?, quantity)?;
+        let run = |(model, random): &(Model, RandomSolution)| -> Result<CaseResult> {
+            let (rms, _, _) = cg_z(model, random, quantity)?;
             Ok(CaseResult::judged(
                 &name,
                 Check::at_most(id, name.clone(), rms - printed, digit, unit, None),
                 format!("printed {printed} {unit}; native {rms:.8} {unit}"),
             ))
         };
-        run().unwrap_or_else(|e| CaseResult::failed(id, &name, e.to_string()))
+        match &paper {
+            Ok(paper) => {
+                run(paper).unwrap_or_else(|e| CaseResult::failed(id, &name, e.to_string()))
+            }
+            Err(e) => CaseResult::failed(id, &name, e.to_string()),
+        }
     })
     .collect()
 }
