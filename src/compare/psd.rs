@@ -7,6 +7,8 @@
 //! difference there says nothing about the model. Small pure functions, shared by every caller
 //! that compares spectra.
 
+use crate::solve::random::trapezoid_segment;
+
 /// The level `range_db` below the largest value of `values` (0 when none is positive).
 pub fn range_floor(values: &[f64], range_db: f64) -> f64 {
     values.iter().copied().fold(0.0, f64::max) * 10f64.powf(-range_db / 10.0)
@@ -114,7 +116,7 @@ pub fn band_mean_squares(frequencies: &[f64], psd: &[f64], bands: &[Band]) -> Ve
         for (band, ms) in bands.iter().zip(out.iter_mut()) {
             let (lo, hi) = (fa.max(band.lower_hz), fb.min(band.upper_hz));
             if hi > lo {
-                *ms += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+                *ms += trapezoid_segment(lo, hi, at(lo), at(hi));
             }
         }
     }

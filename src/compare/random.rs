@@ -13,7 +13,10 @@ use crate::model::{Excitation, Model, frequency_grid};
 use crate::nastran::deck::{CG_GRID, point_grid};
 use crate::nastran::results::{Curve, Solver};
 use crate::solve::Modes;
-use crate::solve::random::{Quantity, Response, half_power_warnings, solve_random_on};
+use crate::solve::random::transfer::modal_damping;
+use crate::solve::random::{
+    Quantity, Response, half_power_warnings, solve_random_on, trapezoid_segment,
+};
 use serde::Serialize;
 
 /// The measured perturbation of a large-mass base drive (10⁶ × the body's mass) on RMS values.
@@ -348,7 +351,7 @@ fn model_grid(model: &Model, native: &Modes, warnings: &mut Vec<String>) -> Opti
     }
     let grid = frequency_grid(&model.frequencies, &native.frequencies_hz());
     warnings.extend(
-        half_power_warnings(model, native, &grid)
+        half_power_warnings(native, &modal_damping(model, native), &grid)
             .into_iter()
             .map(|w| format!("the model's grid, on which the native RMS is taken: {w}")),
     );
@@ -432,7 +435,7 @@ fn trapezoid_rms(curve: &Curve) -> f64 {
     curve
         .points
         .windows(2)
-        .map(|w| 0.5 * (w[0][1] + w[1][1]) * (w[1][0] - w[0][0]))
+        .map(|w| trapezoid_segment(w[0][0], w[1][0], w[0][1], w[1][1]))
         .sum::<f64>()
         .sqrt()
 }

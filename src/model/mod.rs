@@ -76,6 +76,24 @@ pub struct Isolator {
     pub allowed_deflection: Option<[f64; 3]>,
 }
 
+impl Isolator {
+    /// Scales the rate along each chosen axis (p, q, r) by `factor`, and the rotational rate about
+    /// that axis with it: one mount's rubber made stiffer or softer on that axis.
+    pub fn scale_stiffness(&mut self, axes: [bool; 3], factor: f64) {
+        for ((k, r), on) in self
+            .stiffness
+            .iter_mut()
+            .zip(&mut self.rotational)
+            .zip(axes)
+        {
+            if on {
+                *k *= factor;
+                *r *= factor;
+            }
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Point {
     pub name: String,
@@ -99,6 +117,19 @@ impl Damping {
             Some(z) => z[index.min(z.len() - 1)],
             None => 0.0,
         }
+    }
+
+    /// The damping law of mode `index` (0-based) at ω (rad/s), as a ratio of critical:
+    /// ζ(ω) = ζ_r + α/(2ω) + βω/2, the modal ratio plus the Rayleigh part (proportional damping
+    /// is diagonal in the modes). A rigid-body mode (ω = 0) keeps ζ_r alone.
+    pub fn zeta_at(&self, index: usize, omega: f64) -> f64 {
+        let (alpha, beta) = self.rayleigh.unwrap_or((0.0, 0.0));
+        let rayleigh = if omega > 0.0 {
+            alpha / (2.0 * omega) + beta * omega / 2.0
+        } else {
+            0.0
+        };
+        self.modal_ratio_of(index) + rayleigh
     }
 }
 

@@ -149,18 +149,8 @@ impl Variable {
                 axes,
                 ..
             } => {
-                let s = u.exp();
                 for &i in list {
-                    // A stiffer rubber on an axis: its rotational rate about the axis scales
-                    // alike (as the uncertainty study's stiffness factors do).
-                    let iso = &mut isolators[i];
-                    for ((k, r), on) in iso.stiffness.iter_mut().zip(&mut iso.rotational).zip(axes)
-                    {
-                        if *on {
-                            *k *= s;
-                            *r *= s;
-                        }
-                    }
+                    isolators[i].scale_stiffness(*axes, u.exp());
                 }
             }
             VariableKind::Tilt {

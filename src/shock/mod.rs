@@ -23,6 +23,7 @@ use crate::model::{Model, PulseShape, Shock};
 use crate::solve::Modes;
 use crate::solve::matrices::{mass_matrix, stiffness_matrix};
 use crate::solve::random::transfer::{modal_damping, viscous_damping_matrix};
+use crate::solve::random::trapezoid_segment;
 use crate::solve::{Quantity, outputs};
 use integrate::{Equations, History, State, Substeps};
 use nalgebra::{Matrix6, Vector6};
@@ -212,7 +213,7 @@ pub fn solve_shock(model: &Model, modes: &Modes, shock: &Shock) -> Result<ShockS
         .segments
         .iter()
         .map(|s| match *s {
-            crate::model::Segment::Linear { t0, t1, a0, a1 } => 0.5 * (a0 + a1) * (t1 - t0),
+            crate::model::Segment::Linear { t0, t1, a0, a1 } => trapezoid_segment(t0, t1, a0, a1),
             crate::model::Segment::HalfSine { t0, t1, peak } => {
                 2.0 * peak * (t1 - t0) / std::f64::consts::PI
             }

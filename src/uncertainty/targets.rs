@@ -208,16 +208,7 @@ pub fn apply(sample: &mut Model, variable: &Variable, x: f64) {
     for &i in &variable.isolators {
         let iso = &mut sample.isolators[i];
         match variable.field {
-            Field::IsolatorStiffness(axes) => {
-                // One mount's rubber: its rotational rates about an axis scale with the
-                // translational rate along it.
-                for ((k, r), on) in iso.stiffness.iter_mut().zip(&mut iso.rotational).zip(axes) {
-                    if on {
-                        *k *= x;
-                        *r *= x;
-                    }
-                }
-            }
+            Field::IsolatorStiffness(axes) => iso.scale_stiffness(axes, x),
             Field::IsolatorPosition(a) => iso.position[a] += x,
             Field::IsolatorDamping => {
                 if let Some(c) = &mut iso.damping {

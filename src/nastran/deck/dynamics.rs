@@ -31,20 +31,11 @@ pub(super) fn upper_frequency(modes: &Modes) -> f64 {
 /// mode). Structural damping and the isolators' dampers are written separately.
 pub(super) fn modal_zeta(deck: &Deck) -> Vec<f64> {
     let d = &deck.model.damping;
-    let (alpha, beta) = d.rayleigh.unwrap_or((0.0, 0.0));
     deck.modes
         .modes
         .iter()
         .enumerate()
-        .map(|(r, m)| {
-            let w = m.angular_frequency;
-            let rayleigh = if w > 0.0 {
-                alpha / (2.0 * w) + beta * w / 2.0
-            } else {
-                0.0
-            };
-            d.modal_ratio_of(r) + rayleigh
-        })
+        .map(|(r, m)| d.zeta_at(r, m.angular_frequency))
         .collect()
 }
 

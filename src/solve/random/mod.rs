@@ -17,7 +17,7 @@ pub mod repeated;
 mod statistics;
 pub(crate) mod transfer;
 
-pub use statistics::{expected_peak, trapezoid};
+pub use statistics::{expected_peak, trapezoid, trapezoid_segment};
 
 use crate::error::{Error, Result};
 use crate::model::{Excitation, Model, RmsRule, frequency_grid};
@@ -286,14 +286,16 @@ pub fn solve_random(model: &Model, modes: &Modes) -> Result<RandomSolution> {
         ));
     }
     let all = outputs(model);
+    let zeta = transfer::modal_damping(model, modes);
     let mut responses = Vec::new();
     let mut warnings = Vec::new();
     let mut miles = Vec::new();
     for excitation in &model.excitations {
-        let (r, w) = solve_excitation(model, modes, excitation, &grid, model.rms_rule, &all)?;
+        let (r, w) =
+            solve_excitation(model, modes, &zeta, excitation, &grid, model.rms_rule, &all)?;
         responses.extend(r);
         warnings.extend(w);
-        match miles_estimate(model, modes, excitation) {
+        match miles_estimate(model, modes, &zeta, excitation) {
             Some(m) => miles.push(m),
             None => warnings.push(format!(
                 "excitation {}: no Miles' estimate, the dominant mode lies outside the ASD table",
@@ -301,8 +303,7 @@ pub fn solve_random(model: &Model, modes: &Modes) -> Result<RandomSolution> {
             )),
         }
     }
-    warnings.extend(half_power_warnings(model, modes, &grid));
-    let zeta = transfer::modal_damping(model, modes);
+    warnings.extend(half_power_warnings(modes, &zeta, &grid));
     Ok(RandomSolution {
         frequencies_hz: grid,
         rms_rule: model.rms_rule,
@@ -340,7 +341,17 @@ pub fn solve_random_for(
     rule: RmsRule,
     outputs: &[Output],
 ) -> Result<Vec<Response>> {
-    solve_excitation(model, modes, excitation, frequencies_hz, rule, outputs).map(|(r, _)| r)
+    let zeta = transfer::modal_damping(model, modes);
+    solve_excitation(
+        model,
+        modes,
+        &zeta,
+        excitation,
+        frequencies_hz,
+        rule,
+        outputs,
+    )
+    .map(|(r, _)| r)
 }
 
 /// The grid part of one output's response: what follows from the PSD on the analysis grid alone.
@@ -365,7 +376,17 @@ pub fn solve_random_grid(
     rule: RmsRule,
     outputs: &[Output],
 ) -> Result<Vec<GridResponse>> {
-    solve_grid(model, modes, excitation, frequencies_hz, rule, outputs).map(|(g, _)| g)
+    let zeta = transfer::modal_damping(model, modes);
+    solve_grid(
+        model,
+        modes,
+        &zeta,
+        excitation,
+        frequencies_hz,
+        rule,
+        outputs,
+    )
+    .map(|(g, _)| g)
 }
 
 /// The error for a frequency outside the excitation's ASD table, naming its key.
@@ -381,6 +402,7 @@ fn outside_error(model: &Model, excitation: &Excitation, f: f64) -> Error {
 fn solve_grid(
     model: &Model,
     modes: &Modes,
+    zeta: &[f64; 6],
     excitation: &Excitation,
     frequencies_hz: &[f64],
     rule: RmsRule,
@@ -408,6 +430,7 @@ fn solve_grid(
     let transfer = Transfer::new(
         model,
         modes,
+        *zeta,
         &excitation.direction,
         outputs.iter().map(Output::kinematics),
     );
@@ -445,12 +468,21 @@ fn solve_grid(
 fn solve_excitation(
     model: &Model,
     modes: &Modes,
+    zeta: &[f64; 6],
     excitation: &Excitation,
     frequencies_hz: &[f64],
     rule: RmsRule,
     outputs: &[Output],
 ) -> Result<(Vec<Response>, Vec<String>)> {
-    let (grid, transfer) = solve_grid(model, modes, excitation, frequencies_hz, rule, outputs)?;
+    let (grid, transfer) = solve_grid(
+        model,
+        modes,
+        zeta,
+        excitation,
+        frequencies_hz,
+        rule,
+        outputs,
+    )?;
     let band = (frequencies_hz[0], frequencies_hz[frequencies_hz.len() - 1]);
     // Round-off floor per output: 1e-12 of the largest mean square among the outputs of the same
     // point, quantity and unit (T1–T3 of the CG acceleration, say).
@@ -532,13 +564,12 @@ fn refuse_undamped(model: &Model, modes: &Modes, zeta: &[f64; 6]) -> Result<()> 
 
 /// One warning per mode inside the grid whose half-power band f_r(1 ± ζ_r) holds fewer than
 /// [`MIN_POINTS_PER_HALF_POWER_BAND`] analysis frequencies.
-pub fn half_power_warnings(model: &Model, modes: &Modes, grid: &[f64]) -> Vec<String> {
-    let zeta = transfer::modal_damping(model, modes);
+pub fn half_power_warnings(modes: &Modes, zeta: &[f64; 6], grid: &[f64]) -> Vec<String> {
     let (lo, hi) = (grid[0], grid[grid.len() - 1]);
     modes
         .modes
         .iter()
-        .zip(&zeta)
+        .zip(zeta)
         .filter(|(m, _)| m.frequency_hz >= lo && m.frequency_hz <= hi)
         .filter_map(|(m, z)| {
             let (a, b) = (m.frequency_hz * (1.0 - z), m.frequency_hz * (1.0 + z));
@@ -560,10 +591,14 @@ pub fn half_power_warnings(model: &Model, modes: &Modes, grid: &[f64]) -> Vec<St
 
 /// Miles' estimate sqrt(π/2 · f_n · Q · S_a(f_n)) for the mode with the largest effective mass
 /// Γ_r² along the drive, with S_a in g²/Hz; None when f_n is outside the ASD table.
-fn miles_estimate(model: &Model, modes: &Modes, excitation: &Excitation) -> Option<MilesEstimate> {
+fn miles_estimate(
+    model: &Model,
+    modes: &Modes,
+    zeta: &[f64; 6],
+    excitation: &Excitation,
+) -> Option<MilesEstimate> {
     let d = &excitation.direction;
     let mt = mass_matrix(model) * Vector6::new(d.x, d.y, d.z, 0.0, 0.0, 0.0);
-    let zeta = transfer::modal_damping(model, modes);
     let (index, mode) = modes
         .modes
         .iter()

@@ -4,7 +4,7 @@
 //! frequency's integration weight times its level, so that a sample's mean square is a dot product
 //! of |H|² with fixed weights and no PSD is stored.
 
-use super::transfer::{BLOCK, Transfer, WeightedGrid};
+use super::transfer::{BLOCK, Transfer, WeightedGrid, modal_damping};
 use super::{Kinematics, Output, kinematics_into, outputs, refuse_undamped, solve_random_grid};
 use crate::error::Result;
 use crate::model::{FrequencySpec, Model, RmsRule, frequency_grid};
@@ -129,6 +129,7 @@ impl RepeatedGrid {
             let transfer = Transfer::new(
                 model,
                 modes,
+                modal_damping(model, modes),
                 &excitation.direction,
                 part.outputs.iter().map(|&(_, o)| scratch.kinematics[o]),
             );

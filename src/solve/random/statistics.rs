@@ -87,8 +87,9 @@ fn lane_sums(
     (sums[0] + sums[1]) + (sums[2] + sums[3])
 }
 
+/// ∫y dx over one interval by the trapezoid rule: the mean of its ends times its width.
 #[inline(always)]
-fn trapezoid_segment(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
+pub fn trapezoid_segment(f0: f64, f1: f64, y0: f64, y1: f64) -> f64 {
     0.5 * (y0 + y1) * (f1 - f0)
 }
 

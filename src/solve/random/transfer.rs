@@ -66,9 +66,12 @@ pub struct Transfer {
 }
 
 impl Transfer {
+    /// `modal_damping` is [`modal_damping`] of the same model and modes, computed once by the
+    /// caller.
     pub fn new(
         model: &Model,
         modes: &Modes,
+        modal_damping: [f64; 6],
         direction: &nalgebra::Vector3<f64>,
         outputs: impl IntoIterator<Item = Kinematics>,
     ) -> Transfer {
@@ -82,7 +85,6 @@ impl Transfer {
         let omega2: [f64; 6] = std::array::from_fn(|r| modes.modes[r].eigenvalue);
         let gamma: [f64; 6] = std::array::from_fn(|r| phi[r].dot(&mt));
         let proportional = proportional_damping(model, &omega2);
-        let modal_damping = modal_damping(model, modes);
 
         let outputs = outputs
             .into_iter()
@@ -294,29 +296,32 @@ pub fn viscous_damping_matrix(model: &Model, modes: &Modes, structural: f64) -> 
     c
 }
 
-/// φ_rᵀ C φ_r of the proportional damping: 2ζ_rω_r + α + βω_r² (modal ratio and Rayleigh are
-/// diagonal in the modes).
+/// φ_rᵀ C φ_r of the proportional damping, 2ω_r·ζ(ω_r) (modal ratio and Rayleigh are diagonal
+/// in the modes); α alone at a rigid-body mode, where 2ωζ(ω) tends to α.
 fn proportional_damping(model: &Model, omega2: &[f64; 6]) -> [f64; 6] {
     let damping = &model.damping;
-    let (alpha, beta) = damping.rayleigh.unwrap_or((0.0, 0.0));
     std::array::from_fn(|r| {
-        2.0 * damping.modal_ratio_of(r) * omega2[r].sqrt() + alpha + beta * omega2[r]
+        let omega = omega2[r].sqrt();
+        if omega > 0.0 {
+            2.0 * omega * damping.zeta_at(r, omega)
+        } else {
+            damping.rayleigh.map_or(0.0, |(alpha, _)| alpha)
+        }
     })
 }
 
-/// Equivalent viscous damping ratio of each mode, φ_rᵀ C φ_r / (2ω_r) + G/2, with C the
-/// proportional damping plus the isolator dampers (0 for a zero-frequency mode).
+/// Equivalent viscous damping ratio of each mode, ζ(ω_r) + φ_rᵀ C_d φ_r / (2ω_r) + G/2, with C_d
+/// the isolator dampers (0 for a zero-frequency mode).
 pub fn modal_damping(model: &Model, modes: &Modes) -> [f64; 6] {
-    let omega2: [f64; 6] = std::array::from_fn(|r| modes.modes[r].eigenvalue);
-    let proportional = proportional_damping(model, &omega2);
     let c_isolators = isolator_damping_matrix(model);
     let g = model.damping.structural.unwrap_or(0.0);
     std::array::from_fn(|r| {
-        let omega = omega2[r].sqrt();
-        let phi = Vector6::from(modes.modes[r].shape);
-        let viscous = proportional[r] + phi.dot(&(c_isolators * phi));
+        let omega = modes.modes[r].eigenvalue.sqrt();
         if omega > 0.0 {
-            viscous / (2.0 * omega) + g / 2.0
+            let phi = Vector6::from(modes.modes[r].shape);
+            model.damping.zeta_at(r, omega)
+                + phi.dot(&(c_isolators * phi)) / (2.0 * omega)
+                + g / 2.0
         } else {
             0.0
         }
