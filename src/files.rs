@@ -21,3 +21,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     }
     result
 }
+
+/// CSV text of a header and its rows, written by `csv::Writer` so a field holding a comma or a
+/// quote is quoted rather than splitting its column.
+pub fn csv_text(header: &[String], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    // Writing into memory cannot fail, and every row has the header's width by construction.
+    let records = std::iter::once(header.to_vec()).chain(rows);
+    for record in records {
+        writer
+            .write_record(&record)
+            .expect("a CSV record written into memory");
+    }
+    String::from_utf8(writer.into_inner().expect("a CSV buffer in memory"))
+        .expect("CSV of UTF-8 fields")
+}

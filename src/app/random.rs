@@ -13,11 +13,10 @@
 //! is T1–T3 (an isolator's p, q, r), 4–6 R1–R3. ID line 1 names the curve as the CSV header does.
 
 use crate::error::{Error, Result};
-use crate::files::write_atomic;
+use crate::files::{csv_text, write_atomic};
 use crate::model::{Model, RmsRule};
 use crate::solve::{MilesEstimate, Modes, RandomSolution, Response, solve_modes, solve_random};
 use serde::{Serialize, Serializer};
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// Where to write the curves besides the result.
@@ -159,25 +158,23 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     for excitation in &model.excitations {
         let curves = responses_of(solution, &excitation.name);
-        let mut text = String::from("frequency_hz");
-        for r in &curves {
-            let _ = write!(
-                text,
-                ",{}/{}/{} [{}]",
-                r.point,
-                r.quantity.name(),
-                r.component,
-                psd_units(&r.units)
-            );
-        }
-        text.push('\n');
-        for (k, f) in solution.frequencies_hz.iter().enumerate() {
-            let _ = write!(text, "{f:e}");
-            for r in &curves {
-                let _ = write!(text, ",{:e}", r.psd[k]);
-            }
-            text.push('\n');
-        }
+        let header: Vec<String> = std::iter::once("frequency_hz".to_string())
+            .chain(curves.iter().map(|r| {
+                format!(
+                    "{}/{}/{} [{}]",
+                    r.point,
+                    r.quantity.name(),
+                    r.component,
+                    psd_units(&r.units)
+                )
+            }))
+            .collect();
+        let rows = solution.frequencies_hz.iter().enumerate().map(|(k, f)| {
+            std::iter::once(format!("{f:e}"))
+                .chain(curves.iter().map(|r| format!("{:e}", r.psd[k])))
+                .collect()
+        });
+        let text = csv_text(&header, rows);
         write_atomic(
             &dir.join(format!("{}.csv", excitation.name)),
             text.as_bytes(),

@@ -4,7 +4,7 @@
 //! same bytes on any number of threads.
 
 use crate::error::{Error, Result};
-use crate::files::write_atomic;
+use crate::files::{csv_text, write_atomic};
 use crate::model::Model;
 use crate::progress::Progress;
 use crate::report::json::{ModelSummary, summary};
@@ -13,7 +13,6 @@ use crate::uncertainty::statistics::{Probability, Summary};
 use crate::uncertainty::targets::Variable;
 use crate::uncertainty::{self, Method, OutputKind, Results, Study, sobol};
 use serde::{Serialize, Serializer};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The model's study with the command line's overrides: `samples` (at least 2), `seed`.
@@ -184,22 +183,19 @@ fn json<'a>(model: &'a Model, study: &'a Study, r: &'a Results) -> Json<'a> {
 
 /// One row per Monte Carlo sample: its index, the draws, then the outputs.
 fn samples_csv(study: &Study, r: &Results) -> String {
-    let mut s = String::from("sample");
-    for v in &study.variables {
-        let _ = write!(s, ",{}", v.parameter);
-    }
-    for o in &r.outputs {
-        let _ = write!(s, ",{}", o.name);
-    }
-    s.push('\n');
+    let header: Vec<String> = std::iter::once("sample".to_string())
+        .chain(study.variables.iter().map(|v| v.parameter.clone()))
+        .chain(r.outputs.iter().map(|o| o.name.clone()))
+        .collect();
     let k = study.variables.len();
     let outputs = r.outputs.len();
-    for (i, (x, y)) in r.draws.chunks(k).zip(r.values.chunks(outputs)).enumerate() {
-        let _ = write!(s, "{i}");
-        for v in x.iter().chain(y) {
-            let _ = write!(s, ",{v:e}");
-        }
-        s.push('\n');
-    }
-    s
+    let rows = r.draws.chunks(k).zip(r.values.chunks(outputs)).enumerate();
+    csv_text(
+        &header,
+        rows.map(|(i, (x, y))| {
+            std::iter::once(i.to_string())
+                .chain(x.iter().chain(y).map(|v| format!("{v:e}")))
+                .collect()
+        }),
+    )
 }

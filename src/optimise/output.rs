@@ -5,6 +5,7 @@ use super::problem::{Problem, VariableKind};
 use super::search::Record;
 use super::variables::Design;
 use crate::error::{Error, Result};
+use crate::files::csv_text;
 use crate::model::Model;
 use std::fmt::Write as _;
 use toml::{Table, Value};
@@ -172,47 +173,54 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
 /// Every evaluation as CSV: its number, weighting and stage, the variables' values, the cost and
 /// violation, the objectives, each constraint's relative margin and the six frequencies.
 pub fn history_csv(problem: &Problem, history: &[Record]) -> String {
-    let mut out = String::from("evaluation,weighting,stage");
-    for v in &problem.variables {
-        let _ = write!(out, ",{}", v.name);
+    fn numbered(
+        prefix: &'static str,
+        count: usize,
+        suffix: &'static str,
+    ) -> impl Iterator<Item = String> {
+        (1..=count).map(move |i| format!("{prefix}{i}{suffix}"))
     }
-    out.push_str(",cost,violation,feasible");
-    for i in 0..problem.objectives.len() {
-        let _ = write!(out, ",objective_{}", i + 1);
-    }
-    for i in 0..problem.constraints.len() {
-        let _ = write!(out, ",constraint_{}_margin", i + 1);
-    }
-    for m in 1..=6 {
-        let _ = write!(out, ",f{m}_hz");
-    }
-    out.push('\n');
-    for (n, r) in history.iter().enumerate() {
+    let header: Vec<String> = ["evaluation", "weighting", "stage"]
+        .into_iter()
+        .map(String::from)
+        .chain(problem.variables.iter().map(|v| v.name.clone()))
+        .chain(["cost", "violation", "feasible"].map(String::from))
+        .chain(numbered("objective_", problem.objectives.len(), ""))
+        .chain(numbered(
+            "constraint_",
+            problem.constraints.len(),
+            "_margin",
+        ))
+        .chain(numbered("f", 6, "_hz"))
+        .collect();
+    let rows = history.iter().enumerate().map(|(n, r)| {
         let stage = match r.stage {
             super::search::Stage::Global => "global",
             super::search::Stage::Polish => "polish",
         };
-        let _ = write!(out, "{},{},{stage}", n + 1, r.weighting + 1);
-        for (v, &x) in problem.variables.iter().zip(&r.u) {
-            let _ = write!(out, ",{}", v.value(x));
-        }
-        let _ = write!(
-            out,
-            ",{},{},{}",
-            r.cost,
-            r.evaluation.violation,
-            r.feasible()
-        );
-        for o in &r.evaluation.objectives {
-            let _ = write!(out, ",{o}");
-        }
-        for c in &r.evaluation.constraints {
-            let _ = write!(out, ",{}", c.relative_margin);
-        }
-        for f in &r.evaluation.frequencies_hz {
-            let _ = write!(out, ",{f}");
-        }
-        out.push('\n');
-    }
-    out
+        let e = &r.evaluation;
+        [
+            (n + 1).to_string(),
+            (r.weighting + 1).to_string(),
+            stage.to_string(),
+        ]
+        .into_iter()
+        .chain(
+            problem
+                .variables
+                .iter()
+                .zip(&r.u)
+                .map(|(v, &x)| v.value(x).to_string()),
+        )
+        .chain([
+            r.cost.to_string(),
+            e.violation.to_string(),
+            r.feasible().to_string(),
+        ])
+        .chain(e.objectives.iter().map(f64::to_string))
+        .chain(e.constraints.iter().map(|c| c.relative_margin.to_string()))
+        .chain(e.frequencies_hz.iter().map(f64::to_string))
+        .collect()
+    });
+    csv_text(&header, rows)
 }
