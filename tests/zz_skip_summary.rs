@@ -14,9 +14,16 @@ fn main() {
     };
     let _ = std::fs::remove_file(&log);
     let lines: Vec<&str> = text.lines().collect();
+    // A test that lacks two things logs two lines; count the tests.
+    let mut tests: Vec<&str> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("SKIPPED ")?.split(": ").next())
+        .collect();
+    tests.sort_unstable();
+    tests.dedup();
     println!(
         "\n{} test(s) SKIPPED — they did not run (CI sets {}=1, under which a skip fails):",
-        lines.len(),
+        tests.len(),
         skip::REQUIRE_ALL
     );
     for line in lines {

@@ -3,7 +3,8 @@
 //!
 //! The API is two functions:
 //! - [`env_path`]`(var, test, how)` returns the existing path named by environment variable
-//!   `var`, or records a skip of `test` and returns `None`;
+//!   `var` (for the FE corpus and the UFF data, `../shared/…` beside the checkout when the
+//!   variable is unset and that folder is there), or records a skip of `test` and returns `None`;
 //! - [`skip`]`(test, missing, how)` records a skip for any other reason.
 //!
 //! A skip is recorded by
@@ -23,10 +24,22 @@ use std::path::PathBuf;
 /// The environment variable under which a skip fails the test.
 pub const REQUIRE_ALL: &str = "ISOVERIFY_REQUIRE_ALL";
 
-/// The path named by `var` when it is set and exists; otherwise a recorded skip of `test`.
-/// `how` says how to provide it, e.g. "`.ci/run` installs it".
+/// Third-party data a fresh checkout beside `../shared` finds without being told.
+const SHARED_DEFAULTS: [(&str, &str); 2] = [
+    ("ISOVERIFY_FE_CORPUS", "../shared/fe-corpus"),
+    ("ISOVERIFY_UFF_DATA", "../shared/test-data/uff"),
+];
+
+/// The path named by `var` when it is set and exists (or its `../shared` default, unset);
+/// otherwise a recorded skip of `test`. `how` says how to provide it, e.g. "`.ci/run` installs
+/// it".
 pub fn env_path(var: &str, test: &str, how: &str) -> Option<PathBuf> {
-    match std::env::var_os(var).map(PathBuf::from) {
+    let shared = SHARED_DEFAULTS
+        .iter()
+        .find(|(name, _)| *name == var)
+        .map(|(_, relative)| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(relative))
+        .filter(|path| path.exists());
+    match std::env::var_os(var).map(PathBuf::from).or(shared) {
         Some(path) if path.exists() => Some(path),
         Some(path) => {
             skip(
