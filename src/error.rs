@@ -25,6 +25,12 @@ pub enum Error {
     /// The numerics refused (singular mass matrix and the like).
     #[error("{0}")]
     Numerics(String),
+    /// A deck the import reads but cannot turn into a model of a rigid body on isolators.
+    #[error("{file}: {message}")]
+    Import { file: PathBuf, message: String },
+    /// A command-line option (or its GUI field) whose value cannot be used.
+    #[error("{option}: {message}")]
+    Argument { option: String, message: String },
     /// A request the chosen dialect, solver or command cannot honour.
     #[error("{0}")]
     Unsupported(String),
@@ -48,6 +54,20 @@ impl Error {
         Error::Model {
             file: file.into(),
             key: key.into(),
+            message: message.into(),
+        }
+    }
+
+    pub fn import(file: impl Into<PathBuf>, message: impl Into<String>) -> Self {
+        Error::Import {
+            file: file.into(),
+            message: message.into(),
+        }
+    }
+
+    pub fn argument(option: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Argument {
+            option: option.into(),
             message: message.into(),
         }
     }

@@ -20,9 +20,10 @@ pub fn prepare(model: &Model, samples: Option<usize>, seed: Option<u64>) -> Resu
     let mut study = Study::of(model)?;
     if let Some(n) = samples {
         if n < 2 {
-            return Err(Error::Unsupported(format!(
-                "--samples: expected at least 2, found {n}"
-            )));
+            return Err(Error::argument(
+                "--samples",
+                format!("expected at least 2, found {n}"),
+            ));
         }
         study.samples = n;
     }

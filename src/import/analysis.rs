@@ -164,23 +164,30 @@ fn table_points(card: &Card) -> Result<Vec<(f64, f64)>> {
     Ok(out)
 }
 
-fn one_table<'a>(cards: &'a [Card], name: &str, id: i64, by: &str) -> Result<&'a Card> {
+fn one_table<'a>(
+    file: &Path,
+    cards: &'a [Card],
+    name: &str,
+    id: i64,
+    by: &str,
+) -> Result<&'a Card> {
     let found = in_set(cards, &[name], id);
     match found.as_slice() {
         [one] => Ok(one),
-        [] => Err(Error::Unsupported(format!(
-            "{by} refers to {name} {id}, which is not in the deck"
-        ))),
+        [] => Err(Error::import(
+            file,
+            format!("{by} refers to {name} {id}, which is not in the deck"),
+        )),
         [_, second, ..] => Err(second.error(format!("duplicate {name} id {id}"))),
     }
 }
 
 /// TABDMP1 of the SDAMPING set as ζ: TYPE G (the default) is g = 2ζ, CRIT is ζ, Q is 1/(2ζ).
-pub fn damping(cards: &[Card], case: &CaseControl) -> Result<Option<DampingTable>> {
+pub fn damping(file: &Path, cards: &[Card], case: &CaseControl) -> Result<Option<DampingTable>> {
     let Some(id) = case.set("SDAMPING") else {
         return Ok(None);
     };
-    let card = one_table(cards, "TABDMP1", id, &format!("SDAMPING = {id}"))?;
+    let card = one_table(file, cards, "TABDMP1", id, &format!("SDAMPING = {id}"))?;
     let kind = card.text(1);
     let points = table_points(card)?
         .into_iter()
@@ -200,16 +207,21 @@ pub fn damping(cards: &[Card], case: &CaseControl) -> Result<Option<DampingTable
 pub type Span = (f64, f64);
 
 /// The FREQUENCY set as TOML inline tables of `[frequencies]`, and its span.
-pub fn frequencies(cards: &[Card], case: &CaseControl) -> Result<(Vec<String>, Option<Span>)> {
+pub fn frequencies(
+    file: &Path,
+    cards: &[Card],
+    case: &CaseControl,
+) -> Result<(Vec<String>, Option<Span>)> {
     let Some(sid) = case.set("FREQUENCY") else {
         return Ok((Vec::new(), None));
     };
     let names = ["FREQ", "FREQ1", "FREQ2", "FREQ3", "FREQ4", "FREQ5"];
     let found = in_set(cards, &names, sid);
     if found.is_empty() {
-        return Err(Error::Unsupported(format!(
-            "FREQUENCY = {sid} selects no FREQ card in the deck"
-        )));
+        return Err(Error::import(
+            file,
+            format!("FREQUENCY = {sid} selects no FREQ card in the deck"),
+        ));
     }
     let mut out = Vec::new();
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -362,10 +374,10 @@ pub fn excitation(
     let card = match randps.as_slice() {
         [one] => *one,
         [] => {
-            return Err(Error::Unsupported(format!(
-                "{}: RANDOM = {random} selects no RANDPS card",
-                file.display()
-            )));
+            return Err(Error::import(
+                file,
+                format!("RANDOM = {random} selects no RANDPS card"),
+            ));
         }
         [_, second, ..] => {
             return Err(second.error(
@@ -378,7 +390,7 @@ pub fn excitation(
     }
     let scale = card.real(3)?;
     let tid = card.int(5)?;
-    let table = one_table(cards, "TABRND1", tid, &card.label())?;
+    let table = one_table(file, cards, "TABRND1", tid, &card.label())?;
     let linear_table = !(table.text(1) == "LOG" && table.text(2) == "LOG");
     let dload = case
         .set("DLOAD")
@@ -387,10 +399,12 @@ pub fn excitation(
     let rload = match rloads.as_slice() {
         [one] => *one,
         [] => {
-            return Err(Error::Unsupported(format!(
-                "{}: DLOAD = {dload} selects no RLOAD1/RLOAD2 (DLOAD combinations are not represented)",
-                file.display()
-            )));
+            return Err(Error::import(
+                file,
+                format!(
+                    "DLOAD = {dload} selects no RLOAD1/RLOAD2 (DLOAD combinations are not represented)"
+                ),
+            ));
         }
         [_, second, ..] => {
             return Err(second.error("a second RLOAD in the DLOAD set is not represented"));
@@ -399,7 +413,7 @@ pub fn excitation(
     let amplitude = match rload.int_or_blank(4)? {
         None => rload.real_or(4, 0.0)?,
         Some(tb) => {
-            let t = table_points(one_table(cards, "TABLED1", tb, &rload.label())?)?;
+            let t = table_points(one_table(file, cards, "TABLED1", tb, &rload.label())?)?;
             if t.windows(2).any(|w| w[0].1 != w[1].1) {
                 return Err(rload.error(format!(
                     "TABLED1 {tb} is not flat: a frequency-shaped load is not represented (the PSD carries the shape)"

@@ -88,11 +88,10 @@ pub fn read(
     }
     let chosen = match wanted {
         Some(id) if !out.subcases.contains(&id) => {
-            return Err(Error::Unsupported(format!(
-                "{}: --subcase {id}: the deck's subcases are {:?}",
-                file.display(),
-                out.subcases
-            )));
+            return Err(Error::import(
+                file,
+                format!("--subcase {id}: the deck's subcases are {:?}", out.subcases),
+            ));
         }
         Some(id) => Some(id),
         None => out.subcases.first().copied(),

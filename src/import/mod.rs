@@ -176,10 +176,10 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
     let cards = &text.bulk;
     refuse_unrepresented(cards)?;
     if let Some(sid) = case.set("MPC") {
-        return Err(Error::Unsupported(format!(
-            "{}: MPC = {sid}: multipoint constraints are not represented",
-            deck.display()
-        )));
+        return Err(Error::import(
+            deck,
+            format!("MPC = {sid}: multipoint constraints are not represented"),
+        ));
     }
     let wtmass = params::wtmass(cards, &mut notes)?;
     let units = units::model_units(deck, &options.units, wtmass)?;
@@ -221,11 +221,13 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
             )));
         }
         if let Some(c) = constraints.get(g) {
-            return Err(Error::Unsupported(format!(
-                "{}: GRID {g} of the rigid body is constrained (SPC components {}); a body on isolators is free",
-                deck.display(),
-                digits(c)
-            )));
+            return Err(Error::import(
+                deck,
+                format!(
+                    "GRID {g} of the rigid body is constrained (SPC components {}); a body on isolators is free",
+                    digits(c)
+                ),
+            ));
         }
     }
     params::check(cards, if large.is_some() { 7 } else { 6 }, &mut notes)?;
@@ -239,14 +241,14 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
     };
     let deck_isolators = isolators::isolators(cards, &mut geometry, &ends, &mut notes)?;
     if deck_isolators.is_empty() {
-        return Err(Error::Unsupported(format!(
-            "{}: no isolator (CBUSH, CELAS1/2, CDAMP1/2) joins the body to ground",
-            deck.display()
-        )));
+        return Err(Error::import(
+            deck,
+            "no isolator (CBUSH, CELAS1/2, CDAMP1/2) joins the body to ground",
+        ));
     }
-    let structural = structural_damping(cards, &deck_isolators)?;
+    let structural = structural_damping(deck, cards, &deck_isolators)?;
     let isolators = name_isolators(deck_isolators);
-    let (frequencies, span) = analysis::frequencies(cards, &case)?;
+    let (frequencies, span) = analysis::frequencies(deck, cards, &case)?;
     let base = analysis::Base {
         ground: &ground,
         large_mass: large.map(|l| (&l.grids, l.total_mass())),
@@ -321,7 +323,7 @@ pub fn import(deck: &Path, output: &Path, options: &Options) -> Result<Imported>
         rms_loglog,
         grdpnt,
     };
-    let table = analysis::damping(cards, &case)?;
+    let table = analysis::damping(deck, cards, &case)?;
     let first = toml::write(&assembled, None);
     let (toml_text, model) = match table {
         None => load(first, output, deck)?,
@@ -385,10 +387,10 @@ fn load(text: String, output: &Path, deck: &Path) -> Result<(String, Model)> {
             Error::Model { key, message, .. } => format!("{key}: {message}"),
             other => other.to_string(),
         };
-        Error::Unsupported(format!(
-            "{}: the model imported from it does not validate (nothing written): {why}",
-            deck.display()
-        ))
+        Error::import(
+            deck,
+            format!("the model imported from it does not validate (nothing written): {why}"),
+        )
     })?;
     Ok((text, model))
 }
@@ -445,10 +447,10 @@ fn body_and_base<'a>(
         _ => None,
     };
     match massive.as_slice() {
-        [] => Err(Error::Unsupported(format!(
-            "{}: a body without mass: no CONM2, CONM1 or CMASS1/2 with mass > 0 on a grid that moves",
-            deck.display()
-        ))),
+        [] => Err(Error::import(
+            deck,
+            "a body without mass: no CONM2, CONM1 or CMASS1/2 with mass > 0 on a grid that moves",
+        )),
         [body] => Ok((body, large)),
         [first, second, ..] => {
             let card = &cards[second.first_mass.unwrap_or(0)];
@@ -468,7 +470,11 @@ fn digits(c: &BTreeSet<u8>) -> String {
 }
 
 /// The structural damping G: PARAM,G, or one GE shared by every isolator.
-fn structural_damping(cards: &[Card], isolators: &[DeckIsolator]) -> Result<Option<f64>> {
+fn structural_damping(
+    deck: &Path,
+    cards: &[Card],
+    isolators: &[DeckIsolator],
+) -> Result<Option<f64>> {
     let mut param = None;
     for card in cards
         .iter()
@@ -485,10 +491,13 @@ fn structural_damping(cards: &[Card], isolators: &[DeckIsolator]) -> Result<Opti
         (p, [g]) if *g == 0.0 => Ok(p),
         (None, [g]) => Ok(Some(*g)),
         (Some(p), [g]) if p == *g => Ok(Some(p)),
-        _ => Err(Error::Unsupported(format!(
-            "the isolators carry structural damping GE {ge:?}{}; the model holds one G for the whole system",
-            param.map_or(String::new(), |p| format!(" and PARAM,G is {p}"))
-        ))),
+        _ => Err(Error::import(
+            deck,
+            format!(
+                "the isolators carry structural damping GE {ge:?}{}; the model holds one G for the whole system",
+                param.map_or(String::new(), |p| format!(" and PARAM,G is {p}"))
+            ),
+        )),
     }
 }
 

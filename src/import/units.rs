@@ -25,7 +25,7 @@ impl Options {
     /// `LENGTH,MASS,TIME`, e.g. `in,lbf-s2/in,s`; the mass aliases become the model's names.
     pub fn parse_units(text: &str) -> Result<[String; 3]> {
         let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-        let bad = |m: String| Error::Unsupported(format!("--units {text}: {m}"));
+        let bad = |m: String| Error::argument(format!("--units {text}"), m);
         let [length, mass, time] = parts[..] else {
             return Err(bad("expected LENGTH,MASS,TIME, e.g. mm,Mg,s".into()));
         };
@@ -53,14 +53,16 @@ pub fn model_units(deck: &Path, units: &[String; 3], wtmass: f64) -> Result<[Str
         return Ok(units.clone());
     }
     if units[0] != "in" || (wtmass / LBM_IN_SLINCH - 1.0).abs() > 1e-2 {
-        return Err(Error::Unsupported(format!(
-            "{}: --units {},lbm,{}: a deck in lbm is consistent only in inches with PARAM,WTMASS ≈ {:.6} (1/386.09, lbm to lbf-s2/in); the deck's WTMASS is {}",
-            deck.display(),
-            units[0],
-            units[2],
-            LBM_IN_SLINCH,
-            super::toml::number(wtmass)
-        )));
+        return Err(Error::import(
+            deck,
+            format!(
+                "--units {},lbm,{}: a deck in lbm is consistent only in inches with PARAM,WTMASS ≈ {:.6} (1/386.09, lbm to lbf-s2/in); the deck's WTMASS is {}",
+                units[0],
+                units[2],
+                LBM_IN_SLINCH,
+                super::toml::number(wtmass)
+            ),
+        ));
     }
     Ok([units[0].clone(), "lbf-s2/in".into(), units[2].clone()])
 }
