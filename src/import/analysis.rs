@@ -6,6 +6,7 @@ use super::cards::Card;
 use super::case::CaseControl;
 use super::geometry::Geometry;
 use crate::error::{Error, Result};
+use crate::model::file::number;
 use nalgebra::Vector3;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -232,7 +233,7 @@ pub fn frequencies(
                     .filter(|&k| !card.text(k).is_empty())
                     .map(|k| card.real(k))
                     .collect::<Result<_>>()?;
-                let list: Vec<String> = values.iter().map(|v| super::toml::number(*v)).collect();
+                let list: Vec<String> = values.iter().map(|v| number(*v)).collect();
                 let (a, b) = values
                     .iter()
                     .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
@@ -250,9 +251,9 @@ pub fn frequencies(
                 (
                     format!(
                         "{{ spacing = \"linear\", start = {}, stop = {}, step = {} }}",
-                        super::toml::number(f1),
-                        super::toml::number(stop),
-                        super::toml::number(df)
+                        number(f1),
+                        number(stop),
+                        number(df)
                     ),
                     f1,
                     stop,
@@ -267,8 +268,8 @@ pub fn frequencies(
                 (
                     format!(
                         "{{ spacing = \"log\", start = {}, stop = {}, points = {} }}",
-                        super::toml::number(f1),
-                        super::toml::number(f2),
+                        number(f1),
+                        number(f2),
                         n.saturating_add(1)
                     ),
                     f1,
@@ -281,9 +282,9 @@ pub fn frequencies(
                 (
                     format!(
                         "{{ spacing = \"modal\", start = {}, stop = {}, spread = {}, points_per_mode = {nfm} }}",
-                        super::toml::number(f1),
-                        super::toml::number(f2),
-                        super::toml::number(spread)
+                        number(f1),
+                        number(f2),
+                        number(spread)
                     ),
                     f1,
                     f2,
@@ -306,9 +307,9 @@ pub fn frequencies(
                 (
                     format!(
                         "{{ spacing = \"between-modes\", start = {}, stop = {}, points = {nef}, cluster = {}, scale = \"{scale}\" }}",
-                        super::toml::number(f1),
-                        super::toml::number(f2),
-                        super::toml::number(cluster)
+                        number(f1),
+                        number(f2),
+                        number(cluster)
                     ),
                     f1,
                     f2,
@@ -318,13 +319,13 @@ pub fn frequencies(
                 let (f1, f2) = (card.real_or(1, 0.0)?, card.real(2)?);
                 let fractions: Vec<String> = (3..card.fields.len())
                     .filter(|&k| !card.text(k).is_empty())
-                    .map(|k| card.real(k).map(super::toml::number))
+                    .map(|k| card.real(k).map(number))
                     .collect::<Result<_>>()?;
                 (
                     format!(
                         "{{ spacing = \"fractions\", start = {}, stop = {}, fractions = [{}] }}",
-                        super::toml::number(f1),
-                        super::toml::number(f2),
+                        number(f1),
+                        number(f2),
                         fractions.join(", ")
                     ),
                     f1,

@@ -3,8 +3,8 @@
 //! answer; a PARAM it does not know is refused, since it might.
 
 use super::cards::Card;
-use super::toml::number;
 use crate::error::Result;
+use crate::model::file::number;
 
 /// PARAMs the model applies (read where they are used).
 pub const APPLIED: [(&str, &str); 3] = [

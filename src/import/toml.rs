@@ -3,34 +3,10 @@
 //! the file back gives the very doubles the import computed.
 
 use super::Assembled;
-use nalgebra::{Matrix3, Vector3};
+use crate::model::Isolator;
+use crate::model::file::{isolator, number, string, vector};
+use nalgebra::Matrix3;
 use std::fmt::Write;
-
-/// A finite f64 as a TOML float that reads back to the same double.
-pub fn number(v: f64) -> String {
-    format!("{v:?}")
-}
-
-fn vector(v: &Vector3<f64>) -> String {
-    format!("[{}, {}, {}]", number(v.x), number(v.y), number(v.z))
-}
-
-/// A TOML basic string.
-pub fn string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if c.is_control() => {
-                let _ = write!(out, "\\u{:04X}", c as u32);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
 
 fn axes_rows(a: &Matrix3<f64>) -> String {
     let rows: Vec<String> = (0..3).map(|k| vector(&a.column(k).into_owned())).collect();
@@ -93,47 +69,17 @@ pub fn write(a: &Assembled, modal_ratio: Option<&[f64]>) -> String {
         s.push('\n');
     }
     for iso in &a.isolators {
-        let (p, q) = (
-            iso.deck.axes.column(0).into_owned(),
-            iso.deck.axes.column(1).into_owned(),
-        );
-        let [kp, kq, kr] = iso.deck.stiffness;
-        let [rp, rq, rr] = iso.deck.rotational;
-        let _ = writeln!(
-            s,
-            "[[isolator]]\nname = {}\nposition = {}\naxial = {}\nradial = {}",
-            string(&iso.name),
-            vector(&iso.deck.position),
-            vector(&p),
-            vector(&q)
-        );
-        let _ = write!(
-            s,
-            "stiffness = {{ p = {}, q = {}, r = {}",
-            number(kp),
-            number(kq),
-            number(kr)
-        );
-        if iso.deck.rotational != [0.0; 3] {
-            let _ = write!(
-                s,
-                ", rp = {}, rq = {}, rr = {}",
-                number(rp),
-                number(rq),
-                number(rr)
-            );
-        }
-        s.push_str(" }\n");
-        if let Some([cp, cq, cr]) = iso.deck.damping {
-            let _ = writeln!(
-                s,
-                "damping = {{ p = {}, q = {}, r = {} }}",
-                number(cp),
-                number(cq),
-                number(cr)
-            );
-        }
-        s.push('\n');
+        let d = &iso.deck;
+        s.push_str(&isolator(&Isolator {
+            name: iso.name.clone(),
+            position: d.position,
+            axes: d.axes,
+            stiffness: d.stiffness,
+            rotational: d.rotational,
+            damping: d.damping,
+            rated_load: None,
+            allowed_deflection: None,
+        }));
     }
     for p in &a.points {
         let _ = writeln!(

@@ -60,7 +60,7 @@ pub fn model_units(deck: &Path, units: &[String; 3], wtmass: f64) -> Result<[Str
                 units[0],
                 units[2],
                 LBM_IN_SLINCH,
-                super::toml::number(wtmass)
+                crate::model::file::number(wtmass)
             ),
         ));
     }

@@ -4,6 +4,7 @@
 
 mod builder;
 mod excitation;
+pub mod file;
 mod frequencies;
 pub mod schema;
 mod shape;

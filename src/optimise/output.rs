@@ -7,12 +7,14 @@ use super::variables::Design;
 use crate::error::{Error, Result};
 use crate::files::csv_text;
 use crate::model::Model;
+use crate::model::file::{isolator, number};
 use std::fmt::Write as _;
-use toml::{Table, Value};
+use toml_edit::{DocumentMut, Item};
 
-/// The optimised model file: a header saying what changed, then the input model with its
-/// `[[isolator]]` tables rewritten, CSV-fed tables inlined (so the file stands alone) and the
-/// `[optimise]` section removed (the design is the answer, not the question).
+/// The optimised model file: a header saying what changed, then the input model as the user
+/// wrote it — comments, order and layout kept — with its `[[isolator]]` tables rewritten,
+/// CSV-fed tables inlined (so the file stands alone) and the `[optimise]` section removed (the
+/// design is the answer, not the question).
 pub fn optimised_model_toml(
     original: &Model,
     text: &str,
@@ -21,65 +23,50 @@ pub fn optimised_model_toml(
     u: &[f64],
 ) -> Result<String> {
     let path = &original.source.path;
-    let mut table: Table =
-        toml::from_str(text).map_err(|e| Error::model(path, "(file)", e.message().to_string()))?;
-    table.remove("optimise");
-    table.remove("isolators");
-    let isolators: Vec<Value> = design
-        .model
-        .isolators
-        .iter()
-        .map(|iso| {
-            let mut t = Table::new();
-            let vector = |v: [f64; 3]| Value::Array(v.iter().map(|c| Value::Float(*c)).collect());
-            let triple = |keys: [&str; 3], v: [f64; 3], table: &mut Table| {
-                for (k, x) in keys.iter().zip(v) {
-                    table.insert((*k).into(), Value::Float(x));
-                }
-            };
-            t.insert("name".into(), Value::String(iso.name.clone()));
-            t.insert("position".into(), vector(iso.position.into()));
-            t.insert(
-                "axial".into(),
-                vector(iso.axes.column(0).into_owned().into()),
-            );
-            t.insert(
-                "radial".into(),
-                vector(iso.axes.column(1).into_owned().into()),
-            );
-            let mut stiffness = Table::new();
-            triple(["p", "q", "r"], iso.stiffness, &mut stiffness);
-            // Rotational rates only when the model has them, as its input gave them.
-            if iso.rotational != [0.0; 3] {
-                triple(["rp", "rq", "rr"], iso.rotational, &mut stiffness);
-            }
-            t.insert("stiffness".into(), Value::Table(stiffness));
-            if let Some(c) = iso.damping {
-                let mut damping = Table::new();
-                triple(["p", "q", "r"], c, &mut damping);
-                t.insert("damping".into(), Value::Table(damping));
-            }
-            Value::Table(t)
-        })
-        .collect();
-    table.insert("isolator".into(), Value::Array(isolators));
-    if let Some(Value::Array(excitations)) = table.get_mut("excitation") {
+    let mut doc: DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| Error::model(path, "(file)", e.message()))?;
+    doc.remove("optimise");
+    doc.remove("isolators");
+    let sections: String = design.model.isolators.iter().map(isolator).collect();
+    let mut isolators = written(&sections)?
+        .remove("isolator")
+        .and_then(|item| item.into_array_of_tables().ok())
+        .unwrap_or_default();
+    // The rewritten tables stand where the user's stood, under the user's comment.
+    let comment = doc
+        .get("isolator")
+        .and_then(Item::as_array_of_tables)
+        .and_then(|tables| tables.get(0))
+        .map(|first| first.decor().clone());
+    for table in isolators.iter_mut() {
+        table.set_position(None);
+    }
+    if let (Some(decor), Some(first)) = (comment, isolators.get_mut(0)) {
+        *first.decor_mut() = decor;
+    }
+    doc.insert("isolator", Item::ArrayOfTables(isolators));
+    if let Some(excitations) = doc
+        .get_mut("excitation")
+        .and_then(Item::as_array_of_tables_mut)
+    {
         for (e, parsed) in excitations.iter_mut().zip(&original.excitations) {
-            if let Some(asd) = e.get_mut("asd").and_then(Value::as_table_mut)
+            if let Some(asd) = e.get_mut("asd").and_then(Item::as_table_like_mut)
                 && asd.remove("csv").is_some()
             {
-                let points = parsed
+                let points: Vec<String> = parsed
                     .asd
                     .points
                     .iter()
-                    .map(|[f, y]| Value::Array(vec![Value::Float(*f), Value::Float(*y)]))
+                    .map(|[f, y]| format!("[{}, {}]", number(*f), number(*y)))
                     .collect();
-                asd.insert("points".into(), Value::Array(points));
+                let points = written(&format!("points = [{}]", points.join(", ")))?
+                    .remove("points")
+                    .unwrap_or_default();
+                asd.insert("points", points);
             }
         }
     }
-    let body = toml::to_string(&table)
-        .map_err(|e| Error::Render(format!("writing the optimised model: {e}")))?;
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -95,8 +82,15 @@ pub fn optimised_model_toml(
         out,
         "# The [[isolator]] tables below carry the result; the [optimise] section is removed.\n"
     );
-    out.push_str(&body);
+    out.push_str(&doc.to_string());
     Ok(out)
+}
+
+/// TOML text written by `model::file`, parsed for splicing into the user's document.
+fn written(text: &str) -> Result<DocumentMut> {
+    text.parse().map_err(|e: toml_edit::TomlError| {
+        Error::Render(format!("writing the optimised model: {}", e.message()))
+    })
 }
 
 /// One line per variable: what it did to which isolators.

@@ -296,3 +296,48 @@ fn the_optimised_model_file_reproduces_the_optimised_frequencies() {
         assert!(rel(f / f0, s.sqrt()) < 1e-9, "mode {}", i + 1);
     }
 }
+
+/// The optimised model is the user's file edited, not rewritten: its comments and layout stay,
+/// and isolator keys the search does not touch (a shock rating) carry over to the new tables.
+#[test]
+fn the_optimised_model_keeps_the_users_comments_and_ratings() {
+    let text = vane_text()
+        .replacen(
+            "[body]",
+            "# The box as weighed on 3 March: the analyst's note.\n[body]",
+            1,
+        )
+        .replace(
+            "stiffness = { axial = 4027.92, radial = 4027.92 }",
+            "stiffness = { axial = 4027.92, radial = 4027.92 }\nrated_load = { p = 400.0, q = 250.0, r = 250.0 }",
+        );
+    let text = format!(
+        "{text}\n[optimise]\nmax_evaluations = 60\n\
+         [[optimise.variable]]\nname = \"k\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.2, 5.0]\n\
+         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 21.5\n"
+    );
+    let (_, out_dir, _) = optimised("optimised-comments", &text, 0);
+    let written = std::fs::read_to_string(out_dir.join("model.toml")).unwrap();
+    assert!(
+        written.contains("# The box as weighed on 3 March: the analyst's note.\n[body]"),
+        "{written}"
+    );
+    assert_eq!(
+        written
+            .matches("rated_load = { p = 400.0, q = 250.0, r = 250.0 }")
+            .count(),
+        4,
+        "{written}"
+    );
+    assert!(
+        !written
+            .lines()
+            .any(|l| l.starts_with("[optimise") || l.starts_with("[[optimise")),
+        "{written}"
+    );
+    let reloaded = isoverify::model::Model::load(&out_dir.join("model.toml")).unwrap();
+    assert_eq!(
+        reloaded.isolators[0].rated_load,
+        Some([400.0, 250.0, 250.0])
+    );
+}
