@@ -13,7 +13,7 @@ use crate::report::optimise::{OptimiseReport, Table, write_optimise_report};
 use crate::report::optimise_plots;
 use crate::solve::modal::DOF_NAMES;
 use serde::Serialize;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Serialize)]
 pub struct VariableJson {
@@ -71,6 +71,9 @@ pub struct Optimised {
     /// The optimised model file's text, as written to `model.toml`.
     #[serde(skip)]
     pub optimised_toml: String,
+    /// The files written: the model, the history, the report.
+    #[serde(skip)]
+    pub written: Vec<PathBuf>,
 }
 
 impl Optimised {
@@ -140,11 +143,10 @@ pub fn optimise(
     )?;
     std::fs::create_dir_all(output).map_err(|e| Error::io(output, e))?;
     write_atomic(&target, optimised.as_bytes())?;
-    write_atomic(
-        &output.join("history.csv"),
-        history_csv(problem, &optimum.history).as_bytes(),
-    )?;
-    write_optimise_report(output, &report)?;
+    let history = output.join("history.csv");
+    write_atomic(&history, history_csv(problem, &optimum.history).as_bytes())?;
+    let mut written = vec![target, history];
+    written.extend(write_optimise_report(output, &report)?);
 
     let objectives = problem
         .objectives
@@ -178,6 +180,7 @@ pub fn optimise(
         pareto,
         summary: report.summary,
         optimised_toml: optimised,
+        written,
     })
 }
 

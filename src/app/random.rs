@@ -32,21 +32,25 @@ pub struct RandomResponse {
     pub model: Model,
     pub modes: Modes,
     pub solution: RandomSolution,
+    /// The CSV and UFF files written (not part of the JSON).
+    pub written: Vec<PathBuf>,
 }
 
 pub fn random(model: Model, options: &RandomOptions) -> Result<RandomResponse> {
     let modes = solve_modes(&model)?;
     let solution = solve_random(&model, &modes)?;
+    let mut written = Vec::new();
     if let Some(dir) = &options.psd_csv {
-        write_psd_csv(dir, &model, &solution)?;
+        written.extend(write_psd_csv(dir, &model, &solution)?);
     }
     if let Some(dir) = &options.uff {
-        write_psd_uff(dir, &model, &solution)?;
+        written.extend(write_psd_uff(dir, &model, &solution)?);
     }
     Ok(RandomResponse {
         model,
         modes,
         solution,
+        written,
     })
 }
 
@@ -154,8 +158,9 @@ fn responses_of<'a>(solution: &'a RandomSolution, excitation: &str) -> Vec<&'a R
         .collect()
 }
 
-fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
+fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let mut written = Vec::new();
     for excitation in &model.excitations {
         let curves = responses_of(solution, &excitation.name);
         let header: Vec<String> = std::iter::once("frequency_hz".to_string())
@@ -175,12 +180,11 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
                 .collect()
         });
         let text = csv_text(&header, rows);
-        write_atomic(
-            &dir.join(format!("{}.csv", excitation.name)),
-            text.as_bytes(),
-        )?;
+        let path = dir.join(format!("{}.csv", excitation.name));
+        write_atomic(&path, text.as_bytes())?;
+        written.push(path);
     }
-    Ok(())
+    Ok(written)
 }
 
 /// The PSD's units from the amplitude's: "mm" → "mm^2/Hz", "mm/s^2" → "(mm/s^2)^2/Hz".
@@ -215,10 +219,11 @@ fn uff_node(model: &Model, r: &Response) -> (i64, i64) {
     (node, direction)
 }
 
-fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<()> {
+fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result<Vec<PathBuf>> {
     use crate::solve::Quantity;
     use crate::testdata::write::{Record, write_58};
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let mut written = Vec::new();
     for excitation in &model.excitations {
         let curves = responses_of(solution, &excitation.name);
         let names: Vec<String> = curves
@@ -251,10 +256,9 @@ fn write_psd_uff(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
                 }
             })
             .collect();
-        write_atomic(
-            &dir.join(format!("{}.uff", excitation.name)),
-            write_58(&records).as_bytes(),
-        )?;
+        let path = dir.join(format!("{}.uff", excitation.name));
+        write_atomic(&path, write_58(&records).as_bytes())?;
+        written.push(path);
     }
-    Ok(())
+    Ok(written)
 }

@@ -62,12 +62,13 @@ pub fn study(
     progress: &dyn Progress,
 ) -> Result<Studied> {
     let results = uncertainty::run(&model, &study, options.threads, progress)?;
-    if let Some(file) = &options.samples_csv {
-        write_atomic(file, samples_csv(&study, &results).as_bytes())?;
-    }
     let mut written = Vec::new();
     if let Some(dir) = &options.output {
         written = crate::report::uncertainty::write(dir, &model, &study, &results)?;
+    }
+    if let Some(file) = &options.samples_csv {
+        write_atomic(file, samples_csv(&study, &results).as_bytes())?;
+        written.push(file.clone());
     }
     Ok(Studied {
         model,

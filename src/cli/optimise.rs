@@ -9,6 +9,7 @@ use crate::app::verify::{Solver, VerifyOptions, verify};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::optimise::Problem;
+use crate::report::console::wrote_lines;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -63,7 +64,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let stdout = if args.json {
         to_json(&optimised)
     } else {
-        optimised.summary.iter().map(|s| format!("{s}\n")).collect()
+        let summary: String = optimised.summary.iter().map(|s| format!("{s}\n")).collect();
+        summary + &wrote_lines(&optimised.written)
     };
     let mut outcome = Outcome::ok(stdout, Vec::new());
     outcome.exit = optimised.exit_code();

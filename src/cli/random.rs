@@ -33,7 +33,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let stdout = if args.json {
         to_json(&r)
     } else {
-        console::random_table(&r.model, &r.solution)
+        console::random_table(&r.model, &r.solution) + &console::wrote_lines(&r.written)
     };
     Ok(Outcome::ok(stdout, r.warnings()))
 }

@@ -10,6 +10,7 @@ use crate::app;
 use crate::app::uncertainty::{StudyOptions, prepare};
 use crate::error::Result;
 use crate::model::Model;
+use crate::report::console::wrote_lines;
 use crate::uncertainty::distribution::truncation_note;
 use crate::uncertainty::{self, Results, Study};
 use std::fmt::Write as _;
@@ -54,7 +55,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let stdout = if args.json {
         to_json(&studied)
     } else {
-        table(&studied.study, &studied.results)
+        table(&studied.study, &studied.results) + &wrote_lines(&studied.written)
     };
     Ok(Outcome::ok(stdout, Vec::new()))
 }
