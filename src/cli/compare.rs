@@ -13,7 +13,7 @@ use std::path::PathBuf;
 pub struct Inputs {
     /// Model file (TOML)
     pub model: PathBuf,
-    /// FE result files (f06, punch)
+    /// FE result files (f06, punch, OP2)
     #[arg(required = true)]
     pub fe_files: Vec<PathBuf>,
     /// Tolerance file (TOML) or preset name: identical-model (default) or test-analysis
