@@ -58,18 +58,24 @@ impl Correlated {
 
 pub fn correlate(options: &CorrelateOptions) -> Result<Correlated> {
     let model = Model::load(&options.model)?;
-    let tolerances = Tolerances::resolve(options.tolerances.as_deref())?;
-    let plan = LoadedPlan::load(&options.plan)?;
-    let modes = solve_modes(&model)?;
-    let correlation = correlate_plan(&model, &modes, &plan, &tolerances)?;
-    let mut written = Vec::new();
+    let mut correlated = correlate_model(model, &options.plan, options.tolerances.as_deref())?;
     if let Some(dir) = &options.output {
         let command = format!("{} -o {}", options.command, dir.display());
-        written = write(dir, &model, &correlation, &command)?;
+        correlated.written = write(dir, &correlated.model, &correlated.correlation, &command)?;
     }
+    Ok(correlated)
+}
+
+/// The correlation of a model already loaded (the GUI's page model, not a file) with the test
+/// plan at `plan` and a tolerance file or preset; writes nothing.
+pub fn correlate_model(model: Model, plan: &Path, tolerances: Option<&str>) -> Result<Correlated> {
+    let tolerances = Tolerances::resolve(tolerances)?;
+    let plan = LoadedPlan::load(plan)?;
+    let modes = solve_modes(&model)?;
+    let correlation = correlate_plan(&model, &modes, &plan, &tolerances)?;
     Ok(Correlated {
         model,
         correlation,
-        written,
+        written: Vec::new(),
     })
 }

@@ -12,8 +12,8 @@ use std::sync::Arc;
 const INDEX: &str = include_str!("assets/index.html");
 const STYLE: &str = include_str!("assets/style.css");
 /// The page's scripts, one per job: the model form, results, plots, the 3-D view, the study
-/// sections and their editor.
-const SCRIPTS: [(&str, &str); 8] = [
+/// sections and their editor, the test and FE overlays.
+const SCRIPTS: [(&str, &str); 9] = [
     ("/app.js", include_str!("assets/app.js")),
     ("/form.js", include_str!("assets/form.js")),
     ("/results.js", include_str!("assets/results.js")),
@@ -22,6 +22,7 @@ const SCRIPTS: [(&str, &str); 8] = [
     ("/sections.js", include_str!("assets/sections.js")),
     ("/studies.js", include_str!("assets/studies.js")),
     ("/optimisation.js", include_str!("assets/optimisation.js")),
+    ("/overlay.js", include_str!("assets/overlay.js")),
 ];
 
 pub fn routes() -> Router<Arc<App>> {

@@ -35,6 +35,8 @@ struct Listing {
     models: Vec<String>,
     /// Nastran decks (`BEGIN BULK`), likewise.
     decks: Vec<String>,
+    /// Shaker test plans (TOML with `[[channel]]`), likewise.
+    plans: Vec<String>,
 }
 
 async fn list(State(app): State<Arc<App>>) -> Response {
@@ -43,6 +45,7 @@ async fn list(State(app): State<Arc<App>>) -> Response {
         walk(&app.root, &app.root, 0, &mut listing);
         listing.models.sort();
         listing.decks.sort();
+        listing.plans.sort();
         Ok(crate::report::json::to_json(&listing))
     })
     .await
@@ -61,7 +64,7 @@ fn walk(root: &Path, dir: &Path, depth: usize, listing: &mut Listing) {
     let mut entries: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     entries.sort();
     for path in entries {
-        if listing.models.len() + listing.decks.len() >= MOST {
+        if listing.models.len() + listing.decks.len() + listing.plans.len() >= MOST {
             return;
         }
         // Symbolic links are not followed: they could lead outside the start directory.
@@ -90,20 +93,34 @@ fn walk(root: &Path, dir: &Path, depth: usize, listing: &mut Listing) {
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase)
             .unwrap_or_default();
-        if extension == "toml" && is_model(&path) {
-            listing.models.push(relative);
+        if extension == "toml" {
+            match toml_kind(&path) {
+                Some(TomlKind::Model) => listing.models.push(relative),
+                Some(TomlKind::Plan) => listing.plans.push(relative),
+                None => {}
+            }
         } else if DECKS.contains(&extension.as_str()) && is_deck(&path) {
             listing.decks.push(relative);
         }
     }
 }
 
-/// A model file: TOML whose top level has a `[body]` table (Cargo.toml, tolerances have none).
-fn is_model(path: &Path) -> bool {
-    std::fs::read_to_string(path)
-        .ok()
-        .and_then(|t| toml::from_str::<toml::Table>(&t).ok())
-        .is_some_and(|t| t.get("body").is_some_and(|b| b.is_table()))
+enum TomlKind {
+    Model,
+    Plan,
+}
+
+/// A model file is TOML whose top level has a `[body]` table, a test plan one with
+/// `[[channel]]` tables; Cargo.toml and tolerance files are neither.
+fn toml_kind(path: &Path) -> Option<TomlKind> {
+    let table = toml::from_str::<toml::Table>(&std::fs::read_to_string(path).ok()?).ok()?;
+    if table.get("body").is_some_and(|b| b.is_table()) {
+        Some(TomlKind::Model)
+    } else if table.get("channel").is_some_and(|c| c.is_array()) {
+        Some(TomlKind::Plan)
+    } else {
+        None
+    }
 }
 
 fn is_deck(path: &Path) -> bool {

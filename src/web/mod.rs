@@ -11,12 +11,14 @@
 //! - `studies`: the uncertainty study and the optimisation as jobs, their reports served;
 //! - `numbers`: the document's integers and floats as the model's schema reads them;
 //! - `files`: the model files and decks under the start directory, opened by path;
+//! - `correlate`: a shaker test plan against the page's model, its curves for the overlays;
 //! - `import`: a Nastran deck uploaded or named by path and imported as a model;
 //! - `assets`: the page itself, embedded in the binary.
 
 mod api;
 mod assets;
 mod auth;
+mod correlate;
 mod document;
 mod files;
 mod import;

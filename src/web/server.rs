@@ -1,6 +1,6 @@
 //! Binding, the per-launch token and the router.
 
-use super::{api, assets, auth, files, import, jobs, studies};
+use super::{api, assets, auth, correlate, files, import, jobs, studies};
 use crate::error::{Error, Result};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -73,6 +73,7 @@ async fn run(options: Options) -> Result<()> {
         .merge(studies::routes())
         .merge(import::routes())
         .merge(files::routes())
+        .merge(correlate::routes())
         .layer(middleware::from_fn_with_state(app.clone(), auth::check))
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
         .with_state(app);

@@ -185,22 +185,69 @@ async fn steps(client: &Client, server: &Server) {
     wait_for(client, "return document.body.dataset.state === 'solved' && !document.querySelector('.field-error');").await;
 }
 
-/// A small uncertainty study from the section's example (200 samples): run to completion through
-/// its job, its table the same as `isoverify uncertainty --json` on the same model.
+/// An uncertainty study written through the section's per-kind form (the example added, its
+/// parameter turned into a normal scatter of one isolator's axial stiffness through the dropdowns,
+/// a limit on the CG acceleration added), run through its job: its tables are those of
+/// `isoverify uncertainty --json` on the TOML the form should have written, accelerations in g
+/// (the ASD is in g²/Hz), round-off outputs listed only when asked for.
 async fn uncertainty_study(client: &Client) {
-    click(client, "#uncertainty-editor button").await;
+    click(client, "[data-testid=uncertainty-add]").await;
     fill(client, "[data-testid='uncertainty.samples']", "200").await;
+    choose(
+        client,
+        "[data-testid='uncertainty.parameter[0].distribution']",
+        "normal",
+    )
+    .await;
+    fill(
+        client,
+        "[data-testid='uncertainty.parameter[0].cov']",
+        "0.1",
+    )
+    .await;
+    choose(
+        client,
+        "[data-testid='uncertainty.parameter[0].target.what']",
+        "isolator.stiffness.p",
+    )
+    .await;
+    choose(
+        client,
+        "[data-testid='uncertainty.parameter[0].target.isolator']",
+        "I",
+    )
+    .await;
+    click(client, "[data-testid='uncertainty.limit-add']").await;
+    fill(
+        client,
+        "[data-testid='uncertainty.limit[1].output']",
+        "rms.flat-z.cg.acceleration.T3",
+    )
+    .await;
+    fill(client, "[data-testid='uncertainty.limit[1].below']", "").await;
+    fill(
+        client,
+        "[data-testid='uncertainty.limit[1].above']",
+        "15000",
+    )
+    .await;
+    // The tolerance of the example's uniform draw went with it; the unit follows the output.
+    let form = js(client, "return [!!document.querySelector(\"[data-testid='uncertainty.parameter[0].tolerance']\"), document.querySelector(\"[data-key='uncertainty.limit[1].above'] .unit\").textContent]").await;
+    assert_eq!(form, serde_json::json!([false, "mm/s²"]), "{form}");
+    wait_for(client, "return document.body.dataset.state === 'solved';").await;
     click(client, "#uncertainty-run").await;
     wait_for(
         client,
         "return !document.getElementById('uncertainty-results').hidden;",
     )
     .await;
-    let page = js(client, "return [...document.querySelectorAll('#uncertainty-outputs tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
+    let rows = "return [...document.querySelectorAll('#uncertainty-outputs tr')].slice(1).map(r => [r.cells[0].textContent, r.cells[1].textContent, Number(r.cells[3].textContent)])";
+    let page = js(client, rows).await;
     let study = format!(
         "{}\n[uncertainty]\nsamples = 200\nseed = 1\nmethod = \"monte-carlo\"\n\
-         [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\ntolerance = 0.15\n\
-         [[uncertainty.limit]]\noutput = \"frequency.mode.1\"\nbelow = 14.0\n",
+         [[uncertainty.parameter]]\ntarget = \"isolator.I.stiffness.p\"\ndistribution = \"normal\"\ncov = 0.1\n\
+         [[uncertainty.limit]]\noutput = \"frequency.mode.1\"\nbelow = 14.0\n\
+         [[uncertainty.limit]]\noutput = \"rms.flat-z.cg.acceleration.T3\"\nabove = 15000.0\n",
         vane_text()
     );
     let path = temp_model("web-uncertainty", &study);
@@ -209,13 +256,58 @@ async fn uncertainty_study(client: &Client) {
     let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
     let outputs = cli["outputs"].as_array().unwrap();
     let page = page.as_array().unwrap();
-    assert_eq!(page.len(), outputs.len());
-    for (p, o) in page.iter().zip(outputs) {
-        assert_eq!(p[0], o["name"]);
-        let mean = o["mean"].as_f64().unwrap();
+    // 1 g in mm/s² (the model is in mm): the CG acceleration is shown in g.
+    let g = 9806.65;
+    for p in page {
+        let o = outputs
+            .iter()
+            .find(|o| o["name"] == p[0])
+            .unwrap_or_else(|| panic!("{p} is no output of the CLI's"));
+        let in_g = p[0].as_str().unwrap().contains(".acceleration.T");
+        assert_eq!(p[1], if in_g { "g" } else { outputs_unit(o) }, "{p}");
+        let mean = o["mean"].as_f64().unwrap() / if in_g { g } else { 1.0 };
         // Shown to 6 significant digits.
-        assert!(rel(p[1].as_f64().unwrap(), mean) <= 5e-6, "{p} vs {o}");
+        assert!(rel(p[2].as_f64().unwrap(), mean) <= 5e-6, "{p} vs {o}");
     }
+    // Hidden: the outputs the drive cannot reach (a z drive of a symmetric box scattered in one
+    // mount's axial stiffness moves nothing along x); the CG's x and z rotations and the y
+    // displacement remain (the scatter tilts the box).
+    let listed: Vec<&str> = page.iter().map(|p| p[0].as_str().unwrap()).collect();
+    assert!(
+        !listed.contains(&"rms.flat-z.cg.displacement.T1"),
+        "{listed:?}"
+    );
+    assert!(
+        listed.contains(&"rms.flat-z.cg.displacement.T3"),
+        "{listed:?}"
+    );
+    assert!(listed.contains(&"frequency.mode.6"), "{listed:?}");
+    assert!(listed.len() < outputs.len(), "{listed:?}");
+    click(client, "[data-testid=uncertainty-all]").await;
+    let all = js(client, rows).await;
+    assert_eq!(all.as_array().unwrap().len(), outputs.len());
+    click(client, "[data-testid=uncertainty-all]").await;
+    // The limits: the CLI's violation counts, the acceleration limit in g.
+    let limits = js(client, "return [...document.querySelectorAll('#uncertainty-limits tr')].slice(1).map(r => [r.cells[0].textContent, r.cells[1].textContent, r.cells[3].textContent, Number(r.cells[4].textContent)])").await;
+    let expected: Vec<Value> = cli["limits"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| {
+            let in_g = l["output"].as_str().unwrap().contains("acceleration");
+            let above = l["above"]
+                .as_f64()
+                .map(|a| format!("{}", format!("{:.5e}", a / g).parse::<f64>().unwrap()))
+                .unwrap_or_default();
+            serde_json::json!([
+                l["output"],
+                if in_g { "g" } else { "Hz" },
+                above,
+                l["count"]
+            ])
+        })
+        .collect();
+    assert_eq!(limits, Value::Array(expected), "{cli}");
     let plots = js(client, "return [...document.querySelectorAll('#uncertainty-plots img')].every(i => i.complete && i.naturalWidth > 0) && document.querySelectorAll('#uncertainty-plots img').length").await;
     assert!(
         plots.as_u64().unwrap_or(0) > 0,
@@ -240,6 +332,27 @@ async fn uncertainty_study(client: &Client) {
         "uncertainty-1400.png",
     )
     .await;
+}
+
+/// The unit the page shows an output in, the model being in mm, Mg, s.
+fn outputs_unit(o: &Value) -> &'static str {
+    match (
+        o["kind"].as_str(),
+        o["quantity"].as_str(),
+        o["component"].as_str(),
+    ) {
+        (Some("frequency"), ..) => "Hz",
+        (Some("deflection"), ..) => "mm",
+        (_, Some("force"), _) => "N",
+        (_, Some(q), Some(c)) if c.starts_with('R') => match q {
+            "displacement" => "rad",
+            "velocity" => "rad/s",
+            _ => "rad/s²",
+        },
+        (_, Some("displacement" | "deflection"), _) => "mm",
+        (_, Some("velocity"), _) => "mm/s",
+        _ => "mm/s²",
+    }
 }
 
 /// The optimisation section's example (100 evaluations) run to completion through its job, its

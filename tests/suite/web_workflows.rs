@@ -15,7 +15,7 @@ use serde_json::{Value, json};
 use std::path::Path;
 use web_server::Server;
 use web_server::browser::{
-    assert_shown, browser, cli_frequencies, click, js, open_page, screenshot, solved, tools,
+    assert_shown, browser, cli_frequencies, click, js, open_page, phone, screenshot, solved, tools,
     wait_for,
 };
 
@@ -33,6 +33,12 @@ fn start_directory(name: &str) -> std::path::PathBuf {
             "vane1958-optimise/mounts.csv",
         ),
         ("vane1958/model.toml", "vane1958/model.toml"),
+        ("shaker-test/plan.toml", "shaker-test/plan.toml"),
+        ("shaker-test/run1.uff", "shaker-test/run1.uff"),
+        (
+            "vane1958/nastran95/model_nastran95_random_flat-z.out",
+            "vane1958/nastran95/model_nastran95_random_flat-z.out",
+        ),
         ("import/box_four_mounts.bdf", "decks/box_four_mounts.bdf"),
         ("import/random_box.bdf", "decks/random_box.bdf"),
         (
@@ -102,6 +108,21 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
         &cli_frequencies("web-open-path", &text),
         "the optimisation example opened by path",
     );
+    // The problem in its per-kind form: each variable's kind a dropdown, its isolators ticked.
+    let form = js(client, "const v = (k) => document.querySelector(`[data-testid='${k}']`); return [v('optimise.variable[0].kind').value, ['I', 'II', 'III', 'IV'].map(n => v(`optimise.variable[0].isolators.${n}`).checked), v('optimise.variable[1].kind').value, ['I', 'II', 'III', 'IV'].map(n => v(`optimise.variable[1].mirror.${n}`).checked), v('optimise.variable[1].range_deg').value, v('optimise.objective[0].output').value, v('optimise.constraint[1].dof').value]").await;
+    assert_eq!(
+        form,
+        json!([
+            "catalogue",
+            [true, true, true, true],
+            "tilt",
+            [false, true, true, false],
+            "0, 45",
+            "rms.jet-z.cg.acceleration.T3",
+            "all"
+        ]),
+        "{form}"
+    );
     // Run as the README runs it (`isoverify optimise model.toml` in its folder), then apply.
     click(client, "#optimise-run").await;
     wait_for(
@@ -134,6 +155,97 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
         .map(|f| f.as_f64().unwrap())
         .collect();
     assert_shown(&applied, &optimised, "the optimised design applied");
+
+    // The shaker test overlaid on the paper's case: the test, the native analysis under the
+    // measured input and NASTRAN-95's FE column on one plot per channel, each check as
+    // `isoverify correlate` gives it, green when it passes.
+    click(
+        client,
+        "[data-testid=model-entry][data-path='vane1958/model.toml']",
+    )
+    .await;
+    solved(client, "").await;
+    assert_eq!(
+        js(
+            client,
+            "return [...document.querySelectorAll('#overlay-plan option')].map(o => o.value)"
+        )
+        .await,
+        json!(["", "shaker-test/plan.toml"])
+    );
+    client
+        .find(Locator::Css("[data-testid=overlay-plan]"))
+        .await
+        .unwrap()
+        .select_by_value("shaker-test/plan.toml")
+        .await
+        .unwrap();
+    wait_for(client, "return document.querySelectorAll('[data-testid=overlay-plot]').length > 0 && document.querySelector('[data-testid=overlay-verdict]').className.includes('pass');").await;
+    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args([
+            "correlate",
+            "vane1958/model.toml",
+            "shaker-test/plan.toml",
+            "--json",
+        ])
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert_exit(&cli, 0);
+    let cli: Value = serde_json::from_slice(&cli.stdout).unwrap();
+    let checks = js(client, "return [...document.querySelectorAll('[data-testid=overlay-plots] .checks')].map(u => [...u.children].map(li => [li.className, li.textContent]))").await;
+    let expected: Vec<Value> = cli["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            c["checks"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|k| {
+                    let pass = k["pass"].as_bool().unwrap();
+                    let value = format!("{:.3e}", k["value"].as_f64().unwrap())
+                        .parse::<f64>()
+                        .unwrap();
+                    let unit = k["unit"].as_str().unwrap();
+                    let mark = if pass { "✓" } else { "✗" };
+                    let kind = k["kind"].as_str().unwrap();
+                    json!([
+                        if pass { "pass" } else { "fail" },
+                        format!(
+                            "{mark} {kind}: {value}{}{unit}",
+                            if unit.is_empty() { "" } else { " " }
+                        )
+                    ])
+                })
+                .collect()
+        })
+        .collect();
+    // The page's text goes on with the limit; its start is the CLI's check.
+    let page_checks: Vec<Value> = checks
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|u| {
+            u.as_array()
+                .unwrap()
+                .iter()
+                .map(|li| {
+                    let text = li[1].as_str().unwrap();
+                    json!([li[0], text[..text.find(" (").unwrap()]])
+                })
+                .collect()
+        })
+        .collect();
+    assert_eq!(Value::Array(page_checks), Value::Array(expected), "{cli}");
+    // One plot per channel, each with the test, the FE column and the native analysis.
+    let plots = js(client, "return [...document.querySelectorAll('[data-testid=overlay-plot]')].map(c => c.plotted.curves.map(k => k.label.split(':')[0]))").await;
+    let three = json!(["test", "FE", "native analysis under the measured input"]);
+    assert_eq!(
+        plots,
+        Value::Array(vec![three; cli["channels"].as_array().unwrap().len()])
+    );
 
     // Import by upload: the fixture deck imports with its integer grid ids kept integers, and
     // solves as the CLI's imported model does.
@@ -224,8 +336,8 @@ fn shown(v: &Value) -> String {
 }
 
 /// At 1400 px and at 390 px: no horizontal scroll once the paper's case is solved, canvases
-/// as wide as their container, the history scrolling inside itself; a screenshot of each section
-/// at 390 px.
+/// as wide as their container, the history scrolling inside itself; a screenshot of each whole
+/// section at 390 px.
 #[test]
 fn gui_layout_fits_a_desktop_and_a_phone() {
     let Some((chromium, chromedriver)) = tools("gui_layout_fits_a_desktop_and_a_phone") else {
@@ -235,15 +347,43 @@ fn gui_layout_fits_a_desktop_and_a_phone() {
     runtime.block_on(async {
         let dir = start_directory("web-layout");
         let server = Server::start(&dir);
+        let mut page_height = 0;
         for (width, height) in [(1400, 1000), (390, 844)] {
             let session = browser(&chromium, &chromedriver, &dir, width, height).await;
-            layout(&session.client, &server, width).await;
+            page_height = layout(&session.client, &server, width).await;
             session.client.close().await.expect("close the browser");
         }
+        // Each section whole at 390 px: a phone as tall as the page (an emulated phone's
+        // viewport does not follow the window), at 2 device pixels per CSS pixel or fewer (a
+        // picture stays under 16384 pixels high). The 1400 px ones come from
+        // gui_in_headless_chromium, with the studies' results shown.
+        let tall = page_height + 100;
+        let ratio = (16000.0 / f64::from(tall)).min(2.0);
+        let session = phone(&chromium, &chromedriver, &dir, 390, tall, ratio).await;
+        let client = &session.client;
+        open_page(client, &server.url).await;
+        click(
+            client,
+            "[data-testid=model-entry][data-path='vane1958-optimise/model.toml']",
+        )
+        .await;
+        solved(client, "").await;
+        let overflow = js(
+            client,
+            "return document.documentElement.scrollWidth - window.innerWidth",
+        )
+        .await;
+        assert_eq!(overflow, json!(0), "a tall phone page scrolls sideways");
+        for section in ["spatial", "optimisation", "uncertainty"] {
+            let file = format!("{section}-390.png");
+            screenshot(client, section, &screenshots_dir(), &file).await;
+        }
+        session.client.close().await.expect("close the browser");
     });
 }
 
-async fn layout(client: &Client, server: &Server, width: u32) {
+/// Returns the page's height in CSS pixels.
+async fn layout(client: &Client, server: &Server, width: u32) -> u32 {
     open_page(client, &server.url).await;
     click(
         client,
@@ -269,18 +409,6 @@ async fn layout(client: &Client, server: &Server, width: u32) {
     // Keyboard: Tab reaches Open and Import.
     let focusable = js(client, "return ['model-file', 'import-file'].map(id => { const e = document.getElementById(id); e.focus(); return document.activeElement === e && e.tabIndex >= 0; })").await;
     assert_eq!(focusable, json!([true, true]));
-    // Each section whole for its screenshot: the window as tall as the page (the 1400 px ones
-    // come from gui_in_headless_chromium, with the studies' results shown).
-    if width == 1400 {
-        return;
-    }
     let height = js(client, "return document.documentElement.scrollHeight").await;
-    client
-        .set_window_size(width, height.as_u64().unwrap() as u32 + 200)
-        .await
-        .ok();
-    for section in ["spatial", "optimisation", "uncertainty"] {
-        let file = format!("{section}-{width}.png");
-        screenshot(client, section, &screenshots_dir(), &file).await;
-    }
+    height.as_u64().expect("a height") as u32
 }

@@ -76,6 +76,9 @@ async function solve() {
     App.psd = random ? await api("/api/psd", text) : null;
     Results.show(App);
     Form.showResolved(App.view);
+    Studies.outputs(outputNames(App));
+    Optimisation.outputs(outputNames(App));
+    Overlay.refresh();
     await showSectionProblems(text);
     status(`solved: ${App.modes.modes.length} modes`);
     state("solved");
@@ -133,6 +136,18 @@ async function showSectionProblems(text) {
     const p = problems[section];
     box.textContent = p ? `[${section}] ${p.error}` : "";
     box.hidden = !p;
+    // The field it names marked too (a variable's key names it: optimise.variable.NAME.KEY).
+    const editor = $(`${section}-editor`);
+    editor.querySelectorAll(".invalid").forEach((n) => n.classList.remove("invalid"));
+    if (!p || !p.key) continue;
+    let best = null, length = 0;
+    for (const e of editor.querySelectorAll("[data-key], [data-alias]")) {
+      for (const k of [e.dataset.key, e.dataset.alias]) {
+        const fits = k && (p.key === k || p.key.startsWith(k + ".") || p.key.startsWith(k + "["));
+        if (fits && k.length > length) [best, length] = [e, k.length];
+      }
+    }
+    if (best) best.classList.add("invalid");
   }
 }
 
@@ -174,6 +189,7 @@ async function start() {
   Results.init(App);
   Studies.init(changed);
   Optimisation.init(changed);
+  Overlay.init();
   $("model-file").addEventListener("change", async (ev) => {
     const file = ev.target.files[0];
     if (file) await openText(file.name, await file.text());
@@ -230,6 +246,7 @@ async function listFiles() {
   const none = (text) => Object.assign(document.createElement("li"), { textContent: text });
   if (!files.models.length) $("model-list").append(none("no model files here"));
   if (!files.decks.length) $("deck-list").append(none("no decks here"));
+  Overlay.plans(files.plans);
   document.body.dataset.files = "listed";
 }
 

@@ -60,7 +60,8 @@ const Form = (() => {
     span.replaceChildren();
     const v = get(app.doc, path);
     for (let i = 0; i < 3; i++) {
-      span.append(
+      // Each coordinate with its letter: a narrow screen wraps between them, not inside one.
+      span.append(el("span", { class: "coordinate" },
         `${"xyz"[i]} `,
         numberInput(Array.isArray(v) ? v[i] : "", (x) => {
           const cur = get(app.doc, path);
@@ -68,7 +69,7 @@ const Form = (() => {
           next[i] = x;
           set(app.doc, path, next);
           changed(`${path} = [${next.join(", ")}]`);
-        }, { id: `${span.id}-${i}`, size: 7, "aria-label": `${path} ${"xyz"[i]}` }),
+        }, { id: `${span.id}-${i}`, size: 7, "aria-label": `${path} ${"xyz"[i]}` })),
         " ",
       );
     }
@@ -80,7 +81,7 @@ const Form = (() => {
     const u = app.doc.units ?? {};
     const length = u.length ?? "mm", mass = u.mass ?? "Mg";
     const force = length === "in" ? "lbf" : "N";
-    return { length, mass, stiffness: `${force}/${length}`, inertia: `${mass}·${length}²` };
+    return { length, mass, force, stiffness: `${force}/${length}`, inertia: `${mass}·${length}²` };
   }
   function showUnits() {
     const u = units();
@@ -249,17 +250,21 @@ const Form = (() => {
         iso.name = name.value;
         renderIsolators();
       });
+      // Each cell names its column (data-label): on a phone the rows become cards.
+      const u = units();
+      const letters = by === "natural" ? ["ξ", "η", "ζ"] : ["x", "y", "z"];
+      stiffness.dataset.label = `stiffness [${u.stiffness}]`;
       tbody.append(el("tr", { dataset: { key, testid: `isolator-${iso.name}` } },
-        el("td", {}, name),
-        el("td", {}, select),
-        ...[0, 1, 2].map((i) => el("td", { dataset: { key: `${key}.${by}` } }, numberInput(coords[i], (x) => {
+        el("td", { dataset: { label: "name" } }, name),
+        el("td", { dataset: { label: "coordinates" } }, select),
+        ...[0, 1, 2].map((i) => el("td", { dataset: { key: `${key}.${by}`, label: by === "natural" ? letters[i] : `${letters[i]} [${u.length}]` } }, numberInput(coords[i], (x) => {
           coords[i] = x;
           iso[by] = coords;
           changed(`isolator ${iso.name} ${by}[${i}] = ${x}`);
         }, { size: 7 }))),
-        el("td", {}, axial),
+        el("td", { dataset: { label: "axial direction" } }, axial),
         stiffness,
-        el("td", { class: "resolved", dataset: { iso: iso.name } }, ""),
+        el("td", { class: "resolved", dataset: { iso: iso.name, label: `global position [${u.length}]` } }, ""),
         removeButton(app.doc.isolator, index, renderIsolators, `isolator ${iso.name}`)));
     });
     if (app.view) showResolved(app.view);
@@ -374,5 +379,5 @@ const Form = (() => {
     changed(`frequency grid ${JSON.stringify(grid)}`);
   }
 
-  return { init, render, showResolved };
+  return { init, render, showResolved, units };
 })();

@@ -4,23 +4,20 @@
 "use strict";
 
 const Optimisation = (() => {
-  const EXAMPLE = {
+  // A first problem over the model's own isolators: one stiffness scale for a 20 Hz first mode.
+  const example = (doc) => ({
     max_evaluations: 100,
     seed: 1,
-    variable: [{ name: "scale", kind: "stiffness", isolators: ["I", "II", "III", "IV"], range: [0.5, 2.0] }],
+    variable: [{ name: "scale", kind: "stiffness", isolators: isolatorNames(doc), range: [0.5, 2.0] }],
     objective: [{ kind: "frequency", mode: 1, target_hz: 20.0 }],
     constraint: [{ kind: "band", modes: "all", at_least_hz: 10.0 }],
-  };
+  });
   let editor = null;
   let optimised = null;
   const g = (v) => (typeof v === "number" ? Number(v.toPrecision(6)).toString() : String(v));
 
   function init(changed) {
-    editor = new SectionEditor($("optimise-editor"), "optimise", {
-      variable: { name: "", kind: "stiffness", isolators: [], range: [0.5, 2.0] },
-      objective: { kind: "frequency", mode: 1, target_hz: 20.0 },
-      constraint: { kind: "band", modes: "all", at_least_hz: 15.0 },
-    }, EXAMPLE, changed);
+    editor = new SectionEditor($("optimise-editor"), "optimise", example, changed);
     $("optimise-run").addEventListener("click", runOptimise);
     $("optimise-apply").addEventListener("click", apply);
   }
@@ -36,11 +33,12 @@ const Optimisation = (() => {
     resultRows("optimise-objectives", ["objective", "before", "optimised"],
       r.objectives.map((o) => [o.label, g(o.before), g(o.value)]));
     resultRows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "met"],
-      r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit, g(c.margin), c.met ? "yes" : "no"]));
+      r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit, g(c.margin), c.met ? "yes" : "no"]),
+      r.constraints.map((c) => (c.met ? "pass" : "fail")));
     $("optimise-summary").textContent =
       `${r.evaluations} evaluations, ${r.converged ? "converged" : "not converged"}` +
       r.notes.map((n) => `; ${n}`).join("");
-    $("optimise-plots").replaceChildren(...answer.plots.map((src) => Object.assign(document.createElement("img"), { src })));
+    gallery("optimise-plots", answer.plots);
     $("optimise-report").href = answer.html;
     $("optimise-results").hidden = false;
     optimised = answer.model;
@@ -68,5 +66,5 @@ const Optimisation = (() => {
     await openText(App.name, optimised);
   }
 
-  return { init, render };
+  return { init, render, outputs: (names) => editor.setOutputs(names) };
 })();

@@ -56,10 +56,13 @@ const Plot = (() => {
   }
   const label = (v) => (v >= 1e-3 && v < 1e5 ? String(Number(v.toPrecision(3))) : v.toExponential(0).replace("e+", "e"));
 
-  function loglog(canvas, curves, xLabel, yLabel) {
+  // `xRange` [lo, hi] Hz, when given, is the span shown (the analysis grid's); the y axis fits
+  // what is drawn inside it.
+  function loglog(canvas, curves, xLabel, yLabel, xRange = null) {
     const { g, w, h } = fit(canvas);
-    const [x0, x1] = range(curves.flatMap((c) => c.x));
-    const [y0, y1] = range(curves.flatMap((c) => c.y));
+    const [x0, x1] = range(xRange ?? curves.flatMap((c) => c.x));
+    const inside = (x) => !xRange || (x >= xRange[0] && x <= xRange[1]);
+    const [y0, y1] = range(curves.flatMap((c) => c.y.filter((_, i) => inside(c.x[i]))));
     const pw = w - MARGIN.left - MARGIN.right, ph = h - MARGIN.top - MARGIN.bottom;
     const px = (x) => MARGIN.left + ((Math.log10(x) - x0) / (x1 - x0)) * pw;
     const py = (y) => MARGIN.top + ph - ((Math.log10(y) - y0) / (y1 - y0)) * ph;
@@ -111,12 +114,20 @@ const Plot = (() => {
     });
     g.restore();
     g.setLineDash([]);
+    // The legend in the top right corner, on white so that no curve runs through its text.
+    g.textAlign = "left";
+    const wide = Math.max(...curves.map((c) => g.measureText(c.label).width)) + 34;
+    const left = Math.max(MARGIN.left + 4, MARGIN.left + pw - wide - 4);
+    g.fillStyle = "rgba(255, 255, 255, 0.88)";
+    g.fillRect(left, MARGIN.top + 4, wide, 15 * curves.length + 6);
     curves.forEach((c, k) => {
-      g.fillStyle = COLOURS[k % COLOURS.length];
-      g.textAlign = "left";
-      g.fillRect(MARGIN.left + 8, MARGIN.top + 8 + 15 * k, 14, 3);
-      g.fillText(c.label, MARGIN.left + 26, MARGIN.top + 13 + 15 * k);
+      g.fillStyle = g.strokeStyle = COLOURS[k % COLOURS.length];
+      g.lineWidth = 2;
+      g.setLineDash(c.dashed ? [5, 3] : []);
+      g.beginPath(); g.moveTo(left + 6, MARGIN.top + 13 + 15 * k); g.lineTo(left + 24, MARGIN.top + 13 + 15 * k); g.stroke();
+      g.fillText(c.label, left + 30, MARGIN.top + 17 + 15 * k);
     });
+    g.setLineDash([]);
   }
 
   // Shows, under the pointer, each curve's value at the nearest frequency of its own.

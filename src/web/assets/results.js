@@ -8,6 +8,38 @@ const Results = (() => {
   const pct = (v) => (100 * v).toFixed(1);
   let view3d = null;
 
+  // 1 g in the model's acceleration unit when every excitation's ASD is in g²/Hz (accelerations
+  // are then read in the spectrum's own unit), else null.
+  function gravity(app) {
+    const excitations = app.view ? app.view.model.excitations : [];
+    const inG = excitations.length > 0 && excitations.every((e) => e.asd.unit === "g2/Hz");
+    return inG ? app.view.model.units.gravity : null;
+  }
+
+  // [factor, unit] a result named `name` (rms.EXCITATION.POINT.QUANTITY.COMPONENT, …) is shown
+  // in: a translational acceleration in g when the ASD is in g²/Hz, anything else in `unit`.
+  function shownUnit(app, name, unit) {
+    const [kind, ...rest] = name.split(".");
+    const [quantity, component] = rest.slice(-2);
+    const g = gravity(app);
+    return g && kind === "rms" && quantity === "acceleration" && /^T/.test(component) ? [1 / g, "g"] : [1, unit];
+  }
+
+  // The items that are not round-off: `measure(item)` gives [group, magnitude, rotational]; an
+  // item is kept when its magnitude is above 1e-9 of the largest of its group, a rotation
+  // counted at the isolators' lever arm so that 1e-18 rad beside 2 mm is seen for what it is.
+  function significant(items, measure) {
+    const view = App.view ? App.view.model : null;
+    const arm = view ? Math.max(1e-30, ...view.isolators.map((i) => Math.hypot(...i.position.map((x, k) => x - view.body.cg[k])))) : 1;
+    const sized = items.map((item) => {
+      const [group, magnitude, rotational] = measure(item);
+      return [item, group, Math.abs(magnitude) * (rotational ? arm : 1)];
+    });
+    const largest = {};
+    for (const [, group, m] of sized) largest[group] = Math.max(largest[group] ?? 0, m);
+    return sized.filter(([, group, m]) => m > 1e-9 * largest[group]).map(([item]) => item);
+  }
+
   function init(app) {
     view3d = new View3D(document.getElementById("view3d"));
     document.getElementById("view-mode").addEventListener("change", (ev) => chooseMode(app, Number(ev.target.value)));
@@ -92,34 +124,31 @@ const Results = (() => {
     chooseMode(app, chosen);
 
     const responses = app.random ? app.random.responses : [];
-    // Round-off (1e-17 mm where the drive cannot reach) would bury Table 8: a response is listed
-    // when its RMS is more than 1e-9 of the largest of the same units.
-    const largest = {};
-    for (const r of responses) largest[r.units] = Math.max(largest[r.units] ?? 0, Math.abs(r.rms));
-    const moving = responses.filter((r) => Math.abs(r.rms) > 1e-9 * largest[r.units]);
+    const rotational = (c) => /^R/.test(c.component);
+    const moving = significant(responses, (r) => [r.quantity, r.rms, rotational(r)]);
     table("rms", ["excitation", "point", "quantity", "component", "units", "RMS", "RMS exact", "3σ", "n0 Hz"],
-      moving.map((r) => [r.excitation, r.point, r.quantity, r.component, r.units,
-        fmt(r.rms, 6), fmt(r.rms_exact, 6), fmt(r.three_sigma, 6), fmt(r.n0_hz, 5)]));
+      moving.map((r) => {
+        const [f, u] = shownUnit(app, `rms.${r.excitation}.${r.point}.${r.quantity}.${r.component}`, r.units);
+        return [r.excitation, r.point, r.quantity, r.component, u,
+          fmt(f * r.rms, 6), fmt(f * r.rms_exact, 6), fmt(f * r.three_sigma, 6), fmt(r.n0_hz, 5)];
+      }));
     document.getElementById("rms-zero").textContent = responses.length > moving.length
-      ? `${responses.length - moving.length} responses below 1e-9 of the largest of their units are not listed.` : "";
+      ? `${responses.length - moving.length} responses below 1e-9 of the largest of their quantity (round-off) are not listed.` : "";
 
     const curves = document.getElementById("psd-curve");
     const previous = curves.value;
     // The same rule for the curves: round-off ones are offered only when asked for.
     const all = document.getElementById("psd-all").checked;
-    const peak = (c) => Math.max(0, ...c.psd.map(Math.abs));
-    const largestPsd = {};
-    for (const c of app.psd ? app.psd.curves : []) largestPsd[c.units] = Math.max(largestPsd[c.units] ?? 0, peak(c));
-    const list = (app.psd ? app.psd.curves : []).map((c, i) => [c, i]).filter(([c]) => all || peak(c) > 1e-18 * largestPsd[c.units]);
-    curves.replaceChildren(...list.map(([c, i]) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component} [${c.units}]`, i)));
+    const indexed = (app.psd ? app.psd.curves : []).map((c, i) => [c, i]);
+    const list = all ? indexed : significant(indexed, ([c]) => [c.quantity, Math.sqrt(Math.max(0, ...c.psd.map(Math.abs))), rotational(c)]);
+    curves.replaceChildren(...list.map(([c, i]) => new Option(`${c.excitation}: ${c.point} ${c.quantity} ${c.component} [${psdUnit(app, c)[1]}]`, i)));
     if (previous && list.some(([, i]) => String(i) === previous)) curves.value = previous;
     else {
       // The CG acceleration with the largest RMS: the curve a reader of Table 8 looks for first.
       const same = (r, c) => r.excitation === c.excitation && r.point === c.point && r.quantity === c.quantity && r.component === c.component;
       const rmsOf = (c) => (responses.find((r) => same(r, c)) ?? { rms: 0 }).rms;
-      const indexed = list;
       const atCg = indexed.filter(([c]) => c.point === "cg" && c.quantity === "acceleration");
-      const pool = atCg.length ? atCg : indexed;
+      const pool = atCg.length ? atCg : list;
       curves.value = pool.length ? pool.reduce((a, b) => (rmsOf(b[0]) > rmsOf(a[0]) ? b : a))[1] : 0;
     }
     showPsd(app);
@@ -133,21 +162,34 @@ const Results = (() => {
     }));
   }
 
+  // A PSD curve's factor and unit: g²/Hz for a translational acceleration when the ASD is in
+  // g²/Hz, else (its units)²/Hz.
+  function psdUnit(app, c) {
+    const [f, u] = shownUnit(app, `rms.${c.excitation}.${c.point}.${c.quantity}.${c.component}`, c.units);
+    return [f * f, u === "g" ? "g²/Hz" : `(${u})²/Hz`];
+  }
+
   function showPsd(app) {
     const canvas = document.getElementById("psd-plot");
     const c = app.psd ? app.psd.curves[Number(document.getElementById("psd-curve").value)] : null;
     if (!c) return Plot.empty(canvas, "no random response: add an excitation and a frequency grid");
-    Plot.loglog(canvas, [{ x: app.psd.frequencies_hz, y: c.psd, label: `${c.point} ${c.quantity} ${c.component}` }],
-      "frequency [Hz]", `PSD [(${c.units})²/Hz]`);
+    const [f, unit] = psdUnit(app, c);
+    Plot.loglog(canvas, [{ x: app.psd.frequencies_hz, y: c.psd.map((v) => f * v), label: `native: ${c.point} ${c.quantity} ${c.component}` }],
+      "frequency [Hz]", `PSD [${unit}]`);
   }
 
+  // The ASD over the frequencies the analysis uses (a table from 1 Hz drawn from the grid's
+  // start), its breakpoints marked.
   function showAsd(app) {
     const canvas = document.getElementById("asd-plot");
-    const excitations = app.view ? app.view.model.excitations : [];
+    const model = app.view ? app.view.model : null;
+    const excitations = model ? model.excitations : [];
     if (!excitations.length) return Plot.empty(canvas, "no excitation");
+    const grid = app.psd ? app.psd.frequencies_hz : [];
+    const x = grid.length ? [grid[0], grid[grid.length - 1]] : null;
     Plot.loglog(canvas, excitations.map((e) => ({ x: e.asd.points.map((p) => p[0]), y: e.asd.points.map((p) => p[1]), label: e.name, markers: true })),
-      "frequency [Hz]", `ASD [${excitations[0].asd.unit}]`);
+      "frequency [Hz]", `ASD [${excitations[0].asd.unit === "g2/Hz" ? "g²/Hz" : `(${model.units.length}/s²)²/Hz`}]`, x);
   }
 
-  return { init, show };
+  return { init, show, shownUnit, significant };
 })();

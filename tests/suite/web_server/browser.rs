@@ -30,8 +30,21 @@ pub async fn browser(
     width: u32,
     height: u32,
 ) -> Browser {
+    phone(chromium, chromedriver, dir, width, height, 3.0).await
+}
+
+/// As [`browser`]; a width under 500 px is a phone's at `pixel_ratio` device pixels per CSS
+/// pixel (a screenshot of a whole page takes a smaller ratio than a phone's 3).
+pub async fn phone(
+    chromium: &Path,
+    chromedriver: &Path,
+    dir: &Path,
+    width: u32,
+    height: u32,
+    pixel_ratio: f64,
+) -> Browser {
     let (driver, port) = start_driver(chromedriver);
-    let profile = dir.join(format!("profile-{width}"));
+    let profile = dir.join(format!("profile-{width}x{height}"));
     let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|f| f.to_string()).collect();
     args.extend([
         "--disable-dev-shm-usage".into(),
@@ -45,7 +58,7 @@ pub async fn browser(
     // A window is at least 500 px wide: a phone's width is emulated, at a phone's pixel ratio.
     if width < 500 {
         options["mobileEmulation"] = json!({
-            "deviceMetrics": { "width": width, "height": height, "pixelRatio": 3.0 }
+            "deviceMetrics": { "width": width, "height": height, "pixelRatio": pixel_ratio }
         });
     }
     let mut capabilities = serde_json::Map::new();
