@@ -256,7 +256,7 @@ const Form = (() => {
       stiffness.dataset.label = `stiffness [${u.stiffness}]`;
       tbody.append(el("tr", { dataset: { key, testid: `isolator-${iso.name}` } },
         el("td", { dataset: { label: "name" } }, name),
-        el("td", { dataset: { label: "coordinates" } }, select),
+        el("td", { dataset: { label: "by" } }, select),
         ...[0, 1, 2].map((i) => el("td", { dataset: { key: `${key}.${by}`, label: by === "natural" ? letters[i] : `${letters[i]} [${u.length}]` } }, numberInput(coords[i], (x) => {
           coords[i] = x;
           iso[by] = coords;
