@@ -30,9 +30,19 @@ fn gui_in_headless_chromium() {
 
 async fn drive(chromium: &Path, chromedriver: &Path) {
     let dir = temp_dir("web-browser");
+    // The shaker test of the paper's case, for the overlay in the spatial screenshot.
+    for file in [
+        "shaker-test/plan.toml",
+        "shaker-test/run1.uff",
+        "vane1958/nastran95/model_nastran95_random_flat-z.out",
+    ] {
+        let to = dir.join(file);
+        std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+        std::fs::copy(fixture(file), &to).unwrap();
+    }
     let server = Server::start(&dir);
     // Tall enough that each section fits the window whole for its screenshot.
-    let session = browser(chromium, chromedriver, &dir, 1400, 4000).await;
+    let session = browser(chromium, chromedriver, &dir, 1400, 5000).await;
     steps(&session.client, &server).await;
     session.client.close().await.expect("close the browser");
 }
@@ -89,6 +99,14 @@ async fn steps(client: &Client, server: &Server) {
             "{report}"
         );
     }
+    // The shaker test overlaid (web_workflows checks its numbers), for the picture.
+    choose(
+        client,
+        "[data-testid=overlay-plan]",
+        "shaker-test/plan.toml",
+    )
+    .await;
+    wait_for(client, "return document.querySelector('[data-testid=overlay-verdict]').className.includes('pass');").await;
     screenshot(client, "spatial", &screenshots_dir(), "spatial-1400.png").await;
     uncertainty_study(client).await;
     optimisation(client).await;

@@ -130,13 +130,10 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
         "return !document.getElementById('optimise-results').hidden;",
     )
     .await;
-    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
-        .args(["optimise", "model.toml", "-o", "cli-out", "--json"])
-        .current_dir(dir.join("vane1958-optimise"))
-        .output()
-        .unwrap();
-    assert_exit(&cli, 0);
-    let cli: Value = serde_json::from_slice(&cli.stdout).unwrap();
+    let cli = cli_json(
+        &dir.join("vane1958-optimise"),
+        &["optimise", "model.toml", "-o", "cli-out"],
+    );
     let page = js(client, "return [...document.querySelectorAll('#optimise-variables tr')].slice(1).map(r => [r.cells[0].textContent, r.cells[2].textContent])").await;
     let expected: Vec<Value> = cli["variables"]
         .as_array()
@@ -181,18 +178,10 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
         .await
         .unwrap();
     wait_for(client, "return document.querySelectorAll('[data-testid=overlay-plot]').length > 0 && document.querySelector('[data-testid=overlay-verdict]').className.includes('pass');").await;
-    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
-        .args([
-            "correlate",
-            "vane1958/model.toml",
-            "shaker-test/plan.toml",
-            "--json",
-        ])
-        .current_dir(dir)
-        .output()
-        .unwrap();
-    assert_exit(&cli, 0);
-    let cli: Value = serde_json::from_slice(&cli.stdout).unwrap();
+    let cli = cli_json(
+        dir,
+        &["correlate", "vane1958/model.toml", "shaker-test/plan.toml"],
+    );
     let checks = js(client, "return [...document.querySelectorAll('[data-testid=overlay-plots] .checks')].map(u => [...u.children].map(li => [li.className, li.textContent]))").await;
     let expected: Vec<Value> = cli["channels"]
         .as_array()
@@ -325,6 +314,18 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
     assert!(message.contains("mass = \"heavy\""), "{message}");
     assert!(message.contains('^'), "{message}");
     assert!(message.lines().count() >= 3, "{message}");
+}
+
+/// `isoverify ARGS --json` run in `dir`, as a user runs it there: its JSON.
+fn cli_json(dir: &Path, args: &[&str]) -> Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args(args)
+        .arg("--json")
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert_exit(&out, 0);
+    serde_json::from_slice(&out.stdout).unwrap()
 }
 
 /// A number as the page's result tables show it: 6 significant digits.
