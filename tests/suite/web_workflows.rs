@@ -362,13 +362,7 @@ fn gui_layout_fits_a_desktop_and_a_phone() {
         let ratio = (16000.0 / f64::from(tall)).min(2.0);
         let session = phone(&chromium, &chromedriver, &dir, 390, tall, ratio).await;
         let client = &session.client;
-        open_page(client, &server.url).await;
-        click(
-            client,
-            "[data-testid=model-entry][data-path='vane1958-optimise/model.toml']",
-        )
-        .await;
-        solved(client, "").await;
+        open_solved(client, &server).await;
         let overflow = js(
             client,
             "return document.documentElement.scrollWidth - window.innerWidth",
@@ -383,8 +377,8 @@ fn gui_layout_fits_a_desktop_and_a_phone() {
     });
 }
 
-/// Returns the page's height in CSS pixels.
-async fn layout(client: &Client, server: &Server, width: u32) -> u32 {
+/// The page with the README's optimisation example opened by path and solved.
+async fn open_solved(client: &Client, server: &Server) {
     open_page(client, &server.url).await;
     click(
         client,
@@ -392,6 +386,11 @@ async fn layout(client: &Client, server: &Server, width: u32) -> u32 {
     )
     .await;
     solved(client, "").await;
+}
+
+/// Returns the page's height in CSS pixels.
+async fn layout(client: &Client, server: &Server, width: u32) -> u32 {
+    open_solved(client, server).await;
     let sizes = js(client, "return [document.documentElement.scrollWidth, window.innerWidth, window.scrollY, document.getElementById('psd-plot').getBoundingClientRect().width, document.getElementById('psd-plot').parentElement.getBoundingClientRect().width, document.getElementById('psd-plot').width]").await;
     let [scroll, inner, y, canvas, container, pixels] =
         [0, 1, 2, 3, 4, 5].map(|i| sizes[i].as_f64().unwrap());
