@@ -2,8 +2,9 @@
 
 use crate::error::Result;
 use crate::model::Model;
+use crate::nastran::Solver;
 use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{Analysis, BaseDrive, DeckFile, DeckOptions, Dialect, write_decks};
+use crate::nastran::deck::{Analysis, BaseDrive, DeckFile, DeckOptions, write_decks};
 use crate::solve::solve_modes;
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
@@ -11,31 +12,45 @@ use serde::{Serialize, Serializer};
 /// Which decks: the dialect and how they are written.
 #[derive(Debug, Clone, Copy)]
 pub struct DeckRequest {
-    pub dialect: Dialect,
+    pub dialect: Solver,
     pub options: DeckOptions,
 }
 
 impl DeckRequest {
-    /// The request by the names the CLI's options and the GUI's query take: dialect `msc`,
-    /// `mystran` or `nastran95`, analysis `modes` or `random`, base drive `spcd` or `large-mass`.
+    /// The request by the names the GUI's query takes: dialect `msc`, `mystran` or `nastran95`,
+    /// analysis `modes` or `random`, base drive `spcd` or `large-mass`.
     pub fn from_names(
         dialect: &str,
         analysis: &str,
         small_field: bool,
         base_drive: Option<&str>,
     ) -> Result<DeckRequest> {
-        Ok(DeckRequest {
-            dialect: Dialect::parse(dialect)?,
+        Ok(DeckRequest::new(
+            Solver::parse(dialect)?,
+            Analysis::parse(analysis)?,
+            small_field,
+            base_drive.map(BaseDrive::parse).transpose()?,
+        ))
+    }
+
+    pub fn new(
+        dialect: Solver,
+        analysis: Analysis,
+        small_field: bool,
+        base_drive: Option<BaseDrive>,
+    ) -> DeckRequest {
+        DeckRequest {
+            dialect,
             options: DeckOptions {
-                analysis: Analysis::parse(analysis)?,
+                analysis,
                 width: if small_field {
                     FieldWidth::Small
                 } else {
                     FieldWidth::Large
                 },
-                base_drive: base_drive.map(BaseDrive::parse).transpose()?,
+                base_drive,
             },
-        })
+        }
     }
 }
 

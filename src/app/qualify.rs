@@ -4,7 +4,7 @@
 //! into `DIR/cases/` first, so the evidence holds the exact inputs it judged.
 
 use crate::app::compare::{CompareInputs, compare};
-use crate::app::verify::{Solver, VerifyOptions, verify};
+use crate::app::verify::{Solver, VerifyOptions, executable, verify};
 use crate::compare::{Check, FeFile};
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
@@ -426,7 +426,7 @@ fn round_trips(
             let name = format!("verify of the paper's case with {}", solver.name());
             let options =
                 VerifyOptions::defaults(vane.model.clone(), solver, cases.join(solver.name()));
-            let exe = solver.executable(None);
+            let exe = executable(solver, None);
             match verify(&options) {
                 Ok(v) => {
                     let c = &v.compared.comparison;

@@ -8,9 +8,10 @@ use crate::compare::{FeFile, Request, Tolerances};
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Model, sha256_hex};
+pub use crate::nastran::Solver;
 use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
-use crate::nastran::run::{RunOutput, run_msc, run_mystran, run_nastran95};
+use crate::nastran::deck::{Analysis, DeckOptions, save, write_decks};
+use crate::nastran::run::{RunOutput, find_executable, run_msc, run_mystran, run_nastran95};
 use crate::solve::{Modes, solve_modes};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -66,68 +67,43 @@ impl Verified {
     }
 }
 
-/// The solvers `verify` can run, with the analyses each can do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Solver {
-    Mystran,
-    Nastran95,
-    Msc,
+/// MYSTRAN has no frequency response; the other two do random as well.
+fn does_random(solver: Solver) -> bool {
+    solver != Solver::Mystran
 }
 
-impl Solver {
-    pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "mystran" => Ok(Solver::Mystran),
-            "nastran95" => Ok(Solver::Nastran95),
-            "msc" => Ok(Solver::Msc),
-            other => Err(Error::Unsupported(format!(
-                "unknown solver \"{other}\"; expected mystran, nastran95 or msc"
-            ))),
-        }
+/// The executable `verify` runs: `given`, else the solver's environment variable, else its
+/// usual name on PATH.
+pub fn executable(solver: Solver, given: Option<&Path>) -> PathBuf {
+    if let Some(p) = given {
+        return p.to_path_buf();
     }
+    let (variable, default) = solver_variable(solver);
+    std::env::var_os(variable)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(default))
+}
 
-    pub fn name(self) -> &'static str {
-        match self {
-            Solver::Mystran => "mystran",
-            Solver::Nastran95 => "nastran95",
-            Solver::Msc => "msc",
-        }
-    }
-
-    fn dialect(self) -> Dialect {
-        match self {
-            Solver::Mystran => Dialect::Mystran,
-            Solver::Nastran95 => Dialect::Nastran95,
-            Solver::Msc => Dialect::Msc,
-        }
-    }
-
-    /// MYSTRAN has no frequency response; the other two do random as well.
-    fn does_random(self) -> bool {
-        self != Solver::Mystran
-    }
-
-    /// The executable `verify` runs: `given`, else the solver's environment variable, else its
-    /// usual name on PATH.
-    pub fn executable(self, given: Option<&Path>) -> PathBuf {
-        if let Some(p) = given {
-            return p.to_path_buf();
-        }
-        let (variable, default) = match self {
-            Solver::Mystran => ("ISOVERIFY_MYSTRAN", "mystran"),
-            Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
-            Solver::Msc => ("ISOVERIFY_MSC", "nastran"),
-        };
-        std::env::var_os(variable)
-            .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from(default))
+/// The environment variable naming a solver's executable, and its usual name.
+fn solver_variable(solver: Solver) -> (&'static str, &'static str) {
+    match solver {
+        Solver::Mystran => ("ISOVERIFY_MYSTRAN", "mystran"),
+        Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
+        _ => ("ISOVERIFY_MSC", "nastran"),
     }
 }
 
 pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let solver = args.solver;
     let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
-    let exe = solver.executable(args.exe.as_deref());
+    let exe = executable(solver, args.exe.as_deref());
+    if let Err(e) = find_executable(&exe) {
+        return Err(Error::Solver(format!(
+            "cannot start {solver} at {} ({e}): give its executable with --exe PATH or set {}",
+            exe.display(),
+            solver_variable(solver).0
+        )));
+    }
     let rfdir = args
         .rfdir
         .clone()
@@ -153,7 +129,7 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let mut stored = Vec::new();
     let mut files = Vec::new();
     let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
-    if solver.does_random() {
+    if does_random(solver) {
         if model.excitations.is_empty() || model.frequencies.is_empty() {
             warnings.push(
                 "the model has no [[excitation]] or [frequencies]: random analysis skipped".into(),
@@ -261,14 +237,14 @@ fn run_job(
         width: FieldWidth::Large,
         base_drive: None,
     };
-    let decks = write_decks(&single, native, solver.dialect(), options)?;
+    let decks = write_decks(&single, native, solver, options)?;
     let paths = save(work, &decks)?;
     let deck = paths.first().ok_or_else(|| {
         Error::Unsupported(format!("the {} writer produced no deck", solver.name()))
     })?;
-    match solver {
+    match solver.dialect()? {
         Solver::Mystran => run_mystran(exe, deck, timeout),
         Solver::Nastran95 => run_nastran95(exe, rfdir, deck, timeout),
-        Solver::Msc => run_msc(exe, deck, timeout),
+        _ => run_msc(exe, deck, timeout),
     }
 }

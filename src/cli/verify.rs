@@ -14,9 +14,9 @@ use std::time::Duration;
 pub struct Args {
     /// Model file (TOML)
     pub model: PathBuf,
-    /// Solver: mystran, nastran95 or msc
-    #[arg(long)]
-    pub solver: String,
+    /// Solver
+    #[arg(long, value_enum)]
+    pub solver: Solver,
     /// Solver executable (default: ISOVERIFY_MYSTRAN / ISOVERIFY_NASTRAN95, else `mystran`, `nastrn` or `nastran` on PATH)
     #[arg(long, value_name = "PATH")]
     pub exe: Option<PathBuf>,
@@ -40,7 +40,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<Outcome> {
     let mut verified = verify(&VerifyOptions {
         model: args.model.clone(),
-        solver: Solver::parse(&args.solver)?,
+        solver: args.solver,
         exe: args.exe.clone(),
         rfdir: args.rfdir.clone(),
         timeout: Duration::from_secs(args.timeout),
@@ -51,7 +51,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         let command = format!(
             "isoverify verify {} --solver {}",
             args.model.display(),
-            args.solver
+            args.solver.name()
         );
         verified.compared.write_junit(path, &command)?;
     }

@@ -3,3 +3,6 @@
 pub mod deck;
 pub mod results;
 pub mod run;
+mod solver;
+
+pub use solver::Solver;

@@ -198,7 +198,7 @@ fn deck_parts(deck: &Path) -> Result<(PathBuf, String)> {
 
 /// The executable as an absolute path: the solver runs in another directory, where a relative
 /// path would name something else. A bare name (`nastran`) is looked up on PATH.
-fn absolute_exe(exe: &Path, solver: &str) -> Result<PathBuf> {
+pub fn find_executable(exe: &Path) -> std::io::Result<PathBuf> {
     let on_path = || {
         let paths = std::env::var_os("PATH")?;
         std::env::split_paths(&paths)
@@ -213,6 +213,10 @@ fn absolute_exe(exe: &Path, solver: &str) -> Result<PathBuf> {
     found
         .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "not found on PATH"))
         .and_then(|p| p.canonicalize())
+}
+
+fn absolute_exe(exe: &Path, solver: &str) -> Result<PathBuf> {
+    find_executable(exe)
         .map_err(|e| Error::Solver(format!("cannot start {solver} at {}: {e}", exe.display())))
 }
 

@@ -6,8 +6,9 @@ use crate::deck_common;
 
 use deck_common::*;
 use isoverify::model::{Model, RmsRule, frequency_grid};
+use isoverify::nastran::Solver;
 use isoverify::nastran::deck::field::FieldWidth;
-use isoverify::nastran::deck::{Analysis, DeckOptions, Dialect, response_grid, write_decks};
+use isoverify::nastran::deck::{Analysis, DeckOptions, response_grid, write_decks};
 use isoverify::solve::random::{Quantity, solve_random_on};
 use isoverify::solve::solve_modes;
 use std::path::Path;
@@ -19,7 +20,7 @@ fn load(path: &str) -> Model {
     Model::load(Path::new(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-fn deck_text(model: &Model, dialect: Dialect, analysis: Analysis) -> Vec<(String, String)> {
+fn deck_text(model: &Model, dialect: Solver, analysis: Analysis) -> Vec<(String, String)> {
     let modes = solve_modes(model).unwrap();
     let options = DeckOptions {
         analysis,
@@ -39,31 +40,31 @@ fn stored_decks_are_what_the_writer_writes() {
         (
             "fixtures/vane1958/model.toml",
             "vane1958",
-            Dialect::Mystran,
+            Solver::Mystran,
             Analysis::Modes,
         ),
         (
             "fixtures/vane1958/model.toml",
             "vane1958",
-            Dialect::Nastran95,
+            Solver::Nastran95,
             Analysis::Modes,
         ),
         (
             "fixtures/inclined/model.toml",
             "inclined",
-            Dialect::Mystran,
+            Solver::Mystran,
             Analysis::Modes,
         ),
         (
             "fixtures/inclined/model.toml",
             "inclined",
-            Dialect::Nastran95,
+            Solver::Nastran95,
             Analysis::Modes,
         ),
         (
             "fixtures/solver-runs/vane1958-random/model.toml",
             "vane1958-random",
-            Dialect::Nastran95,
+            Solver::Nastran95,
             Analysis::Random,
         ),
     ];

@@ -7,8 +7,9 @@ use crate::deck_common;
 
 use deck_common::*;
 use isoverify::model::Model;
+use isoverify::nastran::Solver;
 use isoverify::nastran::deck::field::FieldWidth;
-use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, write_decks};
+use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, write_decks};
 use isoverify::solve::solve_modes;
 use std::path::Path;
 use std::process::Command;
@@ -23,7 +24,7 @@ fn options(analysis: Analysis, base_drive: Option<BaseDrive>) -> DeckOptions {
 
 fn decks_text(
     model: &Model,
-    dialect: Dialect,
+    dialect: Solver,
     options: DeckOptions,
 ) -> isoverify::Result<Vec<String>> {
     let modes = solve_modes(model).unwrap();
@@ -58,7 +59,7 @@ fn pynastran_reads(case: &str) {
         ),
     ] {
         let dir = scratch(&format!("msc-{case}-{name}"));
-        for deck in write(&model, Dialect::Msc, analysis, drive, &dir) {
+        for deck in write(&model, Solver::Msc, analysis, drive, &dir) {
             let json = pynastran_json(&python, &deck);
             let number = |v: &serde_json::Value| v.as_f64().unwrap();
             let b = &model.body;
@@ -131,7 +132,7 @@ fn pynastran_reads_dampers_and_structural_damping() {
     }
     model.damping.structural = Some(0.06);
     let dir = scratch("msc-damped");
-    let decks = write(&model, Dialect::Msc, Analysis::Random, None, &dir);
+    let decks = write(&model, Solver::Msc, Analysis::Random, None, &dir);
     let json = pynastran_json(&python, &decks[0]);
     for (i, iso) in model.isolators.iter().enumerate() {
         let p = &json["pbush"][(101 + i).to_string()];
@@ -160,7 +161,7 @@ fn pynastran_reads_dampers_and_structural_damping() {
 #[test]
 fn random_deck_writes_every_type_explicitly() {
     let model = fixture("inclined");
-    let decks = decks_text(&model, Dialect::Msc, options(Analysis::Random, None)).unwrap();
+    let decks = decks_text(&model, Solver::Msc, options(Analysis::Random, None)).unwrap();
     assert_eq!(decks.len(), model.excitations.len());
     let text = &decks[0];
     for needle in [
@@ -178,7 +179,7 @@ fn random_deck_writes_every_type_explicitly() {
     }
     let large = decks_text(
         &model,
-        Dialect::Msc,
+        Solver::Msc,
         options(Analysis::Random, Some(BaseDrive::LargeMass)),
     )
     .unwrap();
@@ -191,7 +192,7 @@ fn random_deck_writes_every_type_explicitly() {
 fn same_model_same_bytes() {
     for case in ["vane1958", "inclined"] {
         let model = fixture(case);
-        for dialect in [Dialect::Msc, Dialect::Mystran, Dialect::Nastran95] {
+        for dialect in [Solver::Msc, Solver::Mystran, Solver::Nastran95] {
             for analysis in [Analysis::Modes, Analysis::Random] {
                 let a = decks_text(&model, dialect, options(analysis, None));
                 let b = decks_text(&model, dialect, options(analysis, None));
@@ -220,7 +221,7 @@ fn every_line_fits_80_columns() {
     crowded.excitations[0].name =
         "a-very-long-excitation-name-that-goes-on-and-on-and-on-and-on".into();
     for model in [fixture("vane1958"), fixture("inclined"), crowded] {
-        for dialect in [Dialect::Msc, Dialect::Mystran, Dialect::Nastran95] {
+        for dialect in [Solver::Msc, Solver::Mystran, Solver::Nastran95] {
             for analysis in [Analysis::Modes, Analysis::Random] {
                 let Ok(decks) = decks_text(&model, dialect, options(analysis, None)) else {
                     continue;
@@ -238,7 +239,7 @@ fn every_line_fits_80_columns() {
 #[test]
 fn header_records_version_sha_and_numbering() {
     let model = fixture("vane1958");
-    let text = &decks_text(&model, Dialect::Msc, options(Analysis::Modes, None)).unwrap()[0];
+    let text = &decks_text(&model, Solver::Msc, options(Analysis::Modes, None)).unwrap()[0];
     assert!(text.contains(&format!("isoverify {}", env!("CARGO_PKG_VERSION"))));
     assert!(text.contains(&model.source.sha256));
     assert!(text.contains("GRID 100+i body side"));
@@ -253,15 +254,15 @@ fn header_records_version_sha_and_numbering() {
 #[test]
 fn refusals_name_what_the_dialect_cannot_express() {
     let model = fixture("vane1958");
-    let e = decks_text(&model, Dialect::Mystran, options(Analysis::Random, None)).unwrap_err();
+    let e = decks_text(&model, Solver::Mystran, options(Analysis::Random, None)).unwrap_err();
     assert!(e.to_string().contains("no random analysis"), "{e}");
     let mut damped = model.clone();
     damped.isolators[0].damping = Some([1.0, 1.0, 1.0]);
-    let e = decks_text(&damped, Dialect::Mystran, options(Analysis::Modes, None)).unwrap_err();
+    let e = decks_text(&damped, Solver::Mystran, options(Analysis::Modes, None)).unwrap_err();
     assert!(e.to_string().contains("PBUSH B"), "{e}");
     let e = decks_text(
         &model,
-        Dialect::Nastran95,
+        Solver::Nastran95,
         options(Analysis::Random, Some(BaseDrive::Spcd)),
     )
     .unwrap_err();
@@ -272,16 +273,16 @@ fn refusals_name_what_the_dialect_cannot_express() {
         width: FieldWidth::Small,
         ..options(Analysis::Modes, None)
     };
-    let e = decks_text(&inclined, Dialect::Msc, small).unwrap_err();
+    let e = decks_text(&inclined, Solver::Msc, small).unwrap_err();
     assert!(e.to_string().contains("8-column"), "{e}");
     // The paper's inertia needs 10 digits (343754.0462 would move by 1.3e-7); rounded to 7 it fits.
-    let e = decks_text(&model, Dialect::Mystran, small).unwrap_err();
+    let e = decks_text(&model, Solver::Mystran, small).unwrap_err();
     assert!(e.to_string().contains("343754.0462"), "{e}");
     let mut rounded = model.clone();
     rounded.body.inertia.xx = 138906.3;
     rounded.body.inertia.yy = 282885.0;
     rounded.body.inertia.zz = 343754.0;
-    assert!(decks_text(&rounded, Dialect::Mystran, small).is_ok());
+    assert!(decks_text(&rounded, Solver::Mystran, small).is_ok());
 }
 
 #[test]

@@ -3,7 +3,8 @@
 use crate::deck_common;
 
 use deck_common::*;
-use isoverify::nastran::deck::{Analysis, Dialect};
+use isoverify::nastran::Solver;
+use isoverify::nastran::deck::Analysis;
 use isoverify::nastran::run::run_mystran;
 use isoverify::solve::solve_modes;
 
@@ -14,7 +15,7 @@ fn mystran_matches_native(case: &str) {
     };
     let model = fixture(case);
     let dir = scratch(&format!("mystran-{case}"));
-    let decks = write(&model, Dialect::Mystran, Analysis::Modes, None, &dir);
+    let decks = write(&model, Solver::Mystran, Analysis::Modes, None, &dir);
     assert_eq!(decks.len(), 1);
     let run = run_mystran(&exe, &decks[0], TIMEOUT).unwrap_or_else(|e| panic!("{test}: {e}"));
     let fe = eigen_frequencies(&run.output);

@@ -5,7 +5,8 @@ use crate::deck_common;
 
 use deck_common::*;
 use isoverify::model::{Model, frequency_grid};
-use isoverify::nastran::deck::{Analysis, Dialect, response_grid};
+use isoverify::nastran::Solver;
+use isoverify::nastran::deck::{Analysis, response_grid};
 use isoverify::nastran::run::run_nastran95;
 use isoverify::solve::random::{Quantity, solve_random_on};
 use isoverify::solve::solve_modes;
@@ -25,7 +26,7 @@ fn modes_match_native(case: &str) {
     let Some(exe) = nastran95(&test) else { return };
     let model = fixture(case);
     let dir = scratch(&format!("nastran95-modes-{case}"));
-    let decks = write(&model, Dialect::Nastran95, Analysis::Modes, None, &dir);
+    let decks = write(&model, Solver::Nastran95, Analysis::Modes, None, &dir);
     let run =
         run_nastran95(&exe, None, &decks[0], TIMEOUT).unwrap_or_else(|e| panic!("{test}: {e}"));
     let fe = eigen_frequencies(&run.output);
@@ -61,7 +62,7 @@ fn random_matches_native(case: &str, label: &str, adjust: impl Fn(&mut Model)) {
     let modes = solve_modes(&model).unwrap();
     let grid = frequency_grid(&model.frequencies, &modes.frequencies_hz());
     let dir = scratch(&format!("nastran95-random-{label}"));
-    let decks = write(&model, Dialect::Nastran95, Analysis::Random, None, &dir);
+    let decks = write(&model, Solver::Nastran95, Analysis::Random, None, &dir);
     assert_eq!(decks.len(), model.excitations.len());
     let mut worst: f64 = 0.0;
     for (deck, excitation) in decks.iter().zip(&model.excitations) {
@@ -158,7 +159,7 @@ fn dampers_are_refused_not_dropped() {
         width: isoverify::nastran::deck::field::FieldWidth::Large,
         base_drive: None,
     };
-    let e = isoverify::nastran::deck::write_decks(&model, &modes, Dialect::Nastran95, options)
+    let e = isoverify::nastran::deck::write_decks(&model, &modes, Solver::Nastran95, options)
         .unwrap_err();
     assert!(e.to_string().contains("\"FR\" has viscous dampers"), "{e}");
 }

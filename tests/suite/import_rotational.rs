@@ -6,7 +6,8 @@ use crate::deck_common;
 
 use deck_common::*;
 use isoverify::model::Model;
-use isoverify::nastran::deck::{Analysis, Dialect};
+use isoverify::nastran::Solver;
+use isoverify::nastran::deck::Analysis;
 use isoverify::nastran::run::{run_mystran, run_nastran95};
 use isoverify::solve::{solve_modes, stiffness_matrix};
 use nalgebra::{Matrix6, Vector3, Vector6};
@@ -85,7 +86,7 @@ fn rotational_springs_add_their_energy_to_k() {
     );
 }
 
-fn solver_matches_native(dialect: Dialect, var: &str) {
+fn solver_matches_native(dialect: Solver, var: &str) {
     let test = format!("rotational stiffness, {} modes", dialect.name());
     let Some(exe) = solver(var, &test) else {
         return;
@@ -94,7 +95,7 @@ fn solver_matches_native(dialect: Dialect, var: &str) {
     let dir = scratch(&format!("rotational-{}", dialect.name()));
     let decks = write(&model, dialect, Analysis::Modes, None, &dir);
     let run = match dialect {
-        Dialect::Nastran95 => run_nastran95(&exe, None, &decks[0], TIMEOUT),
+        Solver::Nastran95 => run_nastran95(&exe, None, &decks[0], TIMEOUT),
         _ => run_mystran(&exe, &decks[0], TIMEOUT),
     }
     .unwrap_or_else(|e| panic!("{test}: {e}"));
@@ -108,10 +109,10 @@ fn solver_matches_native(dialect: Dialect, var: &str) {
 
 #[test]
 fn mystran_reads_pbush_k4_to_k6() {
-    solver_matches_native(Dialect::Mystran, "ISOVERIFY_MYSTRAN");
+    solver_matches_native(Solver::Mystran, "ISOVERIFY_MYSTRAN");
 }
 
 #[test]
 fn nastran95_reads_celas2_on_components_4_to_6() {
-    solver_matches_native(Dialect::Nastran95, "ISOVERIFY_NASTRAN95");
+    solver_matches_native(Solver::Nastran95, "ISOVERIFY_NASTRAN95");
 }

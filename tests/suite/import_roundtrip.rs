@@ -7,7 +7,8 @@ use crate::deck_common;
 use deck_common::*;
 use isoverify::import::{Options, import};
 use isoverify::model::{Model, frequency_grid};
-use isoverify::nastran::deck::{Analysis, BaseDrive, Dialect, base_grid, body_grid};
+use isoverify::nastran::Solver;
+use isoverify::nastran::deck::{Analysis, BaseDrive, base_grid, body_grid};
 use isoverify::solve::{isolator_damping_matrix, mass_matrix, solve_modes, stiffness_matrix};
 use nalgebra::Matrix6;
 use std::path::Path;
@@ -107,18 +108,18 @@ fn same_model(original: &Model, deck: &Path, random: bool, damped: bool) {
 
 fn round_trip(case: &str, model: &Model) {
     let mut runs = vec![
-        (Dialect::Msc, Analysis::Modes, None),
-        (Dialect::Nastran95, Analysis::Modes, None),
+        (Solver::Msc, Analysis::Modes, None),
+        (Solver::Nastran95, Analysis::Modes, None),
     ];
     if model.isolators.iter().all(|i| i.damping.is_none()) {
-        runs.push((Dialect::Mystran, Analysis::Modes, None));
+        runs.push((Solver::Mystran, Analysis::Modes, None));
     }
     if !model.excitations.is_empty() {
-        runs.push((Dialect::Msc, Analysis::Random, Some(BaseDrive::Spcd)));
-        runs.push((Dialect::Msc, Analysis::Random, Some(BaseDrive::LargeMass)));
+        runs.push((Solver::Msc, Analysis::Random, Some(BaseDrive::Spcd)));
+        runs.push((Solver::Msc, Analysis::Random, Some(BaseDrive::LargeMass)));
         if model.isolators.iter().all(|i| i.damping.is_none()) && model.damping.structural.is_none()
         {
-            runs.push((Dialect::Nastran95, Analysis::Random, None));
+            runs.push((Solver::Nastran95, Analysis::Random, None));
         }
     }
     for (dialect, analysis, drive) in runs {
@@ -133,7 +134,7 @@ fn round_trip(case: &str, model: &Model) {
                 model,
                 &deck,
                 analysis == Analysis::Random,
-                dialect == Dialect::Msc,
+                dialect == Solver::Msc,
             );
         }
     }

@@ -112,7 +112,8 @@ fn solver_failures_exit_2_with_the_solvers_words() {
     let out = run(Path::new("/nonexistent/nastran"), "c");
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("cannot start MSC/NX Nastran at /nonexistent/nastran"),
+        stderr(&out).contains("cannot start MSC at /nonexistent/nastran")
+            && stderr(&out).contains("--exe PATH or set ISOVERIFY_MSC"),
         "{}",
         stderr(&out)
     );

@@ -30,6 +30,7 @@ mod templates;
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Excitation, Model, frequency_grid};
+use crate::nastran::Solver;
 use crate::solve::Modes;
 use field::{Card, CardWriter, Field, FieldWidth};
 use nalgebra::Vector3;
@@ -40,57 +41,29 @@ use dynamics::*;
 pub use numbering::*;
 use templates::*;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Dialect {
-    Msc,
-    Mystran,
-    Nastran95,
-}
-
-impl Dialect {
-    pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "msc" => Ok(Dialect::Msc),
-            "mystran" => Ok(Dialect::Mystran),
-            "nastran95" => Ok(Dialect::Nastran95),
-            other => Err(Error::Unsupported(format!(
-                "unknown dialect \"{other}\"; expected msc, mystran or nastran95"
-            ))),
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Dialect::Msc => "msc",
-            Dialect::Mystran => "mystran",
-            Dialect::Nastran95 => "nastran95",
-        }
-    }
-
-    fn writer(self) -> &'static dyn DeckWriter {
-        match self {
-            Dialect::Msc => &msc::Msc,
-            Dialect::Mystran => &mystran::Mystran,
-            Dialect::Nastran95 => &nastran95::Nastran95,
-        }
+/// A dialect's deck writer (see [`Solver::dialect`]).
+fn writer(dialect: Solver) -> &'static dyn DeckWriter {
+    match dialect {
+        Solver::Mystran => &mystran::Mystran,
+        Solver::Nastran95 => &nastran95::Nastran95,
+        _ => &msc::Msc,
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Analysis {
     Modes,
     Random,
 }
 
 impl Analysis {
+    /// The analysis by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "modes" => Ok(Analysis::Modes),
-            "random" => Ok(Analysis::Random),
-            other => Err(Error::Unsupported(format!(
-                "unknown analysis \"{other}\"; expected modes or random"
-            ))),
-        }
+        <Analysis as clap::ValueEnum>::from_str(name, false).map_err(|_| {
+            Error::Unsupported(format!(
+                "unknown analysis \"{name}\"; expected modes or random"
+            ))
+        })
     }
 
     pub fn name(self) -> &'static str {
@@ -102,7 +75,7 @@ impl Analysis {
 }
 
 /// How the base acceleration enters a random deck.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum BaseDrive {
     /// Enforced motion: SPCD on the base grids, RLOAD2 TYPE=ACCE.
     Spcd,
@@ -111,14 +84,13 @@ pub enum BaseDrive {
 }
 
 impl BaseDrive {
+    /// The base drive by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "spcd" => Ok(BaseDrive::Spcd),
-            "large-mass" => Ok(BaseDrive::LargeMass),
-            other => Err(Error::Unsupported(format!(
-                "unknown base drive \"{other}\"; expected spcd or large-mass"
-            ))),
-        }
+        <BaseDrive as clap::ValueEnum>::from_str(name, false).map_err(|_| {
+            Error::Unsupported(format!(
+                "unknown base drive \"{name}\"; expected spcd or large-mass"
+            ))
+        })
     }
 }
 
@@ -141,7 +113,7 @@ pub struct DeckFile {
 }
 
 /// What a dialect does: refuse what it cannot express, or write its decks. A new dialect is one
-/// new file implementing this and one line in [`Dialect::writer`].
+/// new file implementing this and one line in [`writer`].
 trait DeckWriter {
     fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>>;
 }
@@ -152,14 +124,15 @@ pub struct Deck<'a> {
     pub model: &'a Model,
     pub modes: &'a Modes,
     pub options: DeckOptions,
-    pub dialect: Dialect,
+    /// Msc, Mystran or Nastran95.
+    pub dialect: Solver,
 }
 
-/// Writes the decks of `model` for `dialect`; one per excitation for a random analysis.
+/// Writes the decks of `model` in `solver`'s dialect; one per excitation for a random analysis.
 pub fn write_decks(
     model: &Model,
     modes: &Modes,
-    dialect: Dialect,
+    solver: Solver,
     options: DeckOptions,
 ) -> Result<Vec<DeckFile>> {
     if model.isolators.len() > MAX_PER_KIND || model.points.len() > MAX_PER_KIND {
@@ -173,9 +146,9 @@ pub fn write_decks(
         model,
         modes,
         options,
-        dialect,
+        dialect: solver.dialect()?,
     };
-    dialect.writer().write(&deck)
+    writer(deck.dialect).write(&deck)
 }
 
 /// Writes each deck into `dir` through a temporary file and a rename, so an error never leaves

@@ -24,6 +24,7 @@ use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
+pub use super::solver::Solver;
 pub use number::{fortran_number, number as parse_fortran_number};
 
 #[derive(Debug, Default, Clone)]
@@ -31,35 +32,6 @@ pub struct ParseOptions {
     /// An f06 whose XY-output summaries name the bare XYPUNCH pairs of a punch file
     /// (NASTRAN-95 punches (x, y) rows without saying which curve they belong to).
     pub curves_from: Option<PathBuf>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Solver {
-    #[serde(rename = "MSC")]
-    Msc,
-    #[serde(rename = "NX")]
-    Nx,
-    Simcenter,
-    #[serde(rename = "MYSTRAN")]
-    Mystran,
-    #[serde(rename = "NASTRAN-95")]
-    Nastran95,
-    /// Neither a banner, a page header nor an OP2 header names one of the above.
-    #[serde(rename = "unknown")]
-    Unknown,
-}
-
-impl std::fmt::Display for Solver {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Solver::Msc => "MSC",
-            Solver::Nx => "NX",
-            Solver::Simcenter => "Simcenter",
-            Solver::Mystran => "MYSTRAN",
-            Solver::Nastran95 => "NASTRAN-95",
-            Solver::Unknown => "unknown solver",
-        })
-    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

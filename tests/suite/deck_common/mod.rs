@@ -3,8 +3,9 @@
 #![allow(dead_code)]
 
 use isoverify::model::Model;
+use isoverify::nastran::Solver;
 use isoverify::nastran::deck::field::FieldWidth;
-use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, Dialect, save, write_decks};
+use isoverify::nastran::deck::{Analysis, BaseDrive, DeckOptions, save, write_decks};
 use isoverify::nastran::results::{FeResults, ParseOptions, parse_file};
 use isoverify::solve::solve_modes;
 use std::path::{Path, PathBuf};
@@ -40,7 +41,7 @@ pub fn scratch(name: &str) -> PathBuf {
 /// Writes the decks of `model` into `dir`; returns their paths.
 pub fn write(
     model: &Model,
-    dialect: Dialect,
+    dialect: Solver,
     analysis: Analysis,
     drive: Option<BaseDrive>,
     dir: &Path,
