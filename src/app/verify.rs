@@ -200,6 +200,7 @@ fn results_of(
         let holds = match analysis {
             Analysis::Modes => !file.results.eigenvalues.is_empty(),
             Analysis::Random => file.results.curves.iter().any(|c| c.kind == "PSDF"),
+            Analysis::Static => !file.results.real_vectors.is_empty(),
         };
         if holds {
             return Ok((op2.clone(), file));

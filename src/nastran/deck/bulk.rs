@@ -126,6 +126,7 @@ pub(super) fn modes_deck(
         template,
         None,
         &[],
+        "",
         w.finish(),
         extension,
     )?])

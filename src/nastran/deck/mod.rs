@@ -16,7 +16,7 @@
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
 //! SDAMPING 40, RANDOM 50 (the templates refer to them); the base drive's SPCD or DAREA is set 31,
-//! its TABLED1 32, the ASD's TABRND1 51.
+//! its TABLED1 32, the ASD's TABRND1 51; sustained load k's GRAV is set 101+k (subcase k+1).
 
 mod bulk;
 mod dynamics;
@@ -25,6 +25,7 @@ mod msc;
 mod mystran;
 mod nastran95;
 mod numbering;
+mod statics;
 mod templates;
 
 use crate::error::{Error, Result};
@@ -39,6 +40,8 @@ use std::path::{Path, PathBuf};
 use bulk::*;
 use dynamics::*;
 pub use numbering::*;
+use statics::static_deck;
+pub use statics::sustained_load_set;
 use templates::*;
 
 /// A dialect's deck writer (see [`Solver::dialect`]).
@@ -54,6 +57,8 @@ fn writer(dialect: Solver) -> &'static dyn DeckWriter {
 pub enum Analysis {
     Modes,
     Random,
+    /// The sustained loads: one static subcase per `[[sustained]]` load.
+    Static,
 }
 
 impl Analysis {
@@ -61,7 +66,7 @@ impl Analysis {
     pub fn parse(name: &str) -> Result<Self> {
         <Analysis as clap::ValueEnum>::from_str(name, false).map_err(|_| {
             Error::Unsupported(format!(
-                "unknown analysis \"{name}\"; expected modes or random"
+                "unknown analysis \"{name}\"; expected modes, random or static"
             ))
         })
     }
@@ -70,6 +75,7 @@ impl Analysis {
         match self {
             Analysis::Modes => "modes",
             Analysis::Random => "random",
+            Analysis::Static => "static",
         }
     }
 }
@@ -176,6 +182,9 @@ mod tests {
             mystran::MODES_TEMPLATE,
             nastran95::MODES_TEMPLATE,
             nastran95::RANDOM_TEMPLATE,
+            msc::STATIC_TEMPLATE,
+            mystran::STATIC_TEMPLATE,
+            nastran95::STATIC_TEMPLATE,
         ] {
             let values = [
                 ("HEADER", ""),
@@ -183,6 +192,7 @@ mod tests {
                 ("SUBTITLE", ""),
                 ("OUTPUT_SET", ""),
                 ("XY_REQUESTS", ""),
+                ("SUBCASES", ""),
                 ("BULK", ""),
             ];
             render(t, &values).unwrap();

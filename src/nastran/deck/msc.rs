@@ -1,19 +1,21 @@
 //! MSC / NX / Simcenter Nastran: SOL 103 with EIGRL; SOL 111 random with CBUSH/PBUSH (K, B, GE),
 //! the base driven by SPCD + RLOAD2 TYPE=ACCE or by a large mass, TABDMP1 TYPE CRIT, RANDPS and a
-//! LOG LOG TABRND1, XY output of DISP, VELO, ACCE PSDF.
+//! LOG LOG TABRND1, XY output of DISP, VELO, ACCE PSDF; SOL 101 with a GRAV subcase per sustained
+//! load.
 
 use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, DLOAD_SET, Deck, DeckFile, DeckWriter, EXCITE_SET, LOAD_TABLE, METHOD_SET,
     asd_breakpoints, assemble, base_grids, body_and_isolators, bushes, damping_table, frequencies,
-    grid_point_weight, large_mass_drive, modes_deck, randps, spc1, tabrnd1, unit_load_table,
-    upper_frequency,
+    grid_point_weight, large_mass_drive, modes_deck, randps, spc1, static_deck, tabrnd1,
+    unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 use crate::model::Excitation;
 
 pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_modes.bdf");
 pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_random.bdf");
+pub const STATIC_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_static.bdf");
 
 pub struct Msc;
 
@@ -34,6 +36,13 @@ impl DeckWriter for Msc {
                 body_and_isolators(&mut w, m, false, "RBE2")?;
                 bushes(&mut w, m, true, structural)?;
                 modes_deck(deck, w, |w| eigrl(w, 6), MODES_TEMPLATE, "bdf")
+            }
+            Analysis::Static => {
+                // Dampers and structural damping carry no static load.
+                let mut w = CardWriter::new(deck.options.width);
+                body_and_isolators(&mut w, m, false, "RBE2")?;
+                bushes(&mut w, m, false, None)?;
+                static_deck(deck, w, STATIC_TEMPLATE, "bdf")
             }
             Analysis::Random => {
                 if m.excitations.is_empty() {
@@ -75,6 +84,7 @@ impl DeckWriter for Msc {
                         RANDOM_TEMPLATE,
                         Some(e),
                         &["XYPRINT", "XYPUNCH"],
+                        "",
                         w.finish(),
                         "bdf",
                     )?);

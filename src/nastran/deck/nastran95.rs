@@ -1,4 +1,5 @@
-//! NASTRAN-95 (COSMIC): SOL 3 normal modes and SOL 11 modal frequency response with RANDOM.
+//! NASTRAN-95 (COSMIC): SOL 3 normal modes, SOL 11 modal frequency response with RANDOM, and SOL 1
+//! statics with a GRAV subcase per sustained load.
 //! It has no CBUSH, so each isolator is three CELAS2 between body and base grids that both carry
 //! the isolator's CORD2R as CD (and three more on components 4–6 for rotational stiffness); RBE2 is spelled CRBE2; the base is driven by a large mass; TABDMP1
 //! holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is densified.
@@ -12,12 +13,13 @@ use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, Deck, DeckFile, DeckWriter, asd_breakpoints, assemble, base_grid,
     body_and_isolators, body_grid, celas2_id, damping_table, eigr_givens, frequencies,
-    large_mass_drive, modes_deck, randps, tabrnd1, unit_load_table, upper_frequency,
+    large_mass_drive, modes_deck, randps, static_deck, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 
 pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_modes.inp");
 pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_random.inp");
+pub const STATIC_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_static.inp");
 
 /// Largest relative deviation the densified linear TABRND1 may have from the log-log profile.
 const DENSIFY_TOLERANCE: f64 = 1e-6;
@@ -41,6 +43,11 @@ impl DeckWriter for Nastran95 {
             _ => {}
         }
         match deck.options.analysis {
+            Analysis::Static => {
+                let mut w = CardWriter::new(deck.options.width);
+                structure(&mut w, deck)?;
+                static_deck(deck, w, STATIC_TEMPLATE, "inp")
+            }
             Analysis::Modes => {
                 let mut w = CardWriter::new(deck.options.width);
                 structure(&mut w, deck)?;
@@ -96,6 +103,7 @@ impl DeckWriter for Nastran95 {
                         RANDOM_TEMPLATE,
                         Some(e),
                         &["XYPRINT,XYPUNCH"],
+                        "",
                         w.finish(),
                         "inp",
                     )?);

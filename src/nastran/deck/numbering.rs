@@ -20,6 +20,7 @@ pub(super) const LOAD_TABLE: i64 = 32;
 pub const SDAMPING_SET: i64 = 40;
 pub const RANDOM_SET: i64 = 50;
 pub(super) const PSD_TABLE: i64 = 51;
+pub(super) const SUSTAINED_LOAD_SET: i64 = 101;
 
 /// Isolator `i` (0-based, model order) → its ids.
 pub fn body_grid(i: usize) -> i64 {

@@ -101,12 +101,14 @@ pub(super) fn deck_file_name(
     }
 }
 
-/// Fills a dialect's template with the header, title, output requests and bulk data.
+/// Fills a dialect's template with the header, title, output requests, subcases and bulk data.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn assemble(
     deck: &Deck,
     template: &str,
     excitation: Option<&Excitation>,
     xy_verbs: &[&str],
+    subcases: &str,
     bulk: String,
     extension: &str,
 ) -> Result<DeckFile> {
@@ -121,6 +123,7 @@ pub(super) fn assemble(
         ("SUBTITLE", subtitle.as_str()),
         ("OUTPUT_SET", set.as_str()),
         ("XY_REQUESTS", xy.as_str()),
+        ("SUBCASES", subcases),
         ("BULK", bulk.as_str()),
     ];
     let text = render(template, &values)?;

@@ -9,6 +9,7 @@ mod complex;
 mod detect;
 mod eigen;
 mod f06;
+mod forces;
 mod gpwg;
 mod lines;
 mod messages;
@@ -25,6 +26,7 @@ use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
 pub use super::solver::Solver;
+pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
 
 #[derive(Debug, Default, Clone)]
@@ -225,6 +227,9 @@ pub struct FeResults {
     pub real_vectors: Vec<RealVectors>,
     pub curves: Vec<Curve>,
     pub complex_vectors: Vec<ComplexVector>,
+    /// Spring forces (CELAS2, CBUSH) of a static run.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub element_forces: Vec<ElementForces>,
     pub grid_point_weight: Option<GridPointWeight>,
     pub messages: Vec<Message>,
     /// Why the output shows the run stopped: a FATAL message (not POTENTIALLY FATAL), a
@@ -253,6 +258,7 @@ impl FeResults {
             real_vectors: Vec::new(),
             curves: Vec::new(),
             complex_vectors: Vec::new(),
+            element_forces: Vec::new(),
             grid_point_weight: None,
             messages: Vec::new(),
             stopped: None,
@@ -287,6 +293,22 @@ impl FeResults {
             });
         }
         self.real_vectors.len() - 1
+    }
+
+    /// As [`FeResults::real_vectors_index`], for element forces.
+    fn element_forces_index(&mut self, element_type: &'static str, subcase: Option<u32>) -> usize {
+        let continues = self
+            .element_forces
+            .last()
+            .is_some_and(|f| f.element_type == element_type && f.subcase == subcase);
+        if !continues {
+            self.element_forces.push(ElementForces {
+                element_type,
+                subcase,
+                elements: Vec::new(),
+            });
+        }
+        self.element_forces.len() - 1
     }
 }
 

@@ -192,7 +192,7 @@ fn values_of(
 
 /// The quantity a vector-table heading names, and whether the table is complex:
 /// `C O M P L E X   D I S P L A C E M E N T   V E C T O R`, `V E L O C I T Y   V E C T O R`,
-/// `C O M P L E X   E I G E N V E C T O R   NO. 1`, …
+/// `C O M P L E X   E I G E N V E C T O R   NO. 1`, MYSTRAN's `D I S P L A C E M E N T S`, …
 pub fn vector_heading(body: &str) -> Option<(&'static str, bool)> {
     static QUANTITIES: [(Needle, &str); 4] = [
         (
@@ -210,6 +210,10 @@ pub fn vector_heading(body: &str) -> Option<(&'static str, bool)> {
         ),
     ];
     static COMPLEX: Needle = Needle::new("C O M P L E X");
+    // MYSTRAN's static displacements: the spaced word alone.
+    if body.trim() == "D I S P L A C E M E N T S" {
+        return Some(("DISPLACEMENT", false));
+    }
     let (_, quantity) = QUANTITIES.iter().find(|(heading, _)| heading.is_in(body))?;
     Some((quantity, COMPLEX.is_in(body)))
 }

@@ -7,6 +7,7 @@ use super::super::complex::{Form, complex_eigenvalue};
 use super::super::eigen::{
     EIGENVALUE_HEADING, eigenvector_heading, mystran_output_for, spaced_heading,
 };
+use super::super::forces;
 use super::super::messages;
 use super::super::needle::Needle;
 use super::super::number::{integer_after, value_after};
@@ -21,20 +22,24 @@ static GPWG_HEADING: Needle = Needle::new("W E I G H T   G E N E R A T O R");
 static SUBCASE: Needle = Needle::new("SUBCASE ");
 static SUPERELEMENT: Needle = Needle::new("SUPERELEMENT ");
 static COMPONENT: Needle = Needle::new("COMPONENT ");
+static MYSTRAN_SUBCASE: Needle = Needle::new("OUTPUT FOR SUBCASE");
 
 /// A recogniser: takes the line (carriage control, body) and returns true, or leaves it.
 type Recogniser = fn(&mut Reader, u8, &str) -> bool;
 
 /// Every line outside a table's rows is offered to these in turn.
-const RECOGNISERS: [Recogniser; 12] = [
+const RECOGNISERS: [Recogniser; 15] = [
     Reader::end_of_job_line,
     Reader::job_terminated_line,
     Reader::message_line,
     Reader::eigenvalue_heading,
     Reader::mystran_output_for,
     Reader::mystran_block_heading,
+    Reader::mystran_output_for_subcase,
     Reader::real_eigenvector_heading,
     Reader::vector_heading,
+    Reader::force_heading,
+    Reader::mystran_force_heading,
     Reader::gpwg_heading,
     Reader::xy_summary_heading,
     Reader::xy_data_heading,
@@ -114,6 +119,52 @@ impl Reader {
             self.start_eigenvector(mode, None, false);
         } else {
             *self.mystran_blocks_skipped.entry(block).or_default() += 1;
+        }
+        true
+    }
+
+    /// MYSTRAN's `OUTPUT FOR SUBCASE n` above a static run's blocks.
+    fn mystran_output_for_subcase(&mut self, _: u8, body: &str) -> bool {
+        let Some(subcase) = MYSTRAN_SUBCASE
+            .is_in(body)
+            .then(|| integer_after(body, MYSTRAN_SUBCASE.text))
+            .flatten()
+        else {
+            return false;
+        };
+        self.end_table();
+        self.mystran_layout = true;
+        self.subcase = Some(subcase);
+        true
+    }
+
+    /// MSC's and NASTRAN-95's spring force headings.
+    fn force_heading(&mut self, _: u8, body: &str) -> bool {
+        let Some(element_type) = forces::heading(body) else {
+            return false;
+        };
+        let index = self
+            .results
+            .element_forces_index(element_type, self.subcase);
+        self.start_table(Table::ElementForces(index));
+        true
+    }
+
+    /// MYSTRAN's `E L E M E N T   E N G I N E E R I N G   F O R C E S` and the type line under it.
+    fn mystran_force_heading(&mut self, _: u8, body: &str) -> bool {
+        if forces::is_mystran_forces_heading(body) {
+            self.end_table();
+            self.mystran_forces_above = true;
+            return true;
+        }
+        if !std::mem::take(&mut self.mystran_forces_above) {
+            return false;
+        }
+        if let Some(element_type) = forces::mystran_type(body) {
+            let index = self
+                .results
+                .element_forces_index(element_type, self.subcase);
+            self.start_table(Table::ElementForces(index));
         }
         true
     }

@@ -18,7 +18,7 @@ use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
-    gpwg, messages,
+    forces, gpwg, messages,
 };
 use headings::is_end_of_job;
 use std::collections::{BTreeMap, HashMap};
@@ -33,6 +33,8 @@ enum Table {
     Eigenvector(usize, bool),
     /// Index into `real_vectors`.
     RealVectors(usize),
+    /// Index into `element_forces`.
+    ElementForces(usize),
     Complex(ComplexTable),
     /// Index into `curves`.
     XyData(usize),
@@ -95,6 +97,8 @@ struct Reader {
     mystran_blocks_skipped: BTreeMap<String, u32>,
     unpaired_complex_rows: u64,
     gpwg_count: u32,
+    /// MYSTRAN's `E L E M E N T   E N G I N E E R I N G   F O R C E S`, until its type line.
+    mystran_forces_above: bool,
 }
 
 pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> {
@@ -126,6 +130,7 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         mystran_blocks_skipped: BTreeMap::new(),
         unpaired_complex_rows: 0,
         gpwg_count: 0,
+        mystran_forces_above: false,
     };
     let mut line_no = 0u64;
     while let Some(line) = lines.next_line()? {
@@ -237,6 +242,17 @@ impl Reader {
                         None => false,
                     },
                     Err(not_a_row) => self.malformed(not_a_row),
+                }
+            }
+            Table::ElementForces(index) => {
+                let index = *index;
+                let table = self.results.element_forces.get_mut(index);
+                match table.and_then(|t| Some((forces::row(t.element_type, body)?, t))) {
+                    Some((elements, table)) => {
+                        table.elements.extend(elements);
+                        true
+                    }
+                    None => false,
                 }
             }
             Table::Complex(table) => {
@@ -371,6 +387,7 @@ impl Reader {
         let found_anything = !r.eigenvalues.is_empty()
             || !r.eigenvectors.is_empty()
             || !r.real_vectors.is_empty()
+            || !r.element_forces.is_empty()
             || !r.curves.is_empty()
             || !r.complex_vectors.is_empty()
             || r.grid_point_weight.is_some()
