@@ -10,7 +10,7 @@ use crate::files::write_atomic;
 use crate::model::{Model, sha256_hex};
 pub use crate::nastran::Solver;
 use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{Analysis, DeckOptions, save, write_decks};
+use crate::nastran::deck::{Analysis, DeckFile, DeckOptions, save, write_decks};
 use crate::nastran::run::{RunOutput, find_executable, run_msc, run_mystran, run_nastran95};
 use crate::solve::{Modes, solve_modes};
 use std::path::{Path, PathBuf};
@@ -31,6 +31,8 @@ pub struct VerifyOptions {
     pub tolerances: Option<String>,
     /// The case directory to write.
     pub output: PathBuf,
+    /// One analysis; None: every analysis the model asks for that the solver can do.
+    pub analysis: Option<Analysis>,
 }
 
 impl VerifyOptions {
@@ -45,6 +47,7 @@ impl VerifyOptions {
             timeout: Duration::from_secs(600),
             tolerances: None,
             output,
+            analysis: None,
         }
     }
 }
@@ -67,9 +70,62 @@ impl Verified {
     }
 }
 
-/// MYSTRAN has no frequency response; the other two do random as well.
-fn does_random(solver: Solver) -> bool {
-    solver != Solver::Mystran
+/// Why `solver` cannot do `analysis`, if it cannot: MYSTRAN has no frequency response.
+fn cannot(solver: Solver, analysis: Analysis) -> Option<String> {
+    match (solver, analysis) {
+        (Solver::Mystran, Analysis::Random) => Some("MYSTRAN has no frequency response".into()),
+        _ => None,
+    }
+}
+
+/// Why the model asks nothing of `analysis`, if it does not.
+fn not_asked(model: &Model, analysis: Analysis) -> Option<String> {
+    match analysis {
+        Analysis::Modes => None,
+        Analysis::Random => (model.excitations.is_empty() || model.frequencies.is_empty())
+            .then(|| "the model has no [[excitation]] or [frequencies]".into()),
+        Analysis::Static => model
+            .sustained
+            .is_empty()
+            .then(|| "the model has no [[sustained]] load".into()),
+    }
+}
+
+/// The runs of a verification — one deck per analysis, a random deck per excitation — and a
+/// warning for each analysis skipped. An analysis asked for by name that cannot run is an error.
+fn plan(
+    model: &Model,
+    solver: Solver,
+    asked: Option<Analysis>,
+) -> Result<(Vec<(Analysis, Option<String>)>, Vec<String>)> {
+    let analyses = match asked {
+        Some(a) => vec![a],
+        None => vec![Analysis::Modes, Analysis::Random, Analysis::Static],
+    };
+    let mut jobs = Vec::new();
+    let mut skipped = Vec::new();
+    for analysis in analyses {
+        if let Some(why) = cannot(solver, analysis).or_else(|| not_asked(model, analysis)) {
+            if asked.is_some() {
+                return Err(Error::Unsupported(format!(
+                    "--analysis {}: {why}",
+                    analysis.name()
+                )));
+            }
+            skipped.push(format!("{} analysis skipped: {why}", analysis.name()));
+            continue;
+        }
+        match analysis {
+            Analysis::Random => jobs.extend(
+                model
+                    .excitations
+                    .iter()
+                    .map(|e| (Analysis::Random, Some(e.name.clone()))),
+            ),
+            _ => jobs.push((analysis, None)),
+        }
+    }
+    Ok((jobs, skipped))
 }
 
 /// The executable `verify` runs: `given`, else the solver's environment variable, else its
@@ -93,6 +149,19 @@ fn solver_variable(solver: Solver) -> (&'static str, &'static str) {
     }
 }
 
+/// The command line that runs this verification, for the report's provenance.
+pub fn command(args: &VerifyOptions) -> String {
+    let mut command = format!(
+        "isoverify verify {} --solver {}",
+        args.model.display(),
+        args.solver.name()
+    );
+    if let Some(a) = args.analysis {
+        command.push_str(&format!(" --analysis {}", a.name()));
+    }
+    command
+}
+
 pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let solver = args.solver;
     let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
@@ -112,12 +181,32 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let case = &args.output;
 
     // Validate before touching the case directory.
-    Model::load(&args.model)?;
+    let given = Model::load(&args.model)?;
+    let (jobs, skipped) = plan(&given, solver, args.analysis)?;
     std::fs::create_dir_all(case).map_err(|e| Error::io(case, e))?;
     let case_model = case.join(MODEL);
     let bytes = std::fs::read(&args.model).map_err(|e| Error::io(&args.model, e))?;
-    if std::fs::read(&case_model).ok().as_deref() != Some(&bytes[..]) {
-        write_atomic(&case_model, &bytes)?;
+    copy_if_changed(&bytes, &case_model)?;
+    // The files the model names (CSV tables) go beside it, so the case reads on its own.
+    let model_dir = args.model.parent().unwrap_or(Path::new("."));
+    for name in &given.source.inputs {
+        let inside = Path::new(name)
+            .components()
+            .all(|c| matches!(c, std::path::Component::Normal(_)));
+        if !inside {
+            return Err(Error::Unsupported(format!(
+                "{}: the model names \"{name}\", which a case directory cannot hold beside its model.toml \
+                 (name files beside the model or below its directory)",
+                args.model.display()
+            )));
+        }
+        let from = model_dir.join(name);
+        let input = std::fs::read(&from).map_err(|e| Error::io(&from, e))?;
+        let to = case.join(name);
+        if let Some(dir) = to.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+        copy_if_changed(&input, &to)?;
     }
     let model = Model::load(&case_model)?;
     let native = solve_modes(&model)?;
@@ -125,36 +214,31 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let work = case.join(solver.name());
 
     // Verify's own warnings; the model's and the comparison's come with the outcome.
-    let mut warnings = Vec::new();
+    let mut warnings = skipped;
     let mut stored = Vec::new();
     let mut files = Vec::new();
-    let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
-    if does_random(solver) {
-        if model.excitations.is_empty() || model.frequencies.is_empty() {
-            warnings.push(
-                "the model has no [[excitation]] or [frequencies]: random analysis skipped".into(),
-            );
-        } else {
-            jobs.extend(
-                model
-                    .excitations
-                    .iter()
-                    .map(|e| (Analysis::Random, Some(e.name.clone()))),
-            );
+    // Every deck is written before any run; a deck the solver's dialect refuses (MYSTRAN reads
+    // no viscous dampers) skips its analysis unless that analysis was asked for by name.
+    let mut runs = Vec::new();
+    for (analysis, excitation) in jobs {
+        match job_decks(&model, &native, solver, analysis, excitation.as_deref()) {
+            Ok(decks) => runs.push((analysis, excitation, decks)),
+            Err(Error::Unsupported(why)) if args.analysis.is_none() => {
+                warnings.push(format!("{} analysis skipped: {why}", analysis.name()));
+            }
+            Err(e) => return Err(e),
         }
     }
-    for (analysis, excitation) in jobs {
-        let output = run_job(
-            &model,
-            &native,
-            solver,
-            analysis,
-            excitation.as_deref(),
-            &work,
-            &exe,
-            rfdir.as_deref(),
-            timeout,
-        )?;
+    if runs.is_empty() {
+        return Err(Error::Unsupported(format!(
+            "nothing to verify with {solver}: {}",
+            warnings.join("; ")
+        )));
+    }
+    let mut analyses: Vec<&str> = runs.iter().map(|(a, _, _)| a.name()).collect();
+    analyses.dedup();
+    for (analysis, excitation, decks) in runs {
+        let output = run_deck(solver, &decks, &work, &exe, rfdir.as_deref(), timeout)?;
         let (results, mut file) = results_of(&output, analysis, &mut warnings)?;
         let result_bytes = std::fs::read(&results).map_err(|e| Error::io(&results, e))?;
         stored.push(StoredResult {
@@ -170,15 +254,11 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     }
 
     let mut manifest = Manifest::load_or_new(case)?;
-    manifest.replace_solver(solver.name(), stored);
+    manifest.replace(solver.name(), &analyses, stored);
     write_atomic(&case.join(MANIFEST), manifest.text().as_bytes())?;
 
     let mut compared = Compared::of(model, native, Request::case(&files, tolerances))?;
-    let command = format!(
-        "isoverify verify {} --solver {}",
-        args.model.display(),
-        solver.name()
-    );
+    let command = command(args);
     let report_dir = work.join("report");
     compared.write_report(&report_dir, &command)?;
     Ok(Verified {
@@ -186,6 +266,14 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
         report_dir,
         warnings,
     })
+}
+
+/// Writes `bytes` to `to` unless it already holds them.
+fn copy_if_changed(bytes: &[u8], to: &Path) -> Result<()> {
+    if std::fs::read(to).ok().as_deref() != Some(bytes) {
+        write_atomic(to, bytes)?;
+    }
+    Ok(())
 }
 
 /// The results of a run: the OP2 when the solver wrote one that holds what the analysis
@@ -215,20 +303,14 @@ fn results_of(
     Ok((output.output.clone(), FeFile::load(&output.output)?))
 }
 
-/// Writes one deck (a random deck holds one excitation) into `work`, runs the solver on it and
-/// returns the output files.
-#[allow(clippy::too_many_arguments)]
-fn run_job(
+/// The deck of one run (a random deck holds one excitation), in memory.
+fn job_decks(
     model: &Model,
     native: &Modes,
     solver: Solver,
     analysis: Analysis,
     excitation: Option<&str>,
-    work: &Path,
-    exe: &Path,
-    rfdir: Option<&Path>,
-    timeout: Duration,
-) -> Result<RunOutput> {
+) -> Result<Vec<DeckFile>> {
     let mut single = model.clone();
     if let Some(name) = excitation {
         single.excitations.retain(|e| e.name == name);
@@ -238,8 +320,19 @@ fn run_job(
         width: FieldWidth::Large,
         base_drive: None,
     };
-    let decks = write_decks(&single, native, solver, options)?;
-    let paths = save(work, &decks)?;
+    write_decks(&single, native, solver, options)
+}
+
+/// Writes a run's deck into `work`, runs the solver on it and returns the output files.
+fn run_deck(
+    solver: Solver,
+    decks: &[DeckFile],
+    work: &Path,
+    exe: &Path,
+    rfdir: Option<&Path>,
+    timeout: Duration,
+) -> Result<RunOutput> {
+    let paths = save(work, decks)?;
     let deck = paths.first().ok_or_else(|| {
         Error::Unsupported(format!("the {} writer produced no deck", solver.name()))
     })?;

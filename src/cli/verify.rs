@@ -1,11 +1,12 @@
-//! `isoverify verify MODEL --solver mystran|nastran95|msc [--exe PATH] -o DIR`: writes the decks,
+//! `isoverify verify MODEL --solver mystran|nastran95|msc [--analysis A] [--exe PATH] -o DIR`: writes the decks,
 //! runs the solver, stores its output as a case (model, results, manifest), compares and
 //! reports.
 
 use super::Outcome;
 use super::compare::tables;
-use crate::app::verify::{Solver, Verified, VerifyOptions, verify};
+use crate::app::verify::{Solver, Verified, VerifyOptions, command, verify};
 use crate::error::Result;
+use crate::nastran::deck::Analysis;
 use crate::report::console::wrote_lines;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -17,6 +18,9 @@ pub struct Args {
     /// Solver
     #[arg(long, value_enum)]
     pub solver: Solver,
+    /// One analysis (default: every analysis the model asks for that the solver can do)
+    #[arg(long, value_enum)]
+    pub analysis: Option<Analysis>,
     /// Solver executable (default: ISOVERIFY_MYSTRAN / ISOVERIFY_NASTRAN95, else `mystran`, `nastrn` or `nastran` on PATH)
     #[arg(long, value_name = "PATH")]
     pub exe: Option<PathBuf>,
@@ -38,7 +42,7 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let mut verified = verify(&VerifyOptions {
+    let options = VerifyOptions {
         model: args.model.clone(),
         solver: args.solver,
         exe: args.exe.clone(),
@@ -46,14 +50,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
         timeout: Duration::from_secs(args.timeout),
         tolerances: args.tolerances.clone(),
         output: args.output.clone(),
-    })?;
+        analysis: args.analysis,
+    };
+    let mut verified = verify(&options)?;
     if let Some(path) = &args.junit {
-        let command = format!(
-            "isoverify verify {} --solver {}",
-            args.model.display(),
-            args.solver.name()
-        );
-        verified.compared.write_junit(path, &command)?;
+        verified.compared.write_junit(path, &command(&options))?;
     }
     Ok(outcome(&verified))
 }

@@ -60,9 +60,11 @@ impl Manifest {
         }
     }
 
-    /// Replaces the results of `solver` with `results`, keeping the other solvers' entries.
-    pub fn replace_solver(&mut self, solver: &str, results: Vec<StoredResult>) {
-        self.results.retain(|r| r.solver != solver);
+    /// Replaces `solver`'s results of `analyses` with `results`, keeping the other solvers' and
+    /// the other analyses' entries.
+    pub fn replace(&mut self, solver: &str, analyses: &[&str], results: Vec<StoredResult>) {
+        self.results
+            .retain(|r| r.solver != solver || !analyses.contains(&r.analysis.as_str()));
         self.results.extend(results);
         self.results.sort_by(|a, b| a.file.cmp(&b.file));
         self.isoverify = env!("CARGO_PKG_VERSION").into();

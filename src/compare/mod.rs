@@ -11,12 +11,14 @@ mod lines;
 mod modes;
 pub mod psd;
 mod random;
+mod statics;
 mod tolerances;
 
 pub use fe::{FeFile, fe_modes, load_files};
 pub use modes::{FeMode, ModeComparison, ModePair, Subspace, compare_modes, mac, print_floor};
 pub use random::{PsdDelta, RmsDelta};
 pub(crate) use random::{component_of, quantity_of};
+pub use statics::{StaticDelta, is_static};
 pub use tolerances::Tolerances;
 pub(crate) use tolerances::override_limits;
 
@@ -37,6 +39,7 @@ pub enum Verdict {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
     /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties,
+    /// static-deflection, static-force,
     /// fe-file-complete (the file ends early), fe-results (a result the run should print is
     /// missing), fe-frequency-lines (the FE lines miss some of the model's grid).
     pub kind: &'static str,
@@ -148,6 +151,9 @@ pub struct Comparison {
     pub mode_sets: Vec<ModeComparison>,
     pub rms: Vec<RmsDelta>,
     pub psd: Vec<PsdDelta>,
+    /// Sustained loads against static FE runs.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub statics: Vec<StaticDelta>,
     pub mass_properties: Option<MassProperties>,
     pub checks: Vec<Check>,
     pub warnings: Vec<String>,
@@ -374,6 +380,40 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         }
     }
 
+    let (statics, missing) = statics::compare_static(model, files)?;
+    for what in missing {
+        checks.push(Check::missing("fe-results", what));
+    }
+    for d in &statics {
+        let scale = match (d.quantity, d.component.starts_with('R')) {
+            ("force", _) => "the largest isolator force",
+            (_, true) => "its largest rotation",
+            _ => "its largest translation",
+        };
+        checks.push(
+            Check::at_most(
+                if d.quantity == "force" {
+                    "static-force"
+                } else {
+                    "static-deflection"
+                },
+                format!(
+                    "{}: {}: {} {} {} (relative to {scale} of the load)",
+                    file_label(&d.fe_file),
+                    d.load,
+                    d.at,
+                    d.quantity,
+                    d.component
+                ),
+                d.delta_pct,
+                tol.static_pct,
+                "%",
+                Some(d.floor_pct),
+            )
+            .in_file(&d.fe_file),
+        );
+    }
+
     if has_curves && rms.is_empty() {
         return Err(Error::Unsupported(
             "no FE PSD curve belongs to a response grid of this model (CG grid 1, point grids 301…): the FE files do not match the model".into(),
@@ -383,9 +423,9 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         .iter()
         .flat_map(|s| s.pairs.iter().cloned())
         .collect();
-    if modes.is_empty() && rms.is_empty() && mass_properties.is_none() {
+    if modes.is_empty() && rms.is_empty() && mass_properties.is_none() && statics.is_empty() {
         return Err(Error::Unsupported(
-            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight".into(),
+            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight, no static results".into(),
         ));
     }
     for c in checks
@@ -413,6 +453,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         mode_sets,
         rms,
         psd,
+        statics,
         mass_properties,
         checks,
         warnings,

@@ -31,6 +31,9 @@ pub struct Tolerances {
     pub generalized_mass: f64,
     /// Relative difference of the grid point weight generator's mass and inertia to the model's.
     pub mass_properties: f64,
+    /// A sustained load's static deflection or isolator force, FE − native, relative to the
+    /// largest of its kind in the load, in per cent.
+    pub static_pct: f64,
 }
 
 impl Tolerances {
@@ -49,6 +52,7 @@ impl Tolerances {
             psd_band_share: 0.01,
             generalized_mass: 1e-4,
             mass_properties: 1e-5,
+            static_pct: 1e-3,
         }
     }
 
@@ -65,6 +69,7 @@ impl Tolerances {
             psd_band_share: 0.01,
             generalized_mass: 0.1,
             mass_properties: 0.05,
+            static_pct: 10.0,
         }
     }
 
@@ -108,6 +113,7 @@ impl Tolerances {
             psd_band_share: Option<f64>,
             generalized_mass: Option<f64>,
             mass_properties: Option<f64>,
+            static_pct: Option<f64>,
         }
         let f: File = toml::from_str(text)
             .map_err(|e| Error::model(path, "(tolerances)", e.to_string().trim().to_string()))?;
@@ -152,6 +158,7 @@ impl Tolerances {
                     &mut t.generalized_mass,
                 ),
                 ("mass_properties", f.mass_properties, &mut t.mass_properties),
+                ("static_pct", f.static_pct, &mut t.static_pct),
             ],
         )?;
         if t.psd_band_share > 1.0 {

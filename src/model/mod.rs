@@ -257,6 +257,9 @@ pub struct Source {
     pub path: PathBuf,
     /// sha256 of the model file's bytes, lower-case hex.
     pub sha256: String,
+    /// The files the model names (CSV tables), as written: relative to the model's directory.
+    #[serde(skip)]
+    pub inputs: Vec<String>,
 }
 
 /// sha256 of bytes as lower-case hex.
@@ -280,7 +283,11 @@ impl Model {
     /// paths (CSV files).
     pub fn from_toml(text: &str, path: &Path, sha256: String) -> Result<Model> {
         let raw: ModelFile = toml::from_str(text).map_err(|e| toml_error(path, text, &e))?;
-        Builder { file: path }.build(raw, sha256)
+        Builder {
+            file: path,
+            inputs: Default::default(),
+        }
+        .build(raw, sha256)
     }
 
     /// Names of all response points: "cg" first, then the named points.

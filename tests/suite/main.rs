@@ -45,6 +45,7 @@ mod random_reference;
 mod realworld_results;
 mod report;
 mod shock;
+mod static_loads;
 mod uff;
 mod uncertainty;
 mod uncertainty_report;

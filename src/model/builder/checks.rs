@@ -58,7 +58,9 @@ impl Builder<'_> {
         Ok(v / n)
     }
 
+    /// A file the model names (a CSV table), relative to the model file; recorded as an input.
     pub(super) fn relative(&self, name: &str) -> PathBuf {
+        self.inputs.borrow_mut().push(name.to_string());
         self.file.parent().unwrap_or(Path::new(".")).join(name)
     }
 

@@ -19,6 +19,8 @@ use std::path::Path;
 
 pub(super) struct Builder<'a> {
     pub(super) file: &'a Path,
+    /// The files the model names, as written, in the order read.
+    pub(super) inputs: std::cell::RefCell<Vec<String>>,
 }
 
 impl Builder<'_> {
@@ -130,6 +132,7 @@ impl Builder<'_> {
             source: Source {
                 path: self.file.to_path_buf(),
                 sha256,
+                inputs: self.inputs.take(),
             },
         })
     }

@@ -32,11 +32,11 @@ pub fn base_grid(i: usize) -> i64 {
 pub fn isolator_cord(i: usize) -> i64 {
     1 + i as i64
 }
-pub(super) fn bush_id(i: usize) -> i64 {
+pub fn bush_id(i: usize) -> i64 {
     101 + i as i64
 }
 /// Spring (CELAS2) of isolator `i` on component `a` (0, 1, 2 along p, q, r; 3, 4, 5 about them).
-pub(super) fn celas2_id(i: usize, a: usize) -> i64 {
+pub fn celas2_id(i: usize, a: usize) -> i64 {
     1000 + 10 * (i as i64 + 1) + a as i64 + 1
 }
 /// Named point `j` (0-based) → its grid.
