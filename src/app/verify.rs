@@ -91,13 +91,12 @@ fn not_asked(model: &Model, analysis: Analysis) -> Option<String> {
     }
 }
 
+/// One run: the analysis and, for random, the excitation.
+type Job = (Analysis, Option<String>);
+
 /// The runs of a verification — one deck per analysis, a random deck per excitation — and a
 /// warning for each analysis skipped. An analysis asked for by name that cannot run is an error.
-fn plan(
-    model: &Model,
-    solver: Solver,
-    asked: Option<Analysis>,
-) -> Result<(Vec<(Analysis, Option<String>)>, Vec<String>)> {
+fn plan(model: &Model, solver: Solver, asked: Option<Analysis>) -> Result<(Vec<Job>, Vec<String>)> {
     let analyses = match asked {
         Some(a) => vec![a],
         None => vec![Analysis::Modes, Analysis::Random, Analysis::Static],

@@ -5,4 +5,4 @@ pub mod results;
 pub mod run;
 mod solver;
 
-pub use solver::Solver;
+pub use solver::{Solver, choice};

@@ -30,11 +30,7 @@ pub enum Solver {
 impl Solver {
     /// The solver by the name the CLI and the GUI take (`msc`, `mystran`, `nastran95`).
     pub fn parse(name: &str) -> Result<Self> {
-        <Solver as clap::ValueEnum>::from_str(name, false).map_err(|_| {
-            Error::Unsupported(format!(
-                "unknown solver \"{name}\"; expected mystran, nastran95 or msc"
-            ))
-        })
+        choice("solver", name)
     }
 
     /// The lower-case name used in file names, case directories and manifests.
@@ -61,6 +57,24 @@ impl Solver {
     }
 }
 
+/// A choice by its CLI name, for callers that take it as text (the GUI's query); an unknown name
+/// is refused with the names there are: `unknown solver "x"; expected msc, mystran or nastran95`.
+pub fn choice<T: clap::ValueEnum>(what: &str, name: &str) -> Result<T> {
+    T::from_str(name, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value())
+            .map(|p| p.get_name().to_string())
+            .collect();
+        let expected = match names.split_last() {
+            Some((last, [])) => last.clone(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        };
+        Error::Unsupported(format!("unknown {what} \"{name}\"; expected {expected}"))
+    })
+}
+
 impl std::fmt::Display for Solver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
@@ -85,7 +99,12 @@ mod tests {
         }
         for name in ["nx", "simcenter", "unknown", "abaqus"] {
             let e = Solver::parse(name).unwrap_err().to_string();
-            assert!(e.contains(&format!("unknown solver \"{name}\"")), "{e}");
+            assert!(
+                e.contains(&format!(
+                    "unknown solver \"{name}\"; expected msc, mystran or nastran95"
+                )),
+                "{e}"
+            );
         }
         assert_eq!(Solver::Nx.dialect().unwrap(), Solver::Msc);
         assert!(Solver::Unknown.dialect().is_err());

@@ -31,7 +31,7 @@ mod templates;
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Excitation, Model, frequency_grid};
-use crate::nastran::Solver;
+use crate::nastran::{Solver, choice};
 use crate::solve::Modes;
 use field::{Card, CardWriter, Field, FieldWidth};
 use nalgebra::Vector3;
@@ -64,11 +64,7 @@ pub enum Analysis {
 impl Analysis {
     /// The analysis by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        <Analysis as clap::ValueEnum>::from_str(name, false).map_err(|_| {
-            Error::Unsupported(format!(
-                "unknown analysis \"{name}\"; expected modes, random or static"
-            ))
-        })
+        choice("analysis", name)
     }
 
     pub fn name(self) -> &'static str {
@@ -92,11 +88,7 @@ pub enum BaseDrive {
 impl BaseDrive {
     /// The base drive by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        <BaseDrive as clap::ValueEnum>::from_str(name, false).map_err(|_| {
-            Error::Unsupported(format!(
-                "unknown base drive \"{name}\"; expected spcd or large-mass"
-            ))
-        })
+        choice("base drive", name)
     }
 }
 

@@ -281,35 +281,41 @@ impl FeResults {
     /// The index of the real-vector table that rows of `quantity` in `subcase` go to: the last
     /// one when they continue it (past a page break), else a new one.
     fn real_vectors_index(&mut self, quantity: &str, subcase: Option<u32>) -> usize {
-        let continues = self
-            .real_vectors
-            .last()
-            .is_some_and(|v| v.quantity == quantity && v.subcase == subcase);
-        if !continues {
-            self.real_vectors.push(RealVectors {
+        last_or_new(
+            &mut self.real_vectors,
+            |v| v.quantity == quantity && v.subcase == subcase,
+            || RealVectors {
                 quantity: quantity.to_string(),
                 subcase,
                 points: Vec::new(),
-            });
-        }
-        self.real_vectors.len() - 1
+            },
+        )
     }
 
     /// As [`FeResults::real_vectors_index`], for element forces.
     fn element_forces_index(&mut self, element_type: &'static str, subcase: Option<u32>) -> usize {
-        let continues = self
-            .element_forces
-            .last()
-            .is_some_and(|f| f.element_type == element_type && f.subcase == subcase);
-        if !continues {
-            self.element_forces.push(ElementForces {
+        last_or_new(
+            &mut self.element_forces,
+            |f| f.element_type == element_type && f.subcase == subcase,
+            || ElementForces {
                 element_type,
                 subcase,
                 elements: Vec::new(),
-            });
-        }
-        self.element_forces.len() - 1
+            },
+        )
     }
+}
+
+/// The index of the last table when `continues` it, else of a `new` one pushed.
+fn last_or_new<T>(
+    tables: &mut Vec<T>,
+    continues: impl Fn(&T) -> bool,
+    new: impl FnOnce() -> T,
+) -> usize {
+    if !tables.last().is_some_and(continues) {
+        tables.push(new());
+    }
+    tables.len() - 1
 }
 
 /// Reads an f06, punch or OP2 file (the kind is told by its first bytes and extension).
