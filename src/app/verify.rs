@@ -8,9 +8,10 @@ use crate::compare::{FeFile, Request, Tolerances};
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Model, sha256_hex};
+pub use crate::nastran::Solver;
 use crate::nastran::deck::field::FieldWidth;
-use crate::nastran::deck::{Analysis, DeckOptions, Dialect, save, write_decks};
-use crate::nastran::run::{RunOutput, run_msc, run_mystran, run_nastran95};
+use crate::nastran::deck::{Analysis, DeckFile, DeckOptions, save, write_decks};
+use crate::nastran::run::{RunOutput, find_executable, run_msc, run_mystran, run_nastran95};
 use crate::solve::{Modes, solve_modes};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -30,6 +31,8 @@ pub struct VerifyOptions {
     pub tolerances: Option<String>,
     /// The case directory to write.
     pub output: PathBuf,
+    /// One analysis; None: every analysis the model asks for that the solver can do.
+    pub analysis: Option<Analysis>,
 }
 
 impl VerifyOptions {
@@ -44,6 +47,7 @@ impl VerifyOptions {
             timeout: Duration::from_secs(600),
             tolerances: None,
             output,
+            analysis: None,
         }
     }
 }
@@ -66,68 +70,108 @@ impl Verified {
     }
 }
 
-/// The solvers `verify` can run, with the analyses each can do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Solver {
-    Mystran,
-    Nastran95,
-    Msc,
+/// Why `solver` cannot do `analysis`, if it cannot: MYSTRAN has no frequency response.
+fn cannot(solver: Solver, analysis: Analysis) -> Option<String> {
+    match (solver, analysis) {
+        (Solver::Mystran, Analysis::Random) => Some("MYSTRAN has no frequency response".into()),
+        _ => None,
+    }
 }
 
-impl Solver {
-    pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "mystran" => Ok(Solver::Mystran),
-            "nastran95" => Ok(Solver::Nastran95),
-            "msc" => Ok(Solver::Msc),
-            other => Err(Error::Unsupported(format!(
-                "unknown solver \"{other}\"; expected mystran, nastran95 or msc"
-            ))),
+/// Why the model asks nothing of `analysis`, if it does not.
+fn not_asked(model: &Model, analysis: Analysis) -> Option<String> {
+    match analysis {
+        Analysis::Modes => None,
+        Analysis::Random => (model.excitations.is_empty() || model.frequencies.is_empty())
+            .then(|| "the model has no [[excitation]] or [frequencies]".into()),
+        Analysis::Static => model
+            .sustained
+            .is_empty()
+            .then(|| "the model has no [[sustained]] load".into()),
+    }
+}
+
+/// One run: the analysis and, for random, the excitation.
+type Job = (Analysis, Option<String>);
+
+/// The runs of a verification — one deck per analysis, a random deck per excitation — and a
+/// warning for each analysis skipped. An analysis asked for by name that cannot run is an error.
+fn plan(model: &Model, solver: Solver, asked: Option<Analysis>) -> Result<(Vec<Job>, Vec<String>)> {
+    let analyses = match asked {
+        Some(a) => vec![a],
+        None => vec![Analysis::Modes, Analysis::Random, Analysis::Static],
+    };
+    let mut jobs = Vec::new();
+    let mut skipped = Vec::new();
+    for analysis in analyses {
+        if let Some(why) = cannot(solver, analysis).or_else(|| not_asked(model, analysis)) {
+            if asked.is_some() {
+                return Err(Error::Unsupported(format!(
+                    "--analysis {}: {why}",
+                    analysis.name()
+                )));
+            }
+            skipped.push(format!("{} analysis skipped: {why}", analysis.name()));
+            continue;
+        }
+        match analysis {
+            Analysis::Random => jobs.extend(
+                model
+                    .excitations
+                    .iter()
+                    .map(|e| (Analysis::Random, Some(e.name.clone()))),
+            ),
+            _ => jobs.push((analysis, None)),
         }
     }
+    Ok((jobs, skipped))
+}
 
-    pub fn name(self) -> &'static str {
-        match self {
-            Solver::Mystran => "mystran",
-            Solver::Nastran95 => "nastran95",
-            Solver::Msc => "msc",
-        }
+/// The executable `verify` runs: `given`, else the solver's environment variable, else its
+/// usual name on PATH.
+pub fn executable(solver: Solver, given: Option<&Path>) -> PathBuf {
+    if let Some(p) = given {
+        return p.to_path_buf();
     }
+    let (variable, default) = solver_variable(solver);
+    std::env::var_os(variable)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(default))
+}
 
-    fn dialect(self) -> Dialect {
-        match self {
-            Solver::Mystran => Dialect::Mystran,
-            Solver::Nastran95 => Dialect::Nastran95,
-            Solver::Msc => Dialect::Msc,
-        }
+/// The environment variable naming a solver's executable, and its usual name.
+fn solver_variable(solver: Solver) -> (&'static str, &'static str) {
+    match solver {
+        Solver::Mystran => ("ISOVERIFY_MYSTRAN", "mystran"),
+        Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
+        _ => ("ISOVERIFY_MSC", "nastran"),
     }
+}
 
-    /// MYSTRAN has no frequency response; the other two do random as well.
-    fn does_random(self) -> bool {
-        self != Solver::Mystran
+/// The command line that runs this verification, for the report's provenance.
+pub fn command(args: &VerifyOptions) -> String {
+    let mut command = format!(
+        "isoverify verify {} --solver {}",
+        args.model.display(),
+        args.solver.name()
+    );
+    if let Some(a) = args.analysis {
+        command.push_str(&format!(" --analysis {}", a.name()));
     }
-
-    /// The executable `verify` runs: `given`, else the solver's environment variable, else its
-    /// usual name on PATH.
-    pub fn executable(self, given: Option<&Path>) -> PathBuf {
-        if let Some(p) = given {
-            return p.to_path_buf();
-        }
-        let (variable, default) = match self {
-            Solver::Mystran => ("ISOVERIFY_MYSTRAN", "mystran"),
-            Solver::Nastran95 => ("ISOVERIFY_NASTRAN95", "nastrn"),
-            Solver::Msc => ("ISOVERIFY_MSC", "nastran"),
-        };
-        std::env::var_os(variable)
-            .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from(default))
-    }
+    command
 }
 
 pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let solver = args.solver;
     let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
-    let exe = solver.executable(args.exe.as_deref());
+    let exe = executable(solver, args.exe.as_deref());
+    if let Err(e) = find_executable(&exe) {
+        return Err(Error::Solver(format!(
+            "cannot start {solver} at {} ({e}): give its executable with --exe PATH or set {}",
+            exe.display(),
+            solver_variable(solver).0
+        )));
+    }
     let rfdir = args
         .rfdir
         .clone()
@@ -136,12 +180,32 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let case = &args.output;
 
     // Validate before touching the case directory.
-    Model::load(&args.model)?;
+    let given = Model::load(&args.model)?;
+    let (jobs, skipped) = plan(&given, solver, args.analysis)?;
     std::fs::create_dir_all(case).map_err(|e| Error::io(case, e))?;
     let case_model = case.join(MODEL);
     let bytes = std::fs::read(&args.model).map_err(|e| Error::io(&args.model, e))?;
-    if std::fs::read(&case_model).ok().as_deref() != Some(&bytes[..]) {
-        write_atomic(&case_model, &bytes)?;
+    copy_if_changed(&bytes, &case_model)?;
+    // The files the model names (CSV tables) go beside it, so the case reads on its own.
+    let model_dir = args.model.parent().unwrap_or(Path::new("."));
+    for name in &given.source.inputs {
+        let inside = Path::new(name)
+            .components()
+            .all(|c| matches!(c, std::path::Component::Normal(_)));
+        if !inside {
+            return Err(Error::Unsupported(format!(
+                "{}: the model names \"{name}\", which a case directory cannot hold beside its model.toml \
+                 (name files beside the model or below its directory)",
+                args.model.display()
+            )));
+        }
+        let from = model_dir.join(name);
+        let input = std::fs::read(&from).map_err(|e| Error::io(&from, e))?;
+        let to = case.join(name);
+        if let Some(dir) = to.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+        copy_if_changed(&input, &to)?;
     }
     let model = Model::load(&case_model)?;
     let native = solve_modes(&model)?;
@@ -149,36 +213,31 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let work = case.join(solver.name());
 
     // Verify's own warnings; the model's and the comparison's come with the outcome.
-    let mut warnings = Vec::new();
+    let mut warnings = skipped;
     let mut stored = Vec::new();
     let mut files = Vec::new();
-    let mut jobs: Vec<(Analysis, Option<String>)> = vec![(Analysis::Modes, None)];
-    if solver.does_random() {
-        if model.excitations.is_empty() || model.frequencies.is_empty() {
-            warnings.push(
-                "the model has no [[excitation]] or [frequencies]: random analysis skipped".into(),
-            );
-        } else {
-            jobs.extend(
-                model
-                    .excitations
-                    .iter()
-                    .map(|e| (Analysis::Random, Some(e.name.clone()))),
-            );
+    // Every deck is written before any run; a deck the solver's dialect refuses (MYSTRAN reads
+    // no viscous dampers) skips its analysis unless that analysis was asked for by name.
+    let mut runs = Vec::new();
+    for (analysis, excitation) in jobs {
+        match job_decks(&model, &native, solver, analysis, excitation.as_deref()) {
+            Ok(decks) => runs.push((analysis, excitation, decks)),
+            Err(Error::Unsupported(why)) if args.analysis.is_none() => {
+                warnings.push(format!("{} analysis skipped: {why}", analysis.name()));
+            }
+            Err(e) => return Err(e),
         }
     }
-    for (analysis, excitation) in jobs {
-        let output = run_job(
-            &model,
-            &native,
-            solver,
-            analysis,
-            excitation.as_deref(),
-            &work,
-            &exe,
-            rfdir.as_deref(),
-            timeout,
-        )?;
+    if runs.is_empty() {
+        return Err(Error::Unsupported(format!(
+            "nothing to verify with {solver}: {}",
+            warnings.join("; ")
+        )));
+    }
+    let mut analyses: Vec<&str> = runs.iter().map(|(a, _, _)| a.name()).collect();
+    analyses.dedup();
+    for (analysis, excitation, decks) in runs {
+        let output = run_deck(solver, &decks, &work, &exe, rfdir.as_deref(), timeout)?;
         let (results, mut file) = results_of(&output, analysis, &mut warnings)?;
         let result_bytes = std::fs::read(&results).map_err(|e| Error::io(&results, e))?;
         stored.push(StoredResult {
@@ -194,15 +253,11 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     }
 
     let mut manifest = Manifest::load_or_new(case)?;
-    manifest.replace_solver(solver.name(), stored);
+    manifest.replace(solver.name(), &analyses, stored);
     write_atomic(&case.join(MANIFEST), manifest.text().as_bytes())?;
 
     let mut compared = Compared::of(model, native, Request::case(&files, tolerances))?;
-    let command = format!(
-        "isoverify verify {} --solver {}",
-        args.model.display(),
-        solver.name()
-    );
+    let command = command(args);
     let report_dir = work.join("report");
     compared.write_report(&report_dir, &command)?;
     Ok(Verified {
@@ -210,6 +265,14 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
         report_dir,
         warnings,
     })
+}
+
+/// Writes `bytes` to `to` unless it already holds them.
+fn copy_if_changed(bytes: &[u8], to: &Path) -> Result<()> {
+    if std::fs::read(to).ok().as_deref() != Some(bytes) {
+        write_atomic(to, bytes)?;
+    }
+    Ok(())
 }
 
 /// The results of a run: the OP2 when the solver wrote one that holds what the analysis
@@ -224,6 +287,7 @@ fn results_of(
         let holds = match analysis {
             Analysis::Modes => !file.results.eigenvalues.is_empty(),
             Analysis::Random => file.results.curves.iter().any(|c| c.kind == "PSDF"),
+            Analysis::Static => !file.results.real_vectors.is_empty(),
         };
         if holds {
             return Ok((op2.clone(), file));
@@ -238,20 +302,14 @@ fn results_of(
     Ok((output.output.clone(), FeFile::load(&output.output)?))
 }
 
-/// Writes one deck (a random deck holds one excitation) into `work`, runs the solver on it and
-/// returns the output files.
-#[allow(clippy::too_many_arguments)]
-fn run_job(
+/// The deck of one run (a random deck holds one excitation), in memory.
+fn job_decks(
     model: &Model,
     native: &Modes,
     solver: Solver,
     analysis: Analysis,
     excitation: Option<&str>,
-    work: &Path,
-    exe: &Path,
-    rfdir: Option<&Path>,
-    timeout: Duration,
-) -> Result<RunOutput> {
+) -> Result<Vec<DeckFile>> {
     let mut single = model.clone();
     if let Some(name) = excitation {
         single.excitations.retain(|e| e.name == name);
@@ -261,14 +319,25 @@ fn run_job(
         width: FieldWidth::Large,
         base_drive: None,
     };
-    let decks = write_decks(&single, native, solver.dialect(), options)?;
-    let paths = save(work, &decks)?;
+    write_decks(&single, native, solver, options)
+}
+
+/// Writes a run's deck into `work`, runs the solver on it and returns the output files.
+fn run_deck(
+    solver: Solver,
+    decks: &[DeckFile],
+    work: &Path,
+    exe: &Path,
+    rfdir: Option<&Path>,
+    timeout: Duration,
+) -> Result<RunOutput> {
+    let paths = save(work, decks)?;
     let deck = paths.first().ok_or_else(|| {
         Error::Unsupported(format!("the {} writer produced no deck", solver.name()))
     })?;
-    match solver {
+    match solver.dialect()? {
         Solver::Mystran => run_mystran(exe, deck, timeout),
         Solver::Nastran95 => run_nastran95(exe, rfdir, deck, timeout),
-        Solver::Msc => run_msc(exe, deck, timeout),
+        _ => run_msc(exe, deck, timeout),
     }
 }

@@ -16,7 +16,7 @@
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
 //! SDAMPING 40, RANDOM 50 (the templates refer to them); the base drive's SPCD or DAREA is set 31,
-//! its TABLED1 32, the ASD's TABRND1 51.
+//! its TABLED1 32, the ASD's TABRND1 51; sustained load k's GRAV is set 101+k (subcase k+1).
 
 mod bulk;
 mod dynamics;
@@ -25,11 +25,13 @@ mod msc;
 mod mystran;
 mod nastran95;
 mod numbering;
+mod statics;
 mod templates;
 
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Excitation, Model, frequency_grid};
+use crate::nastran::{Solver, choice};
 use crate::solve::Modes;
 use field::{Card, CardWriter, Field, FieldWidth};
 use nalgebra::Vector3;
@@ -38,71 +40,44 @@ use std::path::{Path, PathBuf};
 use bulk::*;
 use dynamics::*;
 pub use numbering::*;
+use statics::static_deck;
+pub use statics::sustained_load_set;
 use templates::*;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Dialect {
-    Msc,
-    Mystran,
-    Nastran95,
-}
-
-impl Dialect {
-    pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "msc" => Ok(Dialect::Msc),
-            "mystran" => Ok(Dialect::Mystran),
-            "nastran95" => Ok(Dialect::Nastran95),
-            other => Err(Error::Unsupported(format!(
-                "unknown dialect \"{other}\"; expected msc, mystran or nastran95"
-            ))),
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Dialect::Msc => "msc",
-            Dialect::Mystran => "mystran",
-            Dialect::Nastran95 => "nastran95",
-        }
-    }
-
-    fn writer(self) -> &'static dyn DeckWriter {
-        match self {
-            Dialect::Msc => &msc::Msc,
-            Dialect::Mystran => &mystran::Mystran,
-            Dialect::Nastran95 => &nastran95::Nastran95,
-        }
+/// A dialect's deck writer (see [`Solver::dialect`]).
+fn writer(dialect: Solver) -> &'static dyn DeckWriter {
+    match dialect {
+        Solver::Mystran => &mystran::Mystran,
+        Solver::Nastran95 => &nastran95::Nastran95,
+        _ => &msc::Msc,
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Analysis {
     Modes,
     Random,
+    /// The sustained loads: one static subcase per `[[sustained]]` load.
+    Static,
 }
 
 impl Analysis {
+    /// The analysis by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "modes" => Ok(Analysis::Modes),
-            "random" => Ok(Analysis::Random),
-            other => Err(Error::Unsupported(format!(
-                "unknown analysis \"{other}\"; expected modes or random"
-            ))),
-        }
+        choice("analysis", name)
     }
 
     pub fn name(self) -> &'static str {
         match self {
             Analysis::Modes => "modes",
             Analysis::Random => "random",
+            Analysis::Static => "static",
         }
     }
 }
 
 /// How the base acceleration enters a random deck.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum BaseDrive {
     /// Enforced motion: SPCD on the base grids, RLOAD2 TYPE=ACCE.
     Spcd,
@@ -111,14 +86,9 @@ pub enum BaseDrive {
 }
 
 impl BaseDrive {
+    /// The base drive by the name the CLI and the GUI take.
     pub fn parse(name: &str) -> Result<Self> {
-        match name {
-            "spcd" => Ok(BaseDrive::Spcd),
-            "large-mass" => Ok(BaseDrive::LargeMass),
-            other => Err(Error::Unsupported(format!(
-                "unknown base drive \"{other}\"; expected spcd or large-mass"
-            ))),
-        }
+        choice("base drive", name)
     }
 }
 
@@ -141,7 +111,7 @@ pub struct DeckFile {
 }
 
 /// What a dialect does: refuse what it cannot express, or write its decks. A new dialect is one
-/// new file implementing this and one line in [`Dialect::writer`].
+/// new file implementing this and one line in [`writer`].
 trait DeckWriter {
     fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>>;
 }
@@ -152,14 +122,15 @@ pub struct Deck<'a> {
     pub model: &'a Model,
     pub modes: &'a Modes,
     pub options: DeckOptions,
-    pub dialect: Dialect,
+    /// Msc, Mystran or Nastran95.
+    pub dialect: Solver,
 }
 
-/// Writes the decks of `model` for `dialect`; one per excitation for a random analysis.
+/// Writes the decks of `model` in `solver`'s dialect; one per excitation for a random analysis.
 pub fn write_decks(
     model: &Model,
     modes: &Modes,
-    dialect: Dialect,
+    solver: Solver,
     options: DeckOptions,
 ) -> Result<Vec<DeckFile>> {
     if model.isolators.len() > MAX_PER_KIND || model.points.len() > MAX_PER_KIND {
@@ -173,9 +144,9 @@ pub fn write_decks(
         model,
         modes,
         options,
-        dialect,
+        dialect: solver.dialect()?,
     };
-    dialect.writer().write(&deck)
+    writer(deck.dialect).write(&deck)
 }
 
 /// Writes each deck into `dir` through a temporary file and a rename, so an error never leaves
@@ -203,6 +174,9 @@ mod tests {
             mystran::MODES_TEMPLATE,
             nastran95::MODES_TEMPLATE,
             nastran95::RANDOM_TEMPLATE,
+            msc::STATIC_TEMPLATE,
+            mystran::STATIC_TEMPLATE,
+            nastran95::STATIC_TEMPLATE,
         ] {
             let values = [
                 ("HEADER", ""),
@@ -210,6 +184,7 @@ mod tests {
                 ("SUBTITLE", ""),
                 ("OUTPUT_SET", ""),
                 ("XY_REQUESTS", ""),
+                ("SUBCASES", ""),
                 ("BULK", ""),
             ];
             render(t, &values).unwrap();

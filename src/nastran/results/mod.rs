@@ -9,6 +9,7 @@ mod complex;
 mod detect;
 mod eigen;
 mod f06;
+mod forces;
 mod gpwg;
 mod lines;
 mod messages;
@@ -24,6 +25,8 @@ use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
+pub use super::solver::Solver;
+pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
 
 #[derive(Debug, Default, Clone)]
@@ -31,35 +34,6 @@ pub struct ParseOptions {
     /// An f06 whose XY-output summaries name the bare XYPUNCH pairs of a punch file
     /// (NASTRAN-95 punches (x, y) rows without saying which curve they belong to).
     pub curves_from: Option<PathBuf>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Solver {
-    #[serde(rename = "MSC")]
-    Msc,
-    #[serde(rename = "NX")]
-    Nx,
-    Simcenter,
-    #[serde(rename = "MYSTRAN")]
-    Mystran,
-    #[serde(rename = "NASTRAN-95")]
-    Nastran95,
-    /// Neither a banner, a page header nor an OP2 header names one of the above.
-    #[serde(rename = "unknown")]
-    Unknown,
-}
-
-impl std::fmt::Display for Solver {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Solver::Msc => "MSC",
-            Solver::Nx => "NX",
-            Solver::Simcenter => "Simcenter",
-            Solver::Mystran => "MYSTRAN",
-            Solver::Nastran95 => "NASTRAN-95",
-            Solver::Unknown => "unknown solver",
-        })
-    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -253,6 +227,9 @@ pub struct FeResults {
     pub real_vectors: Vec<RealVectors>,
     pub curves: Vec<Curve>,
     pub complex_vectors: Vec<ComplexVector>,
+    /// Spring forces (CELAS2, CBUSH) of a static run.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub element_forces: Vec<ElementForces>,
     pub grid_point_weight: Option<GridPointWeight>,
     pub messages: Vec<Message>,
     /// Why the output shows the run stopped: a FATAL message (not POTENTIALLY FATAL), a
@@ -281,6 +258,7 @@ impl FeResults {
             real_vectors: Vec::new(),
             curves: Vec::new(),
             complex_vectors: Vec::new(),
+            element_forces: Vec::new(),
             grid_point_weight: None,
             messages: Vec::new(),
             stopped: None,
@@ -303,19 +281,41 @@ impl FeResults {
     /// The index of the real-vector table that rows of `quantity` in `subcase` go to: the last
     /// one when they continue it (past a page break), else a new one.
     fn real_vectors_index(&mut self, quantity: &str, subcase: Option<u32>) -> usize {
-        let continues = self
-            .real_vectors
-            .last()
-            .is_some_and(|v| v.quantity == quantity && v.subcase == subcase);
-        if !continues {
-            self.real_vectors.push(RealVectors {
+        last_or_new(
+            &mut self.real_vectors,
+            |v| v.quantity == quantity && v.subcase == subcase,
+            || RealVectors {
                 quantity: quantity.to_string(),
                 subcase,
                 points: Vec::new(),
-            });
-        }
-        self.real_vectors.len() - 1
+            },
+        )
     }
+
+    /// As [`FeResults::real_vectors_index`], for element forces.
+    fn element_forces_index(&mut self, element_type: &'static str, subcase: Option<u32>) -> usize {
+        last_or_new(
+            &mut self.element_forces,
+            |f| f.element_type == element_type && f.subcase == subcase,
+            || ElementForces {
+                element_type,
+                subcase,
+                elements: Vec::new(),
+            },
+        )
+    }
+}
+
+/// The index of the last table when `continues` it, else of a `new` one pushed.
+fn last_or_new<T>(
+    tables: &mut Vec<T>,
+    continues: impl Fn(&T) -> bool,
+    new: impl FnOnce() -> T,
+) -> usize {
+    if !tables.last().is_some_and(continues) {
+        tables.push(new());
+    }
+    tables.len() - 1
 }
 
 /// Reads an f06, punch or OP2 file (the kind is told by its first bytes and extension).
