@@ -52,7 +52,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let stdout = if args.json {
         to_json(&c)
     } else {
-        let mut text = markdown(&c.model, &c.correlation, &command, &[]);
+        let mut text = markdown(&c.model, &c.correlation, &command);
         text.push_str(&wrote_lines(&c.written));
         text
     };

@@ -3,27 +3,19 @@
 
 use super::{Qualification, Status};
 use crate::error::Result;
-use crate::report::html::page;
+use crate::report::document::{Block, Column, Document, Section, Table};
 use crate::report::json::to_json;
 use crate::report::junit::{JUnit, Suite};
-use crate::report::tables::markdown_table;
 use crate::report::write_files;
-use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 /// Writes the four files into `dir`, all or none.
 pub fn write(dir: &Path, q: &Qualification, command: &str) -> Result<Vec<PathBuf>> {
-    let md = markdown(q, command);
-    let html = page("isoverify tool qualification", &md, &[]);
-    write_files(
-        dir,
-        vec![
-            ("qualification.md".into(), md.into_bytes()),
-            ("qualification.html".into(), html),
-            ("qualification.json".into(), to_json(q).into_bytes()),
-            ("junit.xml".into(), junit(q, command).xml().into_bytes()),
-        ],
-    )
+    let beside = vec![
+        ("qualification.json".into(), to_json(q).into_bytes()),
+        ("junit.xml".into(), junit(q, command).xml().into_bytes()),
+    ];
+    write_files(dir, document(q, command).files("qualification", beside))
 }
 
 /// One suite per requirement, one case per verification case; a case that could not run is
@@ -60,23 +52,24 @@ fn value(v: f64, unit: &str) -> String {
     }
 }
 
-pub fn markdown(q: &Qualification, command: &str) -> String {
+pub fn document(q: &Qualification, command: &str) -> Document {
     let c = &q.configuration;
-    let mut s = format!(
-        "# isoverify {} — tool qualification\n\nStatus: **{}** ({} requirements: {} pass, {} fail, {} not run)\n\n",
-        c.isoverify_version,
-        q.status.name().to_uppercase(),
-        q.requirements.len(),
-        count(q, Status::Pass),
-        count(q, Status::Fail),
-        count(q, Status::NotRun),
-    );
-    s.push_str(
-        "Each tool operational requirement (TOR) states what the tool claims; each case is one \
-         verification of it, with the value it found against its limit. A requirement that needs \
-         a solver or the FE corpus this run was not given is *not run* and listed first.\n\n",
-    );
-    s.push_str("## Traceability matrix\n\n");
+    let blocks = vec![
+        Block::Paragraph(format!(
+            "Status: **{}** ({} requirements: {} pass, {} fail, {} not run)",
+            q.status.name().to_uppercase(),
+            q.requirements.len(),
+            count(q, Status::Pass),
+            count(q, Status::Fail),
+            count(q, Status::NotRun),
+        )),
+        Block::Paragraph(
+            "Each tool operational requirement (TOR) states what the tool claims; each case is one \
+             verification of it, with the value it found against its limit. A requirement that needs \
+             a solver or the FE corpus this run was not given is *not run* and listed first."
+                .into(),
+        ),
+    ];
     let rows = q.requirements.iter().flat_map(|r| {
         r.cases.iter().map(move |case| {
             let (found, limit) = case.check.as_ref().map_or_else(
@@ -89,65 +82,109 @@ pub fn markdown(q: &Qualification, command: &str) -> String {
                     )
                 },
             );
-            format!(
-                "| {} | {} | {} | {} | {found} | {limit} |",
-                r.id,
-                r.status.name(),
-                case.name,
-                case.status.name(),
-            )
+            vec![
+                r.id.to_string(),
+                r.status.name().into(),
+                case.name.clone(),
+                case.status.name().into(),
+                found,
+                limit,
+            ]
         })
     });
-    s.push_str(&markdown_table(
-        "| requirement | status | case | result | value | limit |",
-        "|---|---|---|---|---:|---:|",
-        rows,
-    ));
-    s.push_str("\n## Requirements and cases\n\n");
-    for r in &q.requirements {
-        let _ = writeln!(s, "### {} ({})\n\n{}\n", r.id, r.status.name(), r.text);
-        for case in &r.cases {
-            let _ = writeln!(
-                s,
-                "- **{}** — {}: {}",
-                case.name,
-                case.status.name(),
-                case.detail
-            );
-        }
-        s.push('\n');
-    }
-    s.push_str("## Tool configuration index\n\n");
+    let matrix = Table::new(
+        vec![
+            Column::text("requirement"),
+            Column::text("status"),
+            Column::text("case"),
+            Column::text("result"),
+            Column::number("value"),
+            Column::number("limit"),
+        ],
+        rows.collect(),
+    );
+    let mut requirements = Section::new("Requirements and cases", Vec::new());
+    requirements.subsections = q
+        .requirements
+        .iter()
+        .map(|r| {
+            let cases = r
+                .cases
+                .iter()
+                .map(|case| {
+                    format!(
+                        "**{}** — {}: {}",
+                        case.name,
+                        case.status.name(),
+                        case.detail
+                    )
+                })
+                .collect();
+            Section::new(
+                format!("{} ({})", r.id, r.status.name()),
+                vec![Block::Paragraph(r.text.to_string()), Block::List(cases)],
+            )
+        })
+        .collect();
     let opt = |v: &Option<String>| v.clone().unwrap_or_else(|| "—".into());
     let mut rows = vec![
-        format!("| isoverify version | {} |", c.isoverify_version),
-        format!("| git commit | {} |", c.git_commit),
-        format!("| build profile | {} |", c.build_profile),
-        format!("| rustc | {} |", c.rustc_version),
-        format!("| Cargo.lock sha256 | `{}` |", c.cargo_lock_sha256),
-        format!("| executable | {} |", opt(&c.binary_path)),
-        format!("| executable sha256 | `{}` |", opt(&c.binary_sha256)),
-        format!(
-            "| operating system | {} {} ({}) |",
-            c.os,
-            c.arch,
-            opt(&c.os_release)
-        ),
+        ["isoverify version".into(), c.isoverify_version.to_string()],
+        ["git commit".into(), c.git_commit.to_string()],
+        ["build profile".into(), c.build_profile.to_string()],
+        ["rustc".into(), c.rustc_version.to_string()],
+        [
+            "Cargo.lock sha256".into(),
+            format!("`{}`", c.cargo_lock_sha256),
+        ],
+        ["executable".into(), opt(&c.binary_path)],
+        [
+            "executable sha256".into(),
+            format!("`{}`", opt(&c.binary_sha256)),
+        ],
+        [
+            "operating system".into(),
+            format!("{} {} ({})", c.os, c.arch, opt(&c.os_release)),
+        ],
     ];
     for solver in &c.solvers {
-        rows.push(format!(
-            "| solver {} | {} (sha256 `{}`, version {}) |",
-            solver.name,
-            solver.path,
-            opt(&solver.sha256),
-            opt(&solver.version)
-        ));
+        rows.push([
+            format!("solver {}", solver.name),
+            format!(
+                "{} (sha256 `{}`, version {})",
+                solver.path,
+                opt(&solver.sha256),
+                opt(&solver.version)
+            ),
+        ]);
     }
-    s.push_str(&markdown_table("| item | value |", "|---|---|", rows));
-    let _ = writeln!(s, "\nProduced by `{command}`.");
-    s
+    let configuration = Table::new(
+        vec![Column::text("item"), Column::text("value")],
+        rows.into_iter().map(Vec::from).collect(),
+    );
+    let sections = vec![
+        Section::new("Traceability matrix", vec![Block::Table(matrix)]),
+        requirements,
+        Section::new(
+            "Tool configuration index",
+            vec![
+                Block::Table(configuration),
+                Block::Paragraph(format!("Produced by `{command}`.")),
+            ],
+        ),
+    ];
+    Document {
+        title: format!("isoverify {} — tool qualification", c.isoverify_version),
+        blocks,
+        sections,
+        plots: Vec::new(),
+    }
 }
 
 fn count(q: &Qualification, status: Status) -> usize {
     q.requirements.iter().filter(|r| r.status == status).count()
+}
+
+/// The kit's document as Markdown: what the command prints.
+pub fn markdown(q: &Qualification, command: &str) -> String {
+    document(q, command).markdown()
 }

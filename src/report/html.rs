@@ -1,10 +1,11 @@
-//! `report.html`: the Markdown report rendered to one self-contained page, the plots embedded as
-//! data URIs so it opens from disk anywhere.
+//! A [`Document`] as one self-contained HTML page: each block through the Markdown renderer and
+//! pulldown-cmark, the sections' headings given their anchors, the plots embedded as data URIs
+//! so the page opens from disk anywhere.
 
-use super::markdown::{anchor, markdown};
-use super::{Report, ReportFormat, plots::Plot};
-use crate::error::Result;
+use super::document::{Document, Render, Section};
+use super::markdown::{anchor, block, heading};
 use base64::Engine;
+use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag};
 
 pub struct Html;
 
@@ -20,60 +21,88 @@ img{max-width:100%;border:1px solid #ddd}code{font-size:.85em;word-break:break-a
 @media print{body{max-width:none;margin:0;font-size:10pt}h2{page-break-before:always}h2#summary,h2#contents{page-break-before:avoid}\
 table,img,figure{page-break-inside:avoid}table{font-size:7.5pt}img{max-height:120mm}a{color:inherit;text-decoration:none}}";
 
-impl ReportFormat for Html {
-    fn file_name(&self) -> &'static str {
-        "report.html"
+impl Render for Html {
+    fn extension(&self) -> &'static str {
+        "html"
     }
 
-    fn render(&self, r: &Report) -> Result<Vec<u8>> {
-        Ok(page(
-            &format!("Verification report: {}", r.model.title),
-            &markdown(r),
-            &r.plots,
-        ))
+    fn render(&self, d: &Document) -> String {
+        let mut body = to_html(d, &heading(1, &d.title), None);
+        for b in &d.blocks {
+            body.push_str(&to_html(d, &block(b, &d.sections), None));
+        }
+        for (i, section) in d.sections.iter().enumerate() {
+            push_section(&mut body, d, section, 2, &d.sections[i + 1..]);
+        }
+        let title = escape(&d.title);
+        format!(
+            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
+        )
     }
 }
 
-/// Markdown as one self-contained HTML page, the plots it names embedded as data URIs.
-pub fn page(title: &str, md: &str, plots: &[Plot]) -> Vec<u8> {
-    let mut body = String::new();
-    let options = pulldown_cmark::Options::ENABLE_TABLES;
-    pulldown_cmark::html::push_html(&mut body, pulldown_cmark::Parser::new_ext(md, options));
-    let mut body = with_section_ids(&body);
-    for p in plots {
-        let data = base64::engine::general_purpose::STANDARD.encode(&p.png);
-        body = body.replace(
-            &format!("src=\"{}\"", p.file_name),
-            &format!("src=\"data:image/png;base64,{data}\""),
-        );
+/// A section's heading (a top-level one with the id the contents list links to), its blocks and
+/// its subsections.
+fn push_section(
+    body: &mut String,
+    d: &Document,
+    section: &Section,
+    level: usize,
+    following: &[Section],
+) {
+    let id = (level == 2).then(|| anchor(&section.title));
+    body.push_str(&to_html(d, &heading(level, &section.title), id));
+    for b in &section.blocks {
+        body.push_str(&to_html(d, &block(b, following), None));
     }
-    let title = html_escape(title);
-    format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n{body}</body>\n</html>\n"
-    )
-    .into_bytes()
+    for sub in &section.subsections {
+        push_section(body, d, sub, level + 1, &[]);
+    }
 }
 
-/// Gives each `<h2>` the id the contents list links to (the Markdown anchor of its text).
-fn with_section_ids(body: &str) -> String {
-    let mut out = String::with_capacity(body.len());
-    let mut rest = body;
-    while let Some(start) = rest.find("<h2>") {
-        let after = &rest[start + 4..];
-        let Some(end) = after.find("</h2>") else {
-            break;
-        };
-        let text = &after[..end];
-        let plain = text.replace("&#x27;", "'").replace("&amp;", "&");
-        out.push_str(&rest[..start]);
-        out.push_str(&format!("<h2 id=\"{}\">{text}</h2>", anchor(&plain)));
-        rest = &after[end + 5..];
-    }
-    out.push_str(rest);
-    out
+/// One block's Markdown as HTML: a heading gets `id`, an image naming one of the document's
+/// plots gets the PNG as its source.
+fn to_html(d: &Document, md: &str, id: Option<String>) -> String {
+    let events = Parser::new_ext(md, Options::ENABLE_TABLES).map(|event| match event {
+        Event::Start(Tag::Heading {
+            level,
+            id: None,
+            classes,
+            attrs,
+        }) if id.is_some() && level == HeadingLevel::H2 => Event::Start(Tag::Heading {
+            level,
+            id: id.clone().map(CowStr::from),
+            classes,
+            attrs,
+        }),
+        Event::Start(Tag::Image {
+            link_type,
+            dest_url,
+            title,
+            id,
+        }) => {
+            let dest_url = match d.plot(&dest_url) {
+                Some(p) => {
+                    let data = base64::engine::general_purpose::STANDARD.encode(&p.png);
+                    CowStr::from(format!("data:image/png;base64,{data}"))
+                }
+                None => dest_url,
+            };
+            Event::Start(Tag::Image {
+                link_type,
+                dest_url,
+                title,
+                id,
+            })
+        }
+        other => other,
+    });
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, events);
+    html
 }
 
-fn html_escape(s: &str) -> String {
+fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -1,8 +1,6 @@
 //! JSON output: every command's `--json` and the report's `comparison.json`.
 
-use super::{Report, ReportFormat};
 use crate::compare::Comparison;
-use crate::error::Result;
 use crate::model::Model;
 use serde::Serialize;
 
@@ -37,20 +35,4 @@ pub struct ComparisonJson<'a> {
     pub model: ModelSummary<'a>,
     #[serde(flatten)]
     pub comparison: &'a Comparison,
-}
-
-pub struct Json;
-
-impl ReportFormat for Json {
-    fn file_name(&self) -> &'static str {
-        "comparison.json"
-    }
-
-    fn render(&self, r: &Report) -> Result<Vec<u8>> {
-        Ok(to_json(&ComparisonJson {
-            model: summary(r.model),
-            comparison: r.comparison,
-        })
-        .into_bytes())
-    }
 }

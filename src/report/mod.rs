@@ -1,11 +1,13 @@
-//! Rendering results for people: console tables and the verification report. Report formats
-//! follow one small trait, one file each, chosen by [`Format`], so a new format is one new file.
+//! Rendering results for people: console tables and the reports. Every report builds one
+//! [`document::Document`], which one renderer per format writes (`markdown.rs`, `html.rs`).
 
 pub mod console;
-pub(crate) mod html;
+pub mod document;
+mod html;
 pub mod json;
 pub mod junit;
 mod markdown;
+pub mod number;
 pub mod optimise;
 pub mod optimise_plots;
 pub mod plots;
@@ -13,16 +15,18 @@ pub mod shock;
 pub mod tables;
 mod ticks;
 pub mod uncertainty;
+mod verification;
 
 use crate::compare::Comparison;
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::Model;
 use crate::solve::Modes;
+use json::{ComparisonJson, summary, to_json};
 use plots::Plot;
 use std::path::{Path, PathBuf};
 
-/// Everything a report format renders.
+/// Everything the verification report shows.
 pub struct Report<'a> {
     pub model: &'a Model,
     pub native: &'a Modes,
@@ -32,33 +36,9 @@ pub struct Report<'a> {
     pub plots: Vec<Plot>,
 }
 
-trait ReportFormat {
-    fn file_name(&self) -> &'static str;
-    fn render(&self, report: &Report) -> Result<Vec<u8>>;
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
-    Markdown,
-    Html,
-    Json,
-}
-
-impl Format {
-    pub const ALL: [Format; 3] = [Format::Markdown, Format::Html, Format::Json];
-
-    fn writer(self) -> &'static dyn ReportFormat {
-        match self {
-            Format::Markdown => &markdown::Markdown,
-            Format::Html => &html::Html,
-            Format::Json => &json::Json,
-        }
-    }
-}
-
-/// Renders every format and plot in memory, then writes them into `dir`; returns the files
-/// written. An error before writing leaves nothing behind, and an error while writing removes
-/// what this call wrote.
+/// Renders the verification report (`report.md`, `report.html`, `comparison.json`, the plots)
+/// in memory, then writes it into `dir`; returns the files written. An error before writing
+/// leaves nothing behind, and an error while writing removes what this call wrote.
 pub fn write_report(
     dir: &Path,
     model: &Model,
@@ -66,6 +46,10 @@ pub fn write_report(
     comparison: &Comparison,
     command: &str,
 ) -> Result<Vec<PathBuf>> {
+    let json = to_json(&ComparisonJson {
+        model: summary(model),
+        comparison,
+    });
     let report = Report {
         model,
         native,
@@ -73,16 +57,10 @@ pub fn write_report(
         command,
         plots: plots::plots(model, native, comparison)?,
     };
-    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
-    for format in Format::ALL {
-        let w = format.writer();
-        files.push((w.file_name().to_string(), w.render(&report)?));
-    }
-    files.extend(
-        report
-            .plots
-            .iter()
-            .map(|p| (p.file_name.clone(), p.png.clone())),
+    let document = verification::document(report);
+    let files = document.files(
+        "report",
+        vec![("comparison.json".into(), json.into_bytes())],
     );
     write_files(dir, files)
 }

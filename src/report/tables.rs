@@ -1,6 +1,9 @@
 //! The comparison as Markdown tables, in the form of the paper's Tables 6–8 with differences.
 //! The same text serves the terminal and `report.md`.
 
+use super::document::{Block, Column, Table};
+use super::markdown;
+use super::number::sig;
 use crate::compare::{Check, Comparison, ModeComparison, Verdict, file_label};
 use crate::model::Model;
 use crate::solve::Modes;
@@ -12,160 +15,194 @@ fn pct(v: f64) -> String {
     format!("{v:+.6}")
 }
 
-/// A Markdown table: the header row, the alignment row, then one line per row.
-pub fn markdown_table(header: &str, align: &str, rows: impl IntoIterator<Item = String>) -> String {
-    let mut s = format!("{header}\n{align}\n");
-    for row in rows {
-        s.push_str(&row);
-        s.push('\n');
-    }
-    s
-}
-
 /// Paper Table 6: natural frequencies, FE vs native, with the difference and its floor.
-pub fn frequency_table(c: &ModeComparison) -> String {
-    markdown_table(
-        "| native mode | FE mode | native [Hz] | FE [Hz] | difference [%] | floor [%] | MAC | subspace MAC |",
-        "|---:|---:|---:|---:|---:|---:|---:|---:|",
-        c.pairs.iter().map(|p| {
-            format!(
-                "| {} | {} | {:.6} | {:.6} | {} | {:.1e} | {} | {} |",
-                p.native_mode,
-                p.fe_mode,
-                p.native_hz,
-                p.fe_hz,
-                pct(p.delta_pct),
-                p.frequency_floor_pct,
-                p.mac.map_or("–".into(), |m| format!("{m:.6}")),
-                p.subspace_mac.map_or("–".into(), |m| format!("{m:.6}")),
-            )
-        }),
+pub fn frequency_table(c: &ModeComparison) -> Table {
+    Table::new(
+        vec![
+            Column::number("native mode"),
+            Column::number("FE mode"),
+            Column::quantity("native", "Hz"),
+            Column::quantity("FE", "Hz"),
+            Column::quantity("difference", "%"),
+            Column::quantity("floor", "%"),
+            Column::number("MAC"),
+            Column::number("subspace MAC"),
+        ],
+        c.pairs
+            .iter()
+            .map(|p| {
+                vec![
+                    p.native_mode.to_string(),
+                    p.fe_mode.to_string(),
+                    format!("{:.6}", p.native_hz),
+                    format!("{:.6}", p.fe_hz),
+                    pct(p.delta_pct),
+                    format!("{:.1e}", p.frequency_floor_pct),
+                    p.mac.map_or("–".into(), |m| format!("{m:.6}")),
+                    p.subspace_mac.map_or("–".into(), |m| format!("{m:.6}")),
+                ]
+            })
+            .collect(),
     )
 }
 
 /// Paper Table 7: mass-normalised constituents at the CG, native beside FE, with differences.
 /// FE signs are arbitrary, so each FE vector is shown with the sign that best matches.
-pub fn constituent_table(c: &ModeComparison, native: &Modes) -> String {
-    let mut s = String::new();
-    let _ = write!(s, "| mode | Hz | source |");
-    for d in DOF_NAMES {
-        let _ = write!(s, " {d} |");
-    }
-    let _ = writeln!(s);
-    let _ = writeln!(s, "|---:|---:|---|{}", "---:|".repeat(6));
+pub fn constituent_table(c: &ModeComparison, native: &Modes) -> Table {
+    let mut columns = vec![
+        Column::number("mode"),
+        Column::number("Hz"),
+        Column::text("source"),
+    ];
+    columns.extend(DOF_NAMES.iter().map(|d| Column::number(d)));
+    let mut rows = Vec::new();
+    let row = |mode: String, hz: String, source: String, values: Vec<String>| {
+        let mut r = vec![mode, hz, source];
+        r.extend(values);
+        r
+    };
     for p in &c.pairs {
         let n = &native.modes[p.native_mode - 1];
-        let fe = p.fe_shape;
-        let _ = write!(s, "| {} | {:.3} | native |", n.number, n.frequency_hz);
-        for v in n.shape {
-            let _ = write!(s, " {} |", sig(v));
-        }
-        let _ = writeln!(s);
-        if let Some(f) = fe {
-            let sign = if f.iter().zip(n.shape).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
-                -1.0
-            } else {
-                1.0
-            };
-            let _ = write!(s, "| | | FE {} |", p.fe_mode);
-            for v in f {
-                let _ = write!(s, " {} |", sig(sign * v));
-            }
-            let _ = writeln!(s);
-            if let Some(m) = p.subspace_mac {
-                // Any basis of a repeated root is right; vector differences mean nothing there.
-                // In the text column, so the numeric columns keep their width.
-                let _ = writeln!(
-                    s,
-                    "| | | repeated root: compared as a subspace, subspace MAC {m:.9} | – | – | – | – | – | – |"
-                );
-            } else {
-                let _ = write!(s, "| | | difference |");
-                for (a, b) in f.iter().zip(n.shape) {
-                    let _ = write!(s, " {} |", sig(sign * a - b));
-                }
-                let _ = writeln!(s);
-            }
+        rows.push(row(
+            n.number.to_string(),
+            format!("{:.3}", n.frequency_hz),
+            "native".into(),
+            n.shape.iter().map(|&v| sig(v)).collect(),
+        ));
+        let Some(f) = p.fe_shape else { continue };
+        let sign = if f.iter().zip(n.shape).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        rows.push(row(
+            String::new(),
+            String::new(),
+            format!("FE {}", p.fe_mode),
+            f.iter().map(|&v| sig(sign * v)).collect(),
+        ));
+        if let Some(m) = p.subspace_mac {
+            // Any basis of a repeated root is right; vector differences mean nothing there.
+            // In the text column, so the numeric columns keep their width.
+            rows.push(row(
+                String::new(),
+                String::new(),
+                format!("repeated root: compared as a subspace, subspace MAC {m:.9}"),
+                vec!["–".to_string(); 6],
+            ));
+        } else {
+            rows.push(row(
+                String::new(),
+                String::new(),
+                "difference".into(),
+                f.iter()
+                    .zip(n.shape)
+                    .map(|(a, b)| sig(sign * a - b))
+                    .collect(),
+            ));
         }
     }
-    s
+    Table::new(columns, rows)
 }
 
-/// Four significant figures like the paper, zero printed as 0.
-fn sig(v: f64) -> String {
-    if v.abs() < 1e-12 {
-        "0".into()
-    } else {
-        format!("{v:.4e}")
-    }
+/// The columns that name a response curve: excitation, point, quantity, component.
+fn curve_columns() -> Vec<Column> {
+    ["excitation", "point", "quantity", "component"]
+        .into_iter()
+        .map(Column::text)
+        .collect()
+}
+
+fn curve_cells(
+    excitation: &str,
+    point: &str,
+    quantity: crate::solve::random::Quantity,
+    component: &str,
+) -> Vec<String> {
+    vec![
+        excitation.into(),
+        point.into(),
+        quantity.name().into(),
+        component.into(),
+    ]
 }
 
 /// Paper Table 8: RMS FE vs native (on the model's grid, and integrated to convergence) with the
 /// difference and its floor.
-pub fn rms_table(c: &Comparison) -> String {
-    markdown_table(
-        "| excitation | point | quantity | component | units | native | native exact | FE | difference [%] | floor [%] |",
-        "|---|---|---|---|---|---:|---:|---:|---:|---:|",
-        c.rms.iter().map(|r| {
-            format!(
-                "| {} | {} | {} | {} | {} | {:.7e} | {:.7e} | {:.7e} | {} | {:.1e} |",
-                r.excitation,
-                r.point,
-                r.quantity.name(),
-                r.component,
-                r.units,
-                r.native,
-                r.native_exact,
-                r.fe,
-                pct(r.delta_pct),
-                r.floor_pct
-            )
-        }),
-    )
+pub fn rms_table(c: &Comparison) -> Table {
+    let mut columns = curve_columns();
+    columns.extend([
+        Column::text("units"),
+        Column::number("native"),
+        Column::number("native exact"),
+        Column::number("FE"),
+        Column::quantity("difference", "%"),
+        Column::quantity("floor", "%"),
+    ]);
+    let rows = c.rms.iter().map(|r| {
+        let mut row = curve_cells(&r.excitation, &r.point, r.quantity, &r.component);
+        row.extend([
+            r.units.clone(),
+            format!("{:.7e}", r.native),
+            format!("{:.7e}", r.native_exact),
+            format!("{:.7e}", r.fe),
+            pct(r.delta_pct),
+            format!("{:.1e}", r.floor_pct),
+        ]);
+        row
+    });
+    Table::new(columns, rows.collect())
 }
 
 /// Per curve: the dB difference over the frequencies within the dynamic range of its peak
 /// (where, and how much of the curve lies below), the worst 1/3-octave band of mean square,
 /// FRAC and the floor. A component at round-off is named as such: its RMS judges it.
-pub fn psd_table(c: &Comparison) -> String {
+pub fn psd_table(c: &Comparison) -> Table {
     let rows = c.psd.iter().map(|p| {
-        let curve = format!(
-            "| {} | {} | {} | {} |",
-            p.excitation,
-            p.point,
-            p.quantity.name(),
-            p.component,
-        );
+        let mut row = curve_cells(&p.excitation, &p.point, p.quantity, &p.component);
         if p.round_off {
-            return format!("{curve} round-off |{}", " – |".repeat(9));
+            row.push("round-off".into());
+            row.extend(std::iter::repeat_n("–".to_string(), 9));
+        } else {
+            row.extend([
+                p.points.to_string(),
+                format!("{:.1}", p.excluded_pct),
+                format!("{:.2e}", p.max_db),
+                format!("{:.1}", p.max_at_hz),
+                format!("{:.2e}", p.rms_db),
+                format!("{:.0}", p.band_hz),
+                format!("{:.1}", p.band_share_pct),
+                format!("{:+.2e}", p.band_db),
+                format!("{:.9}", p.frac),
+                format!("{:.1e}", p.floor_db),
+            ]);
         }
-        format!(
-            "{curve} {} | {:.1} | {:.2e} | {:.1} | {:.2e} | {:.0} | {:.1} | {:+.2e} | {:.9} | {:.1e} |",
-            p.points,
-            p.excluded_pct,
-            p.max_db,
-            p.max_at_hz,
-            p.rms_db,
-            p.band_hz,
-            p.band_share_pct,
-            p.band_db,
-            p.frac,
-            p.floor_db
-        )
+        row
     });
-    let mut s = markdown_table(
-        "| excitation | point | quantity | component | points compared | below range [%] | max diff [dB] | at [Hz] | RMS diff [dB] | worst band [Hz] | band share [%] | band diff [dB] | FRAC | floor [dB] |",
-        "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
-        rows,
-    );
-    if let Some(p) = c.psd.iter().find(|p| p.round_off) {
-        let _ = writeln!(
-            s,
-            "\nround-off: the curve lies below {} dB of the largest component at the point at every frequency (a component the drive leaves at round-off); its RMS check judges it.",
+    let mut columns = curve_columns();
+    columns.extend([
+        Column::number("points compared"),
+        Column::quantity("below range", "%"),
+        Column::quantity("max diff", "dB"),
+        Column::quantity("at", "Hz"),
+        Column::quantity("RMS diff", "dB"),
+        Column::quantity("worst band", "Hz"),
+        Column::quantity("band share", "%"),
+        Column::quantity("band diff", "dB"),
+        Column::number("FRAC"),
+        Column::quantity("floor", "dB"),
+    ]);
+    Table::new(columns, rows.collect())
+}
+
+/// How a round-off curve in [`psd_table`] is read, when there is one.
+pub fn psd_round_off_note(c: &Comparison) -> Option<Block> {
+    c.psd.iter().find(|p| p.round_off).map(|p| {
+        Block::Note(format!(
+            "round-off: the curve lies below {} dB of the largest component at the point at every frequency (a component the drive leaves at round-off); its RMS check judges it.",
             p.dynamic_range_db
-        );
-    }
-    s
+        ))
+    })
 }
 
 /// The checks of one kind: how many, how many failed, and the one nearest its limit.
@@ -245,47 +282,48 @@ pub fn failing_lines(c: &Comparison, before: &str, after: &str) -> Vec<String> {
 }
 
 /// Every check with its limit and floor; failures first so a reviewer sees them.
-pub fn checks_table(c: &Comparison) -> String {
+pub fn checks_table(c: &Comparison) -> Table {
     let mut checks: Vec<&Check> = c.checks.iter().collect();
     checks.sort_by_key(|c| c.pass);
-    markdown_table(
-        "| result | check | subject | value | limit | floor |",
-        "|---|---|---|---:|---:|---:|",
-        checks.into_iter().map(|k| {
-            format!(
-                "| {} | {} | {} | {:.6e} | {} | {} |",
-                if k.pass { "pass" } else { "**FAIL**" },
-                k.kind,
-                k.subject,
-                k.value,
-                limit_text(k),
-                k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
-            )
-        }),
+    Table::new(
+        vec![
+            Column::text("result"),
+            Column::text("check"),
+            Column::text("subject"),
+            Column::number("value"),
+            Column::number("limit"),
+            Column::number("floor"),
+        ],
+        checks
+            .into_iter()
+            .map(|k| {
+                vec![
+                    if k.pass { "pass" } else { "**FAIL**" }.into(),
+                    k.kind.into(),
+                    k.subject.clone(),
+                    format!("{:.6e}", k.value),
+                    limit_text(k),
+                    k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
+                ]
+            })
+            .collect(),
     )
 }
 
 /// One FE file's modes: frequencies, shapes, repeated roots, left-out modes.
-pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "\nNatural frequencies: {}\n\n{}",
-        file_label(&set.fe_file),
-        frequency_table(set)
-    );
+pub fn mode_set_blocks(set: &ModeComparison, native: &Modes) -> Vec<Block> {
+    let label = file_label(&set.fe_file);
+    let mut blocks = vec![Block::Table(
+        frequency_table(set).captioned(format!("Natural frequencies: {label}")),
+    )];
     if set.pairs.iter().any(|p| p.fe_shape.is_some()) {
-        let _ = writeln!(
-            s,
-            "Mode shapes at the CG: {}\n\n{}",
-            file_label(&set.fe_file),
-            constituent_table(set, native)
-        );
+        blocks.push(Block::Table(
+            constituent_table(set, native).captioned(format!("Mode shapes at the CG: {label}")),
+        ));
     }
     for sub in &set.subspaces {
-        let _ = writeln!(
-            s,
-            "Repeated root: native modes {:?} and FE modes {:?} compared as subspaces: principal angles {} degrees, subspace MAC {:.9}.\n",
+        blocks.push(Block::Paragraph(format!(
+            "Repeated root: native modes {:?} and FE modes {:?} compared as subspaces: principal angles {} degrees, subspace MAC {:.9}.",
             sub.native_modes,
             sub.fe_modes,
             sub.principal_angles_deg
@@ -294,21 +332,29 @@ pub fn mode_set_text(set: &ModeComparison, native: &Modes) -> String {
                 .collect::<Vec<_>>()
                 .join(", "),
             sub.mac
-        );
+        )));
     }
     if !set.excluded_fe_modes.is_empty() {
-        let _ = writeln!(
-            s,
-            "FE modes {:?} are left out of the pairing ({}).\n",
+        blocks.push(Block::Paragraph(format!(
+            "FE modes {:?} are left out of the pairing ({}).",
             set.excluded_fe_modes,
             if set.large_mass {
                 "near-zero frequency: the large-mass base drive's rigid-body mode"
             } else {
                 "unpaired"
             }
-        );
+        )));
     }
-    s
+    blocks
+}
+
+/// Blocks as Markdown, one blank line apart.
+fn text(blocks: &[Block]) -> String {
+    blocks
+        .iter()
+        .map(|b| markdown::block(b, &[]))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The whole comparison for the terminal.
@@ -330,13 +376,16 @@ pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String 
         );
     }
     for set in &c.mode_sets {
-        let _ = writeln!(s, "{}", mode_set_text(set, native));
+        let _ = writeln!(s, "\n{}", text(&mode_set_blocks(set, native)));
     }
     if !c.rms.is_empty() {
-        let _ = writeln!(s, "\nRMS\n\n{}", rms_table(c));
-        let _ = writeln!(s, "PSD curves\n\n{}", psd_table(c));
+        let _ = writeln!(s, "\nRMS\n\n{}", markdown::table(&rms_table(c)));
+        let psd: Vec<Block> = std::iter::once(Block::Table(psd_table(c)))
+            .chain(psd_round_off_note(c))
+            .collect();
+        let _ = writeln!(s, "PSD curves\n\n{}", text(&psd));
     }
-    let _ = writeln!(s, "\nChecks\n\n{}", checks_table(c));
+    let _ = writeln!(s, "\nChecks\n\n{}", markdown::table(&checks_table(c)));
     let _ = writeln!(s, "{}", verdict_line(c));
     s
 }

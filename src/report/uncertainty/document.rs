@@ -1,0 +1,192 @@
+//! The uncertainty report as a [`Document`]: the study, the parameters, the statistics, the
+//! exceedance table, the Sobol indices and the plots.
+
+use crate::model::Model;
+use crate::report::document::{Block, Column, Document, Section, Table, figure};
+use crate::report::number::sig;
+use crate::report::plots::Plot;
+use crate::uncertainty::distribution::Shape;
+use crate::uncertainty::distribution::truncation_note;
+use crate::uncertainty::statistics::Bounds;
+use crate::uncertainty::{Method, Results, Study};
+
+fn columns(names: &[&str]) -> Vec<Column> {
+    names.iter().map(|n| Column::text(n)).collect()
+}
+
+fn parameters(study: &Study) -> Section {
+    let rows = study.variables.iter().map(|v| {
+        let d = &v.distribution;
+        let what = if d.scale { "factor" } else { "shift" };
+        let shape = match d.shape {
+            Shape::Normal { mean, std } => format!("normal {what}, mean {mean}, std {std}"),
+            Shape::Lognormal { mu, sigma } => format!("lognormal {what}, μ {mu:.6}, σ {sigma:.6}"),
+            Shape::Uniform { low, high } => format!("uniform {what} on [{low}, {high}]"),
+            Shape::Triangular { low, mode, high } => {
+                format!("triangular {what} on [{low}, {high}], mode {mode}")
+            }
+        };
+        let truncation = d
+            .truncation
+            .map(|[a, b]| format!("[{}, {}]", sig(a), sig(b)))
+            .unwrap_or_else(|| "—".into());
+        vec![format!("`{}`", v.parameter), shape, truncation]
+    });
+    let table = Table::new(
+        columns(&["parameter", "distribution", "truncated to"]),
+        rows.collect(),
+    );
+    Section::new("Parameters", vec![Block::Table(table)])
+}
+
+fn statistics(r: &Results) -> Section {
+    let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
+    let rows = r.outputs.iter().zip(&r.summaries).map(|(o, m)| {
+        vec![
+            format!("`{}`", o.name),
+            sig(o.nominal),
+            sig(m.mean),
+            sig(m.std),
+            sig(m.min),
+            sig(m.p01),
+            sig(m.p05),
+            sig(m.p50),
+            sig(m.p95),
+            sig(m.p99),
+            sig(m.max),
+            wilks(m.wilks_95_50),
+            wilks(m.wilks_99_90),
+        ]
+    });
+    let table = Table::new(
+        columns(&[
+            "output",
+            "nominal",
+            "mean",
+            "std",
+            "min",
+            "p01",
+            "p05",
+            "p50",
+            "p95",
+            "p99",
+            "max",
+            "95/50 upper",
+            "99/90 upper",
+        ]),
+        rows.collect(),
+    );
+    Section::new("Statistics", vec![Block::Table(table)])
+}
+
+fn exceedance(study: &Study, r: &Results, n: usize) -> Section {
+    let rows = study.limits.iter().zip(&r.limits).map(|(l, p)| {
+        let limit = [
+            l.below.map(|b| format!("below {b}")),
+            l.above.map(|a| format!("above {a}")),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>()
+        .join(", ");
+        vec![
+            format!("`{}`", l.output),
+            limit,
+            format!("{} of {n}", p.count),
+            format!("{:.5}", p.probability),
+            format!("{:.5} – {:.5}", p.ci95[0], p.ci95[1]),
+        ]
+    });
+    let table = Table::new(
+        columns(&[
+            "output",
+            "limit",
+            "samples violating",
+            "probability",
+            "95 % interval (Wilson)",
+        ]),
+        rows.collect(),
+    );
+    Section::new("Exceedance", vec![Block::Table(table)])
+}
+
+fn sobol(study: &Study, r: &Results, key_outputs: &[usize]) -> Section {
+    let rows = key_outputs.iter().flat_map(|&o| {
+        study
+            .variables
+            .iter()
+            .zip(&r.sensitivity[o])
+            .map(move |(v, i)| {
+                vec![
+                    format!("`{}`", r.outputs[o].name),
+                    format!("`{}`", v.parameter),
+                    format!("{:.4}", i.first_order),
+                    format!("{:.4} – {:.4}", i.first_order_ci[0], i.first_order_ci[1]),
+                    format!("{:.4}", i.total),
+                    format!("{:.4} – {:.4}", i.total_ci[0], i.total_ci[1]),
+                ]
+            })
+    });
+    let table = Table::new(
+        columns(&[
+            "output",
+            "parameter",
+            "first order",
+            "interval",
+            "total",
+            "interval",
+        ]),
+        rows.collect(),
+    );
+    Section::new(
+        "Sobol indices",
+        vec![
+            Block::Paragraph(
+                "First order (Saltelli 2010) and total (Jansen 1999), 95 % bootstrap intervals."
+                    .into(),
+            ),
+            Block::Table(table),
+        ],
+    )
+}
+
+pub fn document(
+    model: &Model,
+    study: &Study,
+    r: &Results,
+    key_outputs: &[usize],
+    plots: Vec<Plot>,
+) -> Document {
+    let n = r.values.len() / r.outputs.len().max(1);
+    let method = match study.method {
+        Method::MonteCarlo => format!("Monte Carlo: {n} samples"),
+        Method::Sobol => format!(
+            "Sobol (Saltelli design): N = {} rows, statistics over their {n} A and B samples",
+            study.samples
+        ),
+    };
+    let blocks = vec![
+        Block::Paragraph(format!(
+            "{method}, seed {}, {} model runs. Model `{}` (sha256 `{}`).",
+            study.seed,
+            r.runs,
+            model.source.path.display(),
+            model.source.sha256
+        )),
+        Block::Paragraph(format!("Truncation: {}.", truncation_note())),
+    ];
+    let mut sections = vec![parameters(study), statistics(r)];
+    if !study.limits.is_empty() {
+        sections.push(exceedance(study, r, n));
+    }
+    if !r.sensitivity.is_empty() {
+        sections.push(sobol(study, r, key_outputs));
+    }
+    sections.push(Section::new("Plots", plots.iter().map(figure).collect()));
+    Document {
+        title: format!("Uncertainty: {}", model.title),
+        blocks,
+        sections,
+        plots,
+    }
+}
