@@ -36,6 +36,8 @@ pub struct Compared {
     pub comparison: Comparison,
     /// The report's files, once [`Compared::write_report`] has written them.
     pub written: Vec<PathBuf>,
+    /// The report's title block (`--document`); None: `document.toml` in the case folder.
+    pub document: Option<PathBuf>,
 }
 
 impl Serialize for Compared {
@@ -57,6 +59,7 @@ impl Compared {
             native,
             comparison,
             written: Vec::new(),
+            document: None,
         })
     }
 
@@ -81,7 +84,14 @@ impl Compared {
 
     /// Writes the report (Markdown, HTML, JSON, plots) into `dir`; `command` is its provenance.
     pub fn write_report(&mut self, dir: &Path, command: &str) -> Result<()> {
-        let written = write_report(dir, &self.model, &self.native, &self.comparison, command)?;
+        let written = write_report(
+            dir,
+            &self.model,
+            &self.native,
+            &self.comparison,
+            command,
+            self.document.as_deref(),
+        )?;
         self.written.extend(written);
         Ok(())
     }

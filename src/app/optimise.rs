@@ -450,5 +450,6 @@ fn build_report(
         summary,
         tables,
         plots,
+        title_block: crate::report::title_block::TitleBlock::beside(&model.source.path, None)?,
     })
 }

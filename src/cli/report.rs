@@ -1,5 +1,6 @@
 //! `isoverify report MODEL FE_FILE... -o DIR`: the comparison as a report (Markdown, HTML,
-//! JSON, PNG plots). Prints the files written; exit codes as `compare`.
+//! JSON, PNG plots), its title block from `--document FILE` or `document.toml` beside the
+//! model. Prints the files written; exit codes as `compare`.
 
 use super::Outcome;
 use super::compare::Inputs;
@@ -14,6 +15,10 @@ pub struct Args {
     /// Output directory
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: PathBuf,
+    /// The title block (id, revision, date, prepared, checked, approved) as TOML; default:
+    /// document.toml beside the model, when there is one
+    #[arg(long = "document", value_name = "FILE")]
+    pub document: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -30,6 +35,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         files.join(" "),
         args.output.display()
     );
+    c.document = args.document.clone();
     c.write_report(&args.output, &command)?;
     Ok(Outcome {
         stdout: c

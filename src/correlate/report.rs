@@ -11,6 +11,7 @@ use crate::report::json::{summary, to_json};
 use crate::report::junit::{JUnit, Suite};
 use crate::report::number::sig;
 use crate::report::plots::Plot;
+use crate::report::title_block::TitleBlock;
 use crate::report::write_files;
 use std::path::{Path, PathBuf};
 
@@ -198,7 +199,13 @@ fn channels(c: &Correlation, plots: &[Plot]) -> Section {
 }
 
 /// The correlation report; `plots` are the channels' overlays, then the MAC matrices.
-pub fn document(model: &Model, c: &Correlation, command: &str, plots: Vec<Plot>) -> Document {
+pub fn document(
+    model: &Model,
+    c: &Correlation,
+    command: &str,
+    plots: Vec<Plot>,
+    title_block: TitleBlock,
+) -> Document {
     let verdict = match c.verdict {
         Verdict::Pass => "PASS",
         Verdict::Fail => "FAIL",
@@ -253,15 +260,16 @@ pub fn document(model: &Model, c: &Correlation, command: &str, plots: Vec<Plot>)
             "Test–analysis correlation: {}",
             c.title.as_deref().unwrap_or(&model.title)
         ),
+        title_block,
         blocks,
         sections,
         plots,
     }
 }
 
-/// The report as Markdown, without plots: what the command prints.
+/// The report as Markdown, without plots or title block: what the command prints.
 pub fn markdown(model: &Model, c: &Correlation, command: &str) -> String {
-    document(model, c, command, Vec::new()).markdown()
+    document(model, c, command, Vec::new(), TitleBlock::default()).markdown()
 }
 
 /// The "Mode pairing" section: per excitation with complex FRFs, the paired modes with their
@@ -350,7 +358,8 @@ pub fn write(dir: &Path, model: &Model, c: &Correlation, command: &str) -> Resul
         model: summary(model),
         correlation: c,
     });
-    let document = document(model, c, command, plots);
+    let title_block = TitleBlock::beside(&model.source.path, None)?;
+    let document = document(model, c, command, plots, title_block);
     write_files(
         dir,
         document.files(

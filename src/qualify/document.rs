@@ -6,6 +6,7 @@ use crate::error::Result;
 use crate::report::document::{Block, Column, Document, Section, Table};
 use crate::report::json::to_json;
 use crate::report::junit::{JUnit, Suite};
+use crate::report::title_block::TitleBlock;
 use crate::report::write_files;
 use std::path::{Path, PathBuf};
 
@@ -174,6 +175,7 @@ pub fn document(q: &Qualification, command: &str) -> Document {
     ];
     Document {
         title: format!("isoverify {} — tool qualification", c.isoverify_version),
+        title_block: TitleBlock::default(),
         blocks,
         sections,
         plots: Vec::new(),

@@ -4,6 +4,7 @@
 //! `html.rs`), so a report never lays out Markdown or HTML itself.
 
 use super::plots::Plot;
+use super::title_block::TitleBlock;
 use super::{html::Html, markdown::Markdown};
 
 /// A report as its reader meets it. Inline text (paragraphs, cells, list items) is Markdown
@@ -11,6 +12,8 @@ use super::{html::Html, markdown::Markdown};
 pub struct Document {
     /// The document's title (the page title and its first heading).
     pub title: String,
+    /// Who signs it, and its id and revision.
+    pub title_block: TitleBlock,
     /// What stands before the first section: the verdict, the command.
     pub blocks: Vec<Block>,
     pub sections: Vec<Section>,
@@ -158,16 +161,9 @@ impl Document {
     }
 }
 
-/// "Plots": one subsection a plot, titled and captioned with the plot's title.
+/// "Plots": every plot as a figure captioned with its title.
 pub fn plots_section(plots: &[Plot]) -> Section {
-    Section {
-        title: "Plots".into(),
-        blocks: Vec::new(),
-        subsections: plots
-            .iter()
-            .map(|p| Section::new(p.title.clone(), vec![figure(p)]))
-            .collect(),
-    }
+    Section::new("Plots", plots.iter().map(figure).collect())
 }
 
 /// A figure for a plot, captioned with the plot's title.

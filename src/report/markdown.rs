@@ -12,6 +12,10 @@ impl Render for Markdown {
 
     fn render(&self, d: &Document) -> String {
         let mut s = format!("# {}\n", d.title);
+        for t in d.title_block.tables() {
+            s.push('\n');
+            s.push_str(&table(&t));
+        }
         for b in &d.blocks {
             s.push('\n');
             s.push_str(&block(b, &d.sections));
@@ -55,14 +59,19 @@ pub(super) fn block(b: &Block, following: &[Section]) -> String {
     }
 }
 
-/// A pipe table: the caption as a paragraph above, the headings, the alignment row, the rows.
+/// A pipe table: the caption as a paragraph above, then [`table_body`].
 pub fn table(t: &Table) -> String {
-    let mut s = t
+    let caption = t
         .caption
         .as_ref()
         .map(|c| format!("{c}\n\n"))
         .unwrap_or_default();
-    s.push_str(&row(t.columns.iter().map(|c| c.heading())));
+    caption + &table_body(t)
+}
+
+/// The headings, the alignment row, the rows.
+pub(super) fn table_body(t: &Table) -> String {
+    let mut s = row(t.columns.iter().map(|c| c.heading()));
     s.push('|');
     for c in &t.columns {
         s.push_str(if c.numeric { "---:|" } else { "---|" });

@@ -14,6 +14,7 @@ pub mod plots;
 pub mod shock;
 pub mod tables;
 mod ticks;
+pub mod title_block;
 pub mod uncertainty;
 mod verification;
 
@@ -36,8 +37,8 @@ pub struct Report<'a> {
     pub plots: Vec<Plot>,
 }
 
-/// Renders the verification report (`report.md`, `report.html`, `comparison.json`, the plots)
-/// in memory, then writes it into `dir`; returns the files written. An error before writing
+/// Renders the verification report (`report.md`, `report.html`, `comparison.json`, the plots),
+/// its title block from `document` or the case folder's `document.toml`, in memory, then writes it into `dir`; returns the files written. An error before writing
 /// leaves nothing behind, and an error while writing removes what this call wrote.
 pub fn write_report(
     dir: &Path,
@@ -45,6 +46,7 @@ pub fn write_report(
     native: &Modes,
     comparison: &Comparison,
     command: &str,
+    document: Option<&Path>,
 ) -> Result<Vec<PathBuf>> {
     let json = to_json(&ComparisonJson {
         model: summary(model),
@@ -57,7 +59,8 @@ pub fn write_report(
         command,
         plots: plots::plots(model, native, comparison)?,
     };
-    let document = verification::document(report);
+    let title_block = title_block::TitleBlock::beside(&model.source.path, document)?;
+    let document = verification::document(report, title_block);
     let files = document.files(
         "report",
         vec![("comparison.json".into(), json.into_bytes())],

@@ -3,6 +3,7 @@
 
 use super::document::{self, Block, Column, Document, Section, plots_section};
 use super::plots::Plot;
+use super::title_block::TitleBlock;
 use super::write_files;
 use crate::error::Result;
 use std::path::{Path, PathBuf};
@@ -27,6 +28,7 @@ pub struct OptimiseReport {
     pub summary: Vec<String>,
     pub tables: Vec<Table>,
     pub plots: Vec<Plot>,
+    pub title_block: TitleBlock,
 }
 
 impl OptimiseReport {
@@ -54,6 +56,7 @@ impl OptimiseReport {
         }
         Document {
             title: format!("{} report: {}", self.kind, self.title),
+            title_block: self.title_block.clone(),
             blocks,
             sections,
             plots: self.plots.clone(),

@@ -4,6 +4,7 @@
 
 use super::optimise::{OptimiseReport, Table};
 use super::plots::{FONT, Plot, png, render_error};
+use super::title_block::TitleBlock;
 use crate::error::Result;
 use crate::model::Model;
 use crate::shock::{Margin, ShockSolution, SustainedSolution};
@@ -174,6 +175,7 @@ pub fn shock_report(r: &ShockReportInput, command: &str) -> Result<OptimiseRepor
         summary,
         tables: tables(r),
         plots,
+        title_block: TitleBlock::beside(&r.model.source.path, None)?,
     })
 }
 

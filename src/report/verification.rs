@@ -6,6 +6,7 @@ use super::Report;
 use super::document::{Block, Column, Document, Section, Table, figure, plots_section};
 use super::plots::psd_file_name;
 use super::tables;
+use super::title_block::TitleBlock;
 use crate::compare::Verdict;
 
 fn verdict_word(v: Verdict) -> &'static str {
@@ -240,7 +241,7 @@ fn model(r: &Report) -> Section {
 }
 
 /// The verification report of one comparison.
-pub fn document(r: Report) -> Document {
+pub fn document(r: Report, title_block: TitleBlock) -> Document {
     let (m, c) = (r.model, r.comparison);
     let failed = c.checks.iter().filter(|k| !k.pass).count();
     let verdict = Block::Paragraph(format!(
@@ -292,6 +293,7 @@ pub fn document(r: Report) -> Document {
     }
     Document {
         title: format!("Verification report: {}", m.title),
+        title_block,
         blocks: vec![verdict],
         sections,
         plots: r.plots,

@@ -37,6 +37,7 @@ mod optimise_input;
 mod parse_cli;
 mod parse_corpus;
 mod parse_robustness;
+mod printable;
 mod psd_checks;
 mod qualify;
 mod random_cli;

@@ -10,16 +10,6 @@ const MYSTRAN_MODES: &str = "fixtures/vane1958/mystran/model_mystran_modes.F06";
 const NASTRAN95_RANDOM: &str = "fixtures/vane1958/nastran95/model_nastran95_random_flat-z.out";
 const MODEL: &str = "fixtures/vane1958/model.toml";
 
-/// Runs the binary from the crate root with relative paths, so outputs name the same files on
-/// every machine.
-fn run_in_root(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_isoverify"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run isoverify")
-}
-
 fn report(dir: &Path) -> std::process::Output {
     run_in_root(&[
         "report",
@@ -43,6 +33,7 @@ fn without_commit(text: &str) -> String {
         })
         .collect::<Vec<_>>()
         .join("\n")
+        .replace(env!("ISOVERIFY_GIT_COMMIT"), "[commit]")
 }
 
 fn files(dir: &Path) -> Vec<PathBuf> {

@@ -2,9 +2,10 @@
 //! exceedance table, the Sobol indices and the plots.
 
 use crate::model::Model;
-use crate::report::document::{Block, Column, Document, Section, Table, figure};
+use crate::report::document::{Block, Column, Document, Section, Table, plots_section};
 use crate::report::number::sig;
 use crate::report::plots::Plot;
+use crate::report::title_block::TitleBlock;
 use crate::uncertainty::distribution::Shape;
 use crate::uncertainty::distribution::truncation_note;
 use crate::uncertainty::statistics::Bounds;
@@ -156,6 +157,7 @@ pub fn document(
     r: &Results,
     key_outputs: &[usize],
     plots: Vec<Plot>,
+    title_block: TitleBlock,
 ) -> Document {
     let n = r.values.len() / r.outputs.len().max(1);
     let method = match study.method {
@@ -182,9 +184,10 @@ pub fn document(
     if !r.sensitivity.is_empty() {
         sections.push(sobol(study, r, key_outputs));
     }
-    sections.push(Section::new("Plots", plots.iter().map(figure).collect()));
+    sections.push(plots_section(&plots));
     Document {
         title: format!("Uncertainty: {}", model.title),
+        title_block,
         blocks,
         sections,
         plots,

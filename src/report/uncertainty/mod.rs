@@ -7,6 +7,7 @@ mod plots;
 
 use crate::error::Result;
 use crate::model::Model;
+use crate::report::title_block::TitleBlock;
 use crate::uncertainty::{Results, Study};
 use std::path::{Path, PathBuf};
 
@@ -34,6 +35,7 @@ fn key_outputs(study: &Study, results: &Results) -> Vec<usize> {
 pub fn write(dir: &Path, model: &Model, study: &Study, results: &Results) -> Result<Vec<PathBuf>> {
     let key_outputs = key_outputs(study, results);
     let plots = plots::plots(study, results, &key_outputs)?;
-    let document = document::document(model, study, results, &key_outputs, plots);
+    let title_block = TitleBlock::beside(&model.source.path, None)?;
+    let document = document::document(model, study, results, &key_outputs, plots, title_block);
     super::write_files(dir, document.files("report", Vec::new()))
 }

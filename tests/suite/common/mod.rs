@@ -52,6 +52,16 @@ pub fn pynastran(op2: &Path) -> Option<serde_json::Value> {
     Some(serde_json::from_slice(&out.stdout).unwrap())
 }
 
+/// `isoverify ARGS` run in the crate's root, so fixture paths are relative and no output names
+/// the machine.
+pub fn run_in_root(args: &[&str]) -> Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run isoverify")
+}
+
 pub fn isoverify(args: &[&str]) -> Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_isoverify"))
         .args(args)
