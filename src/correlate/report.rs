@@ -204,7 +204,7 @@ pub fn document(
     c: &Correlation,
     command: &str,
     plots: Vec<Plot>,
-    title_block: TitleBlock,
+    title_block: Option<TitleBlock>,
 ) -> Document {
     let verdict = match c.verdict {
         Verdict::Pass => "PASS",
@@ -269,7 +269,7 @@ pub fn document(
 
 /// The report as Markdown, without plots or title block: what the command prints.
 pub fn markdown(model: &Model, c: &Correlation, command: &str) -> String {
-    document(model, c, command, Vec::new(), TitleBlock::default()).markdown()
+    document(model, c, command, Vec::new(), None).markdown()
 }
 
 /// The "Mode pairing" section: per excitation with complex FRFs, the paired modes with their
@@ -359,7 +359,7 @@ pub fn write(dir: &Path, model: &Model, c: &Correlation, command: &str) -> Resul
         correlation: c,
     });
     let title_block = TitleBlock::beside(&model.source.path, None)?;
-    let document = document(model, c, command, plots, title_block);
+    let document = document(model, c, command, plots, Some(title_block));
     write_files(
         dir,
         document.files(

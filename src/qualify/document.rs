@@ -175,7 +175,7 @@ pub fn document(q: &Qualification, command: &str) -> Document {
     ];
     Document {
         title: format!("isoverify {} — tool qualification", c.isoverify_version),
-        title_block: TitleBlock::default(),
+        title_block: Some(TitleBlock::default()),
         blocks,
         sections,
         plots: Vec::new(),

@@ -12,8 +12,8 @@ use super::{html::Html, markdown::Markdown};
 pub struct Document {
     /// The document's title (the page title and its first heading).
     pub title: String,
-    /// Who signs it, and its id and revision.
-    pub title_block: TitleBlock,
+    /// Who signs it, and its id and revision; None for text printed on the terminal.
+    pub title_block: Option<TitleBlock>,
     /// What stands before the first section: the verdict, the command.
     pub blocks: Vec<Block>,
     pub sections: Vec<Section>,

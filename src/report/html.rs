@@ -41,7 +41,7 @@ impl Render for Html {
             figures: 0,
             tables: 0,
         };
-        for t in d.title_block.tables() {
+        for t in d.title_block.iter().flat_map(|b| b.tables()) {
             page.body += &format!(
                 "<div class=\"title-block\">\n{}</div>\n",
                 to_html(&table_body(&t), None)
@@ -56,7 +56,8 @@ impl Render for Html {
         let title = escape(&d.title);
         let header = d
             .title_block
-            .running_header(&d.title)
+            .as_ref()
+            .map_or(d.title.clone(), |b| b.running_header(&d.title))
             .replace('\\', "\\\\")
             .replace('"', "\\\"")
             .replace('<', "\\3c ");

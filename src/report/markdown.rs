@@ -12,7 +12,7 @@ impl Render for Markdown {
 
     fn render(&self, d: &Document) -> String {
         let mut s = format!("# {}\n", d.title);
-        for t in d.title_block.tables() {
+        for t in d.title_block.iter().flat_map(|b| b.tables()) {
             s.push('\n');
             s.push_str(&table(&t));
         }

@@ -56,7 +56,7 @@ impl OptimiseReport {
         }
         Document {
             title: format!("{} report: {}", self.kind, self.title),
-            title_block: self.title_block.clone(),
+            title_block: Some(self.title_block.clone()),
             blocks,
             sections,
             plots: self.plots.clone(),

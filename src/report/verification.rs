@@ -293,7 +293,7 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
     }
     Document {
         title: format!("Verification report: {}", m.title),
-        title_block,
+        title_block: Some(title_block),
         blocks: vec![verdict],
         sections,
         plots: r.plots,

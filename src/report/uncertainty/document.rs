@@ -187,7 +187,7 @@ pub fn document(
     sections.push(plots_section(&plots));
     Document {
         title: format!("Uncertainty: {}", model.title),
-        title_block,
+        title_block: Some(title_block),
         blocks,
         sections,
         plots,
