@@ -139,6 +139,20 @@ pub fn executable(solver: Solver, given: Option<&Path>) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from(default))
 }
 
+/// The solver's executable (see [`executable`]), refused unless it can be started: the error
+/// names `--exe` and the environment variable, before anything is written.
+pub fn locate(solver: Solver, given: Option<&Path>) -> Result<PathBuf> {
+    let exe = executable(solver, given);
+    match find_executable(&exe) {
+        Ok(_) => Ok(exe),
+        Err(e) => Err(Error::Solver(format!(
+            "cannot start {solver} at {} ({e}): give its executable with --exe PATH or set {}",
+            exe.display(),
+            solver_variable(solver).0
+        ))),
+    }
+}
+
 /// The environment variable naming a solver's executable, and its usual name.
 fn solver_variable(solver: Solver) -> (&'static str, &'static str) {
     match solver {
@@ -164,14 +178,7 @@ pub fn command(args: &VerifyOptions) -> String {
 pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     let solver = args.solver;
     let tolerances = Tolerances::resolve(args.tolerances.as_deref())?;
-    let exe = executable(solver, args.exe.as_deref());
-    if let Err(e) = find_executable(&exe) {
-        return Err(Error::Solver(format!(
-            "cannot start {solver} at {} ({e}): give its executable with --exe PATH or set {}",
-            exe.display(),
-            solver_variable(solver).0
-        )));
-    }
+    let exe = locate(solver, args.exe.as_deref())?;
     let rfdir = args
         .rfdir
         .clone()

@@ -1,11 +1,11 @@
-//! `isoverify optimise MODEL -o DIR [--json] [--seed S] [--verify mystran|nastran95]`: searches
+//! `isoverify optimise MODEL -o DIR [--json] [--seed S] [--verify SOLVER [--exe PATH]]`: searches
 //! the model's `[optimise]` section and writes DIR/model.toml (the optimised model), DIR/history.csv
-//! and the report; `--verify` then runs `verify` on the optimised model into DIR/verify.
-//! Exit 1 when a constraint cannot be met, 2 on bad input.
+//! and the report; `--verify` then runs `verify` on the optimised model into DIR/verify, the
+//! solver found before the search starts. Exit 1 when a constraint cannot be met, 2 on bad input.
 
 use super::{Outcome, to_json};
 use crate::app::optimise::optimise;
-use crate::app::verify::{Solver, VerifyOptions, verify};
+use crate::app::verify::{Solver, VerifyOptions, locate, verify};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::optimise::Problem;
@@ -27,9 +27,12 @@ pub struct Args {
     /// Seed of the search (overrides [optimise] seed)
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Run `verify` on the optimised model with this solver: mystran or nastran95
-    #[arg(long, value_name = "SOLVER")]
-    pub verify: Option<String>,
+    /// Run `verify` on the optimised model with this solver
+    #[arg(long, value_name = "SOLVER", value_enum)]
+    pub verify: Option<Solver>,
+    /// The --verify solver's executable (default: ISOVERIFY_MYSTRAN / ISOVERIFY_NASTRAN95, else on PATH)
+    #[arg(long, value_name = "PATH", requires = "verify")]
+    pub exe: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -38,14 +41,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if let Some(seed) = args.seed {
         problem.seed = seed;
     }
-    let solver = match args.verify.as_deref() {
+    // A solver that cannot be started is refused before the search writes anything.
+    let solver = match args.verify {
+        Some(solver) => Some((solver, locate(solver, args.exe.as_deref())?)),
         None => None,
-        Some(s @ ("mystran" | "nastran95")) => Some(Solver::parse(s)?),
-        Some(other) => {
-            return Err(Error::Unsupported(format!(
-                "--verify {other}: expected mystran or nastran95"
-            )));
-        }
     };
     let progress = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(problem.max_evaluations as u64);
@@ -69,12 +68,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let mut outcome = Outcome::ok(stdout, Vec::new());
     outcome.exit = optimised.exit_code();
-    if let Some(solver) = solver {
-        let options = VerifyOptions::defaults(
-            args.output.join("model.toml"),
-            solver,
-            verify_dir(&args.output),
-        );
+    if let Some((solver, exe)) = solver {
+        let options = VerifyOptions {
+            exe: Some(exe),
+            ..VerifyOptions::defaults(
+                args.output.join("model.toml"),
+                solver,
+                verify_dir(&args.output),
+            )
+        };
         let verified = super::verify::outcome(&verify(&options)?);
         if !args.json {
             outcome.stdout.push_str(&verified.stdout);

@@ -341,3 +341,31 @@ fn the_optimised_model_keeps_the_users_comments_and_ratings() {
         Some([400.0, 250.0, 250.0])
     );
 }
+
+/// `--verify` with a solver that cannot be started is refused before the search runs: exit 2,
+/// the message names --exe and the variable, and the output directory is never created.
+#[test]
+fn optimise_verify_refuses_a_missing_solver_before_writing() {
+    let model = temp_model(
+        "verify-missing",
+        &four_mounts(100.0, 80.0, 40.0, 100.0, 0.4, TILT),
+    );
+    let dir = temp_dir("verify-missing-out").join("never");
+    let out = isoverify(&[
+        "optimise",
+        model.to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+        "--verify",
+        "mystran",
+        "--exe",
+        "/nonexistent/mystran",
+    ]);
+    assert_exit(&out, 2);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--exe PATH") && err.contains("ISOVERIFY_MYSTRAN"),
+        "{err}"
+    );
+    assert!(!dir.exists(), "optimise wrote {}", dir.display());
+}

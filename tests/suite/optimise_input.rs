@@ -194,6 +194,7 @@ fn same_result_on_one_and_two_threads() {
                         json: true,
                         seed: Some(7),
                         verify: None,
+                        exe: None,
                     })
                 })
                 .unwrap();
@@ -247,6 +248,7 @@ fn same_result_on_one_and_two_threads() {
         json: true,
         seed: Some(8),
         verify: None,
+        exe: None,
     })
     .unwrap();
     assert!(std::fs::read(dir.join("history.csv")).unwrap() != outputs[0].1);
