@@ -31,6 +31,9 @@ pub enum Error {
     /// A command-line option (or its GUI field) whose value cannot be used.
     #[error("{option}: {message}")]
     Argument { option: String, message: String },
+    /// The GUI's web server could not start or stopped (an address in use, no random source).
+    #[error("web server: {0}")]
+    Server(String),
     /// A request the chosen dialect, solver or command cannot honour.
     #[error("{0}")]
     Unsupported(String),

@@ -21,7 +21,7 @@ impl Guard {
     pub fn new(bound: SocketAddr) -> Result<Guard> {
         let mut bytes = [0u8; 24];
         getrandom::fill(&mut bytes)
-            .map_err(|e| Error::Unsupported(format!("no random source for the token: {e}")))?;
+            .map_err(|e| Error::Server(format!("no random source for the token: {e}")))?;
         let token = bytes.iter().map(|b| format!("{b:02x}")).collect();
         Ok(Guard { token, bound })
     }

@@ -35,7 +35,7 @@ pub fn serve(options: Options) -> Result<()> {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
-        .map_err(|e| Error::Unsupported(format!("starting the web server: {e}")))?;
+        .map_err(|e| Error::Server(format!("cannot start its runtime: {e}")))?;
     runtime.block_on(run(options))
 }
 
@@ -43,10 +43,10 @@ async fn run(options: Options) -> Result<()> {
     let address = SocketAddr::new(options.bind, options.port);
     let listener = tokio::net::TcpListener::bind(address)
         .await
-        .map_err(|e| Error::Unsupported(format!("cannot listen on {address}: {e}")))?;
+        .map_err(|e| Error::Server(format!("cannot listen on {address}: {e}")))?;
     let bound = listener
         .local_addr()
-        .map_err(|e| Error::Unsupported(format!("cannot listen on {address}: {e}")))?;
+        .map_err(|e| Error::Server(format!("cannot listen on {address}: {e}")))?;
     let guard = auth::Guard::new(bound)?;
     let url = format!("http://{}/?token={}", guard.url_host(), guard.token());
     let root = options
@@ -79,5 +79,5 @@ async fn run(options: Options) -> Result<()> {
         .with_state(app);
     axum::serve(listener, router)
         .await
-        .map_err(|e| Error::Unsupported(format!("web server stopped: {e}")))
+        .map_err(|e| Error::Server(format!("stopped: {e}")))
 }
