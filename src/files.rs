@@ -23,16 +23,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 }
 
 /// CSV text of a header and its rows, written by `csv::Writer` so a field holding a comma or a
-/// quote is quoted rather than splitting its column.
-pub fn csv_text(header: &[String], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+/// quote is quoted rather than splitting its column. A row of another width than the header is
+/// an error, not a shifted table.
+pub fn csv_text(header: &[String], rows: impl IntoIterator<Item = Vec<String>>) -> Result<String> {
+    let failed = |e: &dyn std::fmt::Display| Error::Render(format!("writing CSV: {e}"));
     let mut writer = csv::Writer::from_writer(Vec::new());
-    // Writing into memory cannot fail, and every row has the header's width by construction.
-    let records = std::iter::once(header.to_vec()).chain(rows);
-    for record in records {
-        writer
-            .write_record(&record)
-            .expect("a CSV record written into memory");
+    for record in std::iter::once(header.to_vec()).chain(rows) {
+        writer.write_record(&record).map_err(|e| failed(&e))?;
     }
-    String::from_utf8(writer.into_inner().expect("a CSV buffer in memory"))
-        .expect("CSV of UTF-8 fields")
+    let bytes = writer.into_inner().map_err(|e| failed(&e))?;
+    // Every field is a Rust string, so the bytes are UTF-8.
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }

@@ -144,7 +144,7 @@ pub fn optimise(
     std::fs::create_dir_all(output).map_err(|e| Error::io(output, e))?;
     write_atomic(&target, optimised.as_bytes())?;
     let history = output.join("history.csv");
-    write_atomic(&history, history_csv(problem, &optimum.history).as_bytes())?;
+    write_atomic(&history, history_csv(problem, &optimum.history)?.as_bytes())?;
     let mut written = vec![target, history];
     written.extend(write_optimise_report(output, &report)?);
 

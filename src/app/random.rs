@@ -179,7 +179,7 @@ fn write_psd_csv(dir: &Path, model: &Model, solution: &RandomSolution) -> Result
                 .chain(curves.iter().map(|r| format!("{:e}", r.psd[k])))
                 .collect()
         });
-        let text = csv_text(&header, rows);
+        let text = csv_text(&header, rows)?;
         let path = dir.join(format!("{}.csv", excitation.name));
         write_atomic(&path, text.as_bytes())?;
         written.push(path);

@@ -67,7 +67,7 @@ pub fn study(
         written = crate::report::uncertainty::write(dir, &model, &study, &results)?;
     }
     if let Some(file) = &options.samples_csv {
-        write_atomic(file, samples_csv(&study, &results).as_bytes())?;
+        write_atomic(file, samples_csv(&study, &results)?.as_bytes())?;
         written.push(file.clone());
     }
     Ok(Studied {
@@ -184,7 +184,7 @@ fn json<'a>(model: &'a Model, study: &'a Study, r: &'a Results) -> Json<'a> {
 }
 
 /// One row per Monte Carlo sample: its index, the draws, then the outputs.
-fn samples_csv(study: &Study, r: &Results) -> String {
+fn samples_csv(study: &Study, r: &Results) -> Result<String> {
     let header: Vec<String> = std::iter::once("sample".to_string())
         .chain(study.variables.iter().map(|v| v.parameter.clone()))
         .chain(r.outputs.iter().map(|o| o.name.clone()))

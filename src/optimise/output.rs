@@ -166,7 +166,7 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
 
 /// Every evaluation as CSV: its number, weighting and stage, the variables' values, the cost and
 /// violation, the objectives, each constraint's relative margin and the six frequencies.
-pub fn history_csv(problem: &Problem, history: &[Record]) -> String {
+pub fn history_csv(problem: &Problem, history: &[Record]) -> Result<String> {
     fn numbered(
         prefix: &'static str,
         count: usize,
