@@ -90,8 +90,8 @@ pub fn permanent_constraints<'a>(
     geometry: &Geometry<'a>,
 ) -> Result<BTreeMap<i64, (BTreeSet<u8>, &'a Card)>> {
     let mut out = BTreeMap::new();
-    for (g, card, ps) in geometry.permanent_constraints() {
-        if ps != "0" {
+    for (g, card) in geometry.permanent_constraints() {
+        if card.text(6) != "0" {
             out.insert(g, (components(card, 6)?, card));
         }
     }
@@ -192,7 +192,7 @@ pub fn damping(file: &Path, cards: &[Card], case: &CaseControl) -> Result<Option
     let kind = card.text(1);
     let points = table_points(card)?
         .into_iter()
-        .map(|(f, v)| match kind {
+        .map(|(f, v)| match kind.as_ref() {
             "" | "G" => Ok((f, v / 2.0)),
             "CRIT" => Ok((f, v)),
             "Q" if v > 0.0 => Ok((f, 1.0 / (2.0 * v))),
@@ -429,7 +429,7 @@ pub fn excitation(
     let mut per_grid: BTreeMap<i64, (Vector3<f64>, &Card)> = BTreeMap::new();
     for c in in_set(cards, &["SPCD", "DAREA"], excite) {
         let spcd = c.name == "SPCD";
-        if spcd && !matches!(kind, "ACCE" | "A" | "3") {
+        if spcd && !matches!(kind.as_ref(), "ACCE" | "A" | "3") {
             return Err(rload.error(format!(
                 "TYPE \"{kind}\": SPCD is represented as enforced acceleration (TYPE ACCE) only"
             )));

@@ -7,6 +7,7 @@ use super::cards::Card;
 use super::geometry::Geometry;
 use super::mass::{self, Contribution};
 use crate::error::Result;
+use crate::nastran::card::Rbe2;
 use nalgebra::{Matrix6, Vector3};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -77,9 +78,8 @@ pub fn rigid_groups(
     for card in cards {
         match card.name.as_str() {
             "RBE2" | "CRBE2" => {
-                card.id()?;
-                let master = card.int(1)?;
-                let cm = card.int(2)?;
+                let rbe2 = Rbe2::read(card)?;
+                let (master, cm) = (rbe2.independent, rbe2.components);
                 if !all_six(cm) {
                     return Err(card.error(format!(
                         "components {cm}: only an RBE2 on all six DOF (123456) ties a rigid body"
@@ -87,11 +87,7 @@ pub fn rigid_groups(
                 }
                 check_grid(geometry, master, card)?;
                 ties.root(master);
-                for k in 3..card.fields.len() {
-                    // The list may end in ALPHA (a real); only integers are grids.
-                    let Ok(Some(g)) = card.int_or_blank(k) else {
-                        continue;
-                    };
+                for &g in &rbe2.dependents {
                     check_grid(geometry, g, card)?;
                     ties.tie(master, g);
                 }

@@ -4,8 +4,9 @@
 //! a blank field 1; `$` starts a comment; `INCLUDE 'file'` reads another file in place.
 
 use crate::error::{Error, Result};
-use crate::nastran::deck::field::parse_real;
-use std::path::{Path, PathBuf};
+pub use crate::nastran::card::Card;
+use crate::nastran::card::Field;
+use std::path::Path;
 
 /// Nested INCLUDEs beyond this depth are refused (a file that includes itself).
 const MAX_INCLUDE_DEPTH: usize = 16;
@@ -14,16 +15,6 @@ const MAX_INCLUDE_DEPTH: usize = 16;
 #[derive(Debug, Clone)]
 pub struct ControlLine {
     pub text: String,
-    pub line: usize,
-}
-
-/// One logical bulk data card: its name and its data fields 2, 3, … (8 per logical line), each
-/// trimmed and upper-cased; `line` is where the card starts in `file`.
-#[derive(Debug, Clone)]
-pub struct Card {
-    pub name: String,
-    pub fields: Vec<String>,
-    pub file: PathBuf,
     pub line: usize,
 }
 
@@ -137,7 +128,7 @@ impl Reader {
             let continuation = first.is_empty() || first.starts_with('+') || first.starts_with('*');
             if continuation {
                 match self.deck.bulk.last_mut() {
-                    Some(card) => card.fields.extend(data),
+                    Some(card) => card.fields.extend(data.into_iter().map(Field::read)),
                     None => {
                         return Err(Error::Parse {
                             file: file.to_path_buf(),
@@ -149,12 +140,9 @@ impl Reader {
                 }
             } else {
                 let name = first.trim_end_matches('*').to_string();
-                self.deck.bulk.push(Card {
-                    name,
-                    fields: data,
-                    file: file.to_path_buf(),
-                    line,
-                });
+                self.deck
+                    .bulk
+                    .push(Card::read(name, data, file.to_path_buf(), line));
             }
         }
         Ok(())
@@ -218,82 +206,6 @@ fn expand_tabs(line: &str) -> String {
     out
 }
 
-impl Card {
-    /// The card's id (field 2) for messages, or its name alone.
-    pub fn label(&self) -> String {
-        match self.fields.first().filter(|f| !f.is_empty()) {
-            Some(id) => format!("{} {id}", self.name),
-            None => self.name.clone(),
-        }
-    }
-
-    /// An error naming the file, the line and the card.
-    pub fn error(&self, message: impl std::fmt::Display) -> Error {
-        Error::Parse {
-            file: self.file.clone(),
-            message: format!("line {}: {}: {message}", self.line, self.label()),
-        }
-    }
-
-    /// Data field `index` (0 = field 2), blank when the card is shorter.
-    pub fn text(&self, index: usize) -> &str {
-        self.fields.get(index).map_or("", String::as_str)
-    }
-
-    fn field_error(&self, index: usize, expected: &str) -> Error {
-        self.error(format!(
-            "field {}: expected {expected}, found \"{}\"",
-            index + 2,
-            self.text(index)
-        ))
-    }
-
-    /// An integer field; None when blank.
-    pub fn int_or_blank(&self, index: usize) -> Result<Option<i64>> {
-        let t = self.text(index);
-        if t.is_empty() {
-            return Ok(None);
-        }
-        t.parse::<i64>()
-            .map(Some)
-            .map_err(|_| self.field_error(index, "an integer"))
-    }
-
-    pub fn int(&self, index: usize) -> Result<i64> {
-        self.int_or_blank(index)?
-            .ok_or_else(|| self.field_error(index, "an integer"))
-    }
-
-    /// A real field (integers accepted); None when blank.
-    pub fn real_or_blank(&self, index: usize) -> Result<Option<f64>> {
-        let t = self.text(index);
-        if t.is_empty() {
-            return Ok(None);
-        }
-        match parse_real(t) {
-            Some(v) if v.is_finite() => Ok(Some(v)),
-            _ => Err(self.field_error(index, "a real number")),
-        }
-    }
-
-    pub fn real(&self, index: usize) -> Result<f64> {
-        self.real_or_blank(index)?
-            .ok_or_else(|| self.field_error(index, "a real number"))
-    }
-
-    pub fn real_or(&self, index: usize, default: f64) -> Result<f64> {
-        Ok(self.real_or_blank(index)?.unwrap_or(default))
-    }
-
-    /// The card's id (field 2) as a positive integer.
-    pub fn id(&self) -> Result<i64> {
-        match self.int(0)? {
-            id if id > 0 => Ok(id),
-            _ => Err(self.field_error(0, "a positive id")),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -342,7 +254,118 @@ mod tests {
     fn blank_field_one_continues_and_tabs_expand() {
         let cards = bulk("$ comment\nRBE2\t9\t1\t123456\t2\t3\n\t4\t5 $ trailing\n");
         assert_eq!(cards.len(), 1);
-        assert_eq!(cards[0].fields[..5], ["9", "1", "123456", "2", "3"]);
-        assert_eq!(cards[0].fields[8..10], ["4", "5"]);
+        let text = |k: usize| cards[0].text(k).into_owned();
+        assert_eq!(
+            (0..5).map(text).collect::<Vec<_>>(),
+            ["9", "1", "123456", "2", "3"]
+        );
+        assert_eq!((8..10).map(text).collect::<Vec<_>>(), ["4", "5"]);
+        assert!(cards[0].is_blank(5));
+    }
+
+    /// What the deck writer writes, the importer reads back field for field, defaults included:
+    /// the typed cards are the one statement of each card's layout.
+    #[test]
+    fn typed_cards_read_back_what_the_deck_writer_wrote() {
+        use crate::nastran::card::*;
+        use crate::nastran::deck::field::{CardWriter, FieldWidth};
+        let grid = Grid {
+            id: 7,
+            cp: None,
+            x: [0.05, -1219.2, 76.2],
+            cd: Some(3),
+        };
+        let cord = Cord2 {
+            kind: CordKind::Cylindrical,
+            cid: 3,
+            rid: 0,
+            a: [1.0, 2.0, 3.0],
+            b: [1.0, 2.0, 4.5],
+            c: [2.0, 2.0, 3.0],
+        };
+        let conm2 = Conm2 {
+            eid: 2,
+            grid: 7,
+            cid: 0,
+            mass: 0.004,
+            offset: [0.0; 3],
+            inertia: [1.5e3, -2.0, 1.25e3, 0.0, 3.0, 2.0e3],
+        };
+        let rbe2 = Rbe2 {
+            eid: 9,
+            independent: 7,
+            components: 123456,
+            dependents: (10..21).collect(),
+        };
+        let cbush = Cbush {
+            eid: 11,
+            pid: 11,
+            ga: 20,
+            gb: Some(10),
+            orientation: Orientation::None,
+            cid: Some(3),
+            s: Cbush::S,
+            ocid: Cbush::OCID,
+        };
+        let oriented = Cbush {
+            orientation: Orientation::Vector([0.0, 1.0, 0.0]),
+            cid: None,
+            s: 0.25,
+            ..cbush.clone()
+        };
+        let pbush = Pbush {
+            pid: 11,
+            k: Some([4027.92, 4027.92, 1.8144e6, 0.0, 0.0, 0.0]),
+            b: None,
+            ge: Some([0.06; 6]),
+        };
+        let celas2 = Celas2 {
+            eid: 1001,
+            k: 961703.8,
+            g1: Some(10),
+            c1: Some(1),
+            g2: Some(20),
+            c2: Some(1),
+            ge: 0.0,
+        };
+        for width in [FieldWidth::Large, FieldWidth::Small] {
+            let mut w = CardWriter::new(width);
+            let cards = [
+                grid.card(),
+                cord.card(),
+                conm2.card(),
+                rbe2.card("RBE2"),
+                cbush.card(),
+                oriented.card(),
+                pbush.card(),
+                celas2.card(),
+            ];
+            for c in &cards {
+                w.card(c).unwrap();
+            }
+            let read = bulk(&w.finish());
+            assert_eq!(read.len(), cards.len());
+            assert_eq!(Grid::read(&read[0]).unwrap(), grid, "{width:?}");
+            assert_eq!(Cord2::read(&read[1]).unwrap(), cord);
+            assert_eq!(Conm2::read(&read[2]).unwrap(), conm2);
+            assert_eq!(Rbe2::read(&read[3]).unwrap(), rbe2);
+            assert_eq!(Cbush::read(&read[4]).unwrap(), cbush);
+            assert_eq!(Cbush::read(&read[5]).unwrap(), oriented);
+            assert_eq!(Pbush::read(&read[6]).unwrap(), pbush);
+            assert_eq!(Celas2::read(&read[7]).unwrap(), celas2);
+        }
+        // The defaults are the card's, not the writer's: a bare CBUSH takes PID = EID, S = 0.5.
+        let bare = &bulk("CBUSH,5,,20,10,,,,3\n")[0];
+        let bush = Cbush::read(bare).unwrap();
+        assert_eq!(
+            (bush.pid, bush.s, bush.ocid, bush.cid),
+            (5, 0.5, -1, Some(3))
+        );
+        let e = Rbe2::read(&bulk("RBE2,9,1,123456,2,THRU,5\n")[0]).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("field 6: expected a dependent grid id"),
+            "{e}"
+        );
     }
 }

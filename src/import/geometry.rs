@@ -4,20 +4,14 @@
 
 use super::cards::Card;
 use crate::error::Result;
+use crate::nastran::card::{Cord2, CordKind, Grid as GridCard};
 use nalgebra::{Matrix3, Vector3};
 use std::collections::BTreeMap;
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Kind {
-    Rectangular,
-    Cylindrical,
-    Spherical,
-}
 
 /// A resolved coordinate system: origin and axes (columns) in basic.
 #[derive(Debug, Clone, Copy)]
 pub struct System {
-    kind: Kind,
+    kind: CordKind,
     origin: Vector3<f64>,
     axes: Matrix3<f64>,
 }
@@ -25,7 +19,7 @@ pub struct System {
 impl System {
     fn basic() -> Self {
         System {
-            kind: Kind::Rectangular,
+            kind: CordKind::Rectangular,
             origin: Vector3::zeros(),
             axes: Matrix3::identity(),
         }
@@ -34,12 +28,12 @@ impl System {
     /// A point given in this system's coordinates (R, θ°, z / R, θ°, φ° for C / S), in basic.
     fn point_in_basic(&self, c: &Vector3<f64>) -> Vector3<f64> {
         let local = match self.kind {
-            Kind::Rectangular => *c,
-            Kind::Cylindrical => {
+            CordKind::Rectangular => *c,
+            CordKind::Cylindrical => {
                 let t = c.y.to_radians();
                 Vector3::new(c.x * t.cos(), c.x * t.sin(), c.z)
             }
-            Kind::Spherical => {
+            CordKind::Spherical => {
                 let (t, p) = (c.y.to_radians(), c.z.to_radians());
                 Vector3::new(
                     c.x * t.sin() * p.cos(),
@@ -56,13 +50,13 @@ impl System {
     pub fn axes_at(&self, at: &Vector3<f64>) -> Matrix3<f64> {
         let l = self.axes.transpose() * (at - self.origin);
         let local = match self.kind {
-            Kind::Rectangular => Matrix3::identity(),
-            Kind::Cylindrical => {
+            CordKind::Rectangular => Matrix3::identity(),
+            CordKind::Cylindrical => {
                 let t = l.y.atan2(l.x);
                 let (s, c) = t.sin_cos();
                 Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
             }
-            Kind::Spherical => {
+            CordKind::Spherical => {
                 let p = l.y.atan2(l.x);
                 let t = (l.x.hypot(l.y)).atan2(l.z);
                 let ((st, ct), (sp, cp)) = (t.sin_cos(), p.sin_cos());
@@ -119,12 +113,12 @@ impl<'a> Geometry<'a> {
                         card.int_or_blank(1)?.unwrap_or(0),
                         card.int_or_blank(5)?.unwrap_or(0),
                     );
-                    g.grdset_ps = (!card.text(6).is_empty()).then_some(card);
+                    g.grdset_ps = (!card.is_blank(6)).then_some(card);
                 }
                 "CORD2R" | "CORD2C" | "CORD2S" => g.add_system(card, 0)?,
                 "CORD1R" | "CORD1C" | "CORD1S" => {
                     g.add_system(card, 0)?;
-                    if !card.text(4).is_empty() {
+                    if !card.is_blank(4) {
                         g.add_system(card, 4)?;
                     }
                 }
@@ -150,13 +144,12 @@ impl<'a> Geometry<'a> {
 
     /// The permanent single-point constraints of each grid: GRID field 8 (PS), or GRDSET's when
     /// that is blank, with the card that sets them.
-    pub fn permanent_constraints(&self) -> Vec<(i64, &'a Card, &'a str)> {
+    pub fn permanent_constraints(&self) -> Vec<(i64, &'a Card)> {
         self.grid_cards
             .iter()
-            .filter_map(|(&id, &card)| match (card.text(6), self.grdset_ps) {
-                ("", Some(grdset)) => Some((id, grdset, grdset.text(6))),
-                ("", None) => None,
-                (ps, _) => Some((id, card, ps)),
+            .filter_map(|(&id, &card)| match (card.is_blank(6), self.grdset_ps) {
+                (true, grdset) => grdset.map(|g| (id, g)),
+                (false, _) => Some((id, card)),
             })
             .collect()
     }
@@ -184,13 +177,10 @@ impl<'a> Geometry<'a> {
             .get(&id)
             .ok_or_else(|| by.error(format!("GRID {id} is not defined")))?;
         enter(stack, Pending::Grid(id), card)?;
-        let cp = card.int_or_blank(1)?.unwrap_or(self.grdset.0);
-        let cd = card.int_or_blank(5)?.unwrap_or(self.grdset.1);
-        let local = Vector3::new(
-            card.real_or(2, 0.0)?,
-            card.real_or(3, 0.0)?,
-            card.real_or(4, 0.0)?,
-        );
+        let grid = GridCard::read(card)?;
+        let cp = grid.cp.unwrap_or(self.grdset.0);
+        let cd = grid.cd.unwrap_or(self.grdset.1);
+        let local = Vector3::from(grid.x);
         let position = self.system_in(cp, card, stack)?.point_in_basic(&local);
         let axes = self.system_in(cd, card, stack)?.axes_at(&position);
         stack.pop();
@@ -211,22 +201,12 @@ impl<'a> Geometry<'a> {
             .get(&id)
             .ok_or_else(|| by.error(format!("coordinate system {id} is not defined")))?;
         enter(stack, Pending::System(id), card)?;
-        let kind = match card.name.as_bytes().last() {
-            Some(b'C') => Kind::Cylindrical,
-            Some(b'S') => Kind::Spherical,
-            _ => Kind::Rectangular,
-        };
+        let kind = CordKind::of(&card.name);
         let (a, b, c) = if card.name.starts_with("CORD2") {
-            let rid = card.int_or_blank(1)?.unwrap_or(0);
-            let reference = self.system_in(rid, card, stack)?;
-            let point = |k: usize| -> Result<Vector3<f64>> {
-                Ok(reference.point_in_basic(&Vector3::new(
-                    card.real_or(k, 0.0)?,
-                    card.real_or(k + 1, 0.0)?,
-                    card.real_or(k + 2, 0.0)?,
-                )))
-            };
-            (point(2)?, point(5)?, point(8)?)
+            let cord = Cord2::read(card)?;
+            let reference = self.system_in(cord.rid, card, stack)?;
+            let point = |p: [f64; 3]| reference.point_in_basic(&Vector3::from(p));
+            (point(cord.a), point(cord.b), point(cord.c))
         } else {
             let mut p = [Vector3::zeros(); 3];
             for (k, slot) in p.iter_mut().enumerate() {

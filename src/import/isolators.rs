@@ -6,6 +6,7 @@
 use super::cards::Card;
 use super::geometry::Geometry;
 use crate::error::{Error, Result};
+use crate::nastran::card::{Cbush, Celas2, Orientation, Pbush};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -81,7 +82,7 @@ pub fn isolators(
             notes.push(format!(
                 "{} (line {}) joins two ground grids: it carries no load and is ignored",
                 card.label(),
-                card.line
+                card.line().unwrap_or(0)
             ));
             continue;
         };
@@ -236,14 +237,14 @@ fn classify(card: &Card, e: &Element, ends: &Ends) -> Result<(Option<i64>, Optio
 }
 
 /// The element properties by id: PBUSH, PELAS (two per card), PDAMP (four per card).
-struct Properties<'a> {
-    pbush: BTreeMap<i64, &'a Card>,
+struct Properties {
+    pbush: BTreeMap<i64, Pbush>,
     pelas: BTreeMap<i64, (f64, f64)>,
     pdamp: BTreeMap<i64, f64>,
 }
 
-impl<'a> Properties<'a> {
-    fn read(cards: &'a [Card]) -> Result<Self> {
+impl Properties {
+    fn read(cards: &[Card]) -> Result<Self> {
         let mut p = Properties {
             pbush: BTreeMap::new(),
             pelas: BTreeMap::new(),
@@ -252,8 +253,12 @@ impl<'a> Properties<'a> {
         let duplicate = |card: &Card, id: i64| card.error(format!("duplicate property id {id}"));
         for card in cards {
             match card.name.as_str() {
-                "PBUSH" if p.pbush.insert(card.id()?, card).is_some() => {
-                    return Err(duplicate(card, card.id()?));
+                "PBUSH" => {
+                    let pbush = Pbush::read(card)?;
+                    let pid = pbush.pid;
+                    if p.pbush.insert(pid, pbush).is_some() {
+                        return Err(duplicate(card, pid));
+                    }
                 }
                 "PELAS" => {
                     for at in [0, 4] {
@@ -285,79 +290,37 @@ fn missing_property(card: &Card, pid: i64, kind: &str) -> Error {
     card.error(format!("property {kind} {pid} is not defined"))
 }
 
-/// PBUSH PID K K1…K6 / B B1…B6 / GE GE1…GE6: each keyword opens a logical line.
-fn pbush_values(card: &Card) -> Result<BTreeMap<String, [f64; 6]>> {
-    let mut out = BTreeMap::new();
-    let mut line = 0;
-    while line * 8 + 1 < card.fields.len() {
-        let at = line * 8 + 1;
-        let key = card.text(at).to_string();
-        line += 1;
-        if key.is_empty() {
-            continue;
-        }
-        let mut v = [0.0; 6];
-        for (k, slot) in v.iter_mut().enumerate() {
-            *slot = card.real_or(at + 1 + k, 0.0)?;
-        }
-        match key.as_str() {
-            "K" | "B" => {}
-            // GE1 alone applies to every component.
-            "GE" if v[1..].iter().all(|&g| g == 0.0) => v = [v[0]; 6],
-            "GE" => {}
-            "RCV" => continue,
-            other => {
-                return Err(card.error(format!(
-                    "keyword {other}: only K, B, GE (and RCV) of PBUSH are represented"
-                )));
-            }
-        }
-        out.insert(key, v);
-    }
-    Ok(out)
-}
-
 /// CBUSH EID PID GA GB GO/X1 X2 X3 CID / S OCID: the spring at GA + S·(GB − GA) in the axes of
 /// CID, or with CID blank x along GA→GB and y towards the orientation vector (or GO).
 fn bush(card: &Card, geometry: &mut Geometry, properties: &Properties) -> Result<Element> {
-    card.id()?;
-    let pid = card.int(1)?;
+    let bush = Cbush::read(card)?;
     let pbush = properties
         .pbush
-        .get(&pid)
-        .ok_or_else(|| missing_property(card, pid, "PBUSH"))?;
-    let values = pbush_values(pbush)?;
-    let ga = card.int(2)?;
-    let gb = card.int_or_blank(3)?;
+        .get(&bush.pid)
+        .ok_or_else(|| missing_property(card, bush.pid, "PBUSH"))?;
+    let (ga, gb) = (bush.ga, bush.gb);
     let a = geometry.grid(ga, card)?;
     let b_position = match gb {
         Some(g) => geometry.grid(g, card)?.position,
         None => a.position,
     };
-    if card.int_or_blank(9)?.is_some_and(|o| o >= 0) {
+    if bush.ocid >= 0 {
         return Err(card.error("offsets (OCID ≥ 0) are not represented"));
     }
-    let s = card.real_or(8, 0.5)?;
-    let position = a.position + (b_position - a.position) * s;
-    let axes = match card.int_or_blank(7)? {
-        Some(cid) if cid >= 0 => geometry.system(cid, card)?.axes_at(&a.position),
-        _ => {
+    let position = a.position + (b_position - a.position) * bush.s;
+    let axes = match bush.cid {
+        Some(cid) => geometry.system(cid, card)?.axes_at(&a.position),
+        None => {
             let x = b_position - a.position;
             if x.norm() <= 1e-12 * a.position.norm().max(1.0) {
                 return Err(card.error(
                     "GA and GB coincide and CID is blank: the element axes are undefined (give a CID)",
                 ));
             }
-            let v = match (card.int_or_blank(4), card.text(5), card.text(6)) {
-                (Ok(Some(go)), "", "") => geometry.grid(go, card)?.position - a.position,
-                _ => {
-                    a.axes
-                        * Vector3::new(
-                            card.real_or(4, 0.0)?,
-                            card.real_or(5, 0.0)?,
-                            card.real_or(6, 0.0)?,
-                        )
-                }
+            let v = match bush.orientation {
+                Orientation::Grid(go) => geometry.grid(go, card)?.position - a.position,
+                Orientation::Vector(x) => a.axes * Vector3::from(x),
+                Orientation::None => Vector3::zeros(),
             };
             let z = x.cross(&v);
             if z.norm() <= 1e-12 * x.norm() * v.norm().max(f64::MIN_POSITIVE) {
@@ -372,10 +335,9 @@ fn bush(card: &Card, geometry: &mut Geometry, properties: &Properties) -> Result
     let rotate = |d: &[f64]| {
         axes * Matrix3::from_diagonal(&Vector3::new(d[0], d[1], d[2])) * axes.transpose()
     };
-    let get = |k: &str| values.get(k).copied().unwrap_or([0.0; 6]);
-    let (k, c) = (get("K"), get("B"));
-    let ge: Vec<f64> = values
-        .get("GE")
+    let (k, c) = (pbush.k.unwrap_or([0.0; 6]), pbush.b.unwrap_or([0.0; 6]));
+    let ge: Vec<f64> = pbush
+        .ge
         .map(|g| {
             g.iter()
                 .zip(&k)
@@ -405,7 +367,10 @@ fn scalar(card: &Card, geometry: &mut Geometry, properties: &Properties) -> Resu
     card.id()?;
     let damper = card.name.starts_with("CDAMP");
     let (value, ge) = match card.name.as_str() {
-        "CELAS2" => (card.real(1)?, card.real_or(6, 0.0)?),
+        "CELAS2" => {
+            let spring = Celas2::read(card)?;
+            (spring.k, spring.ge)
+        }
         "CDAMP2" => (card.real(1)?, 0.0),
         "CELAS1" => {
             let pid = card.int(1)?;

@@ -7,6 +7,7 @@ use super::cards::Card;
 use super::geometry::{Geometry, Grid};
 use crate::error::Result;
 use crate::model::Inertia;
+use crate::nastran::card::Conm2;
 use crate::solve::{rigid_transfer, skew};
 use nalgebra::{Matrix3, Matrix6, RowVector6, Vector3};
 use std::collections::BTreeMap;
@@ -55,27 +56,19 @@ pub fn point_mass(m: f64, p: &Vector3<f64>, j: &Matrix3<f64>) -> Matrix6<f64> {
     out
 }
 
-/// CONM2 EID G CID M X1 X2 X3 / I11 I21 I22 I31 I32 I33 (QRG): CID ≥ 0 — the offset X from G
-/// and the inertia in CID's axes (at G); CID = −1 — X is the CG in basic, the inertia in basic.
-/// The matrix is [[I11, −I21, −I31], [−I21, I22, −I32], [−I31, −I32, I33]].
+/// CONM2 (fields and defaults in `nastran::card::Conm2`) about the reference point.
 pub fn conm2(
     card: &Card,
     geometry: &mut Geometry,
     reference: &Vector3<f64>,
 ) -> Result<Contribution> {
-    let (g, cid) = grid_and_system(card, geometry)?;
-    let m = card.real(3)?;
+    let conm2 = Conm2::read(card)?;
+    let g = geometry.grid(conm2.grid, card)?;
+    let (m, cid, i) = (conm2.mass, conm2.cid, conm2.inertia);
     if m < 0.0 {
         return Err(card.error(format!("field 5: expected a mass ≥ 0, found {m}")));
     }
-    let x = Vector3::new(
-        card.real_or(4, 0.0)?,
-        card.real_or(5, 0.0)?,
-        card.real_or(6, 0.0)?,
-    );
-    let i: Vec<f64> = (8..14)
-        .map(|k| card.real_or(k, 0.0))
-        .collect::<Result<_>>()?;
+    let x = Vector3::from(conm2.offset);
     let products = |sign: f64| {
         Matrix3::new(
             i[0],

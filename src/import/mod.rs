@@ -420,7 +420,8 @@ fn refuse_unrepresented(cards: &[Card]) -> Result<()> {
             if let Some(first) = element_ids.insert((*family, id), card) {
                 return Err(card.error(format!(
                     "duplicate {family} element id {id} (also {} at line {})",
-                    first.name, first.line
+                    first.name,
+                    first.line().unwrap_or(0)
                 )));
             }
         }

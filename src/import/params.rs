@@ -148,7 +148,7 @@ pub fn rms_loglog(cards: &[Card]) -> Result<bool> {
         .iter()
         .filter(|c| c.name == "PARAM" && c.text(0) == "RMSINT")
     {
-        out = match card.text(1) {
+        out = match card.text(1).as_ref() {
             "LINEAR" => false,
             "LOGLOG" => true,
             other => {

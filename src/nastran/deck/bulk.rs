@@ -2,6 +2,7 @@
 //! the isolators (CBUSH/PBUSH or CELAS2) and their constraints.
 
 use super::*;
+use crate::nastran::card::{Cbush, Conm2, Cord2, CordKind, Grid, Orientation, Pbush, Rbe2};
 
 pub(super) fn vector_fields(v: &Vector3<f64>) -> [Field; 3] {
     [Field::Real(v.x), Field::Real(v.y), Field::Real(v.z)]
@@ -18,13 +19,16 @@ pub(super) fn cord2r(
     // A = origin, B on the z axis, C in the x-z plane. B and C sit as far from A as A is from
     // the basic origin, so rounding the coordinates tilts the axes no more than it moves A.
     let reach = origin.amax().max(1.0);
-    let b = origin + z * reach;
-    let c = origin + x * reach;
-    let mut f = vec![Field::Int(id), Field::Int(0)];
-    f.extend(vector_fields(origin));
-    f.extend(vector_fields(&b));
-    f.extend(vector_fields(&c));
-    w.card(&Card::new("CORD2R", f))
+    let point = |v: Vector3<f64>| [v.x, v.y, v.z];
+    let cord = Cord2 {
+        kind: CordKind::Rectangular,
+        cid: id,
+        rid: 0,
+        a: point(*origin),
+        b: point(origin + z * reach),
+        c: point(origin + x * reach),
+    };
+    w.card(&cord.card())
 }
 
 /// The geometry every deck shares: CORD2R per isolator, the CG grid, body and base grids, point
@@ -60,39 +64,28 @@ pub(super) fn body_and_isolators(
     let b = &model.body;
     let i = &b.inertia;
     w.comment("body: I21, I31, I32 are +Ixy, +Ixz, +Iyz (Nastran puts -I21 off the diagonal)");
-    w.card(&Card::new(
-        "CONM2",
-        vec![
-            Field::Int(BODY_CONM2),
-            Field::Int(CG_GRID),
-            Field::Int(0),
-            Field::Real(b.mass),
-            Field::Real(0.0),
-            Field::Real(0.0),
-            Field::Real(0.0),
-            Field::Blank,
-            Field::Real(i.xx),
-            Field::Real(i.xy),
-            Field::Real(i.yy),
-            Field::Real(i.xz),
-            Field::Real(i.yz),
-            Field::Real(i.zz),
-        ],
-    ))?;
+    let conm2 = Conm2 {
+        eid: BODY_CONM2,
+        grid: CG_GRID,
+        cid: 0,
+        mass: b.mass,
+        offset: [0.0; 3],
+        inertia: [i.xx, i.xy, i.yy, i.xz, i.yz, i.zz],
+    };
+    w.card(&conm2.card())?;
     let mut dependents: Vec<i64> = (0..model.isolators.len()).map(body_grid).collect();
     dependents.extend((0..model.points.len()).map(point_grid));
     rigid(w, rbe2, BODY_RBE2, CG_GRID, &dependents)
 }
 
 pub(super) fn grid(w: &mut CardWriter, id: i64, at: &Vector3<f64>, cd: i64) -> Result<()> {
-    let mut f = vec![Field::Int(id), Field::Blank];
-    f.extend(vector_fields(at));
-    f.push(if cd == 0 {
-        Field::Blank
-    } else {
-        Field::Int(cd)
-    });
-    w.card(&Card::new("GRID", f))
+    let grid = Grid {
+        id,
+        cp: None,
+        x: [at.x, at.y, at.z],
+        cd: (cd != 0).then_some(cd),
+    };
+    w.card(&grid.card())
 }
 
 pub(super) fn rigid(
@@ -102,9 +95,13 @@ pub(super) fn rigid(
     master: i64,
     dependents: &[i64],
 ) -> Result<()> {
-    let mut f = vec![Field::Int(id), Field::Int(master), Field::Int(123456)];
-    f.extend(dependents.iter().map(|&g| Field::Int(g)));
-    w.card(&Card::new(name, f))
+    let rbe2 = Rbe2 {
+        eid: id,
+        independent: master,
+        components: 123456,
+        dependents: dependents.to_vec(),
+    };
+    w.card(&rbe2.card(name))
 }
 
 pub(super) fn base_grids(model: &Model) -> Vec<i64> {
@@ -158,32 +155,28 @@ pub(super) fn bushes(
 ) -> Result<()> {
     w.comment("isolators: CBUSH base -> body in CORD2R i; PBUSH K1..K3 = kp, kq, kr");
     for (i, iso) in model.isolators.iter().enumerate() {
-        let mut f = vec![
-            Field::Int(bush_id(i)),
-            Field::Int(bush_id(i)),
-            Field::Int(base_grid(i)),
-            Field::Int(body_grid(i)),
-        ];
-        f.extend([
-            Field::Blank,
-            Field::Blank,
-            Field::Blank,
-            Field::Int(isolator_cord(i)),
-        ]);
-        w.card(&Card::new("CBUSH", f))?;
+        let cbush = Cbush {
+            eid: bush_id(i),
+            pid: bush_id(i),
+            ga: base_grid(i),
+            gb: Some(body_grid(i)),
+            orientation: Orientation::None,
+            cid: Some(isolator_cord(i)),
+            s: Cbush::S,
+            ocid: Cbush::OCID,
+        };
+        w.card(&cbush.card())?;
         let ([kp, kq, kr], [krp, krq, krr]) = (iso.stiffness, iso.rotational);
-        let mut f = vec![Field::Int(bush_id(i)), "K".into()];
-        f.extend([kp, kq, kr, krp, krq, krr].map(Field::Real));
-        if let (true, Some([cp, cq, cr])) = (dampers, iso.damping) {
-            f.extend([Field::Blank, "B".into()]);
-            f.extend([cp, cq, cr, 0.0, 0.0, 0.0].map(Field::Real));
-        }
-        if let Some(g) = structural {
-            // All six written: no reader has to guess whether GE1 alone applies to every axis.
-            f.extend([Field::Blank, "GE".into()]);
-            f.extend([g; 6].map(Field::Real));
-        }
-        w.card(&Card::new("PBUSH", f))?;
+        let pbush = Pbush {
+            pid: bush_id(i),
+            k: Some([kp, kq, kr, krp, krq, krr]),
+            b: iso
+                .damping
+                .filter(|_| dampers)
+                .map(|[cp, cq, cr]| [cp, cq, cr, 0.0, 0.0, 0.0]),
+            ge: structural.map(|g| [g; 6]),
+        };
+        w.card(&pbush.card())?;
     }
     Ok(())
 }

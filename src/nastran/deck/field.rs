@@ -9,6 +9,8 @@
 //! size (1e-3 to 1e6) keeps 12 or more); in 8 columns a value that would move by more than 1e-7 is refused.
 
 use crate::error::{Error, Result};
+use crate::nastran::card::parse_real;
+pub use crate::nastran::card::{Card, Field};
 
 /// The largest relative change `--small-field` accepts when it rounds a number.
 pub const SMALL_FIELD_TOLERANCE: f64 = 1e-7;
@@ -27,46 +29,6 @@ impl FieldWidth {
             FieldWidth::Small => 8,
             FieldWidth::Large => 16,
         }
-    }
-}
-
-/// One data field of a card.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Field {
-    Blank,
-    Int(i64),
-    Real(f64),
-    Text(String),
-}
-
-impl From<i64> for Field {
-    fn from(v: i64) -> Self {
-        Field::Int(v)
-    }
-}
-
-impl From<f64> for Field {
-    fn from(v: f64) -> Self {
-        Field::Real(v)
-    }
-}
-
-impl From<&str> for Field {
-    fn from(v: &str) -> Self {
-        Field::Text(v.to_string())
-    }
-}
-
-/// A logical card: its name and its data fields 2, 3, … (8 per logical line, continued as needed).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Card {
-    pub name: &'static str,
-    pub fields: Vec<Field>,
-}
-
-impl Card {
-    pub fn new(name: &'static str, fields: Vec<Field>) -> Self {
-        Card { name, fields }
     }
 }
 
@@ -122,7 +84,7 @@ impl CardWriter {
         let cols = self.width.columns();
         let mut fields = Vec::with_capacity(card.fields.len());
         for f in &card.fields {
-            fields.push(format_field(f, cols, card.name)?);
+            fields.push(format_field(f, cols, &card.name)?);
         }
         // Trailing blanks carry no information; dropping them avoids empty continuation lines.
         while fields.last().is_some_and(|f| f.is_empty()) {
@@ -295,20 +257,6 @@ fn exponential(negative: bool, digits: &str, exponent: i32) -> Option<String> {
     let (lead, rest) = digits.split_at(1);
     let exp_sign = if exponent < 0 { '-' } else { '+' };
     Some(format!("{sign}{lead}.{rest}{exp_sign}{}", exponent.abs()))
-}
-
-/// Reads a real the way Nastran does: `1.5`, `1.5E-3`, `1.5D-3`, `1.5-3`, `.5+2`.
-pub fn parse_real(s: &str) -> Option<f64> {
-    let s = s.trim().to_ascii_uppercase().replace('D', "E");
-    if let Ok(v) = s.parse::<f64>() {
-        return Some(v);
-    }
-    // An exponent sign after the first character that is not preceded by E.
-    let bytes = s.as_bytes();
-    let at = (1..bytes.len())
-        .rev()
-        .find(|&i| (bytes[i] == b'+' || bytes[i] == b'-') && bytes[i - 1] != b'E')?;
-    format!("{}E{}", &s[..at], &s[at..]).parse().ok()
 }
 
 #[cfg(test)]

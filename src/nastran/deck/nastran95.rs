@@ -16,6 +16,7 @@ use super::{
     large_mass_drive, modes_deck, randps, static_deck, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
+use crate::nastran::card::Celas2;
 
 pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_modes.inp");
 pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_random.inp");
@@ -124,15 +125,16 @@ fn structure(w: &mut CardWriter, deck: &Deck) -> Result<()> {
         let springs = iso.stiffness.iter().chain(&iso.rotational).enumerate();
         for (a, &k) in springs.filter(|&(a, &k)| a < 3 || k != 0.0) {
             let c = a as i64 + 1;
-            let f = vec![
-                Field::Int(celas2_id(i, a)),
-                Field::Real(k),
-                Field::Int(body_grid(i)),
-                Field::Int(c),
-                Field::Int(base_grid(i)),
-                Field::Int(c),
-            ];
-            w.card(&Card::new("CELAS2", f))?;
+            let spring = Celas2 {
+                eid: celas2_id(i, a),
+                k,
+                g1: Some(body_grid(i)),
+                c1: Some(c),
+                g2: Some(base_grid(i)),
+                c2: Some(c),
+                ge: 0.0,
+            };
+            w.card(&spring.card())?;
         }
     }
     Ok(())
