@@ -64,6 +64,42 @@ impl Builder<'_> {
         self.file.parent().unwrap_or(Path::new(".")).join(name)
     }
 
+    /// The rows of a two-column CSV table the model names (`#` comments, a header line of words
+    /// allowed before the first row), each with its line; a row that is not two finite numbers is
+    /// refused naming the file, its line and `expected` ("time in s, acceleration").
+    pub(super) fn pairs_csv(
+        &self,
+        key: &str,
+        name: &str,
+        expected: &str,
+    ) -> Result<(PathBuf, Vec<(usize, [f64; 2])>)> {
+        let path = self.relative(name);
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_path(&path)
+            .map_err(|e| self.err(key, format!("cannot read {}: {e}", path.display())))?;
+        let mut rows = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| self.err(key, format!("{}: {e}", path.display())))?;
+            let line = record.position().map_or(0, |p| p.line() as usize);
+            let pair: Vec<Option<f64>> = record.iter().map(|s| s.parse::<f64>().ok()).collect();
+            match pair.as_slice() {
+                [Some(a), Some(b)] if a.is_finite() && b.is_finite() => rows.push((line, [*a, *b])),
+                [None, None] if rows.is_empty() => {}
+                _ => {
+                    return Err(Error::model(
+                        &path,
+                        format!("line {line}"),
+                        format!("expected two finite numbers: {expected}"),
+                    ));
+                }
+            }
+        }
+        Ok((path, rows))
+    }
+
     pub(super) fn name(&self, key: &str, name: &str) -> Result<String> {
         let ok = !name.is_empty()
             && name

@@ -2,7 +2,7 @@
 //! name of a standard profile.
 
 use super::Builder;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::model::schema::ExcitationFile;
 use crate::model::*;
 
@@ -88,31 +88,7 @@ impl Builder<'_> {
     }
 
     fn asd_csv(&self, key: &str, name: &str) -> Result<Vec<[f64; 2]>> {
-        let path = self.relative(name);
-        let mut reader = csv::ReaderBuilder::new()
-            .has_headers(false)
-            .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_path(&path)
-            .map_err(|e| self.err(key, format!("cannot read {}: {e}", path.display())))?;
-        let mut out = Vec::new();
-        for record in reader.records() {
-            let record = record.map_err(|e| self.err(key, format!("{}: {e}", path.display())))?;
-            let line = record.position().map_or(0, |p| p.line());
-            let pair: Vec<Option<f64>> = record.iter().map(|s| s.parse::<f64>().ok()).collect();
-            match pair.as_slice() {
-                [Some(f), Some(y)] => out.push([*f, *y]),
-                // A header line of words is allowed before the first pair.
-                [None, None] if out.is_empty() => {}
-                _ => {
-                    return Err(Error::model(
-                        &path,
-                        format!("line {line}"),
-                        "expected two numbers: frequency in Hz, level".to_string(),
-                    ));
-                }
-            }
-        }
-        Ok(out)
+        let (_, rows) = self.pairs_csv(key, name, "frequency in Hz, level")?;
+        Ok(rows.into_iter().map(|(_, pair)| pair).collect())
     }
 }

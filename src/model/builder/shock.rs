@@ -177,43 +177,23 @@ impl Builder<'_> {
     }
 
     fn pulse_table(&self, key: &str, name: &str, to_model: f64) -> Result<Vec<[f64; 2]>> {
-        let path = self.relative(name);
-        let mut reader = csv::ReaderBuilder::new()
-            .has_headers(false)
-            .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_path(&path)
-            .map_err(|e| self.err(key, format!("cannot read {}: {e}", path.display())))?;
+        let (path, rows) = self.pairs_csv(key, name, "time in s, acceleration")?;
         let mut out: Vec<[f64; 2]> = Vec::new();
-        for record in reader.records() {
-            let record = record.map_err(|e| self.err(key, format!("{}: {e}", path.display())))?;
-            let line = record.position().map_or(0, |p| p.line());
+        for (line, [t, a]) in rows {
             let at_line = |m: String| Error::model(&path, format!("line {line}"), m);
-            let pair: Vec<Option<f64>> = record.iter().map(|s| s.parse::<f64>().ok()).collect();
-            match pair.as_slice() {
-                [Some(t), Some(a)] if t.is_finite() && a.is_finite() => {
-                    if let Some(last) = out.last() {
-                        if *t <= last[0] {
-                            return Err(at_line(format!(
-                                "times must strictly increase: {t} s follows {} s",
-                                last[0]
-                            )));
-                        }
-                    } else if *t != 0.0 {
-                        return Err(at_line(format!(
-                            "expected the table to start at time 0, found {t} s"
-                        )));
-                    }
-                    out.push([*t, a * to_model]);
+            if let Some(last) = out.last() {
+                if t <= last[0] {
+                    return Err(at_line(format!(
+                        "times must strictly increase: {t} s follows {} s",
+                        last[0]
+                    )));
                 }
-                // A header line of words is allowed before the first pair.
-                [None, None] if out.is_empty() => {}
-                _ => {
-                    return Err(at_line(
-                        "expected two finite numbers: time in s, acceleration".into(),
-                    ));
-                }
+            } else if t != 0.0 {
+                return Err(at_line(format!(
+                    "expected the table to start at time 0, found {t} s"
+                )));
             }
+            out.push([t, a * to_model]);
         }
         if out.len() < 2 {
             return Err(self.err(
