@@ -58,7 +58,8 @@ impl Solver {
 }
 
 /// A choice by its CLI name, for callers that take it as text (the GUI's query); an unknown name
-/// is refused with the names there are: `unknown solver "x"; expected msc, mystran or nastran95`.
+/// is an argument error with the names there are:
+/// `solver: unknown solver "x"; expected msc, mystran or nastran95`.
 pub fn choice<T: clap::ValueEnum>(what: &str, name: &str) -> Result<T> {
     T::from_str(name, false).map_err(|_| {
         let names: Vec<String> = T::value_variants()
@@ -71,7 +72,7 @@ pub fn choice<T: clap::ValueEnum>(what: &str, name: &str) -> Result<T> {
             Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
             None => String::new(),
         };
-        Error::Unsupported(format!("unknown {what} \"{name}\"; expected {expected}"))
+        Error::argument(what, format!("unknown {what} \"{name}\"; expected {expected}"))
     })
 }
 
