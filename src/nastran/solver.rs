@@ -72,7 +72,10 @@ pub fn choice<T: clap::ValueEnum>(what: &str, name: &str) -> Result<T> {
             Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
             None => String::new(),
         };
-        Error::argument(what, format!("unknown {what} \"{name}\"; expected {expected}"))
+        Error::argument(
+            what,
+            format!("unknown {what} \"{name}\"; expected {expected}"),
+        )
     })
 }
 

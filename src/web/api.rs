@@ -30,6 +30,7 @@ pub fn routes() -> Router<Arc<App>> {
         .route("/api/catalogue", get(catalogue))
         .route("/api/document", post(to_document))
         .route("/api/toml", post(to_toml))
+        .route("/api/save", post(save))
         .route("/api/model", post(model_view))
         .route("/api/modes", post(modes))
         .route("/api/random", post(random))
@@ -138,6 +139,35 @@ async fn to_document(Query(q): Query<Named>, text: String) -> Response {
 
 async fn to_toml(json: String) -> Response {
     match document::to_toml(&json) {
+        Ok(text) => ([(header::CONTENT_TYPE, "application/toml")], text).into_response(),
+        Err(e) => refusal(&e),
+    }
+}
+
+/// What the page saves: its document and the text it was opened from.
+#[derive(Deserialize)]
+struct SaveRequest {
+    document: serde_json::Value,
+    #[serde(default)]
+    original: String,
+}
+
+/// The model file to download: the page's document written over the opened text, so the
+/// user's comments and layout survive the edits.
+async fn save(Query(q): Query<Named>, body: String) -> Response {
+    let saved = serde_json::from_str::<SaveRequest>(&body)
+        .map_err(|e| {
+            Error::model(
+                "(page)",
+                "(save)",
+                format!("expected {{document, original}}: {e}"),
+            )
+        })
+        .and_then(|r| {
+            let name = model_name(q.name.as_deref())?;
+            document::to_saved_toml(&r.document.to_string(), &r.original, &name)
+        });
+    match saved {
         Ok(text) => ([(header::CONTENT_TYPE, "application/toml")], text).into_response(),
         Err(e) => refusal(&e),
     }

@@ -13,17 +13,34 @@ pub fn to_json(text: &str, name: &Path) -> Result<String> {
 
 /// A JSON object (as [`to_json`] gives, after the page's edits) as TOML text.
 pub fn to_toml(json: &str) -> Result<String> {
+    toml::to_string(&document_table(json)?)
+        .map_err(|e| Error::model("(page)", "(document)", e.to_string()))
+}
+
+/// The page's document saved over the text it was opened from (`original`, empty for a new
+/// model): the user's comments, order and layout kept wherever the values did not change.
+pub fn to_saved_toml(json: &str, original: &str, name: &Path) -> Result<String> {
+    let table = document_table(json)?;
+    if original.trim().is_empty() {
+        return toml::to_string(&table)
+            .map_err(|e| Error::model(name, "(document)", e.to_string()));
+    }
+    crate::model::file::edit(original, &table, name)
+}
+
+/// The page's JSON document as TOML values, each number typed as the model schema has it.
+fn document_table(json: &str) -> Result<toml::Table> {
     let mut value: toml::Value = serde_json::from_str(json)
         .map_err(|e| Error::model("(page)", "(document)", format!("not a model document: {e}")))?;
     super::numbers::type_by_schema(&mut value);
-    let toml::Value::Table(table) = value else {
-        return Err(Error::model(
+    match value {
+        toml::Value::Table(table) => Ok(table),
+        _ => Err(Error::model(
             "(page)",
             "(document)",
             "expected a JSON object",
-        ));
-    };
-    toml::to_string(&table).map_err(|e| Error::model("(page)", "(document)", e.to_string()))
+        )),
+    }
 }
 
 /// The model's name as the page gives it (the uploaded file's name, or a path relative to the

@@ -413,3 +413,34 @@ fn paths_stay_inside_the_start_directory() {
         "{listing}"
     );
 }
+
+/// Save after an edit: the user's comments and layout stay, only the edited value's text
+/// changes; saving without an edit gives the opened file back to the byte.
+#[test]
+fn saving_keeps_the_users_comments() {
+    let (server, _dir) = started("web-save");
+    let text = vane_text();
+    let (status, json) = server.post("/api/document", text.as_bytes());
+    assert_eq!(status, 200);
+    let mut doc: serde_json::Value = serde_json::from_slice(&json).unwrap();
+    let save = |doc: &serde_json::Value| {
+        let body = serde_json::json!({ "document": doc, "original": text }).to_string();
+        let (status, saved) = server.post("/api/save?name=model.toml", body.as_bytes());
+        assert_eq!(status, 200, "{}", String::from_utf8_lossy(&saved));
+        String::from_utf8(saved).unwrap()
+    };
+    assert_eq!(save(&doc), text);
+    doc["body"]["mass"] = serde_json::json!(2.0);
+    let saved = save(&doc);
+    let changed: Vec<(&str, &str)> = text
+        .lines()
+        .zip(saved.lines())
+        .filter(|(a, b)| a != b)
+        .collect();
+    assert_eq!(text.lines().count(), saved.lines().count(), "{saved}");
+    assert_eq!(changed.len(), 1, "{changed:?}");
+    assert!(changed[0].1.contains("2.0"), "{changed:?}");
+    assert!(saved.starts_with("# Vane (1958)"), "{saved}");
+    let again: toml::Table = toml::from_str(&saved).unwrap();
+    assert_eq!(again["body"]["mass"].as_float(), Some(2.0));
+}

@@ -63,6 +63,10 @@ async fn steps(client: &Client, server: &Server) {
     click(client, "[data-testid=solve]").await;
     let table6 = solved(client, "").await;
     assert_shown(&table6, &TABLE_6, "the paper's case opened from its file");
+    // Saved without an edit, the file comes back as it was opened, comments and all.
+    let saved = js(client, "return savedText()").await;
+    let opened = std::fs::read_to_string(&fixture).unwrap();
+    assert_eq!(saved.as_str(), Some(opened.as_str()), "saved model");
     wait_for(
         client,
         "return document.querySelectorAll('[data-testid=rms] tr').length > 1;",

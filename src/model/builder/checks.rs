@@ -6,6 +6,12 @@ use crate::error::{Error, Result};
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
 
+/// A two-column CSV table as read: its path and its rows, each with its line.
+pub(super) struct PairsTable {
+    pub path: PathBuf,
+    pub rows: Vec<(usize, [f64; 2])>,
+}
+
 impl Builder<'_> {
     pub(super) fn err(&self, key: impl Into<String>, message: impl Into<String>) -> Error {
         Error::model(self.file, key, message)
@@ -67,12 +73,7 @@ impl Builder<'_> {
     /// The rows of a two-column CSV table the model names (`#` comments, a header line of words
     /// allowed before the first row), each with its line; a row that is not two finite numbers is
     /// refused naming the file, its line and `expected` ("time in s, acceleration").
-    pub(super) fn pairs_csv(
-        &self,
-        key: &str,
-        name: &str,
-        expected: &str,
-    ) -> Result<(PathBuf, Vec<(usize, [f64; 2])>)> {
+    pub(super) fn pairs_csv(&self, key: &str, name: &str, expected: &str) -> Result<PairsTable> {
         let path = self.relative(name);
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(false)
@@ -97,7 +98,7 @@ impl Builder<'_> {
                 }
             }
         }
-        Ok((path, rows))
+        Ok(PairsTable { path, rows })
     }
 
     pub(super) fn name(&self, key: &str, name: &str) -> Result<String> {

@@ -88,7 +88,7 @@ impl Builder<'_> {
     }
 
     fn asd_csv(&self, key: &str, name: &str) -> Result<Vec<[f64; 2]>> {
-        let (_, rows) = self.pairs_csv(key, name, "frequency in Hz, level")?;
-        Ok(rows.into_iter().map(|(_, pair)| pair).collect())
+        let table = self.pairs_csv(key, name, "frequency in Hz, level")?;
+        Ok(table.rows.into_iter().map(|(_, pair)| pair).collect())
     }
 }

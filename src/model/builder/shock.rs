@@ -177,10 +177,11 @@ impl Builder<'_> {
     }
 
     fn pulse_table(&self, key: &str, name: &str, to_model: f64) -> Result<Vec<[f64; 2]>> {
-        let (path, rows) = self.pairs_csv(key, name, "time in s, acceleration")?;
+        let table = self.pairs_csv(key, name, "time in s, acceleration")?;
+        let path = &table.path;
         let mut out: Vec<[f64; 2]> = Vec::new();
-        for (line, [t, a]) in rows {
-            let at_line = |m: String| Error::model(&path, format!("line {line}"), m);
+        for &(line, [t, a]) in &table.rows {
+            let at_line = |m: String| Error::model(path, format!("line {line}"), m);
             if let Some(last) = out.last() {
                 if t <= last[0] {
                     return Err(at_line(format!(

@@ -47,6 +47,12 @@ async function modelText() {
   return api("/api/toml", JSON.stringify(App.doc));
 }
 
+// The file to save: the page's document written over the text it was opened from, so the
+// user's comments and layout survive.
+async function savedText() {
+  return api("/api/save", JSON.stringify({ document: App.doc, original: App.text || "" }));
+}
+
 function download(name, text, type = "text/plain") {
   const a = document.createElement("a");
   a.href = URL.createObjectURL(new Blob([text], { type }));
@@ -156,6 +162,7 @@ async function openText(name, text) {
   $("model-name").textContent = name;
   try {
     App.doc = await api("/api/document", text);
+    App.text = text;
   } catch (e) {
     showError(e);
     return;
@@ -169,6 +176,7 @@ async function openText(name, text) {
 
 function newModel() {
   App.name = "model.toml";
+  App.text = "";
   $("model-name").textContent = "model.toml (new)";
   App.doc = {
     title: "new job",
@@ -207,7 +215,7 @@ async function start() {
   });
   $("save-model").addEventListener("click", async () => {
     try {
-      download(App.name, await modelText(), "application/toml");
+      download(App.name, await savedText(), "application/toml");
       log(`saved ${App.name}`);
     } catch (e) {
       showError(e);
