@@ -106,9 +106,9 @@ pub struct RealVectors {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ComplexVector {
     /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION` or `EIGENVECTOR`.
-    pub quantity: String,
+    pub quantity: &'static str,
     /// How the solver printed it: `REAL/IMAGINARY` or `MAGNITUDE/PHASE`.
-    pub printed_as: String,
+    pub printed_as: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub subcase: Option<u32>,
     #[serde(skip_serializing_if = "Option::is_none")]

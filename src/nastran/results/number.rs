@@ -6,7 +6,6 @@
 //! exponent starts the next number.
 
 use nom::branch::alt;
-use nom::bytes::complete::take_while;
 use nom::character::complete::{char, digit0, digit1, satisfy};
 use nom::combinator::{opt, value};
 use nom::{IResult, Parser};
@@ -36,9 +35,48 @@ pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
     Ok((rest, &input[..input.len() - rest.len()]))
 }
 
-/// Blanks between printed fields.
-fn blanks(input: &[u8]) -> IResult<&[u8], &[u8]> {
-    take_while(|b: u8| b.is_ascii_whitespace())(input)
+/// Where the blanks from byte `from` of `line` end. Printed tables are mostly blanks (a value
+/// is right-justified in a 15-column field; NASTRAN-95 pads every line to 132 columns), so runs
+/// of spaces are skipped eight bytes at a time before other whitespace is looked at byte by byte.
+pub fn skip_blanks(line: &[u8], mut from: usize) -> usize {
+    const SPACES: u64 = u64::from_ne_bytes([b' '; 8]);
+    while let Some(word) = line.get(from..from + 8) {
+        let word = u64::from_le_bytes(word.try_into().unwrap_or([0; 8]));
+        let other = word ^ SPACES;
+        if other != 0 {
+            from += (other.trailing_zeros() / 8) as usize;
+            break;
+        }
+        from += 8;
+    }
+    while line.get(from).is_some_and(u8::is_ascii_whitespace) {
+        from += 1;
+    }
+    from
+}
+
+/// Where the blanks at the end of `line` start (see [`skip_blanks`]).
+fn trailing_blanks(line: &[u8]) -> usize {
+    const SPACES: u64 = u64::from_ne_bytes([b' '; 8]);
+    let mut end = line.len();
+    while end >= 8 {
+        let word = u64::from_le_bytes(line[end - 8..end].try_into().unwrap_or([0; 8]));
+        let other = word ^ SPACES;
+        if other != 0 {
+            end -= (other.leading_zeros() / 8) as usize;
+            break;
+        }
+        end -= 8;
+    }
+    while end > 0 && line[end - 1].is_ascii_whitespace() {
+        end -= 1;
+    }
+    end
+}
+
+/// `line` without the blanks at its end.
+pub fn trim_end_blanks(line: &str) -> &str {
+    line.get(..trailing_blanks(line.as_bytes())).unwrap_or(line)
 }
 
 /// `[-]d.ddddddE±dd` as printed in tables, read exactly: when the digits form an integer
@@ -60,6 +98,9 @@ fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
         b'+' => (false, 1),
         _ => (false, 0),
     };
+    if let Some((magnitude, len)) = bytes.get(i..).and_then(printed_e_format) {
+        return Some((if negative { -magnitude } else { magnitude }, i + len));
+    }
     // Digits before and after the point; more than 15 are not read this way (the wrapping
     // arithmetic only keeps a long run of digits from overflowing before that is seen).
     let mut digits: u64 = 0;
@@ -105,18 +146,61 @@ fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
         Some(b'D' | b'd' | b'+' | b'-') => return None,
         _ => {}
     }
+    let value = exact_decimal(digits, exponent - fraction_digits)?;
+    Some((if negative { -value } else { value }, i))
+}
+
+/// `digits × 10^power`, rounded once: exact when `digits` < 2^53 and |power| ≤ 22.
+fn exact_decimal(digits: u64, power: i32) -> Option<f64> {
     const POWERS: [f64; 23] = [
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
         1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
     ];
-    let power = exponent - fraction_digits;
     let magnitude = digits as f64;
-    let value = if power >= 0 {
+    Some(if power >= 0 {
         magnitude * *POWERS.get(power as usize)?
     } else {
         magnitude / *POWERS.get(power.unsigned_abs() as usize)?
+    })
+}
+
+/// The unsigned `d.ddddddE±dd` every Nastran table prints (1P,E15.6): its magnitude and length,
+/// read from fixed positions without a loop. `None` for any other form, which the general
+/// reader takes.
+fn printed_e_format(bytes: &[u8]) -> Option<(f64, usize)> {
+    let &[
+        whole,
+        b'.',
+        f1,
+        f2,
+        f3,
+        f4,
+        f5,
+        f6,
+        b'E',
+        sign,
+        e1,
+        e2,
+        ref after @ ..,
+    ] = bytes
+    else {
+        return None;
     };
-    Some((if negative { -value } else { value }, i))
+    let digit = |d: u8| d.is_ascii_digit().then(|| u64::from(d - b'0'));
+    if after.first().is_some_and(u8::is_ascii_digit) {
+        return None;
+    }
+    let mut digits = digit(whole)?;
+    for d in [f1, f2, f3, f4, f5, f6] {
+        digits = digits * 10 + digit(d)?;
+    }
+    let exponent = (digit(e1)? * 10 + digit(e2)?) as i32;
+    let exponent = match sign {
+        b'+' => exponent,
+        b'-' => -exponent,
+        _ => return None,
+    };
+    Some((exact_decimal(digits, exponent - 6)?, 12))
 }
 
 /// The value of a [`fortran_number`] text, without allocating for any printed number.
@@ -230,19 +314,18 @@ pub fn numbers(
     from: usize,
     mut take: impl FnMut(usize, f64) -> Result<(), &'static str>,
 ) -> Result<(), Refusal> {
-    let mut rest = line.get(from..).unwrap_or_default();
+    let mut offset = from;
     loop {
-        if let Ok((after, _)) = blanks(rest) {
-            rest = after;
-        }
+        offset = skip_blanks(line, offset);
+        let rest = line.get(offset..).unwrap_or_default();
         if rest.is_empty() {
             return Ok(());
         }
-        let offset = line.len() - rest.len();
         let refuse = |expected| Refusal { offset, expected };
         let (after, value) = fortran_value(rest).map_err(|_| refuse("a number"))?;
-        take(offset + (rest.len() - after.len()) / 2, value).map_err(refuse)?;
-        rest = after;
+        let len = rest.len() - after.len();
+        take(offset + len / 2, value).map_err(refuse)?;
+        offset += len;
     }
 }
 

@@ -258,8 +258,8 @@ impl Reader<'_> {
                 };
                 let eigenvalue = self.eigenvalue;
                 self.results.complex_vectors.push(ComplexVector {
-                    quantity: quantity.to_string(),
-                    printed_as: form.name().to_string(),
+                    quantity,
+                    printed_as: form.name(),
                     subcase: self.subcase,
                     frequency_hz: frequency_hz
                         .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),

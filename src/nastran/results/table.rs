@@ -7,9 +7,7 @@
 //! (`T1` … `R3`) is nearest to it; without a heading the values fill T1, T2, … in order.
 
 use super::needle::Needle;
-use super::number::{Refusal, Row, fields, fortran_value};
-use nom::Parser;
-use nom::bytes::complete::{take_while, take_while1};
+use super::number::{Refusal, Row, fields, fortran_value, skip_blanks};
 
 /// Centres of the T1 … R3 headings.
 #[derive(Debug, Clone, Copy, Default)]
@@ -137,11 +135,18 @@ pub enum NotARow {
 /// under their column headings. `row` is reused between rows.
 pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow, NotARow> {
     let line = body.as_bytes();
-    let field = |input| take_while1(|b: u8| !b.is_ascii_whitespace()).parse(input);
-    let blanks = |input| take_while(|b: u8| b.is_ascii_whitespace()).parse(input);
-    let (rest, (_, id, _, second)) = (blanks, field, blanks, field)
-        .parse(line)
-        .map_err(|_: nom::Err<nom::error::Error<&[u8]>>| NotARow::Other)?;
+    // `ID TYPE`: two fields, each a run of non-blanks after blanks.
+    let field = |from: usize| {
+        let start = skip_blanks(line, from);
+        let end = line[start..]
+            .iter()
+            .position(u8::is_ascii_whitespace)
+            .map_or(line.len(), |n| start + n);
+        (start < end).then_some((start, end))
+    };
+    let (id_start, id_end) = field(0).ok_or(NotARow::Other)?;
+    let (second_start, from) = field(id_end).ok_or(NotARow::Other)?;
+    let (id, second) = (&line[id_start..id_end], &line[second_start..from]);
     let id = match fortran_value(id) {
         Ok((b"", id)) => id,
         _ => return Err(NotARow::Other),
@@ -154,7 +159,6 @@ pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow,
             .map(PointKind::CoordinateSystem)
             .ok_or(NotARow::Other)?,
     };
-    let from = line.len() - rest.len();
     let values = values_of(line, from, columns, row)?;
     Ok(GridRow {
         id,

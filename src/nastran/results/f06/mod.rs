@@ -13,7 +13,7 @@ use super::complex::Form;
 use super::detect::Banner;
 use super::eigen::eigenvalue_row;
 use super::lines::Lines;
-use super::number::Row;
+use super::number::{Row, trim_end_blanks};
 use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
@@ -149,6 +149,11 @@ impl Reader {
         };
         self.line_no = line_no;
         self.cc_width = line.len() - body.len();
+        // NASTRAN-95 pads every line to 132 columns: what follows the text is dropped once here
+        // rather than by each recogniser (a grid row keeps it, so a refusal's column is the
+        // printed one).
+        let row_body = body;
+        let body = trim_end_blanks(body);
         self.banner.observe(line_no, cc, body);
         if cc == b'1' {
             self.end_table();
@@ -171,7 +176,7 @@ impl Reader {
             message.text = text;
             return;
         }
-        if self.table_row(body) {
+        if self.table_row(row_body) {
             return;
         }
         self.outside_rows(cc, body);
@@ -296,6 +301,7 @@ impl Reader {
                 }
             }
             Table::XySummary(summary) => {
+                let body = trim_end_blanks(body);
                 // A summary without a curve name line ends where the printed data starts.
                 if data_heading(body).is_some() || SUMMARY_HEADING.is_in(body) {
                     self.end_table();
@@ -320,6 +326,7 @@ impl Reader {
             self.rows_started = true;
             return true;
         }
+        let body = trim_end_blanks(body);
         if link_line(body) {
             self.end_table();
             return false;
@@ -539,8 +546,8 @@ fn push_complex(
             values_of_point(&second, column),
         );
         out.push(ComplexVector {
-            quantity: table.quantity.to_string(),
-            printed_as: table.form.name().to_string(),
+            quantity: table.quantity,
+            printed_as: table.form.name(),
             subcase,
             frequency_hz: frequency_hz
                 .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),

@@ -73,7 +73,13 @@ fn real_points_as<W: Word>(data: Words) -> Vec<PointValues> {
     points
 }
 
-fn complex(t3: &Table3, quantity: &str, data: Words, sort2: bool, out: &mut Vec<ComplexVector>) {
+fn complex(
+    t3: &Table3,
+    quantity: &'static str,
+    data: Words,
+    sort2: bool,
+    out: &mut Vec<ComplexVector>,
+) {
     let form = if t3.format_code == 3 {
         Form::MagnitudePhase
     } else {
@@ -89,7 +95,7 @@ fn complex(t3: &Table3, quantity: &str, data: Words, sort2: bool, out: &mut Vec<
 /// The rows of one complex block; `sort2_grid` the node of a SORT2 block.
 fn complex_rows<W: Word>(
     t3: &Table3,
-    quantity: &str,
+    quantity: &'static str,
     form: Form,
     sort2_grid: Option<u32>,
     data: Words,
@@ -106,8 +112,8 @@ fn complex_rows<W: Word>(
         };
         let (re, im) = form.re_im(r.reals(2), r.reals(8));
         out.push(ComplexVector {
-            quantity: quantity.to_string(),
-            printed_as: form.name().to_string(),
+            quantity,
+            printed_as: form.name(),
             subcase: t3.subcase_id(),
             frequency_hz: (!complex_mode).then_some(frequency),
             mode: complex_mode.then(|| u32::try_from(t3.word5).unwrap_or(0)),
