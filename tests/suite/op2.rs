@@ -336,9 +336,9 @@ fn every_layout_reads_the_same() {
     let fr = &reference.complex_vectors[0];
     assert_eq!(
         (
-            fr.quantity.as_str(),
+            fr.quantity,
             fr.frequency_hz,
-            fr.printed_as.as_str()
+            fr.printed_as
         ),
         ("ACCELERATION", Some(5.0), "MAGNITUDE/PHASE")
     );

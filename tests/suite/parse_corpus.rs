@@ -209,7 +209,7 @@ fn msc_actuator_complex_modes() {
     assert_eq!(r.complex_vectors.len(), 28);
     let first = &r.complex_vectors[0];
     assert_eq!(
-        (first.quantity.as_str(), first.mode, first.grid),
+        (first.quantity, first.mode, first.grid),
         ("EIGENVECTOR", Some(1), 1)
     );
     assert_eq!(first.eigenvalue, Some([0.0, -4.633926E-01]));
@@ -550,7 +550,7 @@ fn nastran95_vane1958_random_matches_spec() {
     assert_eq!(r.complex_vectors.len(), 2000);
     let first = &r.complex_vectors[0];
     assert_eq!(
-        (first.grid, first.frequency_hz, first.printed_as.as_str()),
+        (first.grid, first.frequency_hz, first.printed_as),
         (1, Some(1.0), "REAL/IMAGINARY")
     );
     assert_eq!(first.re[2], 1.004465E+00);

@@ -75,11 +75,11 @@ fn msc_sort1_complex_tables_one_frequency_each() {
         .iter()
         .map(|v| {
             (
-                v.quantity.as_str(),
+                v.quantity,
                 v.subcase,
                 v.frequency_hz,
                 v.grid,
-                v.printed_as.as_str(),
+                v.printed_as,
             )
         })
         .collect();
