@@ -22,6 +22,8 @@ use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
 use std::fmt::Write;
 use std::hint::black_box;
 use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 const GRIDS: u32 = 50_000;
 const MODES: u32 = 20;
@@ -108,44 +110,91 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
-    vane_random_repeated(c);
+    repeated_corpus_files(c);
 }
 
-/// The corpus' NASTRAN-95 random run repeated to about 100 MB, parsed from the file.
-fn vane_random_repeated(c: &mut Criterion) {
-    const COPIES: usize = 80;
+/// A corpus file repeated `copies` times into the temp directory (never into the repo).
+fn repeated(relative: &str, copies: usize) -> Option<(std::path::PathBuf, u64)> {
     let Some(corpus) = std::env::var_os("ISOVERIFY_FE_CORPUS") else {
-        eprintln!("ISOVERIFY_FE_CORPUS not set: the repeated NASTRAN-95 f06 bench is skipped");
-        return;
+        eprintln!("ISOVERIFY_FE_CORPUS not set: the repeated {relative} bench is skipped");
+        return None;
     };
-    let source = Path::new(&corpus).join("nastran95/vane1958_random.out");
-    let one = match std::fs::read(&source) {
-        Ok(bytes) => bytes,
-        Err(e) => {
-            eprintln!("cannot read {}: {e}", source.display());
-            return;
-        }
+    let source = Path::new(&corpus).join(relative);
+    let one = std::fs::read(&source)
+        .map_err(|e| eprintln!("cannot read {}: {e}", source.display()))
+        .ok()?;
+    let name = relative.replace(['/', '.'], "-");
+    let path = std::env::temp_dir().join(format!("isoverify-bench-{name}-x{copies}"));
+    let path = path.with_extension(Path::new(relative).extension()?);
+    std::fs::write(&path, one.repeat(copies))
+        .map_err(|e| eprintln!("cannot write {}: {e}", path.display()))
+        .ok()?;
+    let size = (one.len() * copies) as u64;
+    eprintln!("{}: {:.1} MB", path.display(), size as f64 / 1e6);
+    Some((path, size))
+}
+
+/// The corpus' NASTRAN-95 random run (`nastran95/vane1958_random.out`, 1.3 MB: complex SORT2
+/// acceleration and PSD curves) repeated to about 106 MB, and an MSC punch (`msc/fsi.pch`)
+/// repeated to about 105 MB: read by the library, and by the command beside `wc -l`.
+fn repeated_corpus_files(c: &mut Criterion) {
+    for (relative, copies) in [("nastran95/vane1958_random.out", 80), ("msc/fsi.pch", 860)] {
+        let Some((path, size)) = repeated(relative, copies) else {
+            continue;
+        };
+        let mut group = c.benchmark_group("parse");
+        group.sample_size(10);
+        group.throughput(Throughput::Bytes(size));
+        group.bench_function(format!("{relative}_x{copies}_file"), |b| {
+            b.iter(|| {
+                let r = parse_file(&path, &ParseOptions::default());
+                black_box(r.map(|r| r.curves.len()).unwrap_or(0))
+            })
+        });
+        group.finish();
+        command_beside_wc(c, &format!("{relative}_x{copies}"), &path, size);
+    }
+}
+
+/// `isoverify parse FILE > /dev/null` and `wc -l FILE` timed in the same run, as the issue
+/// states its goal (at most 5x `wc -l`, which touches every byte once), with the ratio printed.
+fn command_beside_wc(c: &mut Criterion, name: &str, path: &Path, size: u64) {
+    let run = |program: &str, args: &[&std::ffi::OsStr]| {
+        let started = Instant::now();
+        let status = Command::new(program)
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status();
+        let ok = status.is_ok_and(|s| s.success());
+        (ok, started.elapsed())
     };
-    let path = std::env::temp_dir().join("isoverify-bench-vane1958-random-x80.f06");
-    if let Err(e) = std::fs::write(&path, one.repeat(COPIES)) {
-        eprintln!("cannot write {}: {e}", path.display());
+    let isoverify = env!("CARGO_BIN_EXE_isoverify");
+    let parse = || run(isoverify, &["parse".as_ref(), path.as_os_str()]);
+    let wc = || run("wc", &["-l".as_ref(), path.as_os_str()]);
+    if !parse().0 || !wc().0 {
+        eprintln!("`isoverify parse` or `wc -l` failed on {}", path.display());
         return;
     }
-    eprintln!(
-        "repeated f06: {} ({:.1} MB); compare: hyperfine 'wc -l {0}' 'isoverify parse {0} > /dev/null'",
-        path.display(),
-        (one.len() * COPIES) as f64 / 1e6,
-    );
-    let mut group = c.benchmark_group("parse");
+    let mut group = c.benchmark_group("command");
     group.sample_size(10);
-    group.throughput(Throughput::Bytes((one.len() * COPIES) as u64));
-    group.bench_function("nastran95_vane1958_random_x80_file", |b| {
-        b.iter(|| {
-            let r = parse_file(&path, &ParseOptions::default());
-            black_box(r.map(|r| r.curves.len()).unwrap_or(0))
-        })
-    });
+    group.throughput(Throughput::Bytes(size));
+    group.bench_function(format!("isoverify_parse_{name}"), |b| b.iter(parse));
+    group.bench_function(format!("wc_l_{name}"), |b| b.iter(wc));
     group.finish();
+    // Interleaved runs, so both see the same load; the fastest of each is the least disturbed.
+    let (mut ours, mut floor) = (Duration::MAX, Duration::MAX);
+    for _ in 0..10 {
+        ours = ours.min(parse().1);
+        floor = floor.min(wc().1);
+    }
+    eprintln!(
+        "{name}: isoverify parse {:.0} ms ({:.0} MB/s), wc -l {:.0} ms: {:.1}x wc -l",
+        ours.as_secs_f64() * 1e3,
+        size as f64 / 1e6 / ours.as_secs_f64(),
+        floor.as_secs_f64() * 1e3,
+        ours.as_secs_f64() / floor.as_secs_f64()
+    );
 }
 
 // No plots: criterion's plotters backend panics on text once the crate's own plotters

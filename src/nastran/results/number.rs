@@ -157,6 +157,10 @@ fn exact_decimal(digits: u64, power: i32) -> Option<f64> {
         1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
     ];
     let magnitude = digits as f64;
+    // Tables are full of zeros: no division for them.
+    if digits == 0 {
+        return Some(0.0);
+    }
     Some(if power >= 0 {
         magnitude * *POWERS.get(power as usize)?
     } else {

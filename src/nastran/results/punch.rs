@@ -186,11 +186,8 @@ impl Reader<'_> {
     }
 
     fn continuation(&mut self, rest: &str) {
-        let mut values = Vec::new();
-        let ok = Self::numbers(rest, &mut values);
-        match &mut self.point {
-            Some(point) if ok => point.values.extend(values),
-            _ => {}
+        if let Some(point) = &mut self.point {
+            Self::numbers(rest, &mut point.values);
         }
     }
 
