@@ -3,16 +3,17 @@
 //! MSC prints them. Reports MB/s from memory and from a file on disk; the file stays at the
 //! printed path so `grep -c` can be timed on the same bytes.
 //!
-//! With `ISOVERIFY_FE_CORPUS` set, also a real NASTRAN-95 random run's output
-//! (`nastran95/vane1958_random.out`, 1.3 MB: complex SORT2 acceleration and PSD curves)
-//! repeated 80 times into a 106 MB file in the temp directory, never in the repo. Time the
-//! command on it beside `wc -l` on the same file, as the issue's goal is stated:
-//! `hyperfine 'wc -l FILE' 'isoverify parse FILE > /dev/null'`.
-//! Issue 21, one hyperfine run (10 runs each, 2 cores at load 11, so wall time is about twice
-//! the CPU time): old reader 1.30 s wall / 0.62 s CPU (82 / 171 MB/s), new 0.73 s / 0.36 s
-//! (145 / 293 MB/s), `wc -l` 0.061 s / 0.031 s: 12x `wc -l` (was 21x). Peak RSS 56 MB both
-//! (the results: the compact model of issue 21's third part is not done). A 105 MB punch
-//! (`msc/fsi.pch` x 860): old 1.07 s / 0.49 s, new 0.59 s / 0.38 s, `wc -l` 0.057 s.
+//! With `ISOVERIFY_FE_CORPUS` set, also two corpus files repeated into the temp directory (never
+//! into the repo): NASTRAN-95's random run `nastran95/vane1958_random.out` x 80 (106 MB) and MSC's
+//! `msc/fsi.pch` x 860 (105 MB), each read by the library and by the command
+//! `isoverify parse FILE > /dev/null` beside `wc -l FILE` in the same run, with the ratio printed.
+//! Issue 21, measured with `/usr/bin/time` on 2 cores at load 7 (wall time is about twice the CPU
+//! time there, so CPU is quoted): the f06 took 0.28 s user + 0.04 s system, 57 MB peak RSS before
+//! this issue's second round (about 330 MB/s of CPU, 13x `wc -l`'s wall at load 1); now 0.17 s +
+//! 0.04 s (about 500 MB/s), 44 MB; `wc -l` 0.02 s. The punch now 0.17 s + 0.04 s, 64 MB. The
+//! issue's goals (1 GB/s, 5x `wc -l`, 20 MB) are not met: the time is in reading the numbers
+//! (each of about 4 M values is read exactly into an `f64`) and the memory is the results'
+//! (160 000 complex points of twelve `f64` each in the f06 alone).
 //! The synthetic mode shapes: a row's grid was found by a search of the whole shape (about 53 s
 //! per parse); by a grid map now 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
 //! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS).

@@ -335,11 +335,7 @@ fn every_layout_reads_the_same() {
     assert_eq!(psd.rms, Some(4.5));
     let fr = &reference.complex_vectors[0];
     assert_eq!(
-        (
-            fr.quantity,
-            fr.frequency_hz,
-            fr.printed_as
-        ),
+        (fr.quantity, fr.frequency_hz, fr.printed_as),
         ("ACCELERATION", Some(5.0), "MAGNITUDE/PHASE")
     );
     assert!(fr.re[0].abs() < 1e-15 && (fr.im[0] - 2.0).abs() < 1e-15);

@@ -73,15 +73,7 @@ fn msc_sort1_complex_tables_one_frequency_each() {
     let rows: Vec<_> = r
         .complex_vectors
         .iter()
-        .map(|v| {
-            (
-                v.quantity,
-                v.subcase,
-                v.frequency_hz,
-                v.grid,
-                v.printed_as,
-            )
-        })
+        .map(|v| (v.quantity, v.subcase, v.frequency_hz, v.grid, v.printed_as))
         .collect();
     assert_eq!(
         rows,
