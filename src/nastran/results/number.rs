@@ -481,6 +481,32 @@ mod tests {
     }
 
     #[test]
+    fn blanks_skipped_and_cut_word_by_word_as_byte_by_byte() {
+        for text in [
+            "",
+            " ",
+            "x",
+            "        ",
+            "         1.0",
+            "\t  \t 1.0  ",
+            "1.0                                  ",
+            "   a b        \r",
+            "                 x                 ",
+        ] {
+            let bytes = text.as_bytes();
+            for from in 0..=bytes.len() {
+                let slow = from
+                    + bytes[from..]
+                        .iter()
+                        .take_while(|b| b.is_ascii_whitespace())
+                        .count();
+                assert_eq!(skip_blanks(bytes, from), slow, "{text:?} from {from}");
+            }
+            assert_eq!(trim_end_blanks(text), text.trim_end(), "{text:?}");
+        }
+    }
+
+    #[test]
     fn touching_fields_split_after_the_exponent() {
         let mut row = Row::default();
         assert!(row.read(b"          1.000000E+00-2.500000E-01", 0).is_ok());
