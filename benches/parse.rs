@@ -9,8 +9,9 @@
 //! `isoverify parse FILE > /dev/null` beside `wc -l FILE` in the same run, with the ratio printed.
 //! Issue 21, measured with `/usr/bin/time` on 2 cores at load 7 (wall time is about twice the CPU
 //! time there, so CPU is quoted): the f06 took 0.28 s user + 0.04 s system, 57 MB peak RSS before
-//! this issue's second round (about 330 MB/s of CPU, 13x `wc -l`'s wall at load 1); now 0.17 s +
-//! 0.04 s (about 500 MB/s), 44 MB; `wc -l` 0.02 s. The punch now 0.17 s + 0.04 s, 64 MB. The
+//! this issue's second round (hyperfine at load 1: 321 ms wall, 19.6x `wc -l`); now 0.17 s +
+//! 0.04 s (about 500 MB/s), 44 MB; this bench at load 7: 322 ms wall, 13.5x `wc -l`. The punch
+//! now 0.17 s + 0.04 s, 64 MB; this bench at load 7: 306 ms, 12.9x `wc -l`. The
 //! issue's goals (1 GB/s, 5x `wc -l`, 20 MB) are not met: the time is in reading the numbers
 //! (each of about 4 M values is read exactly into an `f64`) and the memory is the results'
 //! (160 000 complex points of twelve `f64` each in the f06 alone).
