@@ -3,16 +3,18 @@
 //! MSC prints them. Reports MB/s from memory and from a file on disk; the file stays at the
 //! printed path so `grep -c` can be timed on the same bytes.
 //!
-//! With `ISOVERIFY_FE_CORPUS` set, also a real NASTRAN-95 random run's output
-//! (`nastran95/vane1958_random.out`, 1.3 MB: complex SORT2 acceleration and PSD curves)
-//! repeated 80 times into a 106 MB file in the temp directory, never in the repo. Time the
-//! command on it beside `wc -l` on the same file, as the issue's goal is stated:
-//! `hyperfine 'wc -l FILE' 'isoverify parse FILE > /dev/null'`.
-//! Issue 21, one hyperfine run (10 runs each, 2 cores at load 11, so wall time is about twice
-//! the CPU time): old reader 1.30 s wall / 0.62 s CPU (82 / 171 MB/s), new 0.73 s / 0.36 s
-//! (145 / 293 MB/s), `wc -l` 0.061 s / 0.031 s: 12x `wc -l` (was 21x). Peak RSS 56 MB both
-//! (the results: the compact model of issue 21's third part is not done). A 105 MB punch
-//! (`msc/fsi.pch` x 860): old 1.07 s / 0.49 s, new 0.59 s / 0.38 s, `wc -l` 0.057 s.
+//! With `ISOVERIFY_FE_CORPUS` set, also two corpus files repeated into the temp directory (never
+//! into the repo): NASTRAN-95's random run `nastran95/vane1958_random.out` x 80 (106 MB) and MSC's
+//! `msc/fsi.pch` x 860 (105 MB), each read by the library and by the command
+//! `isoverify parse FILE > /dev/null` beside `wc -l FILE` in the same run, with the ratio printed.
+//! Issue 21, measured with `/usr/bin/time` on 2 cores at load 7 (wall time is about twice the CPU
+//! time there, so CPU is quoted): the f06 took 0.28 s user + 0.04 s system, 57 MB peak RSS before
+//! this issue's second round (hyperfine at load 1: 321 ms wall, 19.6x `wc -l`); now 0.17 s +
+//! 0.04 s (about 500 MB/s), 44 MB; this bench at load 7: 322 ms wall, 13.5x `wc -l`. The punch
+//! now 0.17 s + 0.04 s, 64 MB; this bench at load 7: 306 ms, 12.9x `wc -l`. The
+//! issue's goals (1 GB/s, 5x `wc -l`, 20 MB) are not met: the time is in reading the numbers
+//! (each of about 4 M values is read exactly into an `f64`) and the memory is the results'
+//! (160 000 complex points of twelve `f64` each in the f06 alone).
 //! The synthetic mode shapes: a row's grid was found by a search of the whole shape (about 53 s
 //! per parse); by a grid map now 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
 //! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS).
@@ -22,6 +24,8 @@ use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
 use std::fmt::Write;
 use std::hint::black_box;
 use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 const GRIDS: u32 = 50_000;
 const MODES: u32 = 20;
@@ -108,44 +112,91 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
-    vane_random_repeated(c);
+    repeated_corpus_files(c);
 }
 
-/// The corpus' NASTRAN-95 random run repeated to about 100 MB, parsed from the file.
-fn vane_random_repeated(c: &mut Criterion) {
-    const COPIES: usize = 80;
+/// A corpus file repeated `copies` times into the temp directory (never into the repo).
+fn repeated(relative: &str, copies: usize) -> Option<(std::path::PathBuf, u64)> {
     let Some(corpus) = std::env::var_os("ISOVERIFY_FE_CORPUS") else {
-        eprintln!("ISOVERIFY_FE_CORPUS not set: the repeated NASTRAN-95 f06 bench is skipped");
-        return;
+        eprintln!("ISOVERIFY_FE_CORPUS not set: the repeated {relative} bench is skipped");
+        return None;
     };
-    let source = Path::new(&corpus).join("nastran95/vane1958_random.out");
-    let one = match std::fs::read(&source) {
-        Ok(bytes) => bytes,
-        Err(e) => {
-            eprintln!("cannot read {}: {e}", source.display());
-            return;
-        }
+    let source = Path::new(&corpus).join(relative);
+    let one = std::fs::read(&source)
+        .map_err(|e| eprintln!("cannot read {}: {e}", source.display()))
+        .ok()?;
+    let name = relative.replace(['/', '.'], "-");
+    let path = std::env::temp_dir().join(format!("isoverify-bench-{name}-x{copies}"));
+    let path = path.with_extension(Path::new(relative).extension()?);
+    std::fs::write(&path, one.repeat(copies))
+        .map_err(|e| eprintln!("cannot write {}: {e}", path.display()))
+        .ok()?;
+    let size = (one.len() * copies) as u64;
+    eprintln!("{}: {:.1} MB", path.display(), size as f64 / 1e6);
+    Some((path, size))
+}
+
+/// The corpus' NASTRAN-95 random run (`nastran95/vane1958_random.out`, 1.3 MB: complex SORT2
+/// acceleration and PSD curves) repeated to about 106 MB, and an MSC punch (`msc/fsi.pch`)
+/// repeated to about 105 MB: read by the library, and by the command beside `wc -l`.
+fn repeated_corpus_files(c: &mut Criterion) {
+    for (relative, copies) in [("nastran95/vane1958_random.out", 80), ("msc/fsi.pch", 860)] {
+        let Some((path, size)) = repeated(relative, copies) else {
+            continue;
+        };
+        let mut group = c.benchmark_group("parse");
+        group.sample_size(10);
+        group.throughput(Throughput::Bytes(size));
+        group.bench_function(format!("{relative}_x{copies}_file"), |b| {
+            b.iter(|| {
+                let r = parse_file(&path, &ParseOptions::default());
+                black_box(r.map(|r| r.curves.len()).unwrap_or(0))
+            })
+        });
+        group.finish();
+        command_beside_wc(c, &format!("{relative}_x{copies}"), &path, size);
+    }
+}
+
+/// `isoverify parse FILE > /dev/null` and `wc -l FILE` timed in the same run, as the issue
+/// states its goal (at most 5x `wc -l`, which touches every byte once), with the ratio printed.
+fn command_beside_wc(c: &mut Criterion, name: &str, path: &Path, size: u64) {
+    let run = |program: &str, args: &[&std::ffi::OsStr]| {
+        let started = Instant::now();
+        let status = Command::new(program)
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status();
+        let ok = status.is_ok_and(|s| s.success());
+        (ok, started.elapsed())
     };
-    let path = std::env::temp_dir().join("isoverify-bench-vane1958-random-x80.f06");
-    if let Err(e) = std::fs::write(&path, one.repeat(COPIES)) {
-        eprintln!("cannot write {}: {e}", path.display());
+    let isoverify = env!("CARGO_BIN_EXE_isoverify");
+    let parse = || run(isoverify, &["parse".as_ref(), path.as_os_str()]);
+    let wc = || run("wc", &["-l".as_ref(), path.as_os_str()]);
+    if !parse().0 || !wc().0 {
+        eprintln!("`isoverify parse` or `wc -l` failed on {}", path.display());
         return;
     }
-    eprintln!(
-        "repeated f06: {} ({:.1} MB); compare: hyperfine 'wc -l {0}' 'isoverify parse {0} > /dev/null'",
-        path.display(),
-        (one.len() * COPIES) as f64 / 1e6,
-    );
-    let mut group = c.benchmark_group("parse");
+    let mut group = c.benchmark_group("command");
     group.sample_size(10);
-    group.throughput(Throughput::Bytes((one.len() * COPIES) as u64));
-    group.bench_function("nastran95_vane1958_random_x80_file", |b| {
-        b.iter(|| {
-            let r = parse_file(&path, &ParseOptions::default());
-            black_box(r.map(|r| r.curves.len()).unwrap_or(0))
-        })
-    });
+    group.throughput(Throughput::Bytes(size));
+    group.bench_function(format!("isoverify_parse_{name}"), |b| b.iter(parse));
+    group.bench_function(format!("wc_l_{name}"), |b| b.iter(wc));
     group.finish();
+    // Interleaved runs, so both see the same load; the fastest of each is the least disturbed.
+    let (mut ours, mut floor) = (Duration::MAX, Duration::MAX);
+    for _ in 0..10 {
+        ours = ours.min(parse().1);
+        floor = floor.min(wc().1);
+    }
+    eprintln!(
+        "{name}: isoverify parse {:.0} ms ({:.0} MB/s), wc -l {:.0} ms: {:.1}x wc -l",
+        ours.as_secs_f64() * 1e3,
+        size as f64 / 1e6 / ours.as_secs_f64(),
+        floor.as_secs_f64() * 1e3,
+        ours.as_secs_f64() / floor.as_secs_f64()
+    );
 }
 
 // No plots: criterion's plotters backend panics on text once the crate's own plotters

@@ -186,11 +186,8 @@ impl Reader<'_> {
     }
 
     fn continuation(&mut self, rest: &str) {
-        let mut values = Vec::new();
-        let ok = Self::numbers(rest, &mut values);
-        match &mut self.point {
-            Some(point) if ok => point.values.extend(values),
-            _ => {}
+        if let Some(point) = &mut self.point {
+            Self::numbers(rest, &mut point.values);
         }
     }
 
@@ -258,8 +255,8 @@ impl Reader<'_> {
                 };
                 let eigenvalue = self.eigenvalue;
                 self.results.complex_vectors.push(ComplexVector {
-                    quantity: quantity.to_string(),
-                    printed_as: form.name().to_string(),
+                    quantity,
+                    printed_as: form.name(),
                     subcase: self.subcase,
                     frequency_hz: frequency_hz
                         .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
