@@ -70,10 +70,12 @@ impl Verified {
     }
 }
 
-/// Why `solver` cannot do `analysis`, if it cannot: MYSTRAN has no frequency response.
+/// Why `solver` cannot do `analysis`, if it cannot: MYSTRAN has no frequency response and no
+/// transient solution.
 fn cannot(solver: Solver, analysis: Analysis) -> Option<String> {
     match (solver, analysis) {
         (Solver::Mystran, Analysis::Random) => Some("MYSTRAN has no frequency response".into()),
+        (Solver::Mystran, Analysis::Shock) => Some("MYSTRAN has no transient solution".into()),
         _ => None,
     }
 }
@@ -88,18 +90,28 @@ fn not_asked(model: &Model, analysis: Analysis) -> Option<String> {
             .sustained
             .is_empty()
             .then(|| "the model has no [[sustained]] load".into()),
+        Analysis::Shock => model
+            .shocks
+            .is_empty()
+            .then(|| "the model has no [[shock]]".into()),
     }
 }
 
-/// One run: the analysis and, for random, the excitation.
+/// One run: the analysis and, for random, the excitation; for shock, the pulse.
 type Job = (Analysis, Option<String>);
 
-/// The runs of a verification — one deck per analysis, a random deck per excitation — and a
+/// The runs of a verification — one deck per analysis, a random deck per excitation, a shock
+/// deck per pulse — and a
 /// warning for each analysis skipped. An analysis asked for by name that cannot run is an error.
 fn plan(model: &Model, solver: Solver, asked: Option<Analysis>) -> Result<(Vec<Job>, Vec<String>)> {
     let analyses = match asked {
         Some(a) => vec![a],
-        None => vec![Analysis::Modes, Analysis::Random, Analysis::Static],
+        None => vec![
+            Analysis::Modes,
+            Analysis::Random,
+            Analysis::Static,
+            Analysis::Shock,
+        ],
     };
     let mut jobs = Vec::new();
     let mut skipped = Vec::new();
@@ -120,6 +132,12 @@ fn plan(model: &Model, solver: Solver, asked: Option<Analysis>) -> Result<(Vec<J
                     .excitations
                     .iter()
                     .map(|e| (Analysis::Random, Some(e.name.clone()))),
+            ),
+            Analysis::Shock => jobs.extend(
+                model
+                    .shocks
+                    .iter()
+                    .map(|s| (Analysis::Shock, Some(s.name.clone()))),
             ),
             _ => jobs.push((analysis, None)),
         }
@@ -243,10 +261,14 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
     }
     let mut analyses: Vec<&str> = runs.iter().map(|(a, _, _)| a.name()).collect();
     analyses.dedup();
-    for (analysis, excitation, decks) in runs {
+    for (analysis, name, decks) in runs {
         let output = run_deck(solver, &decks, &work, &exe, rfdir.as_deref(), timeout)?;
         let (results, mut file) = results_of(&output, analysis, &mut warnings)?;
         let result_bytes = std::fs::read(&results).map_err(|e| Error::io(&results, e))?;
+        let (excitation, shock) = match analysis {
+            Analysis::Shock => (None, name),
+            _ => (name, None),
+        };
         stored.push(StoredResult {
             file: relative(&results, case)?,
             sha256: sha256_hex(&result_bytes),
@@ -254,8 +276,10 @@ pub fn verify(args: &VerifyOptions) -> Result<Verified> {
             solver: solver.name().into(),
             analysis: analysis.name().into(),
             excitation: excitation.clone(),
+            shock: shock.clone(),
         });
         file.excitation = excitation;
+        file.shock = shock;
         files.push(file);
     }
 
@@ -295,6 +319,7 @@ fn results_of(
             Analysis::Modes => !file.results.eigenvalues.is_empty(),
             Analysis::Random => file.results.curves.iter().any(|c| c.kind == "PSDF"),
             Analysis::Static => !file.results.real_vectors.is_empty(),
+            Analysis::Shock => !file.results.transient.is_empty(),
         };
         if holds {
             return Ok((op2.clone(), file));
@@ -309,17 +334,20 @@ fn results_of(
     Ok((output.output.clone(), FeFile::load(&output.output)?))
 }
 
-/// The deck of one run (a random deck holds one excitation), in memory.
+/// The deck of one run (a random deck holds one excitation, a shock deck one pulse), in memory.
 fn job_decks(
     model: &Model,
     native: &Modes,
     solver: Solver,
     analysis: Analysis,
-    excitation: Option<&str>,
+    name: Option<&str>,
 ) -> Result<Vec<DeckFile>> {
     let mut single = model.clone();
-    if let Some(name) = excitation {
-        single.excitations.retain(|e| e.name == name);
+    if let Some(name) = name {
+        match analysis {
+            Analysis::Shock => single.shocks.retain(|s| s.name == name),
+            _ => single.excitations.retain(|e| e.name == name),
+        }
     }
     let options = DeckOptions {
         analysis,

@@ -31,11 +31,14 @@ pub struct StoredResult {
     pub model_sha256: String,
     /// The solver option of `verify` that produced it: mystran, nastran95 or msc.
     pub solver: String,
-    /// modes or random.
+    /// modes, random, static or shock.
     pub analysis: String,
     /// The excitation of a random result.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub excitation: Option<String>,
+    /// The pulse of a shock result.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shock: Option<String>,
 }
 
 impl Manifest {
@@ -123,6 +126,7 @@ impl Manifest {
             }
             let mut file = FeFile::load(&path)?;
             file.excitation = r.excitation.clone();
+            file.shock = r.shock.clone();
             files.push(file);
         }
         Ok(files)

@@ -26,6 +26,9 @@ pub struct FeFile {
     /// The model's excitation a random run belongs to, when known (from a case manifest).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub excitation: Option<String>,
+    /// The model's shock a transient run belongs to, when known (from a case manifest).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shock: Option<String>,
     #[serde(skip)]
     pub results: FeResults,
 }
@@ -48,6 +51,7 @@ impl FeFile {
             version: results.version.clone(),
             run_date: results.run_date.clone(),
             excitation: None,
+            shock: None,
             results,
         })
     }

@@ -295,7 +295,7 @@ fn peaks(
 
 /// The pulse as knots of a piecewise-linear signal (a half-sine in fine chords, a jump as two
 /// knots at one time), ending at zero.
-fn input_knots(shock: &Shock) -> (Vec<f64>, Vec<f64>) {
+pub fn input_knots(shock: &Shock) -> (Vec<f64>, Vec<f64>) {
     let mut t = vec![0.0];
     let mut a = vec![0.0];
     for s in &shock.pulse.segments {

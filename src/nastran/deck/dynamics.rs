@@ -28,14 +28,20 @@ pub(super) fn upper_frequency(modes: &Modes) -> f64 {
 
 /// ζ of each native mode: the model's modal ratio plus its Rayleigh part α/(2ω) + βω/2 (the
 /// native solution adds them the same way; Rayleigh damping is proportional, so exactly a ζ per
-/// mode). Structural damping and the isolators' dampers are written separately.
+/// mode). The isolators' dampers are written separately, and so is structural damping, except
+/// in a transient, where the native solution takes G as viscous ζ = G/2 at every mode and the
+/// deck does the same.
 pub(super) fn modal_zeta(deck: &Deck) -> Vec<f64> {
     let d = &deck.model.damping;
+    let structural = match deck.options.analysis {
+        Analysis::Shock => d.structural.unwrap_or(0.0) / 2.0,
+        _ => 0.0,
+    };
     deck.modes
         .modes
         .iter()
         .enumerate()
-        .map(|(r, m)| d.zeta_at(r, m.angular_frequency))
+        .map(|(r, m)| d.zeta_at(r, m.angular_frequency) + structural)
         .collect()
 }
 
@@ -197,9 +203,8 @@ pub(super) fn unit_load_table(w: &mut CardWriter, top: f64, axes: bool) -> Resul
     w.card(&Card::new("TABLED1", f))
 }
 
-/// The large-mass base drive: GRID 400 in CORD2R 400 (x = drive direction), free only along x,
-/// master of the base grids, carrying 10⁶ × the body's mass, with DAREA = that mass so a unit
-/// load is a unit base acceleration. `rload_type` is MSC's explicit RLOAD1 TYPE.
+/// The large-mass base drive of a random deck: the large mass along the excitation, loaded by
+/// RLOAD1 through the flat TABLED1. `rload_type` is MSC's explicit RLOAD1 TYPE.
 pub(super) fn large_mass_drive(
     w: &mut CardWriter,
     deck: &Deck,
@@ -207,13 +212,35 @@ pub(super) fn large_mass_drive(
     rbe2: &'static str,
     rload_type: Option<&str>,
 ) -> Result<()> {
+    large_mass(w, deck, &e.direction, rbe2)?;
+    let mut f = vec![
+        Field::Int(DLOAD_SET),
+        Field::Int(EXCITE_SET),
+        Field::Blank,
+        Field::Blank,
+        Field::Int(LOAD_TABLE),
+    ];
+    if let Some(t) = rload_type {
+        f.extend([Field::Blank, Field::from(t)]);
+    }
+    w.card(&Card::new("RLOAD1", f))
+}
+
+/// GRID 400 in CORD2R 400 (x = drive direction `d`), free only along x, master of the base
+/// grids, carrying 10⁶ × the body's mass, with DAREA = that mass so a unit load is a unit base
+/// acceleration.
+pub(super) fn large_mass(
+    w: &mut CardWriter,
+    deck: &Deck,
+    d: &Vector3<f64>,
+    rbe2: &'static str,
+) -> Result<()> {
     let m = deck.model;
-    let d = e.direction;
-    let z = perpendicular(&d);
+    let z = perpendicular(d);
     w.comment(&format!(
         "base drive: large mass {LARGE_MASS_FACTOR:e} x body mass on GRID {BASE_MASTER_GRID}, free only along the drive"
     ));
-    cord2r(w, DRIVE_CORD, &m.body.cg, &d, &z)?;
+    cord2r(w, DRIVE_CORD, &m.body.cg, d, &z)?;
     let mut f = vec![Field::Int(BASE_MASTER_GRID), Field::Blank];
     f.extend(vector_fields(&m.body.cg));
     f.push(Field::Int(DRIVE_CORD));
@@ -238,18 +265,7 @@ pub(super) fn large_mass_drive(
             Field::Int(1),
             Field::Real(big),
         ],
-    ))?;
-    let mut f = vec![
-        Field::Int(DLOAD_SET),
-        Field::Int(EXCITE_SET),
-        Field::Blank,
-        Field::Blank,
-        Field::Int(LOAD_TABLE),
-    ];
-    if let Some(t) = rload_type {
-        f.extend([Field::Blank, Field::from(t)]);
-    }
-    w.card(&Card::new("RLOAD1", f))
+    ))
 }
 
 /// A unit vector perpendicular to `d`: the basic axis least aligned with it, orthogonalised.

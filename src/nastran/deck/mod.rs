@@ -16,7 +16,9 @@
 //!
 //! i and j count from 1 in model order. Set ids: SPC 1, METHOD 10, FREQUENCY 20, DLOAD 30,
 //! SDAMPING 40, RANDOM 50 (the templates refer to them); the base drive's SPCD or DAREA is set 31,
-//! its TABLED1 32, the ASD's TABRND1 51; sustained load k's GRAV is set 101+k (subcase k+1).
+//! its TABLED1 32, the ASD's TABRND1 51; sustained load k's GRAV is set 101+k (subcase k+1); a
+//! shock's TLOAD1 is DLOAD 30 on DAREA 31 with the pulse in TABLED1 61, TSTEP 60, and NASTRAN-95
+//! carries the isolators' dampers as TF set 70 (TFL).
 
 mod bulk;
 mod dynamics;
@@ -25,12 +27,13 @@ mod msc;
 mod mystran;
 mod nastran95;
 mod numbering;
+mod shock;
 mod statics;
 mod templates;
 
 use crate::error::{Error, Result};
 use crate::files::write_atomic;
-use crate::model::{Excitation, Model, frequency_grid};
+use crate::model::{Excitation, Model, Shock, frequency_grid};
 use crate::nastran::{Solver, choice};
 use crate::solve::Modes;
 use field::{Card, CardWriter, Field, FieldWidth};
@@ -40,6 +43,7 @@ use std::path::{Path, PathBuf};
 use bulk::*;
 use dynamics::*;
 pub use numbering::*;
+use shock::*;
 use statics::static_deck;
 pub use statics::sustained_load_set;
 use templates::*;
@@ -59,6 +63,8 @@ pub enum Analysis {
     Random,
     /// The sustained loads: one static subcase per `[[sustained]]` load.
     Static,
+    /// Modal transient response to each `[[shock]]` pulse, one deck per pulse.
+    Shock,
 }
 
 impl Analysis {
@@ -72,6 +78,7 @@ impl Analysis {
             Analysis::Modes => "modes",
             Analysis::Random => "random",
             Analysis::Static => "static",
+            Analysis::Shock => "shock",
         }
     }
 }
@@ -126,7 +133,8 @@ pub struct Deck<'a> {
     pub dialect: Solver,
 }
 
-/// Writes the decks of `model` in `solver`'s dialect; one per excitation for a random analysis.
+/// Writes the decks of `model` in `solver`'s dialect; one per excitation for a random analysis,
+/// one per pulse for a shock analysis.
 pub fn write_decks(
     model: &Model,
     modes: &Modes,
@@ -177,6 +185,8 @@ mod tests {
             msc::STATIC_TEMPLATE,
             mystran::STATIC_TEMPLATE,
             nastran95::STATIC_TEMPLATE,
+            msc::SHOCK_TEMPLATE,
+            nastran95::SHOCK_TEMPLATE,
         ] {
             let values = [
                 ("HEADER", ""),

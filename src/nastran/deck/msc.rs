@@ -1,14 +1,17 @@
 //! MSC / NX / Simcenter Nastran: SOL 103 with EIGRL; SOL 111 random with CBUSH/PBUSH (K, B, GE),
 //! the base driven by SPCD + RLOAD2 TYPE=ACCE or by a large mass, TABDMP1 TYPE CRIT, RANDPS and a
 //! LOG LOG TABRND1, XY output of DISP, VELO, ACCE PSDF; SOL 101 with a GRAV subcase per sustained
-//! load.
+//! load; SOL 112 modal transient per shock pulse (large mass, TLOAD1, TABLED1, TSTEP), with
+//! PBUSH B for the dampers and structural damping folded into TABDMP1 as ζ = G/2 (SOL 112 reads
+//! no GE without PARAM,W3/W4; the native transient takes G the same way).
 
+use super::BaseMotion;
 use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, DLOAD_SET, Deck, DeckFile, DeckWriter, EXCITE_SET, LOAD_TABLE, METHOD_SET,
     asd_breakpoints, assemble, base_grids, body_and_isolators, bushes, damping_table, frequencies,
-    grid_point_weight, large_mass_drive, modes_deck, randps, spc1, static_deck, tabrnd1,
-    unit_load_table, upper_frequency,
+    grid_point_weight, large_mass_drive, modes_deck, randps, shock_drive, shocks_of, spc1,
+    static_deck, tabrnd1, unit_load_table, upper_frequency,
 };
 use crate::error::{Error, Result};
 use crate::model::Excitation;
@@ -16,6 +19,7 @@ use crate::model::Excitation;
 pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_modes.bdf");
 pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_random.bdf");
 pub const STATIC_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_static.bdf");
+pub const SHOCK_TEMPLATE: &str = include_str!("../../../bdf_templates/msc_shock.bdf");
 
 pub struct Msc;
 
@@ -36,6 +40,34 @@ impl DeckWriter for Msc {
                 body_and_isolators(&mut w, m, false, "RBE2")?;
                 bushes(&mut w, m, true, structural)?;
                 modes_deck(deck, w, |w| eigrl(w, 6), MODES_TEMPLATE, "bdf")
+            }
+            Analysis::Shock => {
+                if deck.options.base_drive.is_some() {
+                    return Err(Error::Unsupported(
+                        "--base-drive applies to random decks only".into(),
+                    ));
+                }
+                let mut out = Vec::new();
+                for s in shocks_of(m)? {
+                    let mut w = CardWriter::new(deck.options.width);
+                    post_op2(&mut w)?;
+                    body_and_isolators(&mut w, m, false, "RBE2")?;
+                    bushes(&mut w, m, true, None)?;
+                    shock_drive(&mut w, deck, s, "RBE2", true)?;
+                    // The large mass adds a near-zero rigid-body mode.
+                    eigrl(&mut w, 7)?;
+                    damping_table(&mut w, deck, Some("CRIT"), 1.0)?;
+                    out.push(assemble(
+                        deck,
+                        SHOCK_TEMPLATE,
+                        Some(&BaseMotion::shock(s)),
+                        &[],
+                        "",
+                        w.finish(),
+                        "bdf",
+                    )?);
+                }
+                Ok(out)
             }
             Analysis::Static => {
                 // Dampers and structural damping carry no static load.
@@ -82,7 +114,7 @@ impl DeckWriter for Msc {
                     out.push(assemble(
                         deck,
                         RANDOM_TEMPLATE,
-                        Some(e),
+                        Some(&BaseMotion::excitation(e)),
                         &["XYPRINT", "XYPUNCH"],
                         "",
                         w.finish(),

@@ -17,6 +17,11 @@ pub struct Mystran;
 impl DeckWriter for Mystran {
     fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>> {
         let m = deck.model;
+        if deck.options.analysis == Analysis::Shock {
+            return Err(Error::Unsupported(
+                "MYSTRAN has no transient solution, so no shock analysis; use --dialect msc or nastran95".into(),
+            ));
+        }
         if deck.options.analysis == Analysis::Random {
             return Err(Error::Unsupported(
                 "MYSTRAN has no frequency response, so no random analysis; use --dialect msc or nastran95".into(),

@@ -1,5 +1,5 @@
-//! NASTRAN-95 (COSMIC): SOL 3 normal modes, SOL 11 modal frequency response with RANDOM, and SOL 1
-//! statics with a GRAV subcase per sustained load.
+//! NASTRAN-95 (COSMIC): SOL 3 normal modes, SOL 11 modal frequency response with RANDOM, SOL 12
+//! modal transient per shock pulse, and SOL 1 statics with a GRAV subcase per sustained load.
 //! It has no CBUSH, so each isolator is three CELAS2 between body and base grids that both carry
 //! the isolator's CORD2R as CD (and three more on components 4–6 for rotational stiffness); RBE2 is spelled CRBE2; the base is driven by a large mass; TABDMP1
 //! holds g = 2ζ; TABRND1 interpolates linearly, so the log-log profile is densified.
@@ -8,18 +8,25 @@
 //! damping matrix (its EMG call produces stiffness and mass only), so a CDAMP2 is silently
 //! ignored — a run with CDAMP2 gave the undamped RMS to the last digit. (A DMIG for B2PP would
 //! carry them, but NASTRAN-95's bulk sort does not keep a DMIG header ahead of its columns.)
+//! The transient carries them as transfer functions (TF, selected by TFL), which rigid format 12
+//! adds to B2PP and projects on the modes as coupled modal damping: with them its peaks
+//! matched the native direct solution of the asymmetric case to the time step's error (0.5 % at
+//! Δt = 0.25 ms, 0.2 % at half that step).
 
 use super::field::{Card, CardWriter, Field};
 use super::{
     Analysis, BaseDrive, Deck, DeckFile, DeckWriter, asd_breakpoints, assemble, base_grid,
     body_and_isolators, body_grid, celas2_id, damping_table, eigr_givens, frequencies,
-    large_mass_drive, modes_deck, randps, static_deck, tabrnd1, unit_load_table, upper_frequency,
+    large_mass_drive, modes_deck, randps, shock_drive, shocks_of, static_deck, tabrnd1,
+    unit_load_table, upper_frequency,
 };
+use super::{BaseMotion, TF_SET};
 use crate::error::{Error, Result};
 
 pub const MODES_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_modes.inp");
 pub const RANDOM_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_random.inp");
 pub const STATIC_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_static.inp");
+pub const SHOCK_TEMPLATE: &str = include_str!("../../../bdf_templates/nastran95_shock.inp");
 
 /// Largest relative deviation the densified linear TABRND1 may have from the log-log profile.
 const DENSIFY_TOLERANCE: f64 = 1e-6;
@@ -30,7 +37,7 @@ impl DeckWriter for Nastran95 {
     fn write(&self, deck: &Deck) -> Result<Vec<DeckFile>> {
         let m = deck.model;
         match (deck.options.analysis, deck.options.base_drive) {
-            (Analysis::Modes, Some(_)) => {
+            (Analysis::Modes | Analysis::Shock, Some(_)) => {
                 return Err(Error::Unsupported(
                     "--base-drive applies to random decks only".into(),
                 ));
@@ -43,6 +50,29 @@ impl DeckWriter for Nastran95 {
             _ => {}
         }
         match deck.options.analysis {
+            Analysis::Shock => {
+                let mut out = Vec::new();
+                for s in shocks_of(m)? {
+                    let mut w = CardWriter::new(deck.options.width);
+                    structure(&mut w, deck)?;
+                    dampers(&mut w, deck)?;
+                    shock_drive(&mut w, deck, s, "CRBE2", false)?;
+                    // Six modes of the body and the large mass's near-zero rigid-body mode.
+                    eigr_givens(&mut w, deck, 7)?;
+                    w.card(&Card::new("PARAM", vec!["LMODES".into(), Field::Int(7)]))?;
+                    damping_table(&mut w, deck, None, 2.0)?;
+                    out.push(assemble(
+                        deck,
+                        SHOCK_TEMPLATE,
+                        Some(&BaseMotion::shock(s)),
+                        &[],
+                        &tfl(deck),
+                        w.finish(),
+                        "inp",
+                    )?);
+                }
+                Ok(out)
+            }
             Analysis::Static => {
                 let mut w = CardWriter::new(deck.options.width);
                 structure(&mut w, deck)?;
@@ -101,7 +131,7 @@ impl DeckWriter for Nastran95 {
                     out.push(assemble(
                         deck,
                         RANDOM_TEMPLATE,
-                        Some(e),
+                        Some(&BaseMotion::excitation(e)),
                         &["XYPRINT,XYPUNCH"],
                         "",
                         w.finish(),
@@ -136,6 +166,53 @@ fn structure(w: &mut CardWriter, deck: &Deck) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The isolators' viscous dampers as transfer functions: for damper c along axis a of isolator
+/// i, the rows of its body and base grid each get c·u̇ of their own and −c·u̇ of the other (the
+/// damper's matrix [[c, −c], [−c, c]]), both grids carrying the isolator's CORD2R.
+fn dampers(w: &mut CardWriter, deck: &Deck) -> Result<()> {
+    let m = deck.model;
+    if m.isolators.iter().all(|i| i.damping.is_none()) {
+        return Ok(());
+    }
+    w.comment("isolator dampers: TF 70, B1 = c on each grid's row, A1 = -c on the other grid");
+    for (i, iso) in m.isolators.iter().enumerate() {
+        let Some(c) = iso.damping else { continue };
+        for (a, &c) in c.iter().enumerate().filter(|(_, c)| **c != 0.0) {
+            let axis = a as i64 + 1;
+            for (row, other) in [(body_grid(i), base_grid(i)), (base_grid(i), body_grid(i))] {
+                let mut f = vec![
+                    Field::Int(TF_SET),
+                    Field::Int(row),
+                    Field::Int(axis),
+                    Field::Real(0.0),
+                    Field::Real(c),
+                    Field::Real(0.0),
+                    Field::Blank,
+                    Field::Blank,
+                ];
+                f.extend([
+                    Field::Int(other),
+                    Field::Int(axis),
+                    Field::Real(0.0),
+                    Field::Real(-c),
+                    Field::Real(0.0),
+                ]);
+                w.card(&Card::new("TF", f))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The case control line selecting the dampers' transfer functions, when there are any.
+fn tfl(deck: &Deck) -> String {
+    if deck.model.isolators.iter().any(|i| i.damping.is_some()) {
+        format!("TFL = {TF_SET}\n")
+    } else {
+        String::new()
+    }
 }
 
 /// Log-log breakpoints → points for linear interpolation, each segment split evenly in log f so

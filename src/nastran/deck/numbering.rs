@@ -21,6 +21,10 @@ pub const SDAMPING_SET: i64 = 40;
 pub const RANDOM_SET: i64 = 50;
 pub(super) const PSD_TABLE: i64 = 51;
 pub(super) const SUSTAINED_LOAD_SET: i64 = 101;
+pub const TSTEP_SET: i64 = 60;
+pub(super) const PULSE_TABLE: i64 = 61;
+/// NASTRAN-95's transfer functions that carry the isolators' dampers (TFL).
+pub const TF_SET: i64 = 70;
 
 /// Isolator `i` (0-based, model order) → its ids.
 pub fn body_grid(i: usize) -> i64 {

@@ -3,7 +3,33 @@
 
 use super::*;
 
-pub(super) fn header(deck: &Deck, excitation: Option<&Excitation>) -> String {
+/// The base motion one deck holds: a random excitation or a shock pulse, by its name.
+pub(super) struct BaseMotion<'a> {
+    /// "excitation" or "shock", as the model's tables are named.
+    pub kind: &'static str,
+    pub name: &'a str,
+    pub direction: Vector3<f64>,
+}
+
+impl<'a> BaseMotion<'a> {
+    pub fn excitation(e: &'a Excitation) -> Self {
+        BaseMotion {
+            kind: "excitation",
+            name: &e.name,
+            direction: e.direction,
+        }
+    }
+
+    pub fn shock(s: &'a Shock) -> Self {
+        BaseMotion {
+            kind: "shock",
+            name: &s.name,
+            direction: s.direction,
+        }
+    }
+}
+
+pub(super) fn header(deck: &Deck, motion: Option<&BaseMotion>) -> String {
     let m = deck.model;
     let mut w = CardWriter::new(deck.options.width);
     w.comment(&format!(
@@ -21,11 +47,11 @@ pub(super) fn header(deck: &Deck, excitation: Option<&Excitation>) -> String {
         m.units.time,
         m.units.force_symbol()
     ));
-    if let Some(e) = excitation {
-        let d = e.direction;
+    if let Some(b) = motion {
+        let d = b.direction;
         w.comment(&format!(
-            "excitation \"{}\": base acceleration along ({}, {}, {})",
-            e.name, d.x, d.y, d.z
+            "{} \"{}\": base acceleration along ({}, {}, {})",
+            b.kind, b.name, d.x, d.y, d.z
         ));
     }
     for line in [
@@ -75,11 +101,7 @@ pub(super) fn title(text: &str) -> String {
         .collect()
 }
 
-pub(super) fn deck_file_name(
-    deck: &Deck,
-    excitation: Option<&Excitation>,
-    extension: &str,
-) -> String {
+pub(super) fn deck_file_name(deck: &Deck, motion: Option<&BaseMotion>, extension: &str) -> String {
     let stem = deck
         .model
         .source
@@ -87,17 +109,10 @@ pub(super) fn deck_file_name(
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("model");
-    match excitation {
-        None => format!(
-            "{stem}_{}_{}.{extension}",
-            deck.dialect.name(),
-            deck.options.analysis.name()
-        ),
-        Some(e) => format!(
-            "{stem}_{}_random_{}.{extension}",
-            deck.dialect.name(),
-            e.name
-        ),
+    let (dialect, analysis) = (deck.dialect.name(), deck.options.analysis.name());
+    match motion {
+        None => format!("{stem}_{dialect}_{analysis}.{extension}"),
+        Some(b) => format!("{stem}_{dialect}_{analysis}_{}.{extension}", b.name),
     }
 }
 
@@ -106,17 +121,23 @@ pub(super) fn deck_file_name(
 pub(super) fn assemble(
     deck: &Deck,
     template: &str,
-    excitation: Option<&Excitation>,
+    motion: Option<&BaseMotion>,
     xy_verbs: &[&str],
     subcases: &str,
     bulk: String,
     extension: &str,
 ) -> Result<DeckFile> {
-    let subtitle = excitation
-        .map(|e| title(&format!("base excitation {}", e.name)))
+    let subtitle = motion
+        .map(|b| title(&format!("base {} {}", b.kind, b.name)))
         .unwrap_or_default();
-    let (header, title_line) = (header(deck, excitation), title(&deck.model.title));
-    let (set, xy) = (output_set(deck.model), xy_requests(deck.model, xy_verbs));
+    let (header, title_line) = (header(deck, motion), title(&deck.model.title));
+    let mut grids = response_grids(deck.model);
+    if deck.options.analysis == Analysis::Shock {
+        // The base's own motion, so relative motion is not a small difference of large
+        // printed numbers taken from the body alone.
+        grids.push(BASE_MASTER_GRID);
+    }
+    let (set, xy) = (output_set(&grids), xy_requests(deck.model, xy_verbs));
     let values = [
         ("HEADER", header.as_str()),
         ("TITLE", title_line.as_str()),
@@ -128,17 +149,14 @@ pub(super) fn assemble(
     ];
     let text = render(template, &values)?;
     Ok(DeckFile {
-        file_name: deck_file_name(deck, excitation, extension),
+        file_name: deck_file_name(deck, motion, extension),
         text,
     })
 }
 
 /// `SET 1 = 1, 301, …` for the response grids.
-pub(super) fn output_set(model: &Model) -> String {
-    let ids: Vec<String> = response_grids(model)
-        .iter()
-        .map(|g| g.to_string())
-        .collect();
+pub(super) fn output_set(grids: &[i64]) -> String {
+    let ids: Vec<String> = grids.iter().map(|g| g.to_string()).collect();
     // Case control continues a line that ends in a comma; keep each within 72 columns.
     let mut text = String::from("SET 1 =");
     let mut line_len = text.len() + 2;

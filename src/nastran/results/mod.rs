@@ -18,6 +18,7 @@ mod number;
 pub mod op2;
 mod punch;
 mod table;
+pub mod transient;
 mod xy;
 
 use crate::error::{Error, Result};
@@ -28,6 +29,7 @@ use std::path::{Path, PathBuf};
 pub use super::solver::Solver;
 pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
+pub use transient::{TransientPoint, TransientTable};
 
 #[derive(Debug, Default, Clone)]
 pub struct ParseOptions {
@@ -230,6 +232,9 @@ pub struct FeResults {
     /// Spring forces (CELAS2, CBUSH) of a static run.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub element_forces: Vec<ElementForces>,
+    /// SORT2 transient histories (TIME column), one table per quantity and subcase.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub transient: Vec<TransientTable>,
     pub grid_point_weight: Option<GridPointWeight>,
     pub messages: Vec<Message>,
     /// Why the output shows the run stopped: a FATAL message (not POTENTIALLY FATAL), a
@@ -259,6 +264,7 @@ impl FeResults {
             curves: Vec::new(),
             complex_vectors: Vec::new(),
             element_forces: Vec::new(),
+            transient: Vec::new(),
             grid_point_weight: None,
             messages: Vec::new(),
             stopped: None,

@@ -12,6 +12,7 @@ use super::super::messages;
 use super::super::needle::Needle;
 use super::super::number::{integer_after, value_after};
 use super::super::table::vector_heading;
+use super::super::transient;
 use super::super::xy::{SUMMARY_HEADING, Summary, data_heading};
 use super::super::{Curve, Eigenvector};
 use super::{ComplexTable, Reader, Table};
@@ -28,7 +29,7 @@ static MYSTRAN_SUBCASE: Needle = Needle::new("OUTPUT FOR SUBCASE");
 type Recogniser = fn(&mut Reader, u8, &str) -> bool;
 
 /// Every line outside a table's rows is offered to these in turn.
-const RECOGNISERS: [Recogniser; 15] = [
+const RECOGNISERS: [Recogniser; 16] = [
     Reader::end_of_job_line,
     Reader::job_terminated_line,
     Reader::message_line,
@@ -37,6 +38,7 @@ const RECOGNISERS: [Recogniser; 15] = [
     Reader::mystran_block_heading,
     Reader::mystran_output_for_subcase,
     Reader::real_eigenvector_heading,
+    Reader::transient_heading,
     Reader::vector_heading,
     Reader::force_heading,
     Reader::mystran_force_heading,
@@ -174,6 +176,21 @@ impl Reader {
             return false;
         };
         self.start_eigenvector(heading.mode, heading.cycles, true);
+        true
+    }
+
+    /// A real displacement, velocity or acceleration heading under `POINT-ID =`: SORT2
+    /// transient output, one table per quantity (`transient.rs`).
+    fn transient_heading(&mut self, _: u8, body: &str) -> bool {
+        let Some(point) = self.point_above else {
+            return false;
+        };
+        let Some(quantity) = transient::heading(body) else {
+            return false;
+        };
+        self.point_above = None;
+        let cursor = transient::open(&mut self.results.transient, quantity, self.subcase, point);
+        self.start_table(Table::Transient(cursor));
         true
     }
 

@@ -15,6 +15,7 @@ use super::eigen::eigenvalue_row;
 use super::lines::Lines;
 use super::number::Row;
 use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
+use super::transient;
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
     ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
@@ -40,6 +41,8 @@ enum Table {
     XyData(usize),
     XySummary(Summary),
     Gpwg(Box<gpwg::Reader>),
+    /// A SORT2 transient table's point.
+    Transient(transient::Cursor),
 }
 
 /// Context of a complex table: what the heading and the lines above it said.
@@ -308,6 +311,17 @@ impl Reader {
                 // Summary lines that are not read (plot limits, titles) belong to it too.
                 return true;
             }
+            Table::Transient(cursor) => match cursor.row(&mut self.results.transient, body) {
+                Ok(()) => true,
+                Err(transient::RowError::NotARow) => false,
+                Err(transient::RowError::Time { expected, found }) => {
+                    self.results.warnings.push(format!(
+                        "line {}: a transient row at time {found} where the table's other points have {expected}: skipped",
+                        self.line_no
+                    ));
+                    true
+                }
+            },
             Table::Gpwg(reader) => {
                 reader.line(body);
                 if reader.done() {
