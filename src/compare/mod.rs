@@ -11,6 +11,7 @@ mod lines;
 mod modes;
 pub mod psd;
 mod random;
+mod shock;
 mod statics;
 mod tolerances;
 
@@ -18,6 +19,7 @@ pub use fe::{FeFile, fe_modes, load_files};
 pub use modes::{FeMode, ModeComparison, ModePair, Subspace, compare_modes, mac, print_floor};
 pub use random::{PsdDelta, RmsDelta};
 pub(crate) use random::{component_of, quantity_of};
+pub use shock::{BASE_INPUT, ShockDelta, SrsDelta, is_transient};
 pub use statics::{StaticDelta, is_static};
 pub use tolerances::Tolerances;
 pub(crate) use tolerances::override_limits;
@@ -39,7 +41,7 @@ pub enum Verdict {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
     /// frequency, mac, pairing, cross-orthogonality, generalized-mass, rms, psd, mass-properties,
-    /// static-deflection, static-force,
+    /// static-deflection, static-force, shock-peak, shock-time, shock-history, shock-srs,
     /// fe-file-complete (the file ends early), fe-results (a result the run should print is
     /// missing), fe-frequency-lines (the FE lines miss some of the model's grid).
     pub kind: &'static str,
@@ -154,6 +156,12 @@ pub struct Comparison {
     /// Sustained loads against static FE runs.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub statics: Vec<StaticDelta>,
+    /// Shock pulses against transient FE runs: peaks, times, histories.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub shock: Vec<ShockDelta>,
+    /// Maximax SRS of the FE histories against the native ones.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub shock_srs: Vec<SrsDelta>,
     pub mass_properties: Option<MassProperties>,
     pub checks: Vec<Check>,
     pub warnings: Vec<String>,
@@ -211,6 +219,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         !f.results.eigenvalues.is_empty()
             && f.results.curves.is_empty()
             && f.results.complex_vectors.is_empty()
+            && f.results.transient.is_empty()
     };
     if files.iter().any(|f| modes_run(&f))
         && files.iter().all(|f| f.results.eigenvectors.is_empty())
@@ -414,6 +423,16 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         );
     }
 
+    let shock::ShockComparison {
+        deltas: shock,
+        srs: shock_srs,
+        missing,
+    } = shock::compare_shock(model, native, files, &mut warnings)?;
+    for what in missing {
+        checks.push(Check::missing("fe-results", what));
+    }
+    shock_checks(&shock, &shock_srs, &tol, &mut checks);
+
     if has_curves && rms.is_empty() {
         return Err(Error::Unsupported(
             "no FE PSD curve belongs to a response grid of this model (CG grid 1, point grids 301…): the FE files do not match the model".into(),
@@ -423,9 +442,14 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         .iter()
         .flat_map(|s| s.pairs.iter().cloned())
         .collect();
-    if modes.is_empty() && rms.is_empty() && mass_properties.is_none() && statics.is_empty() {
+    if modes.is_empty()
+        && rms.is_empty()
+        && mass_properties.is_none()
+        && statics.is_empty()
+        && shock.is_empty()
+    {
         return Err(Error::Unsupported(
-            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight, no static results".into(),
+            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight, no static results, no transient histories".into(),
         ));
     }
     for c in checks
@@ -454,10 +478,86 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         rms,
         psd,
         statics,
+        shock,
+        shock_srs,
         mass_properties,
         checks,
         warnings,
     })
+}
+
+/// Peak, time of peak (where judged), history and SRS of every shock response.
+fn shock_checks(
+    deltas: &[ShockDelta],
+    srs: &[SrsDelta],
+    tol: &Tolerances,
+    checks: &mut Vec<Check>,
+) {
+    for d in deltas {
+        let file = file_label(&d.fe_file);
+        let subject = format!(
+            "{file}: {}: {} {} {} ({})",
+            d.shock, d.point, d.quantity, d.component, d.frame
+        );
+        checks.push(
+            Check::at_most(
+                "shock-peak",
+                subject.clone(),
+                d.peak_pct,
+                tol.shock_peak_pct,
+                "%",
+                Some(d.peak_floor_pct),
+            )
+            .in_file(&d.fe_file),
+        );
+        if d.time_judged {
+            checks.push(
+                Check::at_most(
+                    "shock-time",
+                    format!("{subject} time of peak (% of the pulse duration)"),
+                    d.time_pct,
+                    tol.shock_time_pct,
+                    "%",
+                    Some(d.time_floor_pct),
+                )
+                .in_file(&d.fe_file),
+            );
+        }
+        checks.push(
+            Check::at_most(
+                "shock-history",
+                format!(
+                    "{subject} history (relative to the peak; worst at {:.4} s)",
+                    d.history_worst_at_s
+                ),
+                d.history_pct,
+                tol.shock_history_pct,
+                "%",
+                Some(d.history_floor_pct),
+            )
+            .in_file(&d.fe_file),
+        );
+    }
+    for s in srs {
+        checks.push(
+            Check::at_most(
+                "shock-srs",
+                format!(
+                    "{}: {}: {} {} maximax SRS (worst at {:.1} Hz)",
+                    file_label(&s.fe_file),
+                    s.shock,
+                    s.point,
+                    s.component,
+                    s.at_hz
+                ),
+                s.max_db,
+                tol.shock_srs_db,
+                "dB",
+                Some(s.floor_db),
+            )
+            .in_file(&s.fe_file),
+        );
+    }
 }
 
 /// For an imported deck whose case control requests no displacement output (`DISPLACEMENT`,

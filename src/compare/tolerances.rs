@@ -34,6 +34,16 @@ pub struct Tolerances {
     /// A sustained load's static deflection or isolator force, FE − native, relative to the
     /// largest of its kind in the load, in per cent.
     pub static_pct: f64,
+    /// A shock response's peak |value|, FE − native, relative to the native peak, in per cent.
+    pub shock_peak_pct: f64,
+    /// The time of that peak, FE − native, in per cent of the pulse's duration (judged only
+    /// where the next-highest peak is lower by more than the peak's floor).
+    pub shock_time_pct: f64,
+    /// The largest |FE − native| over the history at the FE's output times, relative to the
+    /// native peak, in per cent.
+    pub shock_history_pct: f64,
+    /// Maximum |20·log10(SRS_FE / SRS_native)| over the model's SRS band, in dB.
+    pub shock_srs_db: f64,
 }
 
 impl Tolerances {
@@ -53,6 +63,12 @@ impl Tolerances {
             generalized_mass: 1e-4,
             mass_properties: 1e-5,
             static_pct: 1e-3,
+            // The FE integrates with a time step (NASTRAN-95's Newmark β = 1/3), the native
+            // solution exactly: these bars sit above the step's error at the deck's Δt.
+            shock_peak_pct: 2.0,
+            shock_time_pct: 2.0,
+            shock_history_pct: 5.0,
+            shock_srs_db: 0.25,
         }
     }
 
@@ -70,6 +86,10 @@ impl Tolerances {
             generalized_mass: 0.1,
             mass_properties: 0.05,
             static_pct: 10.0,
+            shock_peak_pct: 10.0,
+            shock_time_pct: 10.0,
+            shock_history_pct: 20.0,
+            shock_srs_db: 1.5,
         }
     }
 
@@ -114,6 +134,10 @@ impl Tolerances {
             generalized_mass: Option<f64>,
             mass_properties: Option<f64>,
             static_pct: Option<f64>,
+            shock_peak_pct: Option<f64>,
+            shock_time_pct: Option<f64>,
+            shock_history_pct: Option<f64>,
+            shock_srs_db: Option<f64>,
         }
         let f: File = toml::from_str(text)
             .map_err(|e| Error::model(path, "(tolerances)", e.to_string().trim().to_string()))?;
@@ -159,6 +183,14 @@ impl Tolerances {
                 ),
                 ("mass_properties", f.mass_properties, &mut t.mass_properties),
                 ("static_pct", f.static_pct, &mut t.static_pct),
+                ("shock_peak_pct", f.shock_peak_pct, &mut t.shock_peak_pct),
+                ("shock_time_pct", f.shock_time_pct, &mut t.shock_time_pct),
+                (
+                    "shock_history_pct",
+                    f.shock_history_pct,
+                    &mut t.shock_history_pct,
+                ),
+                ("shock_srs_db", f.shock_srs_db, &mut t.shock_srs_db),
             ],
         )?;
         if t.psd_band_share > 1.0 {

@@ -10,6 +10,8 @@ use std::f64::consts::PI;
 
 /// Distinct step lengths whose propagators one SDOF keeps while it runs over a signal.
 const PROPAGATORS_KEPT: usize = 8;
+/// Points per period of the SDOF at which the peak is looked for inside a long interval.
+const SAMPLES_PER_PERIOD: f64 = 50.0;
 
 /// The 1/n-octave frequencies from `min_hz` (exactly) up to `max_hz`.
 pub fn frequencies(spec: &SrsSpec) -> Vec<f64> {
@@ -83,6 +85,10 @@ impl Sdof {
         )
     }
 
+    /// The peak is looked for at the knots and at [`SAMPLES_PER_PERIOD`] points per period of
+    /// the SDOF inside a longer interval (the recursion is exact at any point, so a sparse
+    /// signal — a trapezoid's four knots — loses no peak between its knots; at this density a
+    /// peak between samples is at most (2π/50)²/8 = 0.2 % higher).
     fn maximax(&self, times: &[f64], values: &[f64]) -> f64 {
         let (mut q, mut v) = (0.0, 0.0);
         let mut peak: f64 = 0.0;
@@ -90,31 +96,37 @@ impl Sdof {
         // takes a few distinct h: keep the last few propagators, not only the last one.
         let mut cache: Vec<(f64, [[f64; 2]; 2])> = Vec::with_capacity(PROPAGATORS_KEPT);
         let mut oldest = 0;
+        let longest = 2.0 * PI / (self.omega * SAMPLES_PER_PERIOD);
         for i in 1..times.len() {
             let h = times[i] - times[i - 1];
             if h <= 0.0 {
                 continue;
             }
-            let p = match cache.iter().find(|(k, _)| *k == h) {
+            let pieces = (h / longest).ceil().max(1.0);
+            let step = h / pieces;
+            let p = match cache.iter().find(|(k, _)| *k == step) {
                 Some(&(_, p)) => p,
                 None => {
-                    let p = self.propagator(h);
+                    let p = self.propagator(step);
                     if cache.len() < PROPAGATORS_KEPT {
-                        cache.push((h, p));
+                        cache.push((step, p));
                     } else {
-                        cache[oldest] = (h, p);
+                        cache[oldest] = (step, p);
                         oldest = (oldest + 1) % PROPAGATORS_KEPT;
                     }
                     p
                 }
             };
             let slope = (values[i] - values[i - 1]) / h;
-            let (q0, v0) = self.particular(values[i - 1], slope, 0.0);
-            let (q1, v1) = self.particular(values[i - 1], slope, h);
-            let (dq, dv) = (q - q0, v - v0);
-            q = p[0][0] * dq + p[0][1] * dv + q1;
-            v = p[1][0] * dq + p[1][1] * dv + v1;
-            peak = peak.max(self.acceleration(q, v).abs());
+            for k in 0..pieces as usize {
+                let x0 = values[i - 1] + slope * step * k as f64;
+                let (q0, v0) = self.particular(x0, slope, 0.0);
+                let (q1, v1) = self.particular(x0, slope, step);
+                let (dq, dv) = (q - q0, v - v0);
+                q = p[0][0] * dq + p[0][1] * dv + q1;
+                v = p[1][0] * dq + p[1][1] * dv + v1;
+                peak = peak.max(self.acceleration(q, v).abs());
+            }
         }
         peak.max(self.residual(q, v))
     }

@@ -1,0 +1,555 @@
+//! Shock pulses against a modal transient FE run (NASTRAN-95 rigid format 12, MSC SOL 112): the
+//! SORT2 histories of the CG and the named points (displacement and velocity relative to the
+//! base grid's own printed motion, acceleration absolute, as the native solution gives them)
+//! and of the base itself, against the native solution evaluated at the FE's output times.
+//!
+//! Per response: the peak |value| (%), its time (% of the pulse's duration; judged only where
+//! the next-highest peak of the native history is lower by more than the peak's floor, since
+//! otherwise a tiny difference may pick the other peak), the largest difference over the
+//! history relative to the peak, and for absolute translational accelerations and the base
+//! input the maximax SRS (dB) over the model's band. Floors: half a unit in the last printed
+//! digit of the FE's absolute values (a relative motion is a difference of two prints), plus
+//! the FE's own step error: sampling a mode of ω_max between steps loses up to (ω_max·Δt)²/8 of
+//! a peak and NASTRAN-95's three-step load average (P_{n−1} + P_n + P_{n+1})/3 another
+//! (ω_max·Δt)²/3; the Newmark scheme's period error (ω·Δt)²/8 (β = 1/3) shifts a mode's phase
+//! by that fraction of ω·t by time t (ω taken as the mean of the modes'); a change of the
+//! pulse's slope is smeared over the average's three steps and a jump over one. On the
+//! asymmetric case at Δt = 0.25 ms the differences stayed below these floors (peaks ≤ 0.51 %,
+//! histories ≤ 1.5 % relative to the peak, SRS ≤ 0.18 dB).
+
+use super::modes::print_floor;
+use super::{FeFile, file_label};
+use crate::error::Result;
+use crate::model::{Model, Shock};
+use crate::nastran::deck::{BASE_MASTER_GRID, response_grid};
+use crate::nastran::results::TransientTable;
+use crate::shock::{ShockResponse, ShockSolution, solve_shock, srs};
+use crate::solve::{Modes, Quantity};
+use serde::Serialize;
+
+/// Where the base input is named in the deltas.
+pub const BASE_INPUT: &str = "base";
+
+/// One history, the model's and the FE's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShockDelta {
+    pub shock: String,
+    /// "cg", a point's name, or [`BASE_INPUT`] (the base acceleration along the pulse).
+    pub point: String,
+    pub quantity: &'static str,
+    /// T1..R3, or "drive" for the base input.
+    pub component: String,
+    pub unit: String,
+    /// "absolute" or "relative" (to the base).
+    pub frame: &'static str,
+    pub native_peak: f64,
+    pub fe_peak: f64,
+    /// 100·(fe_peak − native_peak)/native_peak.
+    pub peak_pct: f64,
+    pub peak_floor_pct: f64,
+    pub native_time_s: f64,
+    pub fe_time_s: f64,
+    /// 100·(fe_time − native_time)/pulse duration.
+    pub time_pct: f64,
+    pub time_floor_pct: f64,
+    /// False where the native history's next-highest peak is within the peak's floor of the
+    /// highest: which of them the FE finds highest is then not a property of the model.
+    pub time_judged: bool,
+    /// 100·max|fe − native|/native_peak over the FE's output times.
+    pub history_pct: f64,
+    pub history_floor_pct: f64,
+    pub history_worst_at_s: f64,
+    pub fe_file: String,
+}
+
+/// One maximax SRS, the model's and the FE's history's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SrsDelta {
+    pub shock: String,
+    pub point: String,
+    pub component: String,
+    /// max |20·log10(fe/native)| over the band.
+    pub max_db: f64,
+    pub at_hz: f64,
+    pub floor_db: f64,
+    pub fe_file: String,
+}
+
+/// Whether a file holds transient histories.
+pub fn is_transient(file: &FeFile) -> bool {
+    !file.results.transient.is_empty()
+}
+
+/// Everything the shock comparison found.
+#[derive(Debug, Default)]
+pub struct ShockComparison {
+    pub deltas: Vec<ShockDelta>,
+    pub srs: Vec<SrsDelta>,
+    /// What the model asks that a file does not print.
+    pub missing: Vec<String>,
+}
+
+/// The deltas of every transient file: each file's pulse is its manifest's (`FeFile::shock`),
+/// else the model's only one; a file not tied to a pulse in a model with several is compared
+/// with the first, with a warning.
+pub fn compare_shock(
+    model: &Model,
+    modes: &Modes,
+    files: &[FeFile],
+    warnings: &mut Vec<String>,
+) -> Result<ShockComparison> {
+    let mut out = ShockComparison::default();
+    for file in files.iter().filter(|f| is_transient(f)) {
+        let label = file_label(&file.path.display().to_string());
+        let shock = match &file.shock {
+            Some(name) => model.shocks.iter().find(|s| &s.name == name),
+            None => {
+                if model.shocks.len() > 1 {
+                    warnings.push(format!(
+                        "{label}: the model has {} shocks; a transient run not tied to one is compared with the first, \"{}\"",
+                        model.shocks.len(),
+                        model.shocks[0].name
+                    ));
+                }
+                model.shocks.first()
+            }
+        };
+        let Some(shock) = shock else {
+            out.missing.push(format!(
+                "{label}: transient histories, but the model has no [[shock]] {}",
+                file.shock.as_deref().unwrap_or("")
+            ));
+            continue;
+        };
+        let native = solve_shock(model, modes, shock)?;
+        compare_file(model, modes, shock, &native, file, &mut out);
+    }
+    Ok(out)
+}
+
+/// The FE's step error at time t, as a fraction of a peak (see the module comment).
+struct StepError {
+    sampling: f64,
+    per_second: f64,
+    step_s: f64,
+    /// What the FE's smearing of the pulse adds to the base input's own history: NASTRAN-95
+    /// averages the load over three steps, so a change of slope Δs moves the applied
+    /// acceleration by Δs·Δt/3 there, and a jump is spread over a step.
+    input_smear: f64,
+}
+
+impl StepError {
+    fn new(modes: &Modes, shock: &Shock, step_s: f64) -> StepError {
+        let omega_max = modes
+            .modes
+            .iter()
+            .map(|m| m.angular_frequency)
+            .fold(0.0, f64::max);
+        let mean = modes.modes.iter().map(|m| m.angular_frequency).sum::<f64>()
+            / modes.modes.len().max(1) as f64;
+        let (times, values) = crate::shock::input_knots(shock);
+        let slope = |i: usize| {
+            let h = times[i + 1] - times[i];
+            if h > 0.0 {
+                (values[i + 1] - values[i]) / h
+            } else {
+                0.0
+            }
+        };
+        let mut smear: f64 = 0.0;
+        for i in 1..times.len().saturating_sub(1) {
+            smear = smear.max(if times[i + 1] == times[i] {
+                (values[i + 1] - values[i]).abs()
+            } else {
+                (slope(i) - slope(i - 1)).abs() * step_s / 3.0
+            });
+        }
+        StepError {
+            sampling: (omega_max * step_s).powi(2) * (1.0 / 8.0 + 1.0 / 3.0),
+            per_second: mean * (mean * step_s).powi(2) / 8.0,
+            step_s,
+            input_smear: smear / shock.pulse.peak,
+        }
+    }
+
+    fn at(&self, t: f64) -> f64 {
+        self.sampling + self.per_second * t
+    }
+}
+
+/// One FE history beside the native one at the FE's times.
+struct Pair {
+    times: Vec<f64>,
+    fe: Vec<f64>,
+    native: Vec<f64>,
+    /// Half a unit in the last printed digit of what `fe` was taken from, at each time.
+    print: Vec<f64>,
+}
+
+fn compare_file(
+    model: &Model,
+    modes: &Modes,
+    shock: &Shock,
+    native: &ShockSolution,
+    file: &FeFile,
+    out: &mut ShockComparison,
+) {
+    let label = file_label(&file.path.display().to_string());
+    let fe_file = file.path.display().to_string();
+    let tables = &file.results.transient;
+    let table = |quantity: &str| tables.iter().find(|t| t.quantity == quantity);
+    let Some(step) = table("ACCELERATION").or(tables.first()).and_then(fe_step) else {
+        out.missing.push(format!(
+            "{label}: {}: the transient tables hold fewer than two output times",
+            shock.name
+        ));
+        return;
+    };
+    let error = StepError::new(modes, shock, step);
+    let d = shock.direction;
+    let pairs_of = |r: &ShockResponse, missing: &mut Vec<String>| -> Option<Pair> {
+        let grid = response_grid(model, &r.point)? as u32;
+        let name = fe_quantity(r.quantity)?;
+        let c = component_index(&r.component)?;
+        let Some(t) = table(name) else {
+            missing.push(format!(
+                "{label}: {}: no {name} history in the FE file",
+                shock.name
+            ));
+            return None;
+        };
+        let Some(values) = t.point(grid).and_then(|p| p.values.get(c)) else {
+            missing.push(format!(
+                "{label}: {}: no {name} history of grid {grid} ({}) {}",
+                shock.name, r.point, r.component
+            ));
+            return None;
+        };
+        let base = if r.quantity != Quantity::Acceleration && c < 3 && d[c] != 0.0 {
+            let Some(b) = t
+                .point(BASE_MASTER_GRID as u32)
+                .and_then(|p| p.values.first())
+            else {
+                missing.push(format!(
+                    "{label}: {}: no {name} history of the base grid {BASE_MASTER_GRID}: relative motion cannot be taken",
+                    shock.name
+                ));
+                return None;
+            };
+            Some(b)
+        } else {
+            None
+        };
+        let mut pair = Pair {
+            times: Vec::new(),
+            fe: Vec::new(),
+            native: Vec::new(),
+            print: Vec::new(),
+        };
+        let end = native.times_s[native.times_s.len() - 1];
+        for (k, &time) in t.times.iter().enumerate().filter(|(_, t)| **t <= end) {
+            let (abs, b) = (values[k], base.map_or(0.0, |b| b[k] * d[c]));
+            pair.times.push(time);
+            pair.fe.push(abs - b);
+            pair.native.push(resample(&native.times_s, &r.values, time));
+            pair.print
+                .push(print_floor(abs) * abs.abs() + print_floor(b) * b.abs());
+        }
+        Some(pair)
+    };
+    for r in &native.responses {
+        if !matches!(
+            r.quantity,
+            Quantity::Displacement | Quantity::Velocity | Quantity::Acceleration
+        ) || r.point.starts_with("isolator:")
+        {
+            continue;
+        }
+        // A component the pulse leaves at round-off is no ratio to judge.
+        let largest = native
+            .responses
+            .iter()
+            .filter(|o| o.quantity == r.quantity && o.component[..1] == r.component[..1])
+            .map(|o| o.peak)
+            .fold(0.0, f64::max);
+        if r.peak <= 1e-9 * largest {
+            continue;
+        }
+        let Some(pair) = pairs_of(r, &mut out.missing) else {
+            continue;
+        };
+        let frame = match r.quantity {
+            Quantity::Acceleration => "absolute",
+            _ => "relative",
+        };
+        out.deltas.push(delta(
+            shock,
+            &r.point,
+            r.quantity.name(),
+            &r.component,
+            &r.unit,
+            frame,
+            r.peak,
+            r.time_of_peak_s,
+            &pair,
+            &error,
+            0.0,
+            &fe_file,
+        ));
+        if let Some(curve) = native
+            .srs
+            .responses
+            .iter()
+            .find(|s| s.point == r.point && s.component == r.component)
+            && r.quantity == Quantity::Acceleration
+        {
+            out.srs.push(srs_delta(
+                shock,
+                &r.point,
+                &r.component,
+                &curve.maximax,
+                &pair,
+                &error,
+                0.0,
+                &fe_file,
+            ));
+        }
+    }
+    // The base input: what the FE applied, against the pulse.
+    let Some(base) = table("ACCELERATION")
+        .and_then(|t| Some((t, t.point(BASE_MASTER_GRID as u32)?.values.first()?)))
+    else {
+        out.missing.push(format!(
+            "{label}: {}: no acceleration history of the base grid {BASE_MASTER_GRID}",
+            shock.name
+        ));
+        return;
+    };
+    let (t, values) = base;
+    let pair = Pair {
+        times: t.times.clone(),
+        fe: values.clone(),
+        native: t.times.iter().map(|&x| shock.pulse.at(x)).collect(),
+        print: values.iter().map(|v| print_floor(*v) * v.abs()).collect(),
+    };
+    let (native_peak, native_time) = (native.pulse.peak, peak_time(shock));
+    let unit = native.pulse.unit.clone();
+    out.deltas.push(delta(
+        shock,
+        BASE_INPUT,
+        Quantity::Acceleration.name(),
+        "drive",
+        &unit,
+        "absolute",
+        native_peak,
+        native_time,
+        &pair,
+        &error,
+        error.input_smear,
+        &fe_file,
+    ));
+    out.srs.push(srs_delta(
+        shock,
+        BASE_INPUT,
+        "drive",
+        &native.srs.input,
+        &pair,
+        &error,
+        error.input_smear,
+        &fe_file,
+    ));
+}
+
+/// The time of the pulse's largest |a| (the first, on a plateau).
+fn peak_time(shock: &Shock) -> f64 {
+    let (times, values) = crate::shock::input_knots(shock);
+    let mut best = (0.0, 0.0f64);
+    for (&t, &a) in times.iter().zip(&values) {
+        if a.abs() > best.1.abs() {
+            best = (t, a);
+        }
+    }
+    best.0
+}
+
+/// The FE's output step: the largest interval between its times.
+fn fe_step(table: &TransientTable) -> Option<f64> {
+    let step = table
+        .times
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(0.0, f64::max);
+    (table.times.len() >= 2).then_some(step)
+}
+
+fn fe_quantity(q: Quantity) -> Option<&'static str> {
+    match q {
+        Quantity::Displacement => Some("DISPLACEMENT"),
+        Quantity::Velocity => Some("VELOCITY"),
+        Quantity::Acceleration => Some("ACCELERATION"),
+        _ => None,
+    }
+}
+
+fn component_index(name: &str) -> Option<usize> {
+    ["T1", "T2", "T3", "R1", "R2", "R3"]
+        .iter()
+        .position(|c| *c == name)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn delta(
+    shock: &Shock,
+    point: &str,
+    quantity: &'static str,
+    component: &str,
+    unit: &str,
+    frame: &'static str,
+    native_peak: f64,
+    native_time_s: f64,
+    pair: &Pair,
+    error: &StepError,
+    smear: f64,
+    fe_file: &str,
+) -> ShockDelta {
+    let (k, fe_peak) = argmax_abs(&pair.fe);
+    let fe_time_s = pair.times[k];
+    // The smear of the pulse's corners moves the history there, not a plateau's or a mode's peak.
+    let peak_floor = pair.print[k] / native_peak + error.at(native_time_s);
+    let (mut worst, mut worst_at, mut worst_k) = (0.0f64, 0.0, 0);
+    for (i, (&f, &n)) in pair.fe.iter().zip(&pair.native).enumerate() {
+        if (f - n).abs() > worst {
+            (worst, worst_at, worst_k) = ((f - n).abs(), pair.times[i], i);
+        }
+    }
+    let duration = shock.pulse.duration_s;
+    let judged = next_peak(&pair.native)
+        .is_none_or(|second| (native_peak - second) / native_peak > peak_floor);
+    ShockDelta {
+        shock: shock.name.clone(),
+        point: point.to_string(),
+        quantity,
+        component: component.to_string(),
+        unit: unit.to_string(),
+        frame,
+        native_peak,
+        fe_peak,
+        peak_pct: 100.0 * (fe_peak - native_peak) / native_peak,
+        peak_floor_pct: 100.0 * peak_floor,
+        native_time_s,
+        fe_time_s,
+        time_pct: 100.0 * (fe_time_s - native_time_s) / duration,
+        time_floor_pct: 100.0 * (error.step_s / 2.0 + native_time_s * error.at(native_time_s))
+            / duration,
+        time_judged: judged,
+        history_pct: 100.0 * worst / native_peak,
+        history_floor_pct: 100.0 * (pair.print[worst_k] / native_peak + error.at(worst_at) + smear),
+        history_worst_at_s: worst_at,
+        fe_file: fe_file.to_string(),
+    }
+}
+
+fn srs_delta(
+    shock: &Shock,
+    point: &str,
+    component: &str,
+    native: &[[f64; 2]],
+    pair: &Pair,
+    error: &StepError,
+    smear: f64,
+    fe_file: &str,
+) -> SrsDelta {
+    let frequencies: Vec<f64> = native.iter().map(|p| p[0]).collect();
+    let fe = srs::maximax(&pair.times, &pair.fe, &frequencies, shock.srs.q);
+    let (mut max_db, mut at_hz) = (0.0f64, 0.0);
+    for (n, f) in native.iter().zip(&fe) {
+        let db = 20.0 * (f[1] / n[1]).log10();
+        if db.abs() > max_db.abs() || db.is_nan() {
+            (max_db, at_hz) = (db, n[0]);
+        }
+    }
+    SrsDelta {
+        shock: shock.name.clone(),
+        point: point.to_string(),
+        component: component.to_string(),
+        max_db,
+        at_hz,
+        floor_db: 20.0 * (1.0 + error.sampling + smear).log10(),
+        fe_file: fe_file.to_string(),
+    }
+}
+
+/// The index and |value| of the largest |value|.
+fn argmax_abs(values: &[f64]) -> (usize, f64) {
+    values.iter().enumerate().fold(
+        (0, 0.0),
+        |best, (i, v)| if v.abs() > best.1 { (i, v.abs()) } else { best },
+    )
+}
+
+/// The second-highest local maximum of |values| (a distinct peak, not the highest's
+/// neighbour), if the history has one.
+fn next_peak(values: &[f64]) -> Option<f64> {
+    let (top, _) = argmax_abs(values);
+    let a = |i: usize| values[i].abs();
+    (1..values.len().saturating_sub(1))
+        .filter(|&i| i != top && a(i) >= a(i - 1) && a(i) >= a(i + 1) && a(i) > 0.0)
+        .filter(|&i| i.abs_diff(top) > 1)
+        .map(a)
+        .reduce(f64::max)
+}
+
+/// The native history at `t`: cubic through the samples around it, never across a jump (two
+/// samples at one time), where its slope may change abruptly.
+fn resample(times: &[f64], values: &[f64], t: f64) -> f64 {
+    let n = times.len();
+    let i = times.partition_point(|&x| x <= t).saturating_sub(1);
+    if times[i] == t || i + 1 >= n {
+        return values[i];
+    }
+    let mut stencil = vec![i, i + 1];
+    if i > 0 && times[i - 1] < times[i] {
+        stencil.insert(0, i - 1);
+    }
+    if i + 2 < n && times[i + 2] > times[i + 1] {
+        stencil.push(i + 2);
+    }
+    stencil
+        .iter()
+        .map(|&j| {
+            let weight: f64 = stencil
+                .iter()
+                .filter(|&&m| m != j)
+                .map(|&m| (t - times[m]) / (times[j] - times[m]))
+                .product();
+            weight * values[j]
+        })
+        .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resampling_is_cubic_and_stops_at_a_jump() {
+        let times = [0.0, 1.0, 2.0, 3.0, 3.0, 4.0, 5.0];
+        let cubic = |t: f64| t * t * t - 2.0 * t;
+        let values: Vec<f64> = times.iter().map(|&t| cubic(t)).collect();
+        assert!((resample(&times, &values, 1.5) - cubic(1.5)).abs() < 1e-12);
+        assert_eq!(resample(&times, &values, 3.0), cubic(3.0));
+        // Beside the jump only one side's samples are used: a quadratic through 3, 4, 5.
+        let kinked: Vec<f64> = times
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| if i < 4 { 0.0 } else { t - 3.0 })
+            .collect();
+        assert!((resample(&times, &kinked, 3.5) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn next_peak_skips_the_highest_and_its_neighbours() {
+        assert_eq!(next_peak(&[0.0, 1.0, 3.0, 1.0, 0.0, -2.0, 0.0]), Some(2.0));
+        assert_eq!(next_peak(&[0.0, 1.0, 2.0, 3.0]), None);
+    }
+}
