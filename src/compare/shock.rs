@@ -21,7 +21,7 @@ use super::modes::print_floor;
 use super::{FeFile, file_label};
 use crate::error::Result;
 use crate::model::{Model, Shock};
-use crate::nastran::deck::{BASE_MASTER_GRID, response_grid};
+use crate::nastran::deck::{BASE_MASTER_GRID, pulse_knots, response_grid};
 use crate::nastran::results::TransientTable;
 use crate::shock::{ShockResponse, ShockSolution, solve_shock, srs};
 use crate::solve::{Modes, Quantity};
@@ -130,12 +130,16 @@ pub fn compare_shock(
 /// The FE's step error at time t, as a fraction of a peak (see the module comment).
 struct StepError {
     sampling: f64,
+    /// The period error (ω̄·Δt)²/8 of the mean mode.
+    period: f64,
     per_second: f64,
     step_s: f64,
     /// What the FE's smearing of the pulse adds to the base input's own history: NASTRAN-95
     /// averages the load over three steps, so a change of slope Δs moves the applied
     /// acceleration by Δs·Δt/3 there, and a jump is spread over a step.
     input_smear: f64,
+    /// The same at the pulse's peak, where that is a corner or a jump.
+    input_peak_smear: f64,
 }
 
 impl StepError {
@@ -147,7 +151,8 @@ impl StepError {
             .fold(0.0, f64::max);
         let mean = modes.modes.iter().map(|m| m.angular_frequency).sum::<f64>()
             / modes.modes.len().max(1) as f64;
-        let (times, values) = crate::shock::input_knots(shock);
+        let knots = pulse_knots(shock);
+        let (times, values): (Vec<f64>, Vec<f64>) = knots.into_iter().unzip();
         let slope = |i: usize| {
             let h = times[i + 1] - times[i];
             if h > 0.0 {
@@ -156,19 +161,32 @@ impl StepError {
                 0.0
             }
         };
-        let mut smear: f64 = 0.0;
-        for i in 1..times.len().saturating_sub(1) {
-            smear = smear.max(if times[i + 1] == times[i] {
+        // The smear at each inner knot: a jump whole, a change of slope Δs·Δt/3.
+        let smear_at = |i: usize| {
+            if times[i + 1] == times[i] {
                 (values[i + 1] - values[i]).abs()
+            } else if times[i - 1] == times[i] {
+                (values[i] - values[i - 1]).abs()
             } else {
                 (slope(i) - slope(i - 1)).abs() * step_s / 3.0
-            });
-        }
+            }
+        };
+        let inner = 1..times.len().saturating_sub(1);
+        let smear = inner.clone().map(smear_at).fold(0.0, f64::max);
+        // The pulse's peak is smeared only where it is a corner, not on a plateau.
+        let peak = shock.pulse.peak;
+        let peak_smear = inner
+            .filter(|&i| values[i].abs() == peak)
+            .filter(|&i| values[i - 1].abs() < peak && values[i + 1].abs() < peak)
+            .map(smear_at)
+            .fold(0.0, f64::max);
         StepError {
             sampling: (omega_max * step_s).powi(2) * (1.0 / 8.0 + 1.0 / 3.0),
+            period: (mean * step_s).powi(2) / 8.0,
             per_second: mean * (mean * step_s).powi(2) / 8.0,
             step_s,
-            input_smear: smear / shock.pulse.peak,
+            input_smear: smear / peak,
+            input_peak_smear: peak_smear / peak,
         }
     }
 
@@ -293,7 +311,7 @@ fn compare_file(
             r.time_of_peak_s,
             &pair,
             &error,
-            0.0,
+            (0.0, 0.0),
             &fe_file,
         ));
         if let Some(curve) = native
@@ -345,7 +363,7 @@ fn compare_file(
         native_time,
         &pair,
         &error,
-        error.input_smear,
+        (error.input_peak_smear, error.input_smear),
         &fe_file,
     ));
     out.srs.push(srs_delta(
@@ -362,9 +380,8 @@ fn compare_file(
 
 /// The time of the pulse's largest |a| (the first, on a plateau).
 fn peak_time(shock: &Shock) -> f64 {
-    let (times, values) = crate::shock::input_knots(shock);
     let mut best = (0.0, 0.0f64);
-    for (&t, &a) in times.iter().zip(&values) {
+    for (t, a) in pulse_knots(shock) {
         if a.abs() > best.1.abs() {
             best = (t, a);
         }
@@ -409,13 +426,14 @@ fn delta(
     native_time_s: f64,
     pair: &Pair,
     error: &StepError,
-    smear: f64,
+    (peak_smear, smear): (f64, f64),
     fe_file: &str,
 ) -> ShockDelta {
     let (k, fe_peak) = argmax_abs(&pair.fe);
     let fe_time_s = pair.times[k];
-    // The smear of the pulse's corners moves the history there, not a plateau's or a mode's peak.
-    let peak_floor = pair.print[k] / native_peak + error.at(native_time_s);
+    // A peak is lost between samples and to the load average; the phase error moves it in
+    // time (the time floor), and the smear of the pulse's corners moves the history there.
+    let peak_floor = pair.print[k] / native_peak + error.sampling + peak_smear;
     let (mut worst, mut worst_at, mut worst_k) = (0.0f64, 0.0, 0);
     for (i, (&f, &n)) in pair.fe.iter().zip(&pair.native).enumerate() {
         if (f - n).abs() > worst {
@@ -439,8 +457,7 @@ fn delta(
         native_time_s,
         fe_time_s,
         time_pct: 100.0 * (fe_time_s - native_time_s) / duration,
-        time_floor_pct: 100.0 * (error.step_s / 2.0 + native_time_s * error.at(native_time_s))
-            / duration,
+        time_floor_pct: 100.0 * (error.step_s / 2.0 + native_time_s * error.period) / duration,
         time_judged: judged,
         history_pct: 100.0 * worst / native_peak,
         history_floor_pct: 100.0 * (pair.print[worst_k] / native_peak + error.at(worst_at) + smear),

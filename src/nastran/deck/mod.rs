@@ -44,6 +44,7 @@ use bulk::*;
 use dynamics::*;
 pub use numbering::*;
 use shock::*;
+pub use shock::{TimeSteps, pulse_knots, time_steps};
 use statics::static_deck;
 pub use statics::sustained_load_set;
 use templates::*;

@@ -61,14 +61,7 @@ pub(super) fn shock_drive(
             Field::Int(PULSE_TABLE),
         ],
     ))?;
-    let (times, values) = input_knots(shock);
-    let mut knots: Vec<(f64, f64)> = Vec::with_capacity(times.len() + 1);
-    for (&t, &a) in times.iter().zip(&values) {
-        // Repeated knots add nothing; a jump (two values at one time) stays.
-        if knots.last() != Some(&(t, a)) {
-            knots.push((t, a));
-        }
-    }
+    let mut knots = pulse_knots(shock);
     let end = (steps.count + 1) as f64 * steps.step_s;
     if end > knots[knots.len() - 1].0 {
         knots.push((end, 0.0));
@@ -108,6 +101,19 @@ pub(super) fn shock_drive(
             Field::Int(1),
         ],
     ))
+}
+
+/// The pulse as the deck tabulates it: the native solution's knots (`shock::input_knots`)
+/// without repeats; a jump stays as two values at one time.
+pub fn pulse_knots(shock: &Shock) -> Vec<(f64, f64)> {
+    let (times, values) = input_knots(shock);
+    let mut knots: Vec<(f64, f64)> = Vec::with_capacity(times.len() + 1);
+    for (&t, &a) in times.iter().zip(&values) {
+        if knots.last() != Some(&(t, a)) {
+            knots.push((t, a));
+        }
+    }
+    knots
 }
 
 /// What a shock deck needs from the model, refused before anything is written.
