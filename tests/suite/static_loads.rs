@@ -16,7 +16,7 @@ const G: f64 = 9806.65;
 
 /// The asymmetric shock model and its pulse table copied into a fresh directory, with `edit`
 /// applied to the model text.
-fn model_copy(name: &str, edit: impl Fn(&str) -> String) -> std::path::PathBuf {
+pub fn model_copy(name: &str, edit: impl Fn(&str) -> String) -> std::path::PathBuf {
     let dir = temp_dir(name);
     let text = std::fs::read_to_string(fixture("asymmetric-shock/model.toml")).unwrap();
     std::fs::write(dir.join("model.toml"), edit(&text)).unwrap();
@@ -160,6 +160,7 @@ fn verify_static_with_mystran_and_nastran95() {
     assert_exit(&out, 0);
     for skipped in [
         "random analysis skipped: MYSTRAN has no frequency response",
+        "shock analysis skipped: MYSTRAN has no transient solution",
         "modes analysis skipped: isolator \"rear-left\" has viscous dampers",
     ] {
         assert!(stderr(&out).contains(skipped), "{}", stderr(&out));
