@@ -16,28 +16,61 @@ impl Render for Markdown {
             s.push('\n');
             s.push_str(&table(&t));
         }
+        let mut numbers = Numbers::default();
         for b in &d.blocks {
             s.push('\n');
-            s.push_str(&block(b, &d.sections));
+            s.push_str(&numbers.block(b, &d.sections));
         }
         for (i, section) in d.sections.iter().enumerate() {
-            push_section(&mut s, section, 2, &d.sections[i + 1..]);
+            numbers.section(&mut s, section, 2, &d.sections[i + 1..]);
         }
         s
     }
 }
 
-/// A section's heading, blocks and subsections; `following` are the sections after it, which a
-/// contents list links to.
-fn push_section(s: &mut String, section: &Section, level: usize, following: &[Section]) {
-    s.push('\n');
-    s.push_str(&heading(level, &section.title));
-    for b in &section.blocks {
+/// The figures and tables numbered so far, as `report.html` numbers them.
+#[derive(Default)]
+struct Numbers {
+    figures: usize,
+    tables: usize,
+}
+
+impl Numbers {
+    /// A section's heading, blocks and subsections; `following` are the sections after it,
+    /// which a contents list links to.
+    fn section(&mut self, s: &mut String, section: &Section, level: usize, following: &[Section]) {
         s.push('\n');
-        s.push_str(&block(b, following));
+        s.push_str(&heading(level, &section.title));
+        for b in &section.blocks {
+            s.push('\n');
+            s.push_str(&self.block(b, following));
+        }
+        for sub in &section.subsections {
+            self.section(s, sub, level + 1, &[]);
+        }
     }
-    for sub in &section.subsections {
-        push_section(s, sub, level + 1, &[]);
+
+    /// A block, a figure or a table with its number before its caption.
+    fn block(&mut self, b: &Block, following: &[Section]) -> String {
+        match b {
+            Block::Figure { file_name, caption } => {
+                self.figures += 1;
+                format!(
+                    "![{caption}]({file_name})\n\n*Figure {}: {caption}*\n",
+                    self.figures
+                )
+            }
+            Block::Table(t) => {
+                self.tables += 1;
+                let caption = t
+                    .caption
+                    .as_ref()
+                    .map(|c| format!(": {c}"))
+                    .unwrap_or_default();
+                format!("Table {}{caption}\n\n{}", self.tables, table_body(t))
+            }
+            other => block(other, following),
+        }
     }
 }
 

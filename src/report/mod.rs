@@ -12,6 +12,7 @@ pub mod optimise;
 pub mod optimise_plots;
 pub mod plots;
 pub mod shock;
+pub mod shown;
 pub mod tables;
 mod ticks;
 pub mod title_block;

@@ -3,20 +3,26 @@
 
 use super::document::{Block, Column, Table};
 use super::markdown;
-use super::number::sig;
-use crate::compare::{Check, Comparison, ModeComparison, Verdict, file_label};
+use super::number::{figures, pretty_unit, round_off, sig, with_unit};
+use super::shown;
+use crate::compare::{Check, Comparison, ModeComparison, RmsDelta, Verdict, file_label};
 use crate::model::Model;
 use crate::solve::Modes;
 use crate::solve::modal::DOF_NAMES;
 use std::fmt::Write;
 
-/// Fixed-point per cent with enough digits to show a 1e-5 % difference.
+/// Fixed-point per cent with enough digits to show a 1e-5 % difference; never `-0.000000`.
 fn pct(v: f64) -> String {
-    format!("{v:+.6}")
+    let text = format!("{v:+.6}");
+    if text[1..].chars().all(|c| c == '0' || c == '.') {
+        "0".into()
+    } else {
+        text
+    }
 }
 
 /// Paper Table 6: natural frequencies, FE vs native, with the difference and its floor.
-pub fn frequency_table(c: &ModeComparison) -> Table {
+pub fn frequency_table(c: &ModeComparison, mac_min: f64) -> Table {
     Table::new(
         vec![
             Column::number("native mode"),
@@ -38,7 +44,13 @@ pub fn frequency_table(c: &ModeComparison) -> Table {
                     format!("{:.6}", p.fe_hz),
                     pct(p.delta_pct),
                     format!("{:.1e}", p.frequency_floor_pct),
-                    p.mac.map_or("–".into(), |m| format!("{m:.6}")),
+                    p.mac.map_or("–".into(), |m| {
+                        if m < mac_min && p.subspace_mac.is_some() {
+                            format!("{m:.6} †")
+                        } else {
+                            format!("{m:.6}")
+                        }
+                    }),
                     p.subspace_mac.map_or("–".into(), |m| format!("{m:.6}")),
                 ]
             })
@@ -128,11 +140,12 @@ fn curve_cells(
 }
 
 /// Paper Table 8: RMS FE vs native (on the model's grid, and integrated to convergence) with the
-/// difference and its floor.
-pub fn rms_table(c: &Comparison) -> Table {
+/// difference and its floor, in the user's units (g when the ASD is in g²/Hz); a component the
+/// drive leaves at round-off is said as such, not printed as data.
+pub fn rms_table(model: &Model, c: &Comparison) -> Table {
     let mut columns = curve_columns();
     columns.extend([
-        Column::text("units"),
+        Column::text("unit"),
         Column::number("native"),
         Column::number("native exact"),
         Column::number("FE"),
@@ -140,18 +153,72 @@ pub fn rms_table(c: &Comparison) -> Table {
         Column::quantity("floor", "%"),
     ]);
     let rows = c.rms.iter().map(|r| {
+        let shown = shown::amplitude(model, &r.excitation, r.quantity, &r.units);
+        let value = |v: f64| match round_off_floor(c, r) {
+            Some(floor) => round_off(floor * shown.scale, ""),
+            None => figures(v * shown.scale, 6),
+        };
         let mut row = curve_cells(&r.excitation, &r.point, r.quantity, &r.component);
         row.extend([
-            r.units.clone(),
-            format!("{:.7e}", r.native),
-            format!("{:.7e}", r.native_exact),
-            format!("{:.7e}", r.fe),
+            match &shown.gravity {
+                Some(g) => format!("g ({g})"),
+                None => pretty_unit(&shown.unit),
+            },
+            value(r.native),
+            value(r.native_exact),
+            value(r.fe),
             pct(r.delta_pct),
             format!("{:.1e}", r.floor_pct),
         ]);
         row
     });
     Table::new(columns, rows.collect())
+        .captioned("RMS response, native against FE (cf. the paper's Table 8)".into())
+}
+
+/// When the PSD comparison found `r`'s curve at round-off (below the dynamic range of the
+/// point's largest component everywhere), the RMS it cannot exceed: the largest component's
+/// native RMS times the range as an amplitude ratio.
+fn round_off_floor(c: &Comparison, r: &RmsDelta) -> Option<f64> {
+    let p = c.psd.iter().find(|p| {
+        p.round_off
+            && p.excitation == r.excitation
+            && p.point == r.point
+            && p.quantity == r.quantity
+            && p.component == r.component
+    })?;
+    let largest = c
+        .rms
+        .iter()
+        .filter(|o| o.excitation == r.excitation && o.point == r.point && o.quantity == r.quantity)
+        .map(|o| o.native.abs())
+        .fold(0.0, f64::max);
+    Some(largest * 10f64.powf(-p.dynamic_range_db / 20.0))
+}
+
+/// The grid RMS beside the converged integral for each curve the model's grid misses by more
+/// than its floor: what the grid-density warnings qualify.
+pub fn grid_rms_lines(model: &Model, c: &Comparison) -> Vec<String> {
+    c.rms
+        .iter()
+        .filter(|r| round_off_floor(c, r).is_none() && r.native_exact != 0.0)
+        .filter_map(|r| {
+            let off = 100.0 * (r.native / r.native_exact - 1.0);
+            (off.abs() > r.floor_pct).then(|| {
+                let shown = shown::amplitude(model, &r.excitation, r.quantity, &r.units);
+                format!(
+                    "{} {} {} under {}: {} on the grid against {} exact ({} %)",
+                    r.point,
+                    r.quantity.name(),
+                    r.component,
+                    r.excitation,
+                    with_unit(&figures(r.native * shown.scale, 6), &shown.unit),
+                    with_unit(&figures(r.native_exact * shown.scale, 6), &shown.unit),
+                    super::number::signed(off, 3)
+                )
+            })
+        })
+        .collect()
 }
 
 /// Per curve: the dB difference over the frequencies within the dynamic range of its peak
@@ -192,7 +259,7 @@ pub fn psd_table(c: &Comparison) -> Table {
         Column::number("FRAC"),
         Column::quantity("floor", "dB"),
     ]);
-    Table::new(columns, rows.collect())
+    Table::new(columns, rows.collect()).captioned("PSD curves, FE against native".into())
 }
 
 /// How a round-off curve in [`psd_table`] is read, when there is one.
@@ -271,14 +338,22 @@ pub fn failing_lines(c: &Comparison, before: &str, after: &str) -> Vec<String> {
         .filter(|k| !k.pass)
         .map(|k| {
             format!(
-                "{before}{}{after} {}: {:.6e} (limit {})",
+                "{before}{}{after} {}: {} (limit {})",
                 k.kind,
                 k.subject,
-                k.value,
-                limit_text(k)
+                with_unit(&check_value(k, 6), k.unit),
+                with_unit(&limit_text(k), k.unit)
             )
         })
         .collect()
+}
+
+/// A check's value to `n` figures; one below a millionth of the check's floor is round-off.
+pub fn check_value(k: &Check, n: usize) -> String {
+    match k.floor {
+        Some(floor) if k.value != 0.0 && k.value.abs() < floor * 1e-6 => round_off(floor, ""),
+        _ => figures(k.value, n),
+    }
 }
 
 /// Every check with its limit and floor; failures first so a reviewer sees them.
@@ -293,6 +368,7 @@ pub fn checks_table(c: &Comparison) -> Table {
             Column::number("value"),
             Column::number("limit"),
             Column::number("floor"),
+            Column::text("unit"),
         ],
         checks
             .into_iter()
@@ -301,24 +377,29 @@ pub fn checks_table(c: &Comparison) -> Table {
                     if k.pass { "pass" } else { "**FAIL**" }.into(),
                     k.kind.into(),
                     k.subject.clone(),
-                    format!("{:.6e}", k.value),
+                    check_value(k, 6),
                     limit_text(k),
                     k.floor.map_or("–".into(), |f| format!("{f:.1e}")),
+                    k.unit.into(),
                 ]
             })
             .collect(),
     )
+    .captioned("Every check, its value beside its limit and the floor the FE data can resolve".into())
 }
 
 /// One FE file's modes: frequencies, shapes, repeated roots, left-out modes.
-pub fn mode_set_blocks(set: &ModeComparison, native: &Modes) -> Vec<Block> {
+pub fn mode_set_blocks(set: &ModeComparison, native: &Modes, mac_min: f64) -> Vec<Block> {
     let label = file_label(&set.fe_file);
     let mut blocks = vec![Block::Table(
-        frequency_table(set).captioned(format!("Natural frequencies: {label}")),
+        frequency_table(set, mac_min)
+            .captioned(format!("Natural frequencies, native against FE: {label}")),
     )];
+    blocks.extend(repeated_root_note(set, mac_min));
     if set.pairs.iter().any(|p| p.fe_shape.is_some()) {
         blocks.push(Block::Table(
-            constituent_table(set, native).captioned(format!("Mode shapes at the CG: {label}")),
+            constituent_table(set, native)
+                .captioned(format!("Mass-normalised mode shapes at the CG: {label}")),
         ));
     }
     for sub in &set.subspaces {
@@ -346,6 +427,38 @@ pub fn mode_set_blocks(set: &ModeComparison, native: &Modes) -> Vec<Block> {
         )));
     }
     blocks
+}
+
+/// What a MAC below its limit means on a repeated root (marked † in the frequency table): any
+/// basis of the root is right, so its subspace check governs.
+fn repeated_root_note(set: &ModeComparison, mac_min: f64) -> Option<Block> {
+    let low: Vec<String> = set
+        .pairs
+        .iter()
+        .filter(|p| p.subspace_mac.is_some() && p.mac.is_some_and(|m| m < mac_min))
+        .map(|p| format!("{} (MAC {:.3})", p.native_mode, p.mac.unwrap_or(0.0)))
+        .collect();
+    if low.is_empty() {
+        return None;
+    }
+    let governs = set
+        .subspaces
+        .iter()
+        .map(|s| {
+            format!(
+                "native modes {:?} against FE modes {:?}: subspace MAC {:.6} ({} ≥ {mac_min})",
+                s.native_modes,
+                s.fe_modes,
+                s.mac,
+                if s.mac >= mac_min { "pass" } else { "FAIL" }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    Some(Block::Note(format!(
+        "† native modes {} lie on a repeated root: any basis of the root is right, so a MAC below {mac_min} between single vectors is no failure; the subspace check governs — {governs}.",
+        low.join(", ")
+    )))
 }
 
 /// Blocks as Markdown, one blank line apart.
@@ -376,10 +489,14 @@ pub fn comparison_text(model: &Model, native: &Modes, c: &Comparison) -> String 
         );
     }
     for set in &c.mode_sets {
-        let _ = writeln!(s, "\n{}", text(&mode_set_blocks(set, native)));
+        let _ = writeln!(
+            s,
+            "\n{}",
+            text(&mode_set_blocks(set, native, c.tolerances.mac_min))
+        );
     }
     if !c.rms.is_empty() {
-        let _ = writeln!(s, "\nRMS\n\n{}", markdown::table(&rms_table(c)));
+        let _ = writeln!(s, "\nRMS\n\n{}", markdown::table(&rms_table(model, c)));
         let psd: Vec<Block> = std::iter::once(Block::Table(psd_table(c)))
             .chain(psd_round_off_note(c))
             .collect();

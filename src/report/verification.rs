@@ -4,6 +4,7 @@
 
 use super::Report;
 use super::document::{Block, Column, Document, Section, Table, figure, plots_section};
+use super::number::{figures, pretty_unit, with_unit};
 use super::plots::psd_file_name;
 use super::tables;
 use super::title_block::TitleBlock;
@@ -20,7 +21,7 @@ fn vec3(v: &[f64]) -> String {
     format!(
         "({})",
         v.iter()
-            .map(|x| format!("{x}"))
+            .map(|&x| figures(x, 6))
             .collect::<Vec<_>>()
             .join(", ")
     )
@@ -46,7 +47,6 @@ fn summary(r: &Report) -> Section {
             Column::number("failed"),
             Column::number("worst value"),
             Column::number("limit"),
-            Column::text("unit"),
             Column::text("where"),
         ],
         tables::worst_per_kind(c)
@@ -56,14 +56,14 @@ fn summary(r: &Report) -> Section {
                     k.kind.into(),
                     k.checks.to_string(),
                     k.failed.to_string(),
-                    format!("{:.3e}", k.worst.value),
-                    tables::limit_text(k.worst),
-                    k.worst.unit.into(),
+                    with_unit(&tables::check_value(k.worst, 4), k.worst.unit),
+                    with_unit(&tables::limit_text(k.worst), k.worst.unit),
                     k.worst.subject.clone(),
                 ]
             })
             .collect(),
-    );
+    )
+    .captioned("The worst value of each kind of check against its limit".into());
     let mut blocks = vec![Block::Table(worst)];
     let failing = tables::failing_lines(c, "**", "**");
     if failing.is_empty() {
@@ -148,7 +148,8 @@ fn provenance(r: &Report) -> Section {
     let table = Table::new(
         vec![Column::text("item"), Column::text("value")],
         rows.into_iter().map(Vec::from).collect(),
-    );
+    )
+    .captioned("Provenance: the tool, the command, the inputs with their sha256".into());
     Section::new(PROVENANCE, vec![Block::Table(table)])
 }
 
@@ -162,17 +163,17 @@ fn model(r: &Report) -> Section {
         u.mass.symbol(),
         u.time,
         u.force_symbol(),
-        b.mass,
+        figures(b.mass, 6),
         u.mass.symbol(),
         vec3(b.cg.as_slice()),
         u.length_symbol(),
-        u.inertia_symbol(),
-        b.inertia.xx,
-        b.inertia.yy,
-        b.inertia.zz,
-        b.inertia.xy,
-        b.inertia.xz,
-        b.inertia.yz
+        pretty_unit(&u.inertia_symbol()),
+        figures(b.inertia.xx, 6),
+        figures(b.inertia.yy, 6),
+        figures(b.inertia.zz, 6),
+        figures(b.inertia.xy, 6),
+        figures(b.inertia.xz, 6),
+        figures(b.inertia.yz, 6)
     ))];
     let isolators = Table::new(
         vec![
@@ -205,7 +206,8 @@ fn model(r: &Report) -> Section {
                 ]
             })
             .collect(),
-    );
+    )
+    .captioned("Isolators: elastic centres, axes and stiffnesses".into());
     blocks.push(Block::Table(isolators));
     let d = &m.damping;
     blocks.push(Block::Paragraph(format!(
@@ -227,17 +229,54 @@ fn model(r: &Report) -> Section {
     }
     for e in &m.excitations {
         let unit = match e.asd.unit {
-            crate::model::AsdUnit::GSquaredPerHz => "g²/Hz",
-            crate::model::AsdUnit::ModelUnits => "(length/s²)²/Hz",
+            crate::model::AsdUnit::GSquaredPerHz => "g²/Hz".to_string(),
+            crate::model::AsdUnit::ModelUnits => {
+                format!("({})²/Hz", pretty_unit(&u.acceleration_symbol()))
+            }
         };
+        let breakpoints = e
+            .asd
+            .points
+            .iter()
+            .map(|[f, a]| format!("({} Hz, {} {unit})", figures(*f, 6), figures(*a, 6)))
+            .collect::<Vec<_>>()
+            .join(", ");
         blocks.push(Block::Paragraph(format!(
-            "Excitation `{}`: base acceleration along {}, ASD breakpoints (Hz, {unit}) {:?}, interpolated log-log.",
+            "Excitation `{}`: base acceleration along {}, ASD breakpoints {breakpoints}, interpolated log-log.",
             e.name,
             vec3(e.direction.as_slice()),
-            e.asd.points
         )));
     }
     Section::new(MODEL, blocks)
+}
+
+/// The model grid's too-few-lines warnings beside the RMS they qualify, with the grid RMS
+/// against the converged integral for each curve it moves.
+fn grid_density_note(r: &Report) -> Vec<Block> {
+    let grid: Vec<String> = r
+        .comparison
+        .warnings
+        .iter()
+        .filter_map(|w| w.strip_prefix("the model's grid, on which the native RMS is taken: "))
+        .map(|w| {
+            w.trim_end_matches("; the grid-rule RMS cannot be trusted there, compare rms_exact")
+                .to_string()
+        })
+        .collect();
+    if grid.is_empty() {
+        return Vec::new();
+    }
+    let moved = tables::grid_rms_lines(r.model, r.comparison);
+    let mut text = format!(
+        "**Warning (frequency grid):** the native RMS, the value the FE is compared with, is taken on the model's own grid, which is too coarse for the half-power bands of {} modes (below); the grid-rule RMS there departs from the converged integral (native exact)",
+        grid.len()
+    );
+    if moved.is_empty() {
+        text.push('.');
+    } else {
+        text += &format!(": {}.", moved.join("; "));
+    }
+    vec![Block::Note(text), Block::List(grid)]
 }
 
 /// The verification report of one comparison.
@@ -258,15 +297,25 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
         model(&r),
     ];
     if !c.mode_sets.is_empty() {
-        let blocks = c
-            .mode_sets
+        // The native solution's own warnings (a mechanism, a singular stiffness) qualify
+        // every mode below them.
+        let blocks = r
+            .native
+            .warnings
             .iter()
-            .flat_map(|set| tables::mode_set_blocks(set, r.native))
+            .map(|w| Block::Note(format!("**Warning (native modes):** {w}")))
+            .chain(
+                c.mode_sets
+                    .iter()
+                    .flat_map(|set| tables::mode_set_blocks(set, r.native, c.tolerances.mac_min)),
+            )
             .collect();
         sections.push(Section::new(MODES, blocks));
     }
     if !c.rms.is_empty() {
-        let mut random = Section::new(RANDOM, vec![Block::Table(tables::rms_table(c))]);
+        let mut blocks = vec![Block::Table(tables::rms_table(m, c))];
+        blocks.extend(grid_density_note(&r));
+        let mut random = Section::new(RANDOM, blocks);
         let psd = std::iter::once(Block::Table(tables::psd_table(c)))
             .chain(tables::psd_round_off_note(c))
             .collect();
@@ -276,9 +325,6 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
     sections.push(Section::new(
         CHECKS,
         vec![
-            Block::Paragraph(
-                "Each value beside its limit and the floor the FE data can resolve.".into(),
-            ),
             Block::Table(tables::checks_table(c)),
         ],
     ));

@@ -1,0 +1,62 @@
+//! The units a report shows a response in: the user's. An acceleration is in g (its PSD in
+//! g²/Hz) when the excitation's ASD was given in g²/Hz, as the correlation report and the GUI
+//! show it; anything else in the model's own units.
+
+use crate::model::{AsdUnit, Model};
+use crate::solve::random::Quantity;
+
+/// How a response is shown: multiply the model-unit value by `scale` to get it in `unit`.
+pub struct Shown {
+    pub scale: f64,
+    /// ASCII (`g`, `mm/s^2`), as the JSON writes units.
+    pub unit: String,
+    /// 1 g in the model's acceleration unit, when `unit` is g: said beside the figures.
+    pub gravity: Option<String>,
+}
+
+/// The amplitude (RMS) of `quantity` under `excitation`, whose model units are `model_unit`.
+pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
+    if in_g(model, excitation, quantity) {
+        Shown {
+            scale: 1.0 / model.units.gravity,
+            unit: "g".into(),
+            gravity: Some(format!(
+                "1 g = {} {}",
+                super::number::figures(model.units.gravity, 6),
+                super::number::pretty_unit(&model.units.acceleration_symbol())
+            )),
+        }
+    } else {
+        Shown {
+            scale: 1.0,
+            unit: model_unit.into(),
+            gravity: None,
+        }
+    }
+}
+
+/// The PSD of `quantity` under `excitation`, whose model units are `model_unit`.
+pub fn psd(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
+    let a = amplitude(model, excitation, quantity, "");
+    if a.unit == "g" {
+        Shown {
+            scale: a.scale * a.scale,
+            unit: "g^2/Hz".into(),
+            gravity: a.gravity,
+        }
+    } else {
+        Shown {
+            scale: 1.0,
+            unit: model_unit.into(),
+            gravity: None,
+        }
+    }
+}
+
+fn in_g(model: &Model, excitation: &str, quantity: Quantity) -> bool {
+    quantity == Quantity::Acceleration
+        && model
+            .excitations
+            .iter()
+            .any(|e| e.name == excitation && e.asd.unit == AsdUnit::GSquaredPerHz)
+}
