@@ -4,7 +4,11 @@
 
 use super::{ChannelResult, Correlation, Kind};
 use crate::error::Result;
-use crate::report::plots::{FONT, HEIGHT, Plot, blue, heat_map, png, render_error};
+use crate::report::number::pretty_unit;
+use crate::report::plots::{
+    FONT, HEIGHT, Plot, blue, difference_panel, frequency_label, grid_lines, heat_map, log_grid,
+    png, render_error,
+};
 use plotters::prelude::*;
 
 /// A file-name-safe slug of the channel.
@@ -106,7 +110,7 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
         (1e-12, 1.0)
     };
     png(|root| {
-        let (top, bottom) = root.split_vertically(HEIGHT * 2 / 3);
+        let (top, bottom) = root.split_vertically(HEIGHT * 3 / 5);
         let mut chart = ChartBuilder::on(&top)
             .caption(
                 format!(
@@ -117,16 +121,27 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             )
             .margin(12)
             .x_label_area_size(30)
-            .y_label_area_size(80)
+            .y_label_area_size(90)
             .build_cartesian_2d((f0..f1).log_scale(), (lo..hi).log_scale())
             .map_err(render_error)?;
         chart
             .configure_mesh()
-            .y_desc(&ch.curve_units)
+            .disable_mesh()
+            .y_desc(pretty_unit(&ch.curve_units))
             .label_style((FONT, 13))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .x_labels(crate::report::ticks::decades(f0, f1) * 9)
+            .x_label_formatter(&|v| frequency_label(*v))
+            .y_labels(crate::report::ticks::decades(lo, hi) * 9)
+            .y_label_formatter(&|v| crate::report::ticks::decade(*v))
             .draw()
             .map_err(render_error)?;
+        grid_lines(
+            &mut chart,
+            &log_grid(f0, f1),
+            &log_grid(lo, hi),
+            (f0, f1),
+            (lo, hi),
+        )?;
         // The tolerance band: the analysis × 10^(±limit/10), drawn as its two edges.
         for (i, factor) in [width, 1.0 / width].into_iter().enumerate() {
             let edge = chart
@@ -161,11 +176,16 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .map(|(f, v)| (*f, *v))
             .collect();
         if !fe.is_empty() {
+            // Dashed over the analysis, so the two stay apart where they agree.
             chart
-                .draw_series(LineSeries::new(fe, MAGENTA.stroke_width(1)))
+                .draw_series(DashedLineSeries::new(fe, 7, 5, MAGENTA.stroke_width(2)))
                 .map_err(render_error)?
-                .label("FE (measured input)")
-                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MAGENTA));
+                .label("FE (measured input, dashed)")
+                .legend(|(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new([(0, 0), (9, 0)], MAGENTA.stroke_width(2))
+                        + PathElement::new([(15, 0), (24, 0)], MAGENTA.stroke_width(2))
+                });
         }
         if ch.kind == Kind::Psd {
             let floor = ch.noise_floor;
@@ -186,40 +206,17 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .draw()
             .map_err(render_error)?;
 
-        let db: Vec<(f64, f64)> = k
+        let db: Vec<(f64, f64, bool)> = k
             .frequencies
             .iter()
             .zip(k.test.iter().zip(&k.analysis))
             .zip(&k.in_range)
             .filter(|(_, inside)| **inside)
-            .map(|((f, (t, a)), _)| (*f, 10.0 * (a / t).log10()))
+            .map(|((f, (t, a)), _)| (*f, 10.0 * (a / t).log10(), true))
             .filter(|p| p.1.is_finite())
             .collect();
         let span = db.iter().map(|d| d.1.abs()).fold(band_db, f64::max) * 1.2;
-        let mut chart = ChartBuilder::on(&bottom)
-            .margin(12)
-            .x_label_area_size(35)
-            .y_label_area_size(80)
-            .build_cartesian_2d((f0..f1).log_scale(), -span..span)
-            .map_err(render_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("frequency [Hz]")
-            .y_desc("analysis − test [dB]")
-            .label_style((FONT, 13))
-            .draw()
-            .map_err(render_error)?;
-        for limit in [band_db, -band_db] {
-            chart
-                .draw_series(LineSeries::new(
-                    [(f0, limit), (f1, limit)],
-                    GREEN.stroke_width(1),
-                ))
-                .map_err(render_error)?;
-        }
-        chart
-            .draw_series(db.iter().map(|p| Circle::new(*p, 2, BLUE.filled())))
-            .map_err(render_error)?;
+        difference_panel(&bottom, &db, (f0, f1), span, band_db, "analysis − test [dB]")?;
         Ok(())
     })
 }

@@ -14,7 +14,7 @@ pub mod plots;
 pub mod shock;
 pub mod shown;
 pub mod tables;
-mod ticks;
+pub(crate) mod ticks;
 pub mod title_block;
 pub mod uncertainty;
 mod verification;

@@ -55,6 +55,27 @@ pub fn decades(low: f64, high: f64) -> usize {
     }
 }
 
+/// The grid of a log axis from `low` to `high`: each decade (true) and, when the axis spans
+/// few enough decades for them to stay apart, 2…9 times each decade (false) — the log minor
+/// ticks, never plotters' linear subdivisions that crowd into dark bands.
+pub fn log_grid(low: f64, high: f64) -> Vec<(f64, bool)> {
+    if !(low > 0.0 && high > low) {
+        return Vec::new();
+    }
+    let minor = high.log10() - low.log10() <= 8.0;
+    let mut lines = Vec::new();
+    for e in (low.log10().floor() as i32)..=(high.log10().ceil() as i32) {
+        let decade = 10f64.powi(e);
+        for k in 1..10 {
+            let v = decade * k as f64;
+            if (k == 1 || minor) && v >= low && v <= high {
+                lines.push((v, k == 1));
+            }
+        }
+    }
+    lines
+}
+
 fn trim(number: &str) -> String {
     if number.contains('.') {
         number
@@ -91,5 +112,15 @@ mod tests {
         // 1e-16 … 1e-1.
         assert_eq!(decades(3e-17, 2e-1), 16);
         assert_eq!(decades(0.0, 1.0), 1);
+    }
+
+    #[test]
+    fn log_grid_has_decades_and_minor_ticks() {
+        let g = log_grid(10.0, 2000.0);
+        assert_eq!(g.iter().filter(|l| l.1).count(), 3);
+        assert_eq!(g.len(), 3 + 8 + 8 + 1);
+        assert!(g.contains(&(2000.0, false)));
+        // Sixteen decades: only the decades.
+        assert!(log_grid(1e-17, 1.0).iter().all(|l| l.1));
     }
 }

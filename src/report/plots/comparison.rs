@@ -102,13 +102,35 @@ pub(super) fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8
             .label_style((FONT, 14))
             .draw()
             .map_err(render_error)?;
-        for sign in [-1.0, 1.0].into_iter().filter(|_| limit < worst) {
-            chart
-                .draw_series(LineSeries::new(
-                    [(0.5, sign * limit), (n + 0.5, sign * limit)],
-                    RED.stroke_width(1),
-                ))
-                .map_err(render_error)?;
+        // The tolerance band, always drawn: shaded to ±limit, or filling the panel with an
+        // arrow at each edge when it reaches past the scale.
+        let band = limit.min(worst);
+        let amber = RGBColor(230, 150, 0);
+        chart
+            .draw_series([Rectangle::new(
+                [(0.5, -band), (n + 0.5, band)],
+                amber.mix(0.12).filled(),
+            )])
+            .map_err(render_error)?;
+        if limit < worst {
+            for sign in [-1.0, 1.0] {
+                chart
+                    .draw_series(LineSeries::new(
+                        [(0.5, sign * limit), (n + 0.5, sign * limit)],
+                        amber.stroke_width(2),
+                    ))
+                    .map_err(render_error)?;
+            }
+        } else {
+            for (arrow, y) in [("▲", worst * 0.97), ("▼", -worst * 0.75)] {
+                chart
+                    .draw_series([Text::new(
+                        format!("{arrow} ±{limit} % off scale"),
+                        (0.52, y),
+                        (FONT, 13).into_font().color(&amber),
+                    )])
+                    .map_err(render_error)?;
+            }
         }
         chart
             .draw_series(set.pairs.iter().enumerate().map(|(i, p)| {
@@ -145,11 +167,11 @@ pub(super) fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8
 /// off it, so a reader never looks for a line that is not there.
 pub(super) fn tolerance_note(limit: f64, scale: f64, unit: &str) -> String {
     if limit < scale {
-        format!("tolerance ±{limit} {unit} (red)")
+        format!("tolerance ±{limit} {unit} (shaded)")
     } else {
         format!(
-            "tolerance ±{limit} {unit} off scale (scale ±{} {unit})",
-            ticks::linear(scale, scale)
+            "tolerance ±{limit} {unit} shaded, {}× past the scale",
+            crate::report::number::sig(limit / scale)
         )
     }
 }

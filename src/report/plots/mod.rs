@@ -2,6 +2,7 @@
 //! give the same pixels on any machine: no system font is ever looked up.
 
 use super::ticks;
+pub(crate) use super::ticks::log_grid;
 use crate::compare::psd::range_floor;
 use crate::compare::{Comparison, ModeComparison, PsdDelta, file_label};
 use crate::error::{Error, Result};
@@ -19,6 +20,7 @@ mod shapes;
 use comparison::*;
 pub(crate) use comparison::{blue, heat_map};
 use psd::*;
+pub(crate) use psd::{difference_panel, frequency_label};
 use shapes::*;
 
 pub const FONT: &str = "sans-serif";
@@ -78,6 +80,39 @@ pub(crate) fn png_sized(
     )
     .map_err(render_error)?;
     Ok(out)
+}
+
+/// Grid lines in data coordinates over `x` × `y`: `verticals` and `horizontals` as
+/// [`ticks::log_grid`] gives them (true a major line, false a minor one).
+pub(crate) fn grid_lines<'a, X, Y>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+    verticals: &[(f64, bool)],
+    horizontals: &[(f64, bool)],
+    x: (f64, f64),
+    y: (f64, f64),
+) -> Result<()>
+where
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    let style = |major: bool| {
+        if major {
+            BLACK.mix(0.35).stroke_width(1)
+        } else {
+            BLACK.mix(0.09).stroke_width(1)
+        }
+    };
+    for &(v, major) in verticals {
+        chart
+            .draw_series(LineSeries::new([(v, y.0), (v, y.1)], style(major)))
+            .map_err(render_error)?;
+    }
+    for &(v, major) in horizontals {
+        chart
+            .draw_series(LineSeries::new([(x.0, v), (x.1, v)], style(major)))
+            .map_err(render_error)?;
+    }
+    Ok(())
 }
 
 /// All plots of a comparison, in a fixed order.
