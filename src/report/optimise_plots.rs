@@ -142,27 +142,39 @@ pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
-        chart
-            .draw_series(
-                costs
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, c)| c.0.is_finite())
-                    .map(|(i, &(c, f))| {
-                        let colour = if f {
-                            RGBColor(90, 130, 200)
-                        } else {
-                            RGBColor(190, 190, 190)
-                        };
-                        Circle::new((i as f64 + 1.0, c), 2, colour.filled())
-                    }),
-            )
-            .map_err(render_error)?;
+        let (feasible, infeasible) = (RGBColor(90, 130, 200), RGBColor(190, 190, 190));
+        for (is_feasible, colour, label) in [
+            (false, infeasible, "evaluation, infeasible (a constraint not met)"),
+            (true, feasible, "evaluation, feasible"),
+        ] {
+            chart
+                .draw_series(
+                    costs
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, c)| c.0.is_finite() && c.1 == is_feasible)
+                        .map(|(i, &(c, _))| Circle::new((i as f64 + 1.0, c), 2, colour.filled())),
+                )
+                .map_err(render_error)?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, colour.filled()));
+        }
+        let best = RGBColor(200, 60, 30);
         chart
             .draw_series(LineSeries::new(
                 running.iter().copied(),
-                RGBColor(200, 60, 30).stroke_width(2),
+                best.stroke_width(2),
             ))
+            .map_err(render_error)?
+            .label("best feasible so far")
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], best.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .label_font((FONT, 14))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()
             .map_err(render_error)?;
         Ok(())
     })?;

@@ -215,8 +215,11 @@ fn time_history(file_name: &str, s: &ShockSolution) -> Result<Plot> {
             .map_err(render_error)?;
         chart
             .configure_mesh()
-            .x_desc("time, s")
-            .y_desc(format!("acceleration, {unit}"))
+            .x_desc("time [s]")
+            .y_desc(format!(
+                "acceleration [{}]",
+                crate::report::number::pretty_unit(&unit)
+            ))
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 15))
             .draw()
@@ -257,16 +260,41 @@ fn srs_plot(file_name: &str, s: &ShockSolution) -> Result<Plot> {
             .y_label_area_size(90)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(render_error)?;
+        // Labels at the decades only; the grid is decades with log minor lines.
+        let decade = |v: f64| {
+            let d = 10f64.powf(v);
+            if (v - v.round()).abs() < 1e-6 {
+                axis_number(d)
+            } else {
+                String::new()
+            }
+        };
         chart
             .configure_mesh()
-            .x_desc("natural frequency, Hz")
-            .y_desc(format!("maximax acceleration, {unit}"))
-            .x_label_formatter(&|x| axis_number(10f64.powf(*x)))
-            .y_label_formatter(&|y| axis_number(10f64.powf(*y)))
+            .disable_mesh()
+            .x_desc("natural frequency [Hz]")
+            .y_desc(format!(
+                "maximax acceleration [{}]",
+                crate::report::number::pretty_unit(&unit)
+            ))
+            .x_labels(((x1 - x0).ceil() as usize + 1) * 9)
+            .y_labels(((y1 - y0).ceil() as usize + 1) * 9)
+            .x_label_formatter(&|x| decade(*x))
+            .y_label_formatter(&|y| decade(*y))
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
+        let in_log = |lines: Vec<(f64, bool)>| -> Vec<(f64, bool)> {
+            lines.into_iter().map(|(v, m)| (v.log10(), m)).collect()
+        };
+        crate::report::plots::grid_lines(
+            &mut chart,
+            &in_log(crate::report::plots::log_grid(10f64.powf(x0), 10f64.powf(x1))),
+            &in_log(crate::report::plots::log_grid(10f64.powf(y0), 10f64.powf(y1))),
+            (x0, x1),
+            (y0, y1),
+        )?;
         let series = curves
             .iter()
             .map(|(name, curve)| (name, curve.iter().map(|p| (log(p[0]), log(p[1]).max(y0)))));

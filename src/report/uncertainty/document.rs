@@ -40,11 +40,13 @@ fn parameters(study: &Study) -> Section {
     Section::new("Parameters", vec![Block::Table(table)])
 }
 
-fn statistics(r: &Results) -> Section {
-    let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
-    let rows = r.outputs.iter().zip(&r.summaries).map(|(o, m)| {
+fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
+    let rows = r.outputs.iter().zip(&r.summaries).zip(units).map(|((o, m), u)| {
+        let sig = |v: f64| sig(v * u.scale);
+        let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
         vec![
             format!("`{}`", o.name),
+            crate::report::number::pretty_unit(&u.unit),
             sig(o.nominal),
             sig(m.mean),
             sig(m.std),
@@ -62,6 +64,7 @@ fn statistics(r: &Results) -> Section {
     let table = Table::new(
         columns(&[
             "output",
+            "unit",
             "nominal",
             "mean",
             "std",
@@ -156,6 +159,7 @@ pub fn document(
     study: &Study,
     r: &Results,
     key_outputs: &[usize],
+    units: &[super::OutputUnit],
     plots: Vec<Plot>,
     title_block: TitleBlock,
 ) -> Document {
@@ -177,7 +181,7 @@ pub fn document(
         )),
         Block::Paragraph(format!("Truncation: {}.", truncation_note())),
     ];
-    let mut sections = vec![parameters(study), statistics(r)];
+    let mut sections = vec![parameters(study), statistics(r, units)];
     if !study.limits.is_empty() {
         sections.push(exceedance(study, r, n));
     }

@@ -31,11 +31,57 @@ fn key_outputs(study: &Study, results: &Results) -> Vec<usize> {
     keys
 }
 
+/// How an output is shown: its model-unit values times `scale` in `unit` (ASCII) — Hz for a
+/// frequency, the model's length for a deflection, an RMS in the user's units (g when the ASD
+/// is in g²/Hz).
+pub(super) struct OutputUnit {
+    scale: f64,
+    unit: String,
+}
+
+fn output_unit(model: &Model, name: &str) -> OutputUnit {
+    use crate::solve::random::Quantity;
+    let u = &model.units;
+    let parts: Vec<&str> = name.split('.').collect();
+    let plain = |unit: String| OutputUnit { scale: 1.0, unit };
+    match parts.as_slice() {
+        ["frequency", ..] => plain("Hz".into()),
+        ["deflection", ..] => plain(u.length_symbol().into()),
+        ["rms", excitation, _point, quantity, _component] => {
+            let (q, model_unit) = match *quantity {
+                "displacement" => (Quantity::Displacement, u.length_symbol().to_string()),
+                "velocity" => (Quantity::Velocity, u.velocity_symbol()),
+                "acceleration" => (Quantity::Acceleration, u.acceleration_symbol()),
+                _ => return plain(String::new()),
+            };
+            let shown = crate::report::shown::amplitude(model, excitation, q, &model_unit);
+            OutputUnit {
+                scale: shown.scale,
+                unit: shown.unit,
+            }
+        }
+        _ => plain(String::new()),
+    }
+}
+
 /// Renders everything in memory, then writes it into `dir`; returns the files written.
 pub fn write(dir: &Path, model: &Model, study: &Study, results: &Results) -> Result<Vec<PathBuf>> {
     let key_outputs = key_outputs(study, results);
-    let plots = plots::plots(study, results, &key_outputs)?;
+    let units: Vec<OutputUnit> = results
+        .outputs
+        .iter()
+        .map(|o| output_unit(model, &o.name))
+        .collect();
+    let plots = plots::plots(study, results, &key_outputs, &units)?;
     let title_block = TitleBlock::beside(&model.source.path, None)?;
-    let document = document::document(model, study, results, &key_outputs, plots, title_block);
+    let document = document::document(
+        model,
+        study,
+        results,
+        &key_outputs,
+        &units,
+        plots,
+        title_block,
+    );
     super::write_files(dir, document.files("report", Vec::new()))
 }

@@ -30,16 +30,47 @@ fn slug(name: &str) -> String {
         .collect()
 }
 
-pub fn plots(study: &Study, r: &Results, keys: &[usize]) -> Result<Vec<Plot>> {
+pub(super) fn plots(
+    study: &Study,
+    r: &Results,
+    keys: &[usize],
+    units: &[super::OutputUnit],
+) -> Result<Vec<Plot>> {
     let mut plots = Vec::new();
     let outputs = r.outputs.len();
     for &o in keys {
-        let values: Vec<f64> = r.values.chunks(outputs).map(|row| row[o]).collect();
+        let u = &units[o];
+        let values: Vec<f64> = r
+            .values
+            .chunks(outputs)
+            .map(|row| row[o] * u.scale)
+            .collect();
         let name = &r.outputs[o].name;
+        let limits: Vec<(f64, &str)> = study
+            .limits
+            .iter()
+            .filter(|l| &l.output == name)
+            .flat_map(|l| {
+                [
+                    l.below.map(|b| (b * u.scale, "lower limit")),
+                    l.above.map(|a| (a * u.scale, "upper limit")),
+                ]
+            })
+            .flatten()
+            .collect();
+        let m = &r.summaries[o];
+        let marks = Marks {
+            nominal: r.outputs[o].nominal * u.scale,
+            p05: m.p05 * u.scale,
+            p95: m.p95 * u.scale,
+            min: m.min * u.scale,
+            max: m.max * u.scale,
+            limits,
+        };
         plots.push(Plot {
             file_name: format!("histogram_{}.png", slug(name)),
-            title: format!("Histogram of {name}"),
-            png: histogram(name, &values, r.outputs[o].nominal, &r.summaries[o])?,
+            title: format!("Histogram of {name} with its nominal, p05, p95 and limits"),
+            png: histogram(name, &u.unit, &values, &marks)?,
         });
     }
     if !r.sensitivity.is_empty() {
@@ -55,13 +86,26 @@ pub fn plots(study: &Study, r: &Results, keys: &[usize]) -> Result<Vec<Plot>> {
     Ok(plots)
 }
 
-fn histogram(
-    name: &str,
-    values: &[f64],
+/// What a histogram marks: the nominal, the 5 % and 95 % points, the range, and the study's
+/// limits on the output (in the shown unit).
+struct Marks<'a> {
     nominal: f64,
-    s: &crate::uncertainty::statistics::Summary,
-) -> Result<Vec<u8>> {
-    let (lo, hi) = (s.min.min(nominal), s.max.max(nominal));
+    p05: f64,
+    p95: f64,
+    min: f64,
+    max: f64,
+    limits: Vec<(f64, &'a str)>,
+}
+
+fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8>> {
+    use crate::report::number::{figures, pretty_unit};
+    // The limits are drawn, so the axis reaches them.
+    let (lo, hi) = m
+        .limits
+        .iter()
+        .fold((m.min.min(m.nominal), m.max.max(m.nominal)), |(lo, hi), l| {
+            (lo.min(l.0), hi.max(l.0))
+        });
     let width = if hi > lo {
         (hi - lo) / BINS as f64
     } else {
@@ -73,6 +117,12 @@ fn histogram(
         counts[b] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1) as f64 * 1.15;
+    let axis = if unit.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name} [{}]", pretty_unit(unit))
+    };
+    let shown = |v: f64| crate::report::number::with_unit(&figures(v, 5), unit);
     png(|root| {
         let mut chart = ChartBuilder::on(root)
             .caption(name, (FONT, 22))
@@ -83,9 +133,10 @@ fn histogram(
             .map_err(render_error)?;
         chart
             .configure_mesh()
-            .x_desc("value")
+            .x_desc(axis)
             .y_desc("samples")
             .label_style((FONT, 15))
+            .y_label_formatter(&|v| crate::report::ticks::integer(*v))
             .draw()
             .map_err(render_error)?;
         chart
@@ -95,9 +146,9 @@ fn histogram(
             }))
             .map_err(render_error)?;
         for (x, label, colour) in [
-            (nominal, "nominal", BLACK),
-            (s.p05, "p05", RED),
-            (s.p95, "p95", RED),
+            (m.nominal, "nominal", BLACK),
+            (m.p05, "p05", RED),
+            (m.p95, "p95", RED),
         ] {
             chart
                 .draw_series(LineSeries::new(
@@ -105,8 +156,21 @@ fn histogram(
                     colour.stroke_width(2),
                 ))
                 .map_err(render_error)?
-                .label(format!("{label} {x:.4e}"))
+                .label(format!("{label} {}", shown(x)))
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+        }
+        let amber = RGBColor(220, 120, 0);
+        for &(x, label) in &m.limits {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(x, 0.0), (x, top)],
+                    8,
+                    5,
+                    amber.stroke_width(3),
+                ))
+                .map_err(render_error)?
+                .label(format!("{label} {}", shown(x)))
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], amber.stroke_width(3)));
         }
         chart
             .configure_series_labels()
