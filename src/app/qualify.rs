@@ -42,6 +42,9 @@ pub struct QualifyOptions {
     pub require_all: bool,
     /// The command, as the evidence names it.
     pub command: String,
+    /// The title block's `document.toml` (`--document FILE`); without it the block names the
+    /// kit by the tool's version and leaves the signatures blank.
+    pub document: Option<PathBuf>,
 }
 
 /// The kit's result and the files written; serialises to `qualification.json`.
@@ -70,6 +73,8 @@ impl Qualified {
 }
 
 pub fn qualify(options: &QualifyOptions) -> Result<Qualified> {
+    // Read before anything runs or is written: a bad document.toml is exit 2 with nothing left.
+    let title_block = document::title_block(options.document.as_deref())?;
     let cases = options.output.join("cases");
     let vane = Inputs::write(&cases)?;
     let mut solvers = Vec::new();
@@ -91,7 +96,12 @@ pub fn qualify(options: &QualifyOptions) -> Result<Qualified> {
         })
         .collect();
     let qualification = Qualification::new(requirements, Configuration::of_this_build(solvers));
-    let written = document::write(&options.output, &qualification, &options.command)?;
+    let written = document::write(
+        &options.output,
+        &qualification,
+        &options.command,
+        title_block,
+    )?;
     Ok(Qualified {
         qualification,
         require_all: options.require_all,

@@ -30,6 +30,9 @@ pub struct Args {
     /// A requirement not run (no solver, no corpus) fails the kit
     #[arg(long)]
     pub require_all: bool,
+    /// The title block's document.toml (id, revision, date, prepared, checked, approved)
+    #[arg(long, value_name = "FILE")]
+    pub document: Option<PathBuf>,
     /// Print qualification.json instead of the Markdown
     #[arg(long)]
     pub json: bool,
@@ -42,6 +45,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     if args.require_all {
         command.push_str(" --require-all");
+    }
+    if let Some(d) = &args.document {
+        command.push_str(&format!(" --document {}", d.display()));
     }
     let solvers = args
         .solver
@@ -57,6 +63,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             .or_else(|| std::env::var_os("ISOVERIFY_FE_CORPUS").map(PathBuf::from)),
         require_all: args.require_all,
         command: command.clone(),
+        document: args.document.clone(),
     })?;
     let stdout = if args.json {
         to_json(&q)

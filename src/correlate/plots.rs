@@ -216,7 +216,14 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
             .filter(|p| p.1.is_finite())
             .collect();
         let span = db.iter().map(|d| d.1.abs()).fold(band_db, f64::max) * 1.2;
-        difference_panel(&bottom, &db, (f0, f1), span, band_db, "analysis − test [dB]")?;
+        difference_panel(
+            &bottom,
+            &db,
+            (f0, f1),
+            span,
+            band_db,
+            "analysis − test [dB]",
+        )?;
         Ok(())
     })
 }

@@ -11,12 +11,30 @@ use crate::report::write_files;
 use std::path::{Path, PathBuf};
 
 /// Writes the four files into `dir`, all or none.
-pub fn write(dir: &Path, q: &Qualification, command: &str) -> Result<Vec<PathBuf>> {
+/// The kit's title block: `document` (a `document.toml`) when given, its id defaulting to
+/// `isoverify-TQ-VERSION` so the printed kit always names what it qualifies.
+pub fn title_block(document: Option<&Path>) -> Result<TitleBlock> {
+    let mut block = TitleBlock::load(None, document)?;
+    block
+        .id
+        .get_or_insert_with(|| format!("isoverify-TQ-{}", env!("CARGO_PKG_VERSION")));
+    Ok(block)
+}
+
+pub fn write(
+    dir: &Path,
+    q: &Qualification,
+    command: &str,
+    title_block: TitleBlock,
+) -> Result<Vec<PathBuf>> {
     let beside = vec![
         ("qualification.json".into(), to_json(q).into_bytes()),
         ("junit.xml".into(), junit(q, command).xml().into_bytes()),
     ];
-    write_files(dir, document(q, command).files("qualification", beside))
+    write_files(
+        dir,
+        document(q, command, title_block).files("qualification", beside),
+    )
 }
 
 /// One suite per requirement, one case per verification case; a case that could not run is
@@ -53,7 +71,7 @@ fn value(v: f64, unit: &str) -> String {
     }
 }
 
-pub fn document(q: &Qualification, command: &str) -> Document {
+pub fn document(q: &Qualification, command: &str, title_block: TitleBlock) -> Document {
     let c = &q.configuration;
     let blocks = vec![
         Block::Paragraph(format!(
@@ -175,7 +193,7 @@ pub fn document(q: &Qualification, command: &str) -> Document {
     ];
     Document {
         title: format!("isoverify {} — tool qualification", c.isoverify_version),
-        title_block: Some(TitleBlock::default()),
+        title_block: Some(title_block),
         blocks,
         sections,
         plots: Vec::new(),
@@ -188,5 +206,5 @@ fn count(q: &Qualification, status: Status) -> usize {
 
 /// The kit's document as Markdown: what the command prints.
 pub fn markdown(q: &Qualification, command: &str) -> String {
-    document(q, command).markdown()
+    document(q, command, title_block(None).unwrap_or_default()).markdown()
 }

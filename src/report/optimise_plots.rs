@@ -144,7 +144,11 @@ pub fn convergence(costs: &[(f64, bool)]) -> Result<Plot> {
             .map_err(render_error)?;
         let (feasible, infeasible) = (RGBColor(90, 130, 200), RGBColor(190, 190, 190));
         for (is_feasible, colour, label) in [
-            (false, infeasible, "evaluation, infeasible (a constraint not met)"),
+            (
+                false,
+                infeasible,
+                "evaluation, infeasible (a constraint not met)",
+            ),
             (true, feasible, "evaluation, feasible"),
         ] {
             chart

@@ -290,8 +290,14 @@ fn srs_plot(file_name: &str, s: &ShockSolution) -> Result<Plot> {
         };
         crate::report::plots::grid_lines(
             &mut chart,
-            &in_log(crate::report::plots::log_grid(10f64.powf(x0), 10f64.powf(x1))),
-            &in_log(crate::report::plots::log_grid(10f64.powf(y0), 10f64.powf(y1))),
+            &in_log(crate::report::plots::log_grid(
+                10f64.powf(x0),
+                10f64.powf(x1),
+            )),
+            &in_log(crate::report::plots::log_grid(
+                10f64.powf(y0),
+                10f64.powf(y1),
+            )),
             (x0, x1),
             (y0, y1),
         )?;

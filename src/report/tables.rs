@@ -385,7 +385,9 @@ pub fn checks_table(c: &Comparison) -> Table {
             })
             .collect(),
     )
-    .captioned("Every check, its value beside its limit and the floor the FE data can resolve".into())
+    .captioned(
+        "Every check, its value beside its limit and the floor the FE data can resolve".into(),
+    )
 }
 
 /// One FE file's modes: frequencies, shapes, repeated roots, left-out modes.
@@ -397,10 +399,9 @@ pub fn mode_set_blocks(set: &ModeComparison, native: &Modes, mac_min: f64) -> Ve
     )];
     blocks.extend(repeated_root_note(set, mac_min));
     if set.pairs.iter().any(|p| p.fe_shape.is_some()) {
-        blocks.push(Block::Table(
-            constituent_table(set, native)
-                .captioned(format!("Mass-normalised mode shapes at the CG: {label}")),
-        ));
+        blocks.push(Block::Table(constituent_table(set, native).captioned(
+            format!("Mass-normalised mode shapes at the CG: {label}"),
+        )));
     }
     for sub in &set.subspaces {
         blocks.push(Block::Paragraph(format!(

@@ -324,9 +324,7 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
     }
     sections.push(Section::new(
         CHECKS,
-        vec![
-            Block::Table(tables::checks_table(c)),
-        ],
+        vec![Block::Table(tables::checks_table(c))],
     ));
     if !c.warnings.is_empty() {
         sections.push(Section::new(

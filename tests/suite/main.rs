@@ -38,6 +38,7 @@ mod parse_cli;
 mod parse_corpus;
 mod parse_robustness;
 mod printable;
+mod printable_reports;
 mod psd_checks;
 mod qualify;
 mod random_cli;

@@ -4,7 +4,6 @@
 
 use crate::common;
 use common::*;
-use std::process::Command;
 
 #[test]
 fn paper_case_prints_to_at_most_ten_a4_pages_with_every_image_captioned() {
@@ -42,23 +41,7 @@ fn paper_case_prints_to_at_most_ten_a4_pages_with_every_image_captioned() {
     }
     assert!(html.contains("<figcaption>Table 1"), "tables are numbered");
 
-    let pdf = dir.join("report.pdf");
-    let status = Command::new(&chromium)
-        .args(CHROMIUM_FLAGS)
-        .arg(format!("--user-data-dir={}", dir.join("profile").display()))
-        .arg(format!("--print-to-pdf={}", pdf.display()))
-        .arg("--no-pdf-header-footer")
-        .arg(format!("file://{}", dir.join("report.html").display()))
-        .output()
-        .expect("run chromium");
-    let bytes = std::fs::read(&pdf)
-        .unwrap_or_else(|e| panic!("no PDF ({e}): {}", String::from_utf8_lossy(&status.stderr)));
-    // Each page is one `/Type /Page` object (the page tree is `/Type /Pages`).
-    let text = String::from_utf8_lossy(&bytes);
-    let pages = text
-        .match_indices("/Type /Page")
-        .filter(|(i, _)| !text[i + 11..].starts_with('s'))
-        .count();
+    let pages = crate::printable_reports::pdf_pages(&chromium, &dir.join("report.html"), &dir);
     assert!(
         (1..=10).contains(&pages),
         "{pages} A4 pages, want at most 10"

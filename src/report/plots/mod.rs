@@ -117,11 +117,16 @@ where
 
 /// All plots of a comparison, in a fixed order.
 pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>> {
-    let mut out = vec![Plot {
-        file_name: "mode_shapes.png".into(),
-        title: "The box on its isolators and the native mode shapes".into(),
-        png: mode_shapes(model, native)?,
-    }];
+    // A static-only comparison judges no mode: its report shows no mode shapes.
+    let dynamic = !(c.mode_sets.is_empty() && c.rms.is_empty() && c.psd.is_empty());
+    let mut out = Vec::new();
+    if dynamic {
+        out.push(Plot {
+            file_name: "mode_shapes.png".into(),
+            title: "The box on its isolators and the native mode shapes".into(),
+            png: mode_shapes(model, native)?,
+        });
+    }
     for set in &c.mode_sets {
         let file = file_label(&set.fe_file);
         let stem = slug(&[file.rsplit_once('.').map_or(file.as_str(), |(s, _)| s)]);

@@ -173,14 +173,7 @@ pub(super) fn psd(model: &Model, p: &PsdDelta, limit_db: f64) -> Result<Vec<u8>>
             .fold(p.floor_db, f64::max)
             .max(1e-9)
             * 1.2;
-        difference_panel(
-            &bottom,
-            &db,
-            (f0, f1),
-            span,
-            limit_db,
-            "FE − native [dB]",
-        )
+        difference_panel(&bottom, &db, (f0, f1), span, limit_db, "FE − native [dB]")
     })
 }
 
@@ -235,14 +228,27 @@ pub(crate) fn difference_panel(
             green.mix(0.12).filled(),
         )])
         .map_err(render_error)?;
-    grid_lines(&mut chart, &ticks::log_grid(f0, f1), &[], (f0, f1), (-span, span))?;
+    grid_lines(
+        &mut chart,
+        &ticks::log_grid(f0, f1),
+        &[],
+        (f0, f1),
+        (-span, span),
+    )?;
     if off_scale {
         // Arrows at the top and bottom edges: the band goes on beyond them.
         let at = f0 * (f1 / f0).powf(0.015);
         for sign in [1.0, -1.0] {
             // Text hangs below its anchor.
-            let y = if sign > 0.0 { span * 0.95 } else { -span * 0.72 };
-            let label = format!("{} ±{limit} dB off scale", if sign > 0.0 { "▲" } else { "▼" });
+            let y = if sign > 0.0 {
+                span * 0.95
+            } else {
+                -span * 0.72
+            };
+            let label = format!(
+                "{} ±{limit} dB off scale",
+                if sign > 0.0 { "▲" } else { "▼" }
+            );
             chart
                 .draw_series([Text::new(
                     label,

@@ -41,26 +41,31 @@ fn parameters(study: &Study) -> Section {
 }
 
 fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
-    let rows = r.outputs.iter().zip(&r.summaries).zip(units).map(|((o, m), u)| {
-        let sig = |v: f64| sig(v * u.scale);
-        let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
-        vec![
-            format!("`{}`", o.name),
-            crate::report::number::pretty_unit(&u.unit),
-            sig(o.nominal),
-            sig(m.mean),
-            sig(m.std),
-            sig(m.min),
-            sig(m.p01),
-            sig(m.p05),
-            sig(m.p50),
-            sig(m.p95),
-            sig(m.p99),
-            sig(m.max),
-            wilks(m.wilks_95_50),
-            wilks(m.wilks_99_90),
-        ]
-    });
+    let rows = r
+        .outputs
+        .iter()
+        .zip(&r.summaries)
+        .zip(units)
+        .map(|((o, m), u)| {
+            let sig = |v: f64| sig(v * u.scale);
+            let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
+            vec![
+                format!("`{}`", o.name),
+                crate::report::number::pretty_unit(&u.unit),
+                sig(o.nominal),
+                sig(m.mean),
+                sig(m.std),
+                sig(m.min),
+                sig(m.p01),
+                sig(m.p05),
+                sig(m.p50),
+                sig(m.p95),
+                sig(m.p99),
+                sig(m.max),
+                wilks(m.wilks_95_50),
+                wilks(m.wilks_99_90),
+            ]
+        });
     let table = Table::new(
         columns(&[
             "output",

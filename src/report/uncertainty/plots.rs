@@ -100,12 +100,10 @@ struct Marks<'a> {
 fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8>> {
     use crate::report::number::{figures, pretty_unit};
     // The limits are drawn, so the axis reaches them.
-    let (lo, hi) = m
-        .limits
-        .iter()
-        .fold((m.min.min(m.nominal), m.max.max(m.nominal)), |(lo, hi), l| {
-            (lo.min(l.0), hi.max(l.0))
-        });
+    let (lo, hi) = m.limits.iter().fold(
+        (m.min.min(m.nominal), m.max.max(m.nominal)),
+        |(lo, hi), l| (lo.min(l.0), hi.max(l.0)),
+    );
     let width = if hi > lo {
         (hi - lo) / BINS as f64
     } else {
@@ -170,7 +168,9 @@ fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8
                 ))
                 .map_err(render_error)?
                 .label(format!("{label} {}", shown(x)))
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], amber.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], amber.stroke_width(3))
+                });
         }
         chart
             .configure_series_labels()
