@@ -40,28 +40,36 @@ fn parameters(study: &Study) -> Section {
     Section::new("Parameters", vec![Block::Table(table)])
 }
 
-fn statistics(r: &Results) -> Section {
-    let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
-    let rows = r.outputs.iter().zip(&r.summaries).map(|(o, m)| {
-        vec![
-            format!("`{}`", o.name),
-            sig(o.nominal),
-            sig(m.mean),
-            sig(m.std),
-            sig(m.min),
-            sig(m.p01),
-            sig(m.p05),
-            sig(m.p50),
-            sig(m.p95),
-            sig(m.p99),
-            sig(m.max),
-            wilks(m.wilks_95_50),
-            wilks(m.wilks_99_90),
-        ]
-    });
+fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
+    let rows = r
+        .outputs
+        .iter()
+        .zip(&r.summaries)
+        .zip(units)
+        .map(|((o, m), u)| {
+            let sig = |v: f64| sig(v * u.scale);
+            let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
+            vec![
+                format!("`{}`", o.name),
+                crate::report::number::pretty_unit(&u.unit),
+                sig(o.nominal),
+                sig(m.mean),
+                sig(m.std),
+                sig(m.min),
+                sig(m.p01),
+                sig(m.p05),
+                sig(m.p50),
+                sig(m.p95),
+                sig(m.p99),
+                sig(m.max),
+                wilks(m.wilks_95_50),
+                wilks(m.wilks_99_90),
+            ]
+        });
     let table = Table::new(
         columns(&[
             "output",
+            "unit",
             "nominal",
             "mean",
             "std",
@@ -156,6 +164,7 @@ pub fn document(
     study: &Study,
     r: &Results,
     key_outputs: &[usize],
+    units: &[super::OutputUnit],
     plots: Vec<Plot>,
     title_block: TitleBlock,
 ) -> Document {
@@ -177,7 +186,7 @@ pub fn document(
         )),
         Block::Paragraph(format!("Truncation: {}.", truncation_note())),
     ];
-    let mut sections = vec![parameters(study), statistics(r)];
+    let mut sections = vec![parameters(study), statistics(r, units)];
     if !study.limits.is_empty() {
         sections.push(exceedance(study, r, n));
     }
