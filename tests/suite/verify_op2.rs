@@ -189,7 +189,7 @@ fn verify_msc_reads_the_random_op2_end_to_end() {
     for (line, kind) in failing.iter().zip(["psd", "psd-band"]) {
         assert!(
             line.contains(&format!("FAIL {kind} flat-z: cg acceleration T3"))
-                && line.contains("4.139"),
+                && line.contains("0.4139"),
             "{line}"
         );
     }

@@ -34,7 +34,8 @@ impl Conm2 {
         })
     }
 
-    /// Every field written out, the zeros too, so a reader sees the deck's full statement.
+    /// The offset and inertia written out, zeros too, up to the last group that holds a
+    /// non-zero: a point mass (the base drive's large mass) is the four fields it needs.
     pub fn card(&self) -> Card {
         let mut f = vec![
             Field::Int(self.eid),
@@ -42,9 +43,14 @@ impl Conm2 {
             Field::Int(self.cid),
             Field::Real(self.mass),
         ];
-        f.extend(reals(&self.offset));
-        f.push(Field::Blank);
-        f.extend(reals(&self.inertia));
+        let inertia = self.inertia.iter().any(|&v| v != 0.0);
+        if inertia || self.offset.iter().any(|&v| v != 0.0) {
+            f.extend(reals(&self.offset));
+        }
+        if inertia {
+            f.push(Field::Blank);
+            f.extend(reals(&self.inertia));
+        }
         Card::new("CONM2", f)
     }
 }

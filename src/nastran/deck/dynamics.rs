@@ -2,6 +2,7 @@
 //! base drive (large mass or enforced motion).
 
 use super::*;
+use crate::nastran::card::Conm2;
 
 /// EIGR with Givens (all six roots of a 6-DOF problem, which EIGRL refuses in MYSTRAN), mass
 /// normalised, over 0 to ten times the highest native frequency.
@@ -241,20 +242,17 @@ pub(super) fn large_mass(
         "base drive: large mass {LARGE_MASS_FACTOR:e} x body mass on GRID {BASE_MASTER_GRID}, free only along the drive"
     ));
     cord2r(w, DRIVE_CORD, &m.body.cg, d, &z)?;
-    let mut f = vec![Field::Int(BASE_MASTER_GRID), Field::Blank];
-    f.extend(vector_fields(&m.body.cg));
-    f.push(Field::Int(DRIVE_CORD));
-    w.card(&Card::new("GRID", f))?;
+    grid(w, BASE_MASTER_GRID, &m.body.cg, DRIVE_CORD)?;
     let big = LARGE_MASS_FACTOR * m.body.mass;
-    w.card(&Card::new(
-        "CONM2",
-        vec![
-            Field::Int(LARGE_CONM2),
-            Field::Int(BASE_MASTER_GRID),
-            Field::Int(0),
-            Field::Real(big),
-        ],
-    ))?;
+    let conm2 = Conm2 {
+        eid: LARGE_CONM2,
+        grid: BASE_MASTER_GRID,
+        cid: 0,
+        mass: big,
+        offset: [0.0; 3],
+        inertia: [0.0; 6],
+    };
+    w.card(&conm2.card())?;
     rigid(w, rbe2, BASE_RBE2, BASE_MASTER_GRID, &base_grids(m))?;
     spc1(w, 23456, &[BASE_MASTER_GRID])?;
     w.card(&Card::new(
