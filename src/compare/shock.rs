@@ -224,6 +224,11 @@ fn compare_file(
         return;
     };
     let error = StepError::new(modes, shock, step);
+    let judge = Judge {
+        shock,
+        error: &error,
+        fe_file: &fe_file,
+    };
     let d = shock.direction;
     let pairs_of = |r: &ShockResponse, missing: &mut Vec<String>| -> Option<Pair> {
         let grid = response_grid(model, &r.point)? as u32;
@@ -296,23 +301,14 @@ fn compare_file(
         let Some(pair) = pairs_of(r, &mut out.missing) else {
             continue;
         };
-        let frame = match r.quantity {
-            Quantity::Acceleration => "absolute",
-            _ => "relative",
-        };
-        out.deltas.push(delta(
-            shock,
-            &r.point,
-            r.quantity.name(),
-            &r.component,
+        let subject = (r.point.as_str(), r.component.as_str());
+        out.deltas.push(judge.delta(
+            subject,
+            r.quantity,
             &r.unit,
-            frame,
-            r.peak,
-            r.time_of_peak_s,
+            (r.peak, r.time_of_peak_s),
             &pair,
-            &error,
             (0.0, 0.0),
-            &fe_file,
         ));
         if let Some(curve) = native
             .srs
@@ -321,16 +317,8 @@ fn compare_file(
             .find(|s| s.point == r.point && s.component == r.component)
             && r.quantity == Quantity::Acceleration
         {
-            out.srs.push(srs_delta(
-                shock,
-                &r.point,
-                &r.component,
-                &curve.maximax,
-                &pair,
-                &error,
-                0.0,
-                &fe_file,
-            ));
+            out.srs
+                .push(judge.srs_delta(subject, &curve.maximax, &pair, 0.0));
         }
     }
     // The base input: what the FE applied, against the pulse.
@@ -350,32 +338,17 @@ fn compare_file(
         native: t.times.iter().map(|&x| shock.pulse.at(x)).collect(),
         print: values.iter().map(|v| print_floor(*v) * v.abs()).collect(),
     };
-    let (native_peak, native_time) = (native.pulse.peak, peak_time(shock));
-    let unit = native.pulse.unit.clone();
-    out.deltas.push(delta(
-        shock,
-        BASE_INPUT,
-        Quantity::Acceleration.name(),
-        "drive",
-        &unit,
-        "absolute",
-        native_peak,
-        native_time,
+    let subject = (BASE_INPUT, "drive");
+    out.deltas.push(judge.delta(
+        subject,
+        Quantity::Acceleration,
+        &native.pulse.unit,
+        (native.pulse.peak, peak_time(shock)),
         &pair,
-        &error,
         (error.input_peak_smear, error.input_smear),
-        &fe_file,
     ));
-    out.srs.push(srs_delta(
-        shock,
-        BASE_INPUT,
-        "drive",
-        &native.srs.input,
-        &pair,
-        &error,
-        error.input_smear,
-        &fe_file,
-    ));
+    out.srs
+        .push(judge.srs_delta(subject, &native.srs.input, &pair, error.input_smear));
 }
 
 /// The time of the pulse's largest |a| (the first, on a plateau).
@@ -414,85 +387,105 @@ fn component_index(name: &str) -> Option<usize> {
         .position(|c| *c == name)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn delta(
-    shock: &Shock,
-    point: &str,
-    quantity: &'static str,
-    component: &str,
-    unit: &str,
-    frame: &'static str,
-    native_peak: f64,
-    native_time_s: f64,
-    pair: &Pair,
-    error: &StepError,
-    (peak_smear, smear): (f64, f64),
-    fe_file: &str,
-) -> ShockDelta {
-    let (k, fe_peak) = argmax_abs(&pair.fe);
-    let fe_time_s = pair.times[k];
-    // A peak is lost between samples and to the load average; the phase error moves it in
-    // time (the time floor), and the smear of the pulse's corners moves the history there.
-    let peak_floor = pair.print[k] / native_peak + error.sampling + peak_smear;
-    let (mut worst, mut worst_at, mut worst_k) = (0.0f64, 0.0, 0);
-    for (i, (&f, &n)) in pair.fe.iter().zip(&pair.native).enumerate() {
-        if (f - n).abs() > worst {
-            (worst, worst_at, worst_k) = ((f - n).abs(), pair.times[i], i);
-        }
-    }
-    let duration = shock.pulse.duration_s;
-    let judged = next_peak(&pair.native)
-        .is_none_or(|second| (native_peak - second) / native_peak > peak_floor);
-    ShockDelta {
-        shock: shock.name.clone(),
-        point: point.to_string(),
-        quantity,
-        component: component.to_string(),
-        unit: unit.to_string(),
-        frame,
-        native_peak,
-        fe_peak,
-        peak_pct: 100.0 * (fe_peak - native_peak) / native_peak,
-        peak_floor_pct: 100.0 * peak_floor,
-        native_time_s,
-        fe_time_s,
-        time_pct: 100.0 * (fe_time_s - native_time_s) / duration,
-        time_floor_pct: 100.0 * (error.step_s / 2.0 + native_time_s * error.period) / duration,
-        time_judged: judged,
-        history_pct: 100.0 * worst / native_peak,
-        history_floor_pct: 100.0 * (pair.print[worst_k] / native_peak + error.at(worst_at) + smear),
-        history_worst_at_s: worst_at,
-        fe_file: fe_file.to_string(),
-    }
+/// What every delta of one FE file and one pulse shares.
+struct Judge<'a> {
+    shock: &'a Shock,
+    error: &'a StepError,
+    fe_file: &'a str,
 }
 
-fn srs_delta(
-    shock: &Shock,
-    point: &str,
-    component: &str,
-    native: &[[f64; 2]],
-    pair: &Pair,
-    error: &StepError,
-    smear: f64,
-    fe_file: &str,
-) -> SrsDelta {
-    let frequencies: Vec<f64> = native.iter().map(|p| p[0]).collect();
-    let fe = srs::maximax(&pair.times, &pair.fe, &frequencies, shock.srs.q);
-    let (mut max_db, mut at_hz) = (0.0f64, 0.0);
-    for (n, f) in native.iter().zip(&fe) {
-        let db = 20.0 * (f[1] / n[1]).log10();
-        if db.abs() > max_db.abs() || db.is_nan() {
-            (max_db, at_hz) = (db, n[0]);
+impl Judge<'_> {
+    /// The deltas of one history of `subject` (point, component): `native` is its peak and the
+    /// time of that peak, `(peak_smear, smear)` the pulse's smear at the peak and over the history.
+    fn delta(
+        &self,
+        (point, component): (&str, &str),
+        quantity: Quantity,
+        unit: &str,
+        (native_peak, native_time_s): (f64, f64),
+        pair: &Pair,
+        (peak_smear, smear): (f64, f64),
+    ) -> ShockDelta {
+        let Judge {
+            shock,
+            error,
+            fe_file,
+        } = *self;
+        // Accelerations are absolute, as the native solution gives them; the rest relative to the
+        // base grid's print.
+        let frame = match quantity {
+            Quantity::Acceleration => "absolute",
+            _ => "relative",
+        };
+        let (k, fe_peak) = argmax_abs(&pair.fe);
+        let fe_time_s = pair.times[k];
+        // A peak is lost between samples and to the load average; the phase error moves it in
+        // time (the time floor), and the smear of the pulse's corners moves the history there.
+        let peak_floor = pair.print[k] / native_peak + error.sampling + peak_smear;
+        let (mut worst, mut worst_at, mut worst_k) = (0.0f64, 0.0, 0);
+        for (i, (&f, &n)) in pair.fe.iter().zip(&pair.native).enumerate() {
+            if (f - n).abs() > worst {
+                (worst, worst_at, worst_k) = ((f - n).abs(), pair.times[i], i);
+            }
+        }
+        let duration = shock.pulse.duration_s;
+        let judged = next_peak(&pair.native)
+            .is_none_or(|second| (native_peak - second) / native_peak > peak_floor);
+        ShockDelta {
+            shock: shock.name.clone(),
+            point: point.to_string(),
+            quantity: quantity.name(),
+            component: component.to_string(),
+            unit: unit.to_string(),
+            frame,
+            native_peak,
+            fe_peak,
+            peak_pct: 100.0 * (fe_peak - native_peak) / native_peak,
+            peak_floor_pct: 100.0 * peak_floor,
+            native_time_s,
+            fe_time_s,
+            time_pct: 100.0 * (fe_time_s - native_time_s) / duration,
+            time_floor_pct: 100.0 * (error.step_s / 2.0 + native_time_s * error.period) / duration,
+            time_judged: judged,
+            history_pct: 100.0 * worst / native_peak,
+            history_floor_pct: 100.0
+                * (pair.print[worst_k] / native_peak + error.at(worst_at) + smear),
+            history_worst_at_s: worst_at,
+            fe_file: fe_file.to_string(),
         }
     }
-    SrsDelta {
-        shock: shock.name.clone(),
-        point: point.to_string(),
-        component: component.to_string(),
-        max_db,
-        at_hz,
-        floor_db: 20.0 * (1.0 + error.sampling + smear).log10(),
-        fe_file: fe_file.to_string(),
+
+    /// The SRS delta of `subject` (point, component) against the `native` curve.
+    fn srs_delta(
+        &self,
+        (point, component): (&str, &str),
+        native: &[[f64; 2]],
+        pair: &Pair,
+        smear: f64,
+    ) -> SrsDelta {
+        let Judge {
+            shock,
+            error,
+            fe_file,
+        } = *self;
+        let frequencies: Vec<f64> = native.iter().map(|p| p[0]).collect();
+        let fe = srs::maximax(&pair.times, &pair.fe, &frequencies, shock.srs.q);
+        let (mut max_db, mut at_hz) = (0.0f64, 0.0);
+        for (n, f) in native.iter().zip(&fe) {
+            let db = 20.0 * (f[1] / n[1]).log10();
+            if db.abs() > max_db.abs() || db.is_nan() {
+                (max_db, at_hz) = (db, n[0]);
+            }
+        }
+        SrsDelta {
+            shock: shock.name.clone(),
+            point: point.to_string(),
+            component: component.to_string(),
+            max_db,
+            at_hz,
+            floor_db: 20.0 * (1.0 + error.sampling + smear).log10(),
+            fe_file: fe_file.to_string(),
+        }
     }
 }
 
