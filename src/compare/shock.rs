@@ -90,8 +90,8 @@ pub struct ShockComparison {
 }
 
 /// The deltas of every transient file: each file's pulse is its manifest's (`FeFile::shock`),
-/// else the model's only one; a file not tied to a pulse in a model with several is compared
-/// with the first, with a warning.
+/// else the one its name ends with as `deck` names it, else the model's only one; a file tied
+/// to none in a model with several is compared with the first, with a warning.
 pub fn compare_shock(
     model: &Model,
     modes: &Modes,
@@ -103,6 +103,7 @@ pub fn compare_shock(
         let label = file_label(&file.path.display().to_string());
         let shock = match &file.shock {
             Some(name) => model.shocks.iter().find(|s| &s.name == name),
+            None if let Some(named) = named_by_file(model, file) => Some(named),
             None => {
                 if model.shocks.len() > 1 {
                     warnings.push(format!(
@@ -125,6 +126,15 @@ pub fn compare_shock(
         compare_file(model, modes, shock, &native, file, &mut out);
     }
     Ok(out)
+}
+
+/// The pulse a file's name ends with as `deck` names its runs (`…_shock_NAME`), if one does.
+fn named_by_file<'m>(model: &'m Model, file: &FeFile) -> Option<&'m Shock> {
+    let stem = file.path.file_stem()?.to_str()?;
+    model
+        .shocks
+        .iter()
+        .find(|s| stem.ends_with(&format!("_shock_{}", s.name)))
 }
 
 /// The FE's step error at time t, as a fraction of a peak (see the module comment).

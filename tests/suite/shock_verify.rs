@@ -337,3 +337,30 @@ fn a_transient_print_without_the_base_grid_fails_as_missing_results() {
         "{subjects:#?}"
     );
 }
+
+#[test]
+fn compare_ties_each_run_to_the_pulse_its_file_is_named_for() {
+    // Without the case's manifest: the deck's file names end with the pulse's name.
+    let dir = fixture("asymmetric-shock/nastran95");
+    let out = isoverify(&[
+        "compare",
+        &fixture("asymmetric-shock/model.toml").display().to_string(),
+        &dir.join("model_nastran95_shock_table-y.out")
+            .display()
+            .to_string(),
+        &dir.join("model_nastran95_shock_trapezoid-z.out")
+            .display()
+            .to_string(),
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    assert!(!stderr(&out).contains("not tied"), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let shocks: std::collections::BTreeSet<&str> = json["shock"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["shock"].as_str().unwrap())
+        .collect();
+    assert_eq!(shocks, ["table-y", "trapezoid-z"].into());
+}
