@@ -1,6 +1,7 @@
 //! Plain-text tables for the terminal, laid out like the paper's tables.
 
 use super::tables::{failing_lines, limit_text, verdict_line, worst_per_kind};
+use super::number::figures;
 use crate::compare::Comparison;
 use crate::model::Model;
 use crate::solve::Modes;
@@ -179,11 +180,11 @@ pub fn comparison_summary(model: &Model, c: &Comparison) -> String {
     for k in worst_per_kind(c) {
         let _ = writeln!(
             s,
-            "{:<20} {:>6} {:>6} {:>14.6e} {:>12} {:<4}  {}",
+            "{:<20} {:>6} {:>6} {:>14} {:>12} {:<4}  {}",
             k.kind,
             k.checks,
             k.failed,
-            k.worst.value,
+            figures(k.worst.value, 6),
             limit_text(k.worst),
             k.worst.unit,
             k.worst.subject

@@ -246,7 +246,7 @@ fn check_summarises_into_a_log_and_prints_tables_with_full() {
     );
     // The RMS row names the worst: NASTRAN-95's CG acceleration, −6.5e-4 % against ≤ 0.01 %.
     assert!(
-        text.contains("-6.537863e-4       ≤ 0.01 %     flat-z: cg acceleration T3"),
+        text.contains("-6.53786e-4       ≤ 0.01 %     flat-z: cg acceleration T3"),
         "{text}"
     );
     assert!(text.lines().count() < 20, "{text}");
