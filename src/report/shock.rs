@@ -4,6 +4,7 @@
 
 use super::optimise::{OptimiseReport, Table};
 use super::plots::{FONT, Plot, png, render_error};
+use super::ticks;
 use super::title_block::TitleBlock;
 use crate::error::Result;
 use crate::model::Model;
@@ -220,14 +221,19 @@ fn time_history(file_name: &str, s: &ShockSolution) -> Result<Plot> {
                 "acceleration [{}]",
                 crate::report::number::pretty_unit(&unit)
             ))
+            .x_label_formatter(&|t| ticks::linear(*t, end))
+            .y_label_formatter(&|v| ticks::linear(*v, hi - lo))
+            .max_light_lines(4)
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(render_error)?;
-        let series = curves
-            .iter()
-            .map(|(name, values)| (name, s.times_s.iter().copied().zip(values.iter().copied())));
-        draw_curves(&mut chart, series, None)
+        let series = curves.iter().map(|(name, values)| {
+            let points = s.times_s.iter().copied().zip(values.iter().copied());
+            (name, vec![points.collect()])
+        });
+        // The pulse and the largest peaks come first: the upper right stays clear.
+        draw_curves(&mut chart, series, SeriesLabelPosition::UpperRight)
     })?;
     Ok(Plot {
         file_name: file_name.into(),
@@ -301,10 +307,12 @@ fn srs_plot(file_name: &str, s: &ShockSolution) -> Result<Plot> {
             (x0, x1),
             (y0, y1),
         )?;
-        let series = curves
-            .iter()
-            .map(|(name, curve)| (name, curve.iter().map(|p| (log(p[0]), log(p[1]).max(y0)))));
-        draw_curves(&mut chart, series, Some(SeriesLabelPosition::LowerRight))
+        // A curve below the axis is not drawn along its edge, where it would read as data.
+        let series = curves.iter().map(|(name, curve)| {
+            let points = curve.iter().map(|p| (log(p[0]), log(p[1])));
+            (name, runs_above(points, y0))
+        });
+        draw_curves(&mut chart, series, SeriesLabelPosition::LowerRight)
     })?;
     Ok(Plot {
         file_name: file_name.into(),
@@ -313,25 +321,42 @@ fn srs_plot(file_name: &str, s: &ShockSolution) -> Result<Plot> {
     })
 }
 
-/// Each named curve in the next colour, then the legend (at `position`, else plotters' own).
-fn draw_curves<'a, 'c, 'b: 'c, P: Iterator<Item = (f64, f64)>>(
+/// The runs of consecutive points at or above `floor`.
+fn runs_above(points: impl Iterator<Item = (f64, f64)>, floor: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for p in points {
+        match runs.last_mut() {
+            Some(run) if p.1 >= floor => run.push(p),
+            Some(run) if !run.is_empty() => runs.push(Vec::new()),
+            _ => {}
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
+/// Each named curve (its runs of points) in the next colour, then the legend at `position`.
+fn draw_curves<'a, 'c, 'b: 'c>(
     chart: &mut ChartContext<'c, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
-    curves: impl Iterator<Item = (&'a String, P)>,
-    position: Option<SeriesLabelPosition>,
+    curves: impl Iterator<Item = (&'a String, Vec<Vec<(f64, f64)>>)>,
+    position: SeriesLabelPosition,
 ) -> Result<()> {
-    for (i, (name, points)) in curves.enumerate() {
+    for (i, (name, runs)) in curves.enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
-        chart
-            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-            .map_err(render_error)?
-            .label(name.as_str())
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour));
+        for (k, run) in runs.into_iter().enumerate() {
+            let drawn = chart
+                .draw_series(LineSeries::new(run, colour.stroke_width(2)))
+                .map_err(render_error)?;
+            if k == 0 {
+                drawn
+                    .label(name.as_str())
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour));
+            }
+        }
     }
-    let mut labels = chart.configure_series_labels();
-    if let Some(position) = position {
-        labels.position(position);
-    }
-    labels
+    chart
+        .configure_series_labels()
+        .position(position)
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .label_font((FONT, 14))
@@ -339,11 +364,17 @@ fn draw_curves<'a, 'c, 'b: 'c, P: Iterator<Item = (f64, f64)>>(
         .map_err(render_error)
 }
 
-/// A label on a log axis drawn linearly: whole numbers from 10 up, three digits below.
+/// A decade's label on a log axis drawn linearly: 100000, 10, 1, 0.1, 0.01 (the decade is
+/// 10^round(log10 v), since 10^1 computed as a power may arrive as 9.999…).
 fn axis_number(v: f64) -> String {
-    if v >= 10.0 {
-        format!("{v:.0}")
+    let exponent = v.log10().round() as i32;
+    if exponent >= 0 {
+        format!("{:.0}", 10f64.powi(exponent))
     } else {
-        format!("{v:.3}")
+        format!(
+            "{:.*}",
+            exponent.unsigned_abs() as usize,
+            10f64.powi(exponent)
+        )
     }
 }

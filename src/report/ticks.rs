@@ -3,7 +3,8 @@
 
 /// A linear axis label. Plotters' ticks are sums of floating steps, so the zero tick arrives as
 /// 6.8e-21: anything smaller than a millionth of the axis span is 0, and the rest is rounded to
-/// four significant figures of the span and written without trailing zeros.
+/// four significant figures of the span and written without trailing zeros, in fixed point
+/// below 100000 as the tables print numbers.
 pub fn linear(value: f64, span: f64) -> String {
     let span = span.abs().max(f64::MIN_POSITIVE);
     if value.abs() < span * 1e-6 {
@@ -12,7 +13,7 @@ pub fn linear(value: f64, span: f64) -> String {
     let quantum = 10f64.powf(span.log10().floor() - 3.0);
     let v = (value / quantum).round() * quantum;
     let magnitude = v.abs();
-    if (1e-2..1e4).contains(&magnitude) && (1e-2..1e5).contains(&span) {
+    if (1e-2..1e5).contains(&magnitude) && (1e-2..1e6).contains(&span) {
         let decimals = (3.0 - span.log10().floor()).clamp(0.0, 6.0) as usize;
         trim(&format!("{v:.decimals$}"))
     } else {
