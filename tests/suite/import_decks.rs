@@ -124,16 +124,7 @@ fn regenerated_decks_verify_with_mystran_and_nastran95() {
             continue;
         };
         let case = temp_dir(&format!("import-verify-{solver}"));
-        let out = isoverify(&[
-            "verify",
-            toml.to_str().unwrap(),
-            "--solver",
-            solver,
-            "--exe",
-            exe.to_str().unwrap(),
-            "-o",
-            case.to_str().unwrap(),
-        ]);
+        let out = common::verify(&toml, solver, None, &exe, &case);
         assert_exit(&out, 0);
         assert!(
             stdout(&out).contains("verdict: PASS"),

@@ -2,7 +2,7 @@
 //! case that `check` re-judges in CI, and FE decks whose pulse is 5 % too long or whose isolator
 //! is 10 % stiffer than the model failing the shock checks they should.
 
-use crate::common::{assert_exit, fixture, isoverify, stderr, stdout, temp_dir};
+use crate::common::{assert_exit, fixture, isoverify, stderr, stdout, temp_dir, verify};
 use crate::deck_common::solver;
 use crate::static_loads::model_copy;
 use isoverify::app::compare::check;
@@ -170,18 +170,7 @@ fn verify_shock_with_nastran95() {
     };
     let model = model_copy("verify-shock", str::to_string);
     let case = model.with_file_name("case");
-    let out = isoverify(&[
-        "verify",
-        &model.display().to_string(),
-        "--solver",
-        "nastran95",
-        "--analysis",
-        "shock",
-        "--exe",
-        &n95.display().to_string(),
-        "-o",
-        &case.display().to_string(),
-    ]);
+    let out = verify(&model, "nastran95", Some("shock"), &n95, &case);
     assert_exit(&out, 0);
     assert!(stdout(&out).contains("verdict: PASS"), "{}", stdout(&out));
     let manifest = std::fs::read_to_string(case.join("manifest.toml")).unwrap();
@@ -194,18 +183,13 @@ fn verify_shock_with_nastran95() {
     let out = isoverify(&["check", &case.display().to_string(), "--summary"]);
     assert_exit(&out, 0);
     // Asked by name, MYSTRAN's shock is refused before anything is written.
-    let out = isoverify(&[
-        "verify",
-        &model.display().to_string(),
-        "--solver",
+    let out = verify(
+        &model,
         "mystran",
-        "--analysis",
-        "shock",
-        "--exe",
-        &n95.display().to_string(),
-        "-o",
-        &model.with_file_name("mystran-case").display().to_string(),
-    ]);
+        Some("shock"),
+        &n95,
+        &model.with_file_name("mystran-case"),
+    );
     assert_exit(&out, 2);
     assert!(stderr(&out).contains("--analysis shock: MYSTRAN has no transient solution"));
     assert!(!model.with_file_name("mystran-case").exists());

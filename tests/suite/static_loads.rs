@@ -2,7 +2,7 @@
 //! asymmetric case that `check` re-judges in CI, and a deck whose isolator is 10 % stiffer than
 //! the model failing the static checks.
 
-use crate::common::{assert_exit, fixture, isoverify, stderr, stdout, temp_dir};
+use crate::common::{assert_exit, fixture, isoverify, stderr, stdout, temp_dir, verify};
 use crate::deck_common::solver;
 use isoverify::app::compare::check;
 use isoverify::model::Model;
@@ -126,18 +126,7 @@ fn verify_static_with_mystran_and_nastran95() {
     let model = model_copy("verify-static", str::to_string);
     let case = model.with_file_name("case");
     for (name, exe) in [("mystran", &mystran), ("nastran95", &n95)] {
-        let out = isoverify(&[
-            "verify",
-            &model.display().to_string(),
-            "--solver",
-            name,
-            "--analysis",
-            "static",
-            "--exe",
-            &exe.display().to_string(),
-            "-o",
-            &case.display().to_string(),
-        ]);
+        let out = verify(&model, name, Some("static"), exe, &case);
         assert_exit(&out, 0);
         assert!(stdout(&out).contains("PASS"), "{}", stdout(&out));
     }
@@ -147,16 +136,7 @@ fn verify_static_with_mystran_and_nastran95() {
     assert_exit(&out, 0);
     // Without --analysis, MYSTRAN runs what it can (statics: its modes deck would drop the rear
     // mounts' dampers) and says why it skipped the rest.
-    let out = isoverify(&[
-        "verify",
-        &model.display().to_string(),
-        "--solver",
-        "mystran",
-        "--exe",
-        &mystran.display().to_string(),
-        "-o",
-        &case.display().to_string(),
-    ]);
+    let out = verify(&model, "mystran", None, &mystran, &case);
     assert_exit(&out, 0);
     for skipped in [
         "random analysis skipped: MYSTRAN has no frequency response",
@@ -172,18 +152,7 @@ fn verify_static_with_mystran_and_nastran95() {
         "{manifest}"
     );
     // Asked by name, an analysis the solver cannot do is refused.
-    let out = isoverify(&[
-        "verify",
-        &model.display().to_string(),
-        "--solver",
-        "mystran",
-        "--analysis",
-        "random",
-        "--exe",
-        &mystran.display().to_string(),
-        "-o",
-        &case.display().to_string(),
-    ]);
+    let out = verify(&model, "mystran", Some("random"), &mystran, &case);
     assert_exit(&out, 2);
     assert!(stderr(&out).contains("--analysis random: MYSTRAN has no frequency response"));
 }

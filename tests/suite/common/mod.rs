@@ -69,18 +69,25 @@ pub fn isoverify(args: &[&str]) -> Output {
         .expect("run isoverify")
 }
 
+/// `isoverify verify MODEL --solver SOLVER [--analysis ANALYSIS] --exe EXE -o CASE`.
+pub fn verify(
+    model: &Path,
+    solver: &str,
+    analysis: Option<&str>,
+    exe: &Path,
+    case: &Path,
+) -> Output {
+    let mut args = vec!["verify", model.to_str().unwrap(), "--solver", solver];
+    if let Some(analysis) = analysis {
+        args.extend(["--analysis", analysis]);
+    }
+    args.extend(["--exe", exe.to_str().unwrap(), "-o", case.to_str().unwrap()]);
+    isoverify(&args)
+}
+
 /// `isoverify verify MODEL --solver msc --exe EXE -o CASE`.
 pub fn verify_msc(model: &Path, exe: &Path, case: &Path) -> Output {
-    isoverify(&[
-        "verify",
-        model.to_str().unwrap(),
-        "--solver",
-        "msc",
-        "--exe",
-        exe.to_str().unwrap(),
-        "-o",
-        case.to_str().unwrap(),
-    ])
+    verify(model, "msc", None, exe, case)
 }
 
 /// Writes an executable shell script: a stand-in for a solver.
