@@ -114,7 +114,9 @@ fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8
         let b = (((v - lo) / width) as usize).min(BINS - 1);
         counts[b] += 1;
     }
-    let top = counts.iter().copied().max().unwrap_or(1) as f64 * 1.15;
+    // The marks stop just above the tallest bar; the legend sits in the headroom above them.
+    let tallest = counts.iter().copied().max().unwrap_or(1) as f64;
+    let (mark_top, top) = (tallest * 1.05, tallest * 1.5);
     let axis = if unit.is_empty() {
         name.to_string()
     } else {
@@ -150,7 +152,7 @@ fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8
         ] {
             chart
                 .draw_series(LineSeries::new(
-                    [(x, 0.0), (x, top)],
+                    [(x, 0.0), (x, mark_top)],
                     colour.stroke_width(2),
                 ))
                 .map_err(render_error)?
@@ -161,7 +163,7 @@ fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8
         for &(x, label) in &m.limits {
             chart
                 .draw_series(DashedLineSeries::new(
-                    [(x, 0.0), (x, top)],
+                    [(x, 0.0), (x, mark_top)],
                     8,
                     5,
                     amber.stroke_width(3),
@@ -174,6 +176,7 @@ fn histogram(name: &str, unit: &str, values: &[f64], m: &Marks) -> Result<Vec<u8
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
             .label_font((FONT, 15))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)

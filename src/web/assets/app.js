@@ -63,7 +63,7 @@ function download(name, text, type = "text/plain") {
 
 // Solve now: validate, modes, then the random response when the model has excitations and a grid.
 // `document.body.dataset.state` says where the page is, for anyone waiting on it (the browser
-// test): "pending" after an edit, "solving", then "solved" or "refused".
+// test): "pending" after an edit or while a model opens, "solving", then "solved" or "refused".
 function state(s) {
   document.body.dataset.state = s;
 }
@@ -158,6 +158,8 @@ async function showSectionProblems(text) {
 }
 
 async function openText(name, text) {
+  // Pending until this model is solved: the page still shows the last model's results.
+  state("pending");
   App.name = name;
   $("model-name").textContent = name;
   try {
@@ -165,6 +167,7 @@ async function openText(name, text) {
     App.text = text;
   } catch (e) {
     showError(e);
+    state("refused");
     return;
   }
   Form.render(App);
