@@ -60,6 +60,9 @@ pub struct ShockDelta {
     pub history_floor_pct: f64,
     pub history_worst_at_s: f64,
     pub fe_file: String,
+    /// (time s, native, FE) at the FE's output times, for the report's plots; not in the JSON.
+    #[serde(skip)]
+    pub history: Vec<[f64; 3]>,
 }
 
 /// One maximax SRS, the model's and the FE's history's.
@@ -73,6 +76,9 @@ pub struct SrsDelta {
     pub at_hz: f64,
     pub floor_db: f64,
     pub fe_file: String,
+    /// (natural frequency Hz, native, FE), for the report's plots; not in the JSON.
+    #[serde(skip)]
+    pub curve: Vec<[f64; 3]>,
 }
 
 /// Whether a file holds transient histories.
@@ -462,6 +468,12 @@ impl Judge<'_> {
                 * (pair.print[worst_k] / native_peak + error.at(worst_at) + smear),
             history_worst_at_s: worst_at,
             fe_file: fe_file.to_string(),
+            history: pair
+                .times
+                .iter()
+                .zip(pair.native.iter().zip(&pair.fe))
+                .map(|(&t, (&n, &f))| [t, n, f])
+                .collect(),
         }
     }
 
@@ -495,6 +507,11 @@ impl Judge<'_> {
             at_hz,
             floor_db: 20.0 * (1.0 + error.sampling + smear).log10(),
             fe_file: fe_file.to_string(),
+            curve: native
+                .iter()
+                .zip(&fe)
+                .map(|(n, f)| [n[0], n[1], f[1]])
+                .collect(),
         }
     }
 }

@@ -6,8 +6,8 @@ use super::{ChannelResult, Correlation, Kind};
 use crate::error::Result;
 use crate::report::number::pretty_unit;
 use crate::report::plots::{
-    FONT, HEIGHT, Plot, blue, difference_panel, frequency_label, grid_lines, heat_map, log_grid,
-    png, render_error,
+    Abscissa, COMPARED_AND_BELOW, Difference, Dots, FONT, HEIGHT, Plot, blue, difference_panel,
+    frequency_label, grid_lines, heat_map, log_grid, png, render_error,
 };
 use plotters::prelude::*;
 
@@ -218,11 +218,15 @@ fn overlay(ch: &ChannelResult, band_db: f64) -> Result<Vec<u8>> {
         let span = db.iter().map(|d| d.1.abs()).fold(band_db, f64::max) * 1.2;
         difference_panel(
             &bottom,
-            &db,
-            (f0, f1),
-            span,
-            band_db,
-            "analysis − test [dB]",
+            Abscissa::Frequency(f0, f1),
+            &Dots::compared_and_below(&db, &[]),
+            &Difference {
+                label: "analysis − test [dB]",
+                legend: COMPARED_AND_BELOW,
+                unit: "dB",
+                span,
+                limit: band_db,
+            },
         )?;
         Ok(())
     })

@@ -1,7 +1,7 @@
 //! Plain-text tables for the terminal, laid out like the paper's tables.
 
-use super::tables::{failing_lines, limit_text, verdict_line, worst_per_kind};
 use super::number::figures;
+use super::tables::{failing_lines, limit_text, verdict_line, worst_per_kind};
 use crate::compare::Comparison;
 use crate::model::Model;
 use crate::solve::Modes;

@@ -162,8 +162,8 @@ impl Document {
 }
 
 /// "Plots": every plot as a figure captioned with its title.
-pub fn plots_section(plots: &[Plot]) -> Section {
-    Section::new("Plots", plots.iter().map(figure).collect())
+pub fn plots_section<'a>(plots: impl IntoIterator<Item = &'a Plot>) -> Section {
+    Section::new("Plots", plots.into_iter().map(figure).collect())
 }
 
 /// A figure for a plot, captioned with the plot's title.

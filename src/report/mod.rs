@@ -12,6 +12,7 @@ pub mod optimise;
 pub mod optimise_plots;
 pub mod plots;
 pub mod shock;
+mod shock_verification;
 pub mod shown;
 pub mod tables;
 pub(crate) mod ticks;

@@ -5,7 +5,8 @@
 use super::Report;
 use super::document::{Block, Column, Document, Section, Table, figure, plots_section};
 use super::number::{figures, pretty_unit, with_unit};
-use super::plots::psd_file_name;
+use super::plots::{Plot, psd_file_name};
+use super::shock_verification;
 use super::tables;
 use super::title_block::TitleBlock;
 use crate::compare::Verdict;
@@ -322,6 +323,8 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
         random.subsections.push(Section::new("PSD curves", psd));
         sections.push(random);
     }
+    sections.extend(shock_verification::shock_section(&r));
+    sections.extend(shock_verification::sustained_section(m, c));
     sections.push(Section::new(
         CHECKS,
         vec![Block::Table(tables::checks_table(c))],
@@ -332,8 +335,14 @@ pub fn document(r: Report, title_block: TitleBlock) -> Document {
             vec![Block::List(c.warnings.clone())],
         ));
     }
-    if !r.plots.is_empty() {
-        sections.push(plots_section(&r.plots));
+    // The shock figures stand in their own section.
+    let rest: Vec<&Plot> = r
+        .plots
+        .iter()
+        .filter(|p| !shock_verification::is_shock_plot(&p.file_name))
+        .collect();
+    if !rest.is_empty() {
+        sections.push(plots_section(rest));
     }
     Document {
         title: format!("Verification report: {}", m.title),

@@ -47,6 +47,7 @@ mod random_reference;
 mod realworld_results;
 mod report;
 mod shock;
+mod shock_report;
 mod shock_verify;
 mod static_loads;
 mod uff;

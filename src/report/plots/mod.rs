@@ -16,12 +16,16 @@ use std::sync::Once;
 mod comparison;
 mod psd;
 mod shapes;
+mod shock;
 
 use comparison::*;
 pub(crate) use comparison::{blue, heat_map};
 use psd::*;
-pub(crate) use psd::{difference_panel, frequency_label};
+pub(crate) use psd::{
+    Abscissa, COMPARED_AND_BELOW, Difference, Dots, difference_panel, frequency_label,
+};
 use shapes::*;
+pub(crate) use shock::{ShockRun, shock_runs};
 
 pub const FONT: &str = "sans-serif";
 pub(crate) const WIDTH: u32 = 960;
@@ -84,8 +88,8 @@ pub(crate) fn png_sized(
 
 /// Grid lines in data coordinates over `x` × `y`: `verticals` and `horizontals` as
 /// [`ticks::log_grid`] gives them (true a major line, false a minor one).
-pub(crate) fn grid_lines<'a, X, Y>(
-    chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+pub(crate) fn grid_lines<'a, 'b, X, Y>(
+    chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<X, Y>>,
     verticals: &[(f64, bool)],
     horizontals: &[(f64, bool)],
     x: (f64, f64),
@@ -192,6 +196,7 @@ pub fn plots(model: &Model, native: &Modes, c: &Comparison) -> Result<Vec<Plot>>
             png: psd(model, p, c.tolerances.psd_db)?,
         });
     }
+    out.extend(shock::shock_plots(c)?);
     Ok(out)
 }
 

@@ -1,6 +1,7 @@
 //! PSD curves, native against FE on log-log axes, with their dB difference below.
 
 use super::*;
+use plotters::coord::types::RangedCoordf64;
 
 /// Native and FE PSD on log-log axes (with the input ASD on acceleration plots, and the level
 /// below which the curve is not compared dB by dB), and below it the dB difference along
@@ -48,49 +49,18 @@ pub(super) fn psd(model: &Model, p: &PsdDelta, limit_db: f64) -> Result<Vec<u8>>
         } else {
             (1e-12, 1.0)
         };
-        let mut chart = ChartBuilder::on(&top)
-            .caption(
-                format!(
-                    "{} {} {} — {}",
-                    p.point,
-                    p.quantity.name(),
-                    p.component,
-                    p.excitation
-                ),
-                (FONT, 20),
-            )
-            .margin(12)
-            .x_label_area_size(30)
-            .y_label_area_size(90)
-            // The PSD axis is drawn as log10 on a linear scale: plotters' own log axis drops
-            // the labels and lines of the lowest decades of a 16-decade span.
-            .build_cartesian_2d((f0..f1).log_scale(), lo.log10()..hi.log10())
-            .map_err(render_error)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .y_desc(format!(
-                "PSD [{}]",
-                crate::report::number::pretty_unit(&shown.unit)
-            ))
-            .label_style((FONT, 13))
-            .x_labels(ticks::decades(f0, f1) * 9)
-            .x_label_formatter(&|v| frequency_label(*v))
-            .y_labels(ticks::decades(lo, hi) + 1)
-            .y_label_formatter(&|v| ticks::decade(10f64.powf(*v)))
-            .draw()
-            .map_err(render_error)?;
-        let horizontals: Vec<(f64, bool)> = ticks::log_grid(lo, hi)
-            .into_iter()
-            .map(|(v, major)| (v.log10(), major))
-            .collect();
-        let x_grid = ticks::log_grid(f0, f1);
-        grid_lines(
-            &mut chart,
-            &x_grid,
-            &horizontals,
+        let mut chart = log_log_chart(
+            &top,
+            &format!(
+                "{} {} {} — {}",
+                p.point,
+                p.quantity.name(),
+                p.component,
+                p.excitation
+            ),
             (f0, f1),
-            (lo.log10(), hi.log10()),
+            (lo, hi),
+            &format!("PSD [{}]", crate::report::number::pretty_unit(&shown.unit)),
         )?;
         let asd_colour = RGBColor(0, 140, 60);
         if !asd.is_empty() {
@@ -105,30 +75,13 @@ pub(super) fn psd(model: &Model, p: &PsdDelta, limit_db: f64) -> Result<Vec<u8>>
                     PathElement::new([(x, y), (x + 24, y)], asd_colour.stroke_width(2))
                 });
         }
-        let fe_colour = RGBColor(220, 90, 0);
-        chart
-            .draw_series(LineSeries::new(
-                points.iter().map(|q| (q[0], q[1].log10())),
-                BLUE.stroke_width(2),
-            ))
-            .map_err(render_error)?
-            .label("native (solid)")
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], BLUE.stroke_width(2)));
-        // FE dashed over the native line, so the two stay apart where they agree.
-        chart
-            .draw_series(DashedLineSeries::new(
-                points.iter().map(|q| (q[0], q[2].log10())),
-                7,
-                5,
-                fe_colour.stroke_width(2),
-            ))
-            .map_err(render_error)?
-            .label("FE (dashed)")
-            .legend(move |(x, y)| {
-                EmptyElement::at((x, y))
-                    + PathElement::new([(0, 0), (9, 0)], fe_colour.stroke_width(2))
-                    + PathElement::new([(15, 0), (24, 0)], fe_colour.stroke_width(2))
-            });
+        native_and_fe(
+            &mut chart,
+            "",
+            points.iter().map(|q| (q[0], q[1].log10())),
+            points.iter().map(|q| (q[0], q[2].log10())),
+            NATIVE_AND_FE,
+        )?;
         if native_floor > lo {
             let grey = RGBColor(120, 120, 120);
             chart
@@ -173,71 +126,264 @@ pub(super) fn psd(model: &Model, p: &PsdDelta, limit_db: f64) -> Result<Vec<u8>>
             .fold(p.floor_db, f64::max)
             .max(1e-9)
             * 1.2;
-        difference_panel(&bottom, &db, (f0, f1), span, limit_db, "FE − native [dB]")
+        let (compared, below): (Vec<_>, Vec<_>) = db.into_iter().partition(|d| d.2);
+        difference_panel(
+            &bottom,
+            Abscissa::Frequency(f0, f1),
+            &Dots::compared_and_below(&compared, &below),
+            &Difference {
+                label: "FE − native [dB]",
+                legend: COMPARED_AND_BELOW,
+                unit: "dB",
+                span,
+                limit: limit_db,
+            },
+        )
     })
+}
+
+/// The colours of a native curve (solid) and the FE's over it (dashed).
+pub(crate) const NATIVE_AND_FE: (RGBColor, RGBColor) = (BLUE, RGBColor(220, 90, 0));
+
+/// A log-frequency chart whose values are drawn as log10 on a linear axis: plotters' own log
+/// axis drops the labels and lines of the lowest decades of a 16-decade span. Decade labels,
+/// the log grid on both axes.
+pub(crate) fn log_log_chart<'a, 'b>(
+    area: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    caption: &str,
+    (f0, f1): (f64, f64),
+    (lo, hi): (f64, f64),
+    y_desc: &str,
+) -> Result<LogLogChart<'a, 'b>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, 20))
+        .margin(12)
+        .x_label_area_size(30)
+        .y_label_area_size(90)
+        .build_cartesian_2d((f0..f1).log_scale(), lo.log10()..hi.log10())
+        .map_err(render_error)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .y_desc(y_desc)
+        .label_style((FONT, 13))
+        .x_labels(ticks::decades(f0, f1) * 9)
+        .x_label_formatter(&|v| frequency_label(*v))
+        .y_labels(ticks::decades(lo, hi) + 1)
+        .y_label_formatter(&|v| ticks::decade(10f64.powf(*v)))
+        .draw()
+        .map_err(render_error)?;
+    let horizontals: Vec<(f64, bool)> = ticks::log_grid(lo, hi)
+        .into_iter()
+        .map(|(v, major)| (v.log10(), major))
+        .collect();
+    grid_lines(
+        &mut chart,
+        &ticks::log_grid(f0, f1),
+        &horizontals,
+        (f0, f1),
+        (lo.log10(), hi.log10()),
+    )?;
+    Ok(chart)
+}
+
+/// The chart [`log_log_chart`] draws on.
+pub(crate) type LogLogChart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::combinators::LogCoord<f64>, RangedCoordf64>,
+>;
+
+/// A native curve, solid, and the FE's dashed over it, so the two stay apart where they agree;
+/// `name` leads their legend entries.
+pub(crate) fn native_and_fe<'a, 'b: 'a, X, Y>(
+    chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<X, Y>>,
+    name: &str,
+    native: impl IntoIterator<Item = (f64, f64)>,
+    fe: impl IntoIterator<Item = (f64, f64), IntoIter: Clone>,
+    (native_colour, fe_colour): (RGBColor, RGBColor),
+) -> Result<()>
+where
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    chart
+        .draw_series(LineSeries::new(native, native_colour.stroke_width(2)))
+        .map_err(render_error)?
+        .label(format!("{name}native (solid)"))
+        .legend(move |(x, y)| {
+            PathElement::new([(x, y), (x + 24, y)], native_colour.stroke_width(2))
+        });
+    chart
+        .draw_series(DashedLineSeries::new(fe, 7, 5, fe_colour.stroke_width(2)))
+        .map_err(render_error)?
+        .label(format!("{name}FE (dashed)"))
+        .legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new([(0, 0), (9, 0)], fe_colour.stroke_width(2))
+                + PathElement::new([(15, 0), (24, 0)], fe_colour.stroke_width(2))
+        });
+    Ok(())
+}
+
+/// The x axis of a difference panel.
+#[derive(Clone, Copy)]
+pub(crate) enum Abscissa {
+    /// From, to [Hz], on a log scale.
+    Frequency(f64, f64),
+    /// From, to [s].
+    Time(f64, f64),
+}
+
+/// Points of a difference panel drawn alike, (x, difference).
+pub(crate) struct Dots {
+    pub points: Vec<(f64, f64)>,
+    pub radius: u32,
+    pub style: ShapeStyle,
+}
+
+/// What the PSD and correlation panels say of their two kinds of points.
+pub(crate) const COMPARED_AND_BELOW: &str = "blue compared, grey below the range";
+
+impl Dots {
+    /// The points within the dynamic range (blue) over the ones below it (grey, small).
+    pub(crate) fn compared_and_below(
+        compared: &[(f64, f64, bool)],
+        below: &[(f64, f64, bool)],
+    ) -> Vec<Dots> {
+        let xy = |d: &[(f64, f64, bool)]| d.iter().map(|d| (d.0, d.1)).collect();
+        vec![
+            Dots {
+                points: xy(below),
+                radius: 1,
+                style: BLACK.mix(0.3).into(),
+            },
+            Dots {
+                points: xy(compared),
+                radius: 2,
+                style: BLUE.filled(),
+            },
+        ]
+    }
+}
+
+/// How a difference panel reads: its axis `label` (`FE − native [dB]`), what its points are
+/// (`legend`), the difference's `unit`, the half-height of its scale and the tolerance.
+pub(crate) struct Difference<'a> {
+    pub label: &'a str,
+    pub legend: &'a str,
+    pub unit: &'a str,
+    pub span: f64,
+    pub limit: f64,
 }
 
 /// The difference panel under an overlay: the tolerance band ±`limit` always drawn — shaded,
 /// and when it reaches past the scale, filling the panel with arrows at both edges saying how
-/// far — the compared points (blue) over the ones below the range (grey, clipped).
+/// far — and the points over it, each set clipped to the scale.
 pub(crate) fn difference_panel(
     area: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
-    db: &[(f64, f64, bool)],
-    (f0, f1): (f64, f64),
-    span: f64,
-    limit: f64,
-    label: &str,
+    x: Abscissa,
+    dots: &[Dots],
+    d: &Difference,
 ) -> Result<()> {
-    let off_scale = limit >= span;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            if off_scale {
-                format!(
-                    "{label}: blue compared, grey below the range; tolerance ±{limit} dB reaches {}× past the scale",
-                    crate::report::number::sig(limit / span)
-                )
-            } else {
-                format!("{label}: blue compared, grey below the range; tolerance ±{limit} dB shaded")
-            },
-            (FONT, 15),
+    let Difference {
+        label,
+        legend,
+        unit,
+        span,
+        limit,
+    } = *d;
+    let caption = if limit >= span {
+        format!(
+            "{label}: {legend}; tolerance ±{limit} {unit} reaches {}× past the scale",
+            crate::report::number::sig(limit / span)
         )
+    } else {
+        format!("{label}: {legend}; tolerance ±{limit} {unit} shaded")
+    };
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .caption(caption, (FONT, 15))
         .margin(12)
         .x_label_area_size(45)
-        .y_label_area_size(90)
-        .build_cartesian_2d((f0..f1).log_scale(), -span..span)
-        .map_err(render_error)?;
-    chart
-        .configure_mesh()
-        .disable_x_mesh()
-        .light_line_style(TRANSPARENT)
-        .bold_line_style(BLACK.mix(0.2))
-        .x_desc("frequency [Hz]")
-        .y_desc(label)
-        .label_style((FONT, 13))
-        .x_labels(ticks::decades(f0, f1) * 9)
-        .x_label_formatter(&|v| frequency_label(*v))
-        .y_labels(5)
-        .y_label_formatter(&|v| ticks::linear(*v, 2.0 * span))
-        .draw()
-        .map_err(render_error)?;
+        .y_label_area_size(90);
+    let y_label = |v: &f64| ticks::linear(*v, 2.0 * span);
+    match x {
+        Abscissa::Frequency(f0, f1) => {
+            let mut chart = builder
+                .build_cartesian_2d((f0..f1).log_scale(), -span..span)
+                .map_err(render_error)?;
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .light_line_style(TRANSPARENT)
+                .bold_line_style(BLACK.mix(0.2))
+                .x_desc("frequency [Hz]")
+                .y_desc(label)
+                .label_style((FONT, 13))
+                .x_labels(ticks::decades(f0, f1) * 9)
+                .x_label_formatter(&|v| frequency_label(*v))
+                .y_labels(5)
+                .y_label_formatter(&y_label)
+                .draw()
+                .map_err(render_error)?;
+            let edge = f0 * (f1 / f0).powf(0.015);
+            band_and_dots(
+                &mut chart,
+                (f0, f1),
+                &ticks::log_grid(f0, f1),
+                edge,
+                dots,
+                d,
+            )
+        }
+        Abscissa::Time(t0, t1) => {
+            let mut chart = builder
+                .build_cartesian_2d(t0..t1, -span..span)
+                .map_err(render_error)?;
+            chart
+                .configure_mesh()
+                .light_line_style(TRANSPARENT)
+                .bold_line_style(BLACK.mix(0.2))
+                .x_desc("time [s]")
+                .y_desc(label)
+                .label_style((FONT, 13))
+                .x_label_formatter(&|v| ticks::linear(*v, t1 - t0))
+                .y_labels(5)
+                .y_label_formatter(&y_label)
+                .draw()
+                .map_err(render_error)?;
+            let edge = t0 + 0.015 * (t1 - t0);
+            band_and_dots(&mut chart, (t0, t1), &[], edge, dots, d)
+        }
+    }
+}
+
+/// The band, the `verticals` grid, the off-scale arrows at `edge` and the dots of a
+/// [`difference_panel`].
+fn band_and_dots<'a, 'b, X>(
+    chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<X, RangedCoordf64>>,
+    (x0, x1): (f64, f64),
+    verticals: &[(f64, bool)],
+    edge: f64,
+    dots: &[Dots],
+    d: &Difference,
+) -> Result<()>
+where
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    let (span, limit) = (d.span, d.limit);
     let band = limit.min(span);
     let green = RGBColor(0, 150, 70);
     chart
         .draw_series([Rectangle::new(
-            [(f0, -band), (f1, band)],
+            [(x0, -band), (x1, band)],
             green.mix(0.12).filled(),
         )])
         .map_err(render_error)?;
-    grid_lines(
-        &mut chart,
-        &ticks::log_grid(f0, f1),
-        &[],
-        (f0, f1),
-        (-span, span),
-    )?;
-    if off_scale {
+    grid_lines(chart, verticals, &[], (x0, x1), (-span, span))?;
+    if limit >= span {
         // Arrows at the top and bottom edges: the band goes on beyond them.
-        let at = f0 * (f1 / f0).powf(0.015);
         for sign in [1.0, -1.0] {
             // Text hangs below its anchor.
             let y = if sign > 0.0 {
@@ -246,13 +392,14 @@ pub(crate) fn difference_panel(
                 -span * 0.72
             };
             let label = format!(
-                "{} ±{limit} dB off scale",
-                if sign > 0.0 { "▲" } else { "▼" }
+                "{} ±{limit} {} off scale",
+                if sign > 0.0 { "▲" } else { "▼" },
+                d.unit
             );
             chart
                 .draw_series([Text::new(
                     label,
-                    (at, y),
+                    (edge, y),
                     (FONT, 13).into_font().color(&green),
                 )])
                 .map_err(render_error)?;
@@ -261,26 +408,21 @@ pub(crate) fn difference_panel(
         for sign in [-1.0, 1.0] {
             chart
                 .draw_series(LineSeries::new(
-                    [(f0, sign * limit), (f1, sign * limit)],
+                    [(x0, sign * limit), (x1, sign * limit)],
                     green.stroke_width(2),
                 ))
                 .map_err(render_error)?;
         }
     }
-    chart
-        .draw_series(
-            db.iter()
-                .filter(|d| !d.2)
-                .map(|d| Circle::new((d.0, d.1.clamp(-span, span)), 1, BLACK.mix(0.3))),
-        )
-        .map_err(render_error)?;
-    chart
-        .draw_series(
-            db.iter()
-                .filter(|d| d.2)
-                .map(|d| Circle::new((d.0, d.1.clamp(-span, span)), 2, BLUE.filled())),
-        )
-        .map_err(render_error)?;
+    for set in dots {
+        chart
+            .draw_series(
+                set.points
+                    .iter()
+                    .map(|&(x, y)| Circle::new((x, y.clamp(-span, span)), set.radius, set.style)),
+            )
+            .map_err(render_error)?;
+    }
     Ok(())
 }
 
