@@ -1,7 +1,8 @@
-//! Every report besides the verification report (correlation, shock, optimisation,
-//! uncertainty, qualification) prints as a document: each image inside a numbered `<figure>`
-//! with its caption, tables numbered, the title block filled, and a bounded A4 page count
-//! when headless Chromium prints it (measured: 3, 6, 3, 9 and 2 pages).
+//! Every report besides the paper's verification report (correlation, shock, optimisation,
+//! uncertainty, the shock case's verification report, qualification) prints as a document:
+//! each image inside a numbered `<figure>` with its caption, tables numbered, the title block
+//! filled, and a bounded A4 page count when headless Chromium prints it (measured: 3, 6, 3, 9,
+//! 17 and 2 pages).
 
 use crate::common;
 use common::*;
@@ -60,7 +61,7 @@ fn every_report_prints_with_its_figures_captioned_in_bounded_pages() {
     let root = temp_dir("printable-reports");
     let out = |name: &str| root.join(name).to_str().unwrap().to_string();
     // (command, the HTML it writes, at most this many pages, at least this many images)
-    let cases: [(Vec<String>, &str, usize, usize); 5] = [
+    let cases: [(Vec<String>, &str, usize, usize); 6] = [
         (
             vec![
                 "correlate".into(),
@@ -105,6 +106,19 @@ fn every_report_prints_with_its_figures_captioned_in_bounded_pages() {
             "uncertainty/report.html",
             10,
             12,
+        ),
+        // The verification report of the stored shock case: its four shock figures among the
+        // rest, and the 312 checks' table.
+        (
+            vec![
+                "check".into(),
+                "fixtures/asymmetric-shock".into(),
+                "-o".into(),
+                out("shock-check"),
+            ],
+            "shock-check/report.html",
+            18,
+            7,
         ),
         (
             vec!["qualify".into(), "-o".into(), out("qualify")],
