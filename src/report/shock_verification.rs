@@ -6,7 +6,7 @@
 use super::Report;
 use super::document::{Block, Column, Section, Table};
 use super::number::{figures, pretty_unit, sig, signed};
-use super::plots::{ShockRun, shock_runs};
+use super::plots::{ShockRun, grouped, shock_runs};
 use crate::compare::{Comparison, StaticDelta, file_label};
 use crate::model::Model;
 
@@ -160,19 +160,9 @@ pub fn sustained_section(model: &Model, c: &Comparison) -> Option<Section> {
         "Each sustained load against each static FE run: the deflection of the CG (six components) and of each point (three), and each isolator's force along p, q, r. A difference is judged in % of the scale beside it — the largest translation of its point, the largest rotation of the CG, the largest isolator force of the load — so a component the load leaves near zero is no ratio of round-off (limit ±{} %).",
         c.tolerances.static_pct
     ));
-    let mut groups: Vec<(&str, &str, Vec<&StaticDelta>)> = Vec::new();
-    for d in &c.statics {
-        match groups
-            .iter_mut()
-            .find(|g| g.0 == d.load && g.1 == d.fe_file)
-        {
-            Some(g) => g.2.push(d),
-            None => groups.push((&d.load, &d.fe_file, vec![d])),
-        }
-    }
-    let subsections = groups
+    let subsections = grouped(&c.statics, |d| (d.load.as_str(), d.fe_file.as_str()))
         .into_iter()
-        .map(|(load, fe_file, deltas)| {
+        .map(|((load, fe_file), deltas)| {
             let file = file_label(fe_file);
             let table = static_table(model, &deltas).captioned(format!(
                 "Sustained load {load} against {file}: deflections and isolator forces, native and FE"

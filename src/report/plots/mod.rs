@@ -25,7 +25,7 @@ pub(crate) use psd::{
     Abscissa, COMPARED_AND_BELOW, Difference, Dots, difference_panel, frequency_label,
 };
 use shapes::*;
-pub(crate) use shock::{ShockRun, shock_runs};
+pub(crate) use shock::{ShockRun, grouped, shock_runs};
 
 pub const FONT: &str = "sans-serif";
 pub(crate) const WIDTH: u32 = 960;

@@ -353,7 +353,8 @@ pub(crate) fn difference_panel(
                 .y_label_formatter(&y_label)
                 .draw()
                 .map_err(render_error)?;
-            let edge = t0 + 0.015 * (t1 - t0);
+            // Histories decay after the pulse: the arrows go to the right, where it is quiet.
+            let edge = t0 + 0.86 * (t1 - t0);
             band_and_dots(&mut chart, (t0, t1), &[], edge, dots, d)
         }
     }

@@ -60,30 +60,35 @@ impl<'a> ShockRun<'a> {
 
 /// The comparison's shock deltas grouped by pulse and FE file, in their first order.
 pub(crate) fn shock_runs(c: &Comparison) -> Vec<ShockRun<'_>> {
-    let mut runs: Vec<ShockRun> = Vec::new();
-    for d in &c.shock {
-        match runs
-            .iter_mut()
-            .find(|r| r.shock == d.shock && r.fe_file == d.fe_file)
-        {
-            Some(run) => run.deltas.push(d),
-            None => runs.push(ShockRun {
-                shock: &d.shock,
-                fe_file: &d.fe_file,
-                deltas: vec![d],
-                srs: Vec::new(),
-            }),
+    grouped(&c.shock, |d| (d.shock.as_str(), d.fe_file.as_str()))
+        .into_iter()
+        .map(|((shock, fe_file), deltas)| ShockRun {
+            shock,
+            fe_file,
+            deltas,
+            srs: c
+                .shock_srs
+                .iter()
+                .filter(|s| s.shock == shock && s.fe_file == fe_file)
+                .collect(),
+        })
+        .collect()
+}
+
+/// `items` grouped by `key`, the groups in the order their keys first appear.
+pub(crate) fn grouped<'a, T, K: PartialEq>(
+    items: &'a [T],
+    key: impl Fn(&'a T) -> K,
+) -> Vec<(K, Vec<&'a T>)> {
+    let mut groups: Vec<(K, Vec<&'a T>)> = Vec::new();
+    for item in items {
+        let k = key(item);
+        match groups.iter_mut().find(|g| g.0 == k) {
+            Some(g) => g.1.push(item),
+            None => groups.push((k, vec![item])),
         }
     }
-    for s in &c.shock_srs {
-        if let Some(run) = runs
-            .iter_mut()
-            .find(|r| r.shock == s.shock && r.fe_file == s.fe_file)
-        {
-            run.srs.push(s);
-        }
-    }
-    runs
+    groups
 }
 
 /// Per run with a base input and a CG response: the time-history and the SRS figure.
