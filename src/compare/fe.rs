@@ -8,7 +8,7 @@ use crate::model::deviations::MYSTRAN_GPWG_CONM2_PRODUCTS;
 use crate::model::{GpwgSolver, Model, sha256_hex};
 use crate::nastran::deck::{CG_GRID, body_grid, point_grid};
 use crate::nastran::results::{
-    FeResults, GridPointWeight, ParseOptions, PointValues, Solver, parse_file,
+    FeResults, GridPointWeight, ParseOptions, PointTable, PointValues, Solver, parse_file,
 };
 use crate::solve::rigid_transfer;
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
@@ -154,9 +154,9 @@ fn harness_grids(model: &Model, solver: Solver) -> Vec<BodyGrid> {
 fn fit_rigid_motion(
     known: &[BodyGrid],
     cg: &Vector3<f64>,
-    points: &[PointValues],
+    points: &PointTable,
 ) -> Option<[f64; 6]> {
-    let rows: Vec<(&PointValues, &BodyGrid)> = points
+    let rows: Vec<(PointValues, &BodyGrid)> = points
         .iter()
         .filter_map(|p| known.iter().find(|k| k.0 == p.grid).map(|k| (p, k)))
         .collect();

@@ -434,8 +434,9 @@ fn set_rms_deltas(rms: &mut [RmsDelta]) {
 fn trapezoid_rms(curve: &Curve) -> f64 {
     curve
         .points
-        .windows(2)
-        .map(|w| trapezoid_segment(w[0][0], w[1][0], w[0][1], w[1][1]))
+        .iter()
+        .zip(curve.points.iter().skip(1))
+        .map(|(a, b)| trapezoid_segment(a[0], b[0], a[1], b[1]))
         .sum::<f64>()
         .sqrt()
 }
@@ -451,8 +452,8 @@ fn psd_delta(
 ) -> PsdDelta {
     let range = tolerances.psd_dynamic_range_db;
     let n = curve.points.len().min(native.psd.len());
-    let frequencies: Vec<f64> = curve.points[..n].iter().map(|p| p[0]).collect();
-    let fe: Vec<f64> = curve.points[..n].iter().map(|p| p[1]).collect();
+    let frequencies: Vec<f64> = curve.points.iter().take(n).map(|p| p[0]).collect();
+    let fe: Vec<f64> = curve.points.iter().take(n).map(|p| p[1]).collect();
     let reference = &native.psd[..n];
     let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
     for (&f, &r) in fe.iter().zip(reference) {
@@ -539,7 +540,7 @@ mod tests {
             component: 4,
             rms: None,
             zero_crossings_hz: None,
-            points: vec![[10.0, fe], [20.0, 0.0]],
+            points: vec![[10.0, fe], [20.0, 0.0]].into(),
         };
         let largest = largest_at_point(&responses, &responses[1], 500.0);
         // In rad²/Hz: 2 / 500² = 8e-6.

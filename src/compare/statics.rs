@@ -67,7 +67,7 @@ pub fn compare_static(model: &Model, files: &[FeFile]) -> Result<(Vec<StaticDelt
                     .real_vectors
                     .iter()
                     .filter(|v| v.quantity == "DISPLACEMENT" && v.subcase == subcase)
-                    .flat_map(|v| &v.points)
+                    .flat_map(|v| v.points.iter())
                     .find(|p| i64::from(p.grid) == grid)
                     .map(|p| p.values);
                 let Some(fe) = fe else {

@@ -45,8 +45,8 @@ pub fn fe_gain<'a>(
             .points
             .iter()
             .filter_map(|[f, s]| {
-                let spec = excitation.asd.level_model_units(*f)?;
-                (*s > 0.0 && spec > 0.0).then(|| (*f, (s / spec).ln()))
+                let spec = excitation.asd.level_model_units(f)?;
+                (s > 0.0 && spec > 0.0).then(|| (f, (s / spec).ln()))
             })
             .collect();
         if gain.len() < 2 {

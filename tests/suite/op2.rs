@@ -34,6 +34,7 @@ fn parsed(path: &Path) -> FeResults {
 fn trapezoid_rms(c: &Curve) -> f64 {
     let area: f64 = c
         .points
+        .to_vec()
         .windows(2)
         .map(|p| 0.5 * (p[0][1] + p[1][1]) * (p[1][0] - p[0][0]))
         .sum();
@@ -49,11 +50,11 @@ fn spec_worked_values_of_the_nx_random_file() {
     assert_eq!((r.solver, r.version.as_deref()), (Solver::Nx, Some("8.5")));
     let acce = curve(&r, "PSDF", "ACCELERATION", 1, 1);
     // The input PSD at 20 Hz (as f32) and the OUGRMS1 value.
-    assert_eq!(acce.points[0][0], 20.0);
+    assert_eq!(acce.points.get(0).unwrap()[0], 20.0);
     assert!(
-        (acce.points[0][1] - 1.0e-2).abs() < 1e-9,
+        (acce.points.get(0).unwrap()[1] - 1.0e-2).abs() < 1e-9,
         "{:?}",
-        acce.points[0]
+        acce.points.get(0).unwrap()
     );
     assert!(rel(acce.rms.unwrap(), 11.336) < 5e-5, "{:?}", acce.rms);
     assert_eq!(acce.points.len(), 199);
@@ -179,7 +180,7 @@ fn static_displacement_matches_the_punch() {
             );
         }
     }
-    assert_eq!(x.points[1].values[0] as f32, 1.0e-6);
+    assert_eq!(x.points.get(1).unwrap().values[0] as f32, 1.0e-6);
 }
 
 #[test]
@@ -325,9 +326,15 @@ fn every_layout_reads_the_same() {
         (v.mode, v.subcase, v.frequency_hz),
         (1, Some(1), Some(12.5))
     );
-    assert_eq!(v.points[0].values, [0.5, -0.25, 0.125, 0.0, 1.0, -2.0]);
     assert_eq!(
-        (v.points[1].grid, v.points[1].point_type),
+        v.points.get(0).unwrap().values,
+        [0.5, -0.25, 0.125, 0.0, 1.0, -2.0]
+    );
+    assert_eq!(
+        (
+            v.points.get(1).unwrap().grid,
+            v.points.get(1).unwrap().point_type
+        ),
         (2001, Some('S'))
     );
     let psd = curve(&reference, "PSDF", "ACCELERATION", 1, 3);

@@ -249,7 +249,10 @@ fn msc_cbush_f06_and_punch() {
         (d.quantity.as_str(), d.subcase, d.points.len()),
         ("DISPLACEMENT", Some(1), 2)
     );
-    assert_eq!(d.points[1].values, [1.000000E-06, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        d.points.get(1).unwrap().values,
+        [1.000000E-06, 0.0, 0.0, 0.0, 0.0, 0.0]
+    );
     // $SPCF and $ELEMENT STRAINS are not kept; nothing else is lost.
     assert!(p.eigenvectors.is_empty() && p.complex_vectors.is_empty());
 }
@@ -321,7 +324,10 @@ fn mystran_vane1958_modes() {
         [-8.231205E-01, -9.964090E-01, 0.0, 0.0, 0.0, 1.705596E-03],
     );
     assert_values(point(&r, 5, 1), [0.0, 0.0, 0.0, -2.683114E-03, 0.0, 0.0]);
-    assert_eq!(r.eigenvectors[5].points[0].coordinate_system, Some(0));
+    assert_eq!(
+        r.eigenvectors[5].points.get(0).unwrap().coordinate_system,
+        Some(0)
+    );
     let Some(w) = &r.grid_point_weight else {
         panic!("no GPWG")
     };
@@ -464,8 +470,14 @@ fn nastran95_beam_frequency_response_and_random() {
             ),
         ]
     );
-    assert_eq!(r.curves[0].points[10], [5.000000E+01, 1.091940E+03]);
-    assert_eq!(r.curves[2].points[1], [1.000000E-03, 5.373677E+03]);
+    assert_eq!(
+        r.curves[0].points.get(10).unwrap(),
+        [5.000000E+01, 1.091940E+03]
+    );
+    assert_eq!(
+        r.curves[2].points.get(1).unwrap(),
+        [1.000000E-03, 5.373677E+03]
+    );
     assert_eq!(warnings_of(&r, "SDR2 OUTPUT DATA BLOCK NO. 1 IS PURGED"), 2);
 }
 
@@ -481,7 +493,7 @@ fn nastran95_beam_restart_displacements() {
     let d = &r.real_vectors[0];
     assert_eq!((d.quantity.as_str(), d.points.len()), ("DISPLACEMENT", 11));
     assert_eq!(
-        d.points[1].values,
+        d.points.get(1).unwrap().values,
         [-8.769585E-03, 0.0, 1.292265E-04, 0.0, -6.222019E-05, 0.0]
     );
     let Some(w) = &r.grid_point_weight else {
@@ -544,8 +556,8 @@ fn nastran95_vane1958_random_matches_spec() {
     assert_eq!(r.curves[2].zero_crossings_hz, Some(1.564012E+01));
     // 1, 2, …, 2000 Hz, printed over 40 pages.
     assert!(r.curves.iter().all(|c| c.points.len() == 2000));
-    assert_eq!(r.curves[0].points[0], [1.0, 6.225740E+02]);
-    assert_eq!(r.curves[0].points[1999][0], 2000.0);
+    assert_eq!(r.curves[0].points.get(0).unwrap(), [1.0, 6.225740E+02]);
+    assert_eq!(r.curves[0].points.get(1999).unwrap()[0], 2000.0);
     // Complex acceleration at the CG, SORT2, real/imaginary.
     assert_eq!(r.complex_vectors.len(), 2000);
     let first = &r.complex_vectors[0];
@@ -613,7 +625,10 @@ fn nastran95_bare_xypunch_named_from_the_f06() {
     for (punched, printed) in named.curves.iter().zip(&f06.curves) {
         assert_eq!(punched.points, printed.points);
     }
-    assert_eq!(named.curves[2].points[1999], [2.000000E+03, 5.438780E-01]);
+    assert_eq!(
+        named.curves[2].points.get(1999).unwrap(),
+        [2.000000E+03, 5.438780E-01]
+    );
     assert!(named.warnings.is_empty(), "{:?}", named.warnings);
 }
 

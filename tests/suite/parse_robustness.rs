@@ -57,8 +57,11 @@ fn msc_eigenvector_across_a_page_break_with_blank_and_touching_fields() {
     );
     let grids: Vec<u32> = mode1.points.iter().map(|p| p.grid).collect();
     assert_eq!(grids, [1, 2, 3, 1001, 2001, 2002, 2003]);
-    assert_eq!(mode1.points[3].point_type, Some('S'));
-    assert_eq!(r.eigenvectors[1].points[0].values[4], -1.880161E-03);
+    assert_eq!(mode1.points.get(3).unwrap().point_type, Some('S'));
+    assert_eq!(
+        r.eigenvectors[1].points.get(0).unwrap().values[4],
+        -1.880161E-03
+    );
     assert_eq!(r.messages.len(), 1);
     assert_eq!(
         r.messages[0].text,
@@ -122,11 +125,17 @@ fn punch_real_eigenvectors_with_continuations() {
     let f = (8.879894E+03_f64).sqrt() / std::f64::consts::TAU;
     assert_eq!(mode1.frequency_hz, Some(f));
     assert_eq!(
-        mode1.points[0].values,
+        mode1.points.get(0).unwrap().values,
         [7.423923E-01, 0.0, 0.0, 0.0, 0.0, 1.0e-3]
     );
-    assert_eq!(mode1.points[1].values, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-    assert_eq!(r.eigenvectors[1].points[0].values[4], -1.880161E-03);
+    assert_eq!(
+        mode1.points.get(1).unwrap().values,
+        [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+    );
+    assert_eq!(
+        r.eigenvectors[1].points.get(0).unwrap().values[4],
+        -1.880161E-03
+    );
 }
 
 #[test]
@@ -250,7 +259,10 @@ fn a_mode_printed_per_part_or_twice_is_kept_apart() {
         "2      G     2.500000E-01   9.000000E-01",
     );
     let r = parsed_text(&clash);
-    assert_eq!(r.eigenvectors[0].points[1].values[..2], [0.0, 0.5]);
+    assert_eq!(
+        r.eigenvectors[0].points.get(1).unwrap().values[..2],
+        [0.0, 0.5]
+    );
     assert_eq!(r.eigenvectors[0].points.len(), 3);
     assert_eq!(
         r.warnings,

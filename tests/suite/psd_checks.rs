@@ -107,11 +107,13 @@ fn noise_below_minus_80_db_passes() {
     let noise = std::cell::RefCell::new(Noise(7));
     let c = compared(|curve| {
         let peak = curve.points.iter().map(|p| p[1]).fold(0.0, f64::max);
-        for p in &mut curve.points {
+        let mut points = curve.points.to_vec();
+        for p in &mut points {
             if p[1] < peak * 1e-8 {
                 p[1] *= noise.borrow_mut().factor();
             }
         }
+        curve.points = points.into();
     });
     assert!(failed(&c).is_empty(), "{:?}", failed(&c));
     // The noise was there: every CG T1 curve reaches below −80 dB.
@@ -154,11 +156,13 @@ fn half_a_db_in_a_band_holding_a_tenth_of_the_mean_square_fails() {
     };
     let c = compared(|curve| {
         if curve.grid == 1 && curve.component == 3 && curve.quantity.starts_with("DISP") {
-            for p in &mut curve.points {
+            let mut points = curve.points.to_vec();
+            for p in &mut points {
                 if p[0] >= band.lower_hz && p[0] < band.upper_hz {
                     p[1] *= 10f64.powf(0.05);
                 }
             }
+            curve.points = points.into();
         }
     });
     let failures = failed(&c);
@@ -185,7 +189,7 @@ fn half_a_db_in_a_band_holding_a_tenth_of_the_mean_square_fails() {
 #[test]
 fn a_resonance_moved_by_one_per_cent_fails() {
     let c = compared(|curve| {
-        let original = curve.points.clone();
+        let original = curve.points.to_vec();
         let at = |f: f64| {
             let i = original
                 .partition_point(|p| p[0] < f)
@@ -197,9 +201,7 @@ fn a_resonance_moved_by_one_per_cent_fails() {
             let t = (f / f0).ln() / (f1 / f0).ln();
             (y0.ln() + t * (y1.ln() - y0.ln())).exp()
         };
-        for p in &mut curve.points {
-            p[1] = at(p[0] / 1.01);
-        }
+        curve.points = original.iter().map(|&[f, _]| [f, at(f / 1.01)]).collect();
     });
     let db_failures = c
         .checks

@@ -2,7 +2,7 @@
 //! MSC, NX and Simcenter Nastran, MYSTRAN and NASTRAN-95, and MSC/NX OP2 files.
 //!
 //! Files are read line by line through a bounded buffer, so memory holds the results, never the
-//! file. Each printed table has a small reader (eigenvalues, grid-point tables, XY curves,
+//! file; the results hold each table's values in contiguous arrays (`values.rs`). Each printed table has a small reader (eigenvalues, grid-point tables, XY curves,
 //! grid point weight, messages); the f06 and punch modules route lines to them.
 
 mod complex;
@@ -19,6 +19,7 @@ pub mod op2;
 mod punch;
 mod table;
 pub mod transient;
+mod values;
 mod xy;
 
 use crate::error::{Error, Result};
@@ -30,6 +31,7 @@ pub use super::solver::Solver;
 pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
 pub use transient::{TransientPoint, TransientTable};
+pub use values::{CurvePoints, PointTable, Reals, Rows};
 
 #[derive(Debug, Default, Clone)]
 pub struct ParseOptions {
@@ -91,7 +93,7 @@ pub struct Eigenvector {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub part: Option<String>,
     /// One row per grid: a grid is never repeated in one vector.
-    pub points: Vec<PointValues>,
+    pub points: PointTable,
 }
 
 /// A real DISPLACEMENT / VELOCITY / ACCELERATION table (static or transient output).
@@ -100,7 +102,7 @@ pub struct RealVectors {
     pub quantity: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub subcase: Option<u32>,
-    pub points: Vec<PointValues>,
+    pub points: PointTable,
 }
 
 /// One complex result at one grid point: a frequency-response row, or a complex mode shape.
@@ -139,7 +141,7 @@ pub struct Curve {
     pub rms: Option<f64>,
     pub zero_crossings_hz: Option<f64>,
     /// (frequency, value) pairs.
-    pub points: Vec<[f64; 2]>,
+    pub points: CurvePoints,
 }
 
 /// Mass, centre of gravity and inertia from the GRID POINT WEIGHT GENERATOR.
@@ -293,7 +295,7 @@ impl FeResults {
             || RealVectors {
                 quantity: quantity.to_string(),
                 subcase,
-                points: Vec::new(),
+                points: PointTable::default(),
             },
         )
     }

@@ -15,7 +15,10 @@
 use super::complex::Form;
 use super::lines::Lines;
 use super::number::{all_numbers, fields, integer_after, number, numbers, value_after};
-use super::{ComplexVector, Curve, Eigenvector, FeResults, FileKind, PointValues, Solver};
+use super::{
+    ComplexVector, Curve, CurvePoints, Eigenvector, FeResults, FileKind, PointTable, PointValues,
+    Solver,
+};
 use std::collections::BTreeSet;
 use std::io::{self, BufRead};
 
@@ -289,7 +292,7 @@ impl Reader<'_> {
                 eigenvalue,
                 subcase: self.subcase,
                 part: None,
-                points: Vec::new(),
+                points: PointTable::default(),
             });
         }
         if let Some(vector) = self.results.eigenvectors.last_mut() {
@@ -313,7 +316,7 @@ impl Reader<'_> {
                 component: 0,
                 rms: None,
                 zero_crossings_hz: None,
-                points: Vec::new(),
+                points: CurvePoints::default(),
             });
         }
         if let Some(curve) = self.results.curves.last_mut() {

@@ -11,9 +11,9 @@
 //!                                   1             1.000000E+00         6.225740E+02
 //! ```
 
-use super::Curve;
 use super::needle::Needle;
 use super::number::{Row, integer_after, value_after};
+use super::{Curve, CurvePoints};
 
 pub static SUMMARY_HEADING: Needle = Needle::new("X Y - O U T P U T   S U M M A R Y");
 static CURVE: Needle = Needle::new(" CURVE ");
@@ -48,7 +48,7 @@ impl Summary {
                 component,
                 rms: self.rms.take(),
                 zero_crossings_hz: self.zero_crossings_hz.take(),
-                points: Vec::new(),
+                points: CurvePoints::default(),
             });
         }
         None

@@ -145,7 +145,7 @@ pub fn compare_with_pynastran(r: &FeResults, py: &serde_json::Value) -> usize {
                             let (a, b) = match s {
                                 "rms" => ([ours.rms.unwrap(), 0.0], [py, 0.0]),
                                 "no" => ([ours.zero_crossings_hz.unwrap(), 0.0], [py, 0.0]),
-                                _ => (ours.points[k], [*at, py]),
+                                _ => (ours.points.get(k).unwrap(), [*at, py]),
                             };
                             assert!(same_row(&a, &b), "{s} {quantity} {grid} c{c}: {a:?} {b:?}");
                         }

@@ -14,7 +14,7 @@ use super::super::number::{integer_after, value_after};
 use super::super::table::vector_heading;
 use super::super::transient;
 use super::super::xy::{SUMMARY_HEADING, Summary, data_heading};
-use super::super::{Curve, Eigenvector};
+use super::super::{Curve, CurvePoints, Eigenvector, PointTable};
 use super::{ComplexTable, Reader, Table};
 
 static END_OF_JOB: Needle = Needle::new("* * * END OF JOB * * *");
@@ -260,7 +260,7 @@ impl Reader {
                 component,
                 rms: None,
                 zero_crossings_hz: None,
-                points: Vec::new(),
+                points: CurvePoints::default(),
             });
         }
         let index = self.results.curves.len() - 1;
@@ -310,7 +310,7 @@ impl Reader {
                 eigenvalue,
                 subcase: self.subcase,
                 part: self.part.clone(),
-                points: Vec::new(),
+                points: PointTable::default(),
             });
         }
         let index = self.results.eigenvectors.len() - 1;

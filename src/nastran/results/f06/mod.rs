@@ -18,8 +18,8 @@ use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_
 use super::transient;
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
 use super::{
-    ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointValues, Severity, Solver,
-    forces, gpwg, messages,
+    ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointTable, PointValues, Severity,
+    Solver, forces, gpwg, messages,
 };
 use headings::is_end_of_job;
 use std::collections::{BTreeMap, HashMap};
@@ -220,7 +220,7 @@ impl Reader {
                             })
                         {
                             let again = Eigenvector {
-                                points: Vec::new(),
+                                points: PointTable::default(),
                                 ..vector.clone()
                             };
                             self.results.eigenvectors.push(again);
@@ -499,7 +499,7 @@ impl Reader {
     }
 }
 
-fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
+fn push_points(row: &GridRow, out: &mut PointTable) {
     for (grid, column) in row.points() {
         out.push(PointValues {
             grid,
@@ -513,15 +513,14 @@ fn push_points(row: &GridRow, out: &mut Vec<PointValues>) {
 /// Adds a row to a mode shape. A grid already in it takes the row's components when the two
 /// rows print no component both (NASTRAN-95 substructuring splits a grid's degrees of freedom
 /// over two rows); otherwise the first row stands. Returns the rows not taken.
-fn push_shape_points(
-    row: &GridRow,
-    out: &mut Vec<PointValues>,
-    grids: &mut HashMap<u32, usize>,
-) -> u64 {
+fn push_shape_points(row: &GridRow, out: &mut PointTable, grids: &mut HashMap<u32, usize>) -> u64 {
     let mut rejected = 0;
     for (grid, column) in row.points() {
         let values = values_of_point(&row.values, column);
-        match grids.get(&grid).and_then(|&i| out.get_mut(i)) {
+        match grids
+            .get(&grid)
+            .and_then(|&i| Some((i, out.get(i)?.values)))
+        {
             None => {
                 grids.insert(grid, out.len());
                 out.push(PointValues {
@@ -531,14 +530,12 @@ fn push_shape_points(
                     values,
                 });
             }
-            Some(first) => {
-                let overlap = (0..6).any(|i| first.values[i] != 0.0 && values[i] != 0.0);
+            Some((i, first)) => {
+                let overlap = (0..6).any(|c| first[c] != 0.0 && values[c] != 0.0);
                 if overlap {
                     rejected += 1;
                 } else {
-                    for (a, b) in first.values.iter_mut().zip(values) {
-                        *a += b;
-                    }
+                    out.set_values(i, std::array::from_fn(|c| first[c] + values[c]));
                 }
             }
         }
@@ -596,13 +593,13 @@ struct ShapeGrids {
 }
 
 impl ShapeGrids {
-    fn of(&mut self, vector: usize, points: &[PointValues]) -> &mut HashMap<u32, usize> {
+    fn of(&mut self, vector: usize, points: &PointTable) -> &mut HashMap<u32, usize> {
         if self.vector != Some(vector) || self.positions.len() != points.len() {
             self.vector = Some(vector);
             self.positions.clear();
             // The first point of a grid is the one rows add to.
-            for (i, p) in points.iter().enumerate().rev() {
-                self.positions.insert(p.grid, i);
+            for (i, &grid) in points.grids().iter().enumerate().rev() {
+                self.positions.insert(grid, i);
             }
         }
         &mut self.positions

@@ -13,8 +13,10 @@
 use super::table3::{Table3, node, point_type};
 use super::vectors::REAL_ROW;
 use super::words::{Word, Words, per_layout};
-use crate::nastran::results::Curve;
+use crate::nastran::results::values::Real;
+use crate::nastran::results::{Curve, CurvePoints};
 use std::collections::HashMap;
+use std::sync::Arc;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Statistic {
@@ -129,11 +131,13 @@ impl RandomCurves {
         let rows = data.rows_as::<W>(REAL_ROW);
         let scalar = rows.clone().next().map(|r| r.int(1)) == Some(2);
         let (first, n) = self.curves_of(key, scalar, curves);
-        // One pass per component: each curve grows by exactly the block's rows at once.
+        // The frequencies once for the grid's curves; one pass per component, each curve
+        // growing by exactly the block's rows at once.
+        let frequencies: Vec<W::Real> = rows.clone().map(|r| r.real_word(0)).collect();
+        let frequencies = Arc::new(Real::into_reals(frequencies));
         for (c, curve) in curves[first..first + n].iter_mut().enumerate() {
-            curve
-                .points
-                .extend(rows.clone().map(|r| [r.real(0), r.real(2 + c)]));
+            let values = rows.clone().map(|r| r.real_word(2 + c)).collect();
+            curve.points.extend_shared(&frequencies, values);
         }
     }
 
@@ -181,7 +185,7 @@ impl RandomCurves {
                     component,
                     rms: None,
                     zero_crossings_hz: None,
-                    points: Vec::new(),
+                    points: CurvePoints::default(),
                 });
             }
             (first, n)

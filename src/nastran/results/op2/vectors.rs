@@ -10,7 +10,7 @@
 use super::table3::{Table3, node, point_type};
 use super::words::{Word, Words, per_layout};
 use crate::nastran::results::complex::Form;
-use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointValues};
+use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointTable};
 
 pub const REAL_ROW: usize = 8;
 pub const COMPLEX_ROW: usize = 14;
@@ -33,19 +33,22 @@ pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Opti
             None
         }
         REAL_ROW if t3.table_code == 7 => {
+            let points = real_points(data, out.eigenvectors.last().map(|v| &v.points));
             out.eigenvectors.push(Eigenvector {
                 mode: u32::try_from(t3.word5).unwrap_or(0),
                 frequency_hz: None,
                 eigenvalue: Some(t3.word6_real),
                 subcase: t3.subcase_id(),
                 part: None,
-                points: real_points(data),
+                points,
             });
             None
         }
         REAL_ROW if t3.analysis == 1 && !sort2 => {
             let i = out.real_vectors_index(quantity, t3.subcase_id());
-            out.real_vectors[i].points.extend(real_points(data));
+            out.real_vectors[i]
+                .points
+                .extend_from(&real_points(data, None));
             None
         }
         REAL_ROW => Some(Skipped::RealOfAnalysis(t3.analysis)),
@@ -53,24 +56,31 @@ pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Opti
     }
 }
 
-fn real_points(data: Words) -> Vec<PointValues> {
-    per_layout!(data.layout, W => real_points_as::<W>(data))
+/// The points of a block of real rows; the grid and point-type columns are `previous`'s when
+/// the block lists the same points (the modes of one table do), so they are held once.
+fn real_points(data: Words, previous: Option<&PointTable>) -> PointTable {
+    per_layout!(data.layout, W => real_points_as::<W>(data, previous))
 }
 
-fn real_points_as<W: Word>(data: Words) -> Vec<PointValues> {
+/// The rows as columns, the values in the file's precision.
+fn real_points_as<W: Word>(data: Words, previous: Option<&PointTable>) -> PointTable {
     let rows = data.rows_as::<W>(REAL_ROW);
-    let mut points = Vec::with_capacity(rows.len());
+    let points = rows
+        .clone()
+        .filter_map(|r| Some((node(r.int(0))?, point_type(r.int(1)))));
+    let mut values = Vec::with_capacity(6 * rows.len());
     for r in rows {
-        if let Some(grid) = node(r.int(0)) {
-            points.push(PointValues {
-                grid,
-                point_type: point_type(r.int(1)),
-                coordinate_system: None,
-                values: r.reals(2),
-            });
+        if node(r.int(0)).is_some() {
+            values.extend((2..8).map(|i| r.real_word(i)));
         }
     }
-    points
+    match previous.filter(|p| p.lists(points.clone())) {
+        Some(same) => same.with_values(values),
+        None => {
+            let (grids, point_types) = points.unzip();
+            PointTable::from_columns(grids, point_types, values)
+        }
+    }
 }
 
 fn complex(

@@ -1,6 +1,8 @@
 //! Words: the byte order and word size of a file ([`Layout`]), a record seen as words
 //! ([`Words`]), and decoders fixed per layout ([`Word`], [`per_layout!`]) for the row loops.
 
+use crate::nastran::results::values::Real;
+
 /// Byte order and word size of a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Layout {
@@ -178,10 +180,14 @@ impl<'a> Words<'a> {
 /// [`per_layout!`], with no test of word size or byte order per word.
 pub trait Word {
     const SIZE: usize;
+    /// The real type of the file's words (`f32` in 32-bit files), kept as it is.
+    type Real: Real;
     /// The integer in the first word of `b`; 0 when `b` is shorter.
     fn int(b: &[u8]) -> i64;
     /// The real in the first word of `b`; 0 when `b` is shorter.
     fn real(b: &[u8]) -> f64;
+    /// As [`Word::real`], in the file's own precision.
+    fn real_word(b: &[u8]) -> Self::Real;
 }
 
 macro_rules! word {
@@ -189,6 +195,7 @@ macro_rules! word {
         pub struct $name;
         impl Word for $name {
             const SIZE: usize = $size;
+            type Real = $real;
             #[inline(always)]
             fn int(b: &[u8]) -> i64 {
                 b.first_chunk::<$size>()
@@ -196,8 +203,11 @@ macro_rules! word {
             }
             #[inline(always)]
             fn real(b: &[u8]) -> f64 {
-                b.first_chunk::<$size>()
-                    .map_or(0.0, |w| <$real>::$from(*w) as f64)
+                Self::real_word(b).into()
+            }
+            #[inline(always)]
+            fn real_word(b: &[u8]) -> $real {
+                b.first_chunk::<$size>().map_or(0.0, |w| <$real>::$from(*w))
             }
         }
     };
@@ -252,6 +262,12 @@ impl<W: Word> Row<'_, W> {
     #[inline(always)]
     pub fn real(&self, i: usize) -> f64 {
         W::real(self.bytes.get(i * W::SIZE..).unwrap_or_default())
+    }
+
+    /// Word `i` (0-based) as a real in the file's precision; 0 past the end.
+    #[inline(always)]
+    pub fn real_word(&self, i: usize) -> W::Real {
+        W::real_word(self.bytes.get(i * W::SIZE..).unwrap_or_default())
     }
 
     /// `N` reals from word `from` (0-based).
