@@ -123,6 +123,12 @@ fn finish(outcome: Outcome) -> ExitCode {
     let mut out = std::io::stdout().lock();
     // A closed pipe (`| head`) is not an error worth a panic.
     let _ = out.write_all(outcome.stdout.as_bytes());
+    if let Some(stream) = outcome.stream {
+        // Buffered: stdout flushes at every newline otherwise.
+        let mut buffered = std::io::BufWriter::with_capacity(1 << 20, &mut out);
+        let _ = (stream.0)(&mut buffered);
+        let _ = buffered.flush();
+    }
     let _ = out.flush();
     ExitCode::from(outcome.exit)
 }

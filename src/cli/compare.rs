@@ -57,6 +57,7 @@ pub fn outcome(c: &Compared, mut text: String) -> Outcome {
     text.push_str(&wrote_lines(&c.written));
     Outcome {
         stdout: text,
+        stream: None,
         warnings: c.warnings(),
         exit: c.exit_code(),
     }
@@ -84,6 +85,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     Ok(Outcome {
         stdout: to_json(&c),
+        stream: None,
         warnings: c.comparison.warnings.clone(),
         exit: c.exit_code(),
     })

@@ -58,6 +58,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     Ok(Outcome {
         stdout,
+        stream: None,
         warnings: c.correlation.warnings.clone(),
         exit: c.exit_code(),
     })

@@ -24,15 +24,40 @@ pub use crate::app::{EXIT_ERROR, EXIT_OK, EXIT_OUT_OF_TOLERANCE};
 #[derive(Debug, Default)]
 pub struct Outcome {
     pub stdout: String,
+    /// Written after `stdout` as it is produced: output too large to hold as one string (the
+    /// JSON of a large OP2 runs to gigabytes).
+    pub stream: Option<Stream>,
     /// Warnings, one per line.
     pub warnings: Vec<String>,
     pub exit: u8,
+}
+
+/// Writes output to the terminal.
+type Writes = dyn FnOnce(&mut dyn std::io::Write) -> std::io::Result<()> + Send;
+
+/// Output written straight to the terminal.
+pub struct Stream(pub Box<Writes>);
+
+impl Stream {
+    /// `value` as [`to_json`] prints it, without the string.
+    pub fn json<T: serde::Serialize + Send + 'static>(value: T) -> Stream {
+        Stream(Box::new(move |out| {
+            crate::report::json::write_json(out, &value)
+        }))
+    }
+}
+
+impl std::fmt::Debug for Stream {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Stream")
+    }
 }
 
 impl Outcome {
     pub fn ok(stdout: String, warnings: Vec<String>) -> Self {
         Outcome {
             stdout,
+            stream: None,
             warnings,
             exit: EXIT_OK,
         }

@@ -1,6 +1,6 @@
 //! `isoverify parse FILE [--json] [--curves-from F06] [--allow-fatal]`
 
-use super::{Outcome, to_json};
+use super::{Outcome, Stream};
 use crate::error::{Error, Result};
 use crate::nastran::results::{FeResults, ParseOptions, parse_file};
 use std::fmt::Write;
@@ -37,12 +37,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
             args.file.display()
         )));
     }
-    let stdout = if args.json {
-        to_json(&results)
-    } else {
-        summary(&results)
-    };
-    Ok(Outcome::ok(stdout, results.warnings.clone()))
+    let warnings = results.warnings.clone();
+    if args.json {
+        // Written as it is serialised: a large OP2's JSON is never one string.
+        return Ok(Outcome {
+            stream: Some(Stream::json(results)),
+            ..Outcome::ok(String::new(), warnings)
+        });
+    }
+    Ok(Outcome::ok(summary(&results), warnings))
 }
 
 /// What a structural engineer checks first: who ran it, the frequencies, the RMS values.

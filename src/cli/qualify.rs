@@ -74,6 +74,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     Ok(Outcome {
         stdout,
+        stream: None,
         warnings: Vec::new(),
         exit: q.exit_code(),
     })

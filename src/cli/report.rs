@@ -43,6 +43,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             .iter()
             .map(|p| format!("{}\n", p.display()))
             .collect(),
+        stream: None,
         warnings: c.comparison.warnings.clone(),
         exit: c.exit_code(),
     })

@@ -43,6 +43,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     Ok(Outcome {
         stdout,
+        stream: None,
         warnings: r.warnings(),
         exit: r.exit_code(),
     })

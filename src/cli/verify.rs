@@ -65,6 +65,7 @@ pub fn outcome(v: &Verified) -> Outcome {
     stdout.push_str(&wrote_lines(&v.compared.written));
     Outcome {
         stdout,
+        stream: None,
         warnings: v.warnings(),
         exit: v.compared.exit_code(),
     }

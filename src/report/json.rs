@@ -13,6 +13,12 @@ pub fn to_json<T: Serialize>(value: &T) -> String {
     s
 }
 
+/// As [`to_json`], written to `out` as it is produced.
+pub fn write_json<T: Serialize>(out: &mut dyn std::io::Write, value: &T) -> std::io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, value)?;
+    out.write_all(b"\n")
+}
+
 #[derive(Serialize)]
 pub struct ModelSummary<'a> {
     pub title: &'a str,
