@@ -4,6 +4,13 @@
 //! is read from the page cache (it was just written) and stays at the printed path so that
 //! pyNastran's `read_op2` can be timed on the same bytes. Also times the largest sample file,
 //! `fe-corpus/op2/random_test_nx.op2` (3.2 MB). Reports GB/s.
+//!
+//! Measured on the 2-core machine while another build ran (load 4.4), before and after the
+//! compact result model (values contiguous, f32 kept, grids shared by the modes): the library
+//! read 259 ms (1.99 GB/s) before, 187 ms (2.76 GB/s) after; `isoverify parse FILE > /dev/null`
+//! 0.78–0.87 s and 1.2 GB peak before, 0.37–0.38 s and 415 MB after; `parse --json` 19.8 s and
+//! 6.6 GB before, 18.4 s and 415 MB after (streamed); pyNastran 1.4.1 `read_op2` 2.85 s, 468 MB.
+//! The corpus file: 1.01 GiB/s before, 0.94 GiB/s after.
 
 #[path = "../tests/suite/common/op2_writer.rs"]
 mod op2_writer;
