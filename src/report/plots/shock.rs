@@ -155,14 +155,7 @@ fn history_overlay(
                 .collect()
         })
         .collect();
-    let span = differences
-        .iter()
-        .flatten()
-        .map(|p| p.1.abs())
-        .chain(histories.iter().map(|d| d.history_floor_pct))
-        .fold(0.0, f64::max)
-        .max(1e-9)
-        * 1.2;
+    let span = panel_span(&differences, histories.iter().map(|d| d.history_floor_pct));
     png(|root| {
         let (top, bottom) = root.split_vertically(HEIGHT * 3 / 5);
         let mut chart = ChartBuilder::on(&top)
@@ -255,14 +248,7 @@ fn srs_overlay(
                 .collect()
         })
         .collect();
-    let span = differences
-        .iter()
-        .flatten()
-        .map(|p| p.1.abs())
-        .chain(curves.iter().map(|s| s.floor_db))
-        .fold(0.0, f64::max)
-        .max(1e-9)
-        * 1.2;
+    let span = panel_span(&differences, curves.iter().map(|s| s.floor_db));
     png(|root| {
         let (top, bottom) = root.split_vertically(HEIGHT * 3 / 5);
         let mut chart = log_log_chart(
@@ -332,4 +318,16 @@ where
         .border_style(BLACK)
         .draw()
         .map_err(render_error)
+}
+
+/// The difference panel's half-height: the largest difference or floor, with a fifth more room.
+fn panel_span(differences: &[Vec<(f64, f64)>], floors: impl Iterator<Item = f64>) -> f64 {
+    differences
+        .iter()
+        .flatten()
+        .map(|p| p.1.abs())
+        .chain(floors)
+        .fold(0.0, f64::max)
+        .max(1e-9)
+        * 1.2
 }
