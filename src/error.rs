@@ -37,6 +37,10 @@ pub enum Error {
     /// A request the chosen dialect, solver or command cannot honour.
     #[error("{0}")]
     Unsupported(String),
+    /// FE results that do not belong to the model they are compared with, or hold nothing it
+    /// can be compared on.
+    #[error("{0}")]
+    Mismatch(String),
     /// A plot or report that could not be rendered.
     #[error("rendering the report: {0}")]
     Render(String),

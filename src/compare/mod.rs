@@ -245,7 +245,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     for file in files.iter().filter(|f| !f.results.eigenvalues.is_empty()) {
         let fe = fe_modes(model, file, cg_grid, &mut warnings);
         if !file.results.eigenvectors.is_empty() && fe.iter().all(|m| m.shape.is_none()) {
-            return Err(Error::Unsupported(format!(
+            return Err(Error::Mismatch(format!(
                 "{}: the eigenvectors hold neither grid {cg_grid} nor any body grid of this model: the FE file does not match the model (say --cg-grid?)",
                 file.path.display()
             )));
@@ -434,7 +434,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
     shock_checks(&shock, &shock_srs, &tol, &mut checks);
 
     if has_curves && rms.is_empty() {
-        return Err(Error::Unsupported(
+        return Err(Error::Mismatch(
             "no FE PSD curve belongs to a response grid of this model (CG grid 1, point grids 301…): the FE files do not match the model".into(),
         ));
     }
@@ -448,7 +448,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         && statics.is_empty()
         && shock.is_empty()
     {
-        return Err(Error::Unsupported(
+        return Err(Error::Mismatch(
             "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight, no static results, no transient histories".into(),
         ));
     }

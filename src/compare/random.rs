@@ -172,7 +172,7 @@ pub fn compare_curves(
             .as_deref()
             .or(default_excitation)
             .ok_or_else(|| {
-                Error::Unsupported(format!(
+                Error::Mismatch(format!(
                     "{}: PSD curves but the model has no [[excitation]]",
                     file.path.display()
                 ))
@@ -182,7 +182,7 @@ pub fn compare_curves(
             .iter()
             .find(|e| e.name == name)
             .ok_or_else(|| {
-                Error::Unsupported(format!("the model has no excitation named \"{name}\""))
+                Error::Mismatch(format!("the model has no excitation named \"{name}\""))
             })?;
         let at = match printed.iter().position(|(e, _)| e == name) {
             Some(i) => i,
