@@ -449,7 +449,7 @@ pub fn compare(model: &Model, native: &Modes, request: Request<'_>) -> Result<Co
         && shock.is_empty()
     {
         return Err(Error::Mismatch(
-            "the FE files hold nothing to compare: no eigenvalues, no PSD curves, no grid point weight, no static results, no transient histories".into(),
+            "the FE files hold nothing this model is compared on: no eigenvalues, no PSD curves, no grid point weight, no static results of its [[sustained]] loads, no transient histories of its [[shock]] pulses".into(),
         ));
     }
     for c in checks

@@ -224,3 +224,22 @@ fn an_isolator_10_percent_stiffer_in_the_fe_deck_fails_the_static_checks() {
         "{failed:#?}"
     );
 }
+
+#[test]
+fn static_results_for_a_model_without_sustained_loads_are_refused_as_a_mismatch() {
+    // The asymmetric box's static run holds results, but the paper's model has no [[sustained]]
+    // load to compare them with: an error naming what the model lacks, not a pass.
+    let out = isoverify(&[
+        "compare",
+        &fixture("vane1958/model.toml").display().to_string(),
+        &fixture("asymmetric-shock/nastran95/model_nastran95_static.out")
+            .display()
+            .to_string(),
+    ]);
+    assert_exit(&out, 2);
+    assert!(
+        stderr(&out).contains("no static results of its [[sustained]] loads"),
+        "{}",
+        stderr(&out)
+    );
+}
