@@ -2,7 +2,8 @@
 //! velocity or acceleration heading, then one row per output time — `TIME TYPE T1 … R3`. MSC's
 //! SOL 112 and NASTRAN-95's rigid format 12 print it so (NASTRAN-95 spaces VELOCITY and
 //! ACCELERATION headings with four blanks before VECTOR). A table holds one quantity of one
-//! subcase: the times once, and per point a contiguous array of each component's values.
+//! subcase: the times once, and per point a contiguous array of each component's values. The
+//! OP2 reader fills the same tables from its transient blocks (SORT1 or SORT2).
 
 use super::number::number;
 use serde::Serialize;
@@ -90,24 +91,27 @@ pub fn open(
             tables.len() - 1
         }
     };
-    let points = &mut tables[table].points;
-    let point = match points.iter().position(|p| p.grid == grid) {
+    let point = point_of(&mut tables[table], grid);
+    Cursor { table, point }
+}
+
+/// The index of `grid`'s point in `table`, adding it when the grid is new.
+fn point_of(table: &mut TransientTable, grid: u32) -> usize {
+    match table.points.iter().position(|p| p.grid == grid) {
         Some(i) => i,
         None => {
-            points.push(TransientPoint {
+            table.points.push(TransientPoint {
                 grid,
                 point_type: 'G',
                 values: Vec::new(),
             });
-            points.len() - 1
+            table.points.len() - 1
         }
-    };
-    Cursor { table, point }
+    }
 }
 
 impl Cursor {
-    /// Reads one `TIME TYPE v1 … v6` row into the table. The first point of a table sets its
-    /// times; every later point's k-th row must be at the same time.
+    /// Reads one `TIME TYPE v1 … v6` row into the table (as `push`).
     pub fn row(self, tables: &mut [TransientTable], body: &str) -> Result<(), RowError> {
         let mut words = body.split_whitespace();
         let time = words.next().and_then(number).ok_or(RowError::NotARow)?;
@@ -128,6 +132,35 @@ impl Cursor {
         if n != wanted {
             return Err(RowError::NotARow);
         }
+        self.push(tables, time, point_type, &values[..n])
+    }
+
+    /// The cursor of `grid` in the same table; this point and the one after it are tried
+    /// first, as SORT2 output gives one point many rows and SORT1 output lists the points in
+    /// the same order at every time.
+    pub fn next_point(self, tables: &mut [TransientTable], grid: u32) -> Cursor {
+        let table = &mut tables[self.table];
+        let point = if table.points[self.point].grid == grid {
+            self.point
+        } else {
+            match table.points.get(self.point + 1) {
+                Some(p) if p.grid == grid => self.point + 1,
+                _ => point_of(table, grid),
+            }
+        };
+        Cursor { point, ..self }
+    }
+
+    /// Adds the point's values at `time` (six for a grid, one for a scalar or extra point).
+    /// The first point of a table sets its times; every later point's k-th value must be at
+    /// the same time.
+    pub fn push(
+        self,
+        tables: &mut [TransientTable],
+        time: f64,
+        point_type: char,
+        values: &[f64],
+    ) -> Result<(), RowError> {
         let table = &mut tables[self.table];
         let point = &mut table.points[self.point];
         let k = point.values.first().map_or(0, Vec::len);
@@ -143,9 +176,9 @@ impl Cursor {
         }
         if point.values.is_empty() {
             point.point_type = point_type;
-            point.values = vec![Vec::new(); n];
+            point.values = vec![Vec::new(); values.len()];
         }
-        for (c, v) in point.values.iter_mut().zip(values) {
+        for (c, &v) in point.values.iter_mut().zip(values) {
             c.push(v);
         }
         Ok(())

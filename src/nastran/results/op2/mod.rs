@@ -3,8 +3,8 @@
 //!
 //! The file header gives the solver and version; then each table is framed the same way
 //! (`table.rs`), and the tables the result model holds are decoded as they pass: LAMA, the
-//! OUG/OVG/OAG families (mode shapes, static and complex vectors, random tables), MSC's PSDF and
-//! the grid point weight (OGPWG).
+//! OUG/OVG/OAG families (mode shapes, static, transient and complex vectors, random tables),
+//! MSC's PSDF and the grid point weight (OGPWG).
 //! Every other table is skipped. A file that stops making sense keeps what was read before,
 //! with a warning; memory holds the results and one record, never the file.
 
@@ -69,12 +69,13 @@ pub fn parse<R: Read>(source: R, name: &Path) -> Result<FeResults> {
         && out.eigenvectors.is_empty()
         && out.real_vectors.is_empty()
         && out.complex_vectors.is_empty()
+        && out.transient.is_empty()
         && out.grid_point_weight.is_none()
         && reader.curves_read == 0);
     if !read_anything && end.is_none() {
         out.warnings.push(format!(
             "no results: none of the file's tables ({}) holds eigenvalues, grid-point vectors, \
-             random response of grids or the grid point weight, which is what isoverify reads",
+             transient histories, random response of grids or the grid point weight, which is what isoverify reads",
             reader.tables.join(", ")
         ));
     }
@@ -241,11 +242,15 @@ impl Reader {
         for ((table, why), n) in self.skipped {
             out.warnings.push(match why {
                 Skipped::RealOfAnalysis(a) => format!(
-                    "{table}: {n} block(s) of real rows from analysis code {a} (not statics or modes) skipped"
+                    "{table}: {n} block(s) of real rows from analysis code {a} (not statics, modes or transient) skipped"
                 ),
                 Skipped::Width(w) => {
                     format!("{table}: {n} block(s) of {w}-word rows (not 8 or 14) skipped")
                 }
+                Skipped::OffTime => format!(
+                    "{table}: {n} transient block(s) with rows at a time their table does not \
+                     hold at that place (a point missing at some times): those rows skipped"
+                ),
             });
         }
     }

@@ -9,6 +9,9 @@ pub struct Table3 {
     pub analysis: i64,
     /// 1 displacement, 7 eigenvector, 10 velocity, 11 acceleration; NX random 5xx/6xx/8xx/9xx.
     pub table_code: i64,
+    /// The sort code's SORT2 bit (table code / 1000 & 2): NX and MSC may write SORT2 output
+    /// under a SORT1 name (OUGV1, OAG1).
+    pub sort2: bool,
     /// Word 3: the reference point of OGPWG.
     pub word3: i64,
     pub subcase: i64,
@@ -41,6 +44,7 @@ impl Table3 {
         Table3 {
             analysis: w.int(0) / 10,
             table_code: w.int(1).rem_euclid(1000),
+            sort2: w.int(1).div_euclid(1000) & 2 != 0,
             word3: w.int(2),
             subcase: w.int(3),
             word5: w.int(4),

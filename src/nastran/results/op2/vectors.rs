@@ -1,16 +1,18 @@
 //! Grid-point result blocks of the OUG/OVG/OAG tables that are not random: real eigenvectors,
-//! static displacements, velocities and accelerations, and complex vectors (frequency response
-//! and complex modes).
+//! static displacements, velocities and accelerations, transient histories, and complex vectors
+//! (frequency response and complex modes).
 //!
 //! Rows are `(node·10 + device, grid type, T1..R3)`, and complex rows add six imaginary (or
-//! phase) words; SORT2 rows start with the frequency instead, the node being in table 3. Real or
+//! phase) words; SORT2 rows start with the frequency (or time) instead, the node being in
+//! table 3. Real or
 //! complex is told by the words per row, not the format code (NX SOL 108 says format 1 for
 //! complex rows).
 
 use super::table3::{Table3, node, point_type};
 use super::words::{Word, Words, per_layout};
 use crate::nastran::results::complex::Form;
-use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointTable};
+use crate::nastran::results::transient::{self, Cursor};
+use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointTable, TransientTable};
 
 pub const REAL_ROW: usize = 8;
 pub const COMPLEX_ROW: usize = 14;
@@ -22,6 +24,8 @@ pub enum Skipped {
     RealOfAnalysis(i64),
     /// Rows whose width is neither real (8) nor complex (14).
     Width(usize),
+    /// Transient rows at a time other than the one their table holds at that place.
+    OffTime,
 }
 
 /// Reads one block into `out`; `sort2` from the table name.
@@ -50,6 +54,10 @@ pub fn block(t3: &Table3, data: Words, sort2: bool, out: &mut FeResults) -> Opti
                 .points
                 .extend_from(&real_points(data, None));
             None
+        }
+        REAL_ROW if t3.analysis == 6 => {
+            let sort2 = sort2 || t3.sort2;
+            per_layout!(data.layout, W => transient_rows::<W>(t3, quantity, data, sort2, &mut out.transient))
         }
         REAL_ROW => Some(Skipped::RealOfAnalysis(t3.analysis)),
         n => Some(Skipped::Width(n)),
@@ -81,6 +89,47 @@ fn real_points_as<W: Word>(data: Words, previous: Option<&PointTable>) -> PointT
             PointTable::from_columns(grids, point_types, values)
         }
     }
+}
+
+/// One block of a transient table: SORT1 holds one time (table 3's word 5) and a row per point,
+/// SORT2 one point (word 5's node) and a row per time. The values stay as the file holds them
+/// (an f32 widens to f64 exactly).
+fn transient_rows<W: Word>(
+    t3: &Table3,
+    quantity: &'static str,
+    data: Words,
+    sort2: bool,
+    tables: &mut Vec<TransientTable>,
+) -> Option<Skipped> {
+    let sort2_grid = if sort2 { Some(node(t3.word5)?) } else { None };
+    let mut cursor: Option<Cursor> = None;
+    let mut off_time = false;
+    for r in data.rows_as::<W>(REAL_ROW) {
+        let (grid, time) = match sort2_grid {
+            Some(g) => (g, r.real(0)),
+            None => match node(r.int(0)) {
+                Some(g) => (g, t3.word5_real),
+                None => continue,
+            },
+        };
+        let Some(point_type) = point_type(r.int(1)) else {
+            continue;
+        };
+        let at = match cursor {
+            Some(c) => c.next_point(tables, grid),
+            None => transient::open(tables, quantity, t3.subcase_id(), grid),
+        };
+        let values: [f64; 6] = r.reals(2);
+        // A scalar or extra point has one value, in the first column.
+        let n = if matches!(point_type, 'S' | 'E') {
+            1
+        } else {
+            6
+        };
+        off_time |= at.push(tables, time, point_type, &values[..n]).is_err();
+        cursor = Some(at);
+    }
+    off_time.then_some(Skipped::OffTime)
 }
 
 fn complex(
