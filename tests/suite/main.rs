@@ -32,6 +32,7 @@ mod junit;
 mod model_validation;
 mod modes;
 mod op2;
+mod op2_transient;
 mod optimise;
 mod optimise_input;
 mod parse_cli;
