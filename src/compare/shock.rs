@@ -287,7 +287,12 @@ fn compare_file(
         };
         let end = native.times_s[native.times_s.len() - 1];
         for (k, &time) in t.times.iter().enumerate().filter(|(_, t)| **t <= end) {
-            let (abs, b) = (values[k], base.map_or(0.0, |b| b[k] * d[c]));
+            // A history shorter than the table's times (an OP2 point missing at the last
+            // times) ends the pair where it ends.
+            let base_k = base.map_or(Some(0.0), |b| b.get(k).map(|b| b * d[c]));
+            let (Some(&abs), Some(b)) = (values.get(k), base_k) else {
+                break;
+            };
             pair.times.push(time);
             pair.fe.push(abs - b);
             pair.native.push(resample(&native.times_s, &r.values, time));
