@@ -178,3 +178,36 @@ fn op2_transient_parse_json() {
     assert_eq!(t["points"][1]["grid"], 20);
     assert_eq!(t["points"][1]["values"][2][3], value(20, 2, 3));
 }
+
+/// A SORT1 velocity table (OVG1, table code 10) whose second grid first appears at the second
+/// time: its rows cannot sit under the table's times, so they are skipped with a warning and the
+/// first grid's history is whole.
+#[test]
+fn op2_transient_rows_off_the_tables_times_are_skipped_with_a_warning() {
+    let mut w = Op2Writer::new(Vec::new(), false, 4);
+    w.header("NX2019.2");
+    w.begin_table("OVG1");
+    for (k, time) in TIMES.into_iter().enumerate() {
+        w.block(&table3(61, 10, 1, W::F(time), W::I(0), 0, 1, 8, "SHOCK"));
+        let mut rows = Vec::new();
+        let grids = if k == 0 { &GRIDS[..1] } else { &GRIDS[..] };
+        for &grid in grids {
+            real_row(grid, 1, values(grid, k), &mut rows);
+        }
+        w.block(&rows);
+    }
+    w.end_table();
+    w.finish();
+    let r = parse_bytes(&w.into_inner()).unwrap_or_else(|e| panic!("{e}"));
+    let t = &r.transient[0];
+    assert_eq!((t.quantity, &t.times[..]), ("VELOCITY", &TIMES[..]));
+    let expected: Vec<f64> = (0..TIMES.len()).map(|k| value(10, 0, k)).collect();
+    assert_eq!(t.point(10).unwrap().values[0], expected);
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.starts_with("OVG1: 3 transient block(s)")),
+        "{:?}",
+        r.warnings
+    );
+}
