@@ -257,7 +257,12 @@ fn compare_file(
             ));
             return None;
         };
-        let Some(values) = t.point(grid).and_then(|p| p.values.get(c)) else {
+        // A point whose rows were all off the table's times has an empty history: missing.
+        let Some(values) = t
+            .point(grid)
+            .and_then(|p| p.values.get(c))
+            .filter(|v| !v.is_empty())
+        else {
             missing.push(format!(
                 "{label}: {}: no {name} history of grid {grid} ({}) {}",
                 shock.name, r.point, r.component
@@ -268,6 +273,7 @@ fn compare_file(
             let Some(b) = t
                 .point(BASE_MASTER_GRID as u32)
                 .and_then(|p| p.values.first())
+                .filter(|v| !v.is_empty())
             else {
                 missing.push(format!(
                     "{label}: {}: no {name} history of the base grid {BASE_MASTER_GRID}: relative motion cannot be taken",
@@ -345,6 +351,7 @@ fn compare_file(
     // The base input: what the FE applied, against the pulse.
     let Some(base) = table("ACCELERATION")
         .and_then(|t| Some((t, t.point(BASE_MASTER_GRID as u32)?.values.first()?)))
+        .filter(|(_, values)| !values.is_empty())
     else {
         out.missing.push(format!(
             "{label}: {}: no acceleration history of the base grid {BASE_MASTER_GRID}",
@@ -353,10 +360,13 @@ fn compare_file(
         return;
     };
     let (t, values) = base;
+    // The history may stop short of the table's times (an OP2 point missing at the last
+    // times): the pair ends with it.
+    let times: Vec<f64> = t.times.iter().take(values.len()).copied().collect();
     let pair = Pair {
-        times: t.times.clone(),
+        native: times.iter().map(|&x| shock.pulse.at(x)).collect(),
+        times,
         fe: values.clone(),
-        native: t.times.iter().map(|&x| shock.pulse.at(x)).collect(),
         print: values.iter().map(|v| print_floor(*v) * v.abs()).collect(),
     };
     let subject = (BASE_INPUT, "drive");
