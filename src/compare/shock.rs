@@ -257,7 +257,12 @@ fn compare_file(
             ));
             return None;
         };
-        let Some(values) = t.point(grid).and_then(|p| p.values.get(c)) else {
+        // A point whose rows were all off the table's times has an empty history: missing.
+        let Some(values) = t
+            .point(grid)
+            .and_then(|p| p.values.get(c))
+            .filter(|v| !v.is_empty())
+        else {
             missing.push(format!(
                 "{label}: {}: no {name} history of grid {grid} ({}) {}",
                 shock.name, r.point, r.component
@@ -268,6 +273,7 @@ fn compare_file(
             let Some(b) = t
                 .point(BASE_MASTER_GRID as u32)
                 .and_then(|p| p.values.first())
+                .filter(|v| !v.is_empty())
             else {
                 missing.push(format!(
                     "{label}: {}: no {name} history of the base grid {BASE_MASTER_GRID}: relative motion cannot be taken",
@@ -287,7 +293,12 @@ fn compare_file(
         };
         let end = native.times_s[native.times_s.len() - 1];
         for (k, &time) in t.times.iter().enumerate().filter(|(_, t)| **t <= end) {
-            let (abs, b) = (values[k], base.map_or(0.0, |b| b[k] * d[c]));
+            // A history shorter than the table's times (an OP2 point missing at the last
+            // times) ends the pair where it ends.
+            let base_k = base.map_or(Some(0.0), |b| b.get(k).map(|b| b * d[c]));
+            let (Some(&abs), Some(b)) = (values.get(k), base_k) else {
+                break;
+            };
             pair.times.push(time);
             pair.fe.push(abs - b);
             pair.native.push(resample(&native.times_s, &r.values, time));
@@ -340,6 +351,7 @@ fn compare_file(
     // The base input: what the FE applied, against the pulse.
     let Some(base) = table("ACCELERATION")
         .and_then(|t| Some((t, t.point(BASE_MASTER_GRID as u32)?.values.first()?)))
+        .filter(|(_, values)| !values.is_empty())
     else {
         out.missing.push(format!(
             "{label}: {}: no acceleration history of the base grid {BASE_MASTER_GRID}",
@@ -348,10 +360,13 @@ fn compare_file(
         return;
     };
     let (t, values) = base;
+    // The history may stop short of the table's times (an OP2 point missing at the last
+    // times): the pair ends with it.
+    let times: Vec<f64> = t.times.iter().take(values.len()).copied().collect();
     let pair = Pair {
-        times: t.times.clone(),
+        native: times.iter().map(|&x| shock.pulse.at(x)).collect(),
+        times,
         fe: values.clone(),
-        native: t.times.iter().map(|&x| shock.pulse.at(x)).collect(),
         print: values.iter().map(|v| print_floor(*v) * v.abs()).collect(),
     };
     let subject = (BASE_INPUT, "drive");
