@@ -17,6 +17,8 @@
 //! asymmetric case at Δt = 0.25 ms the differences stayed below these floors (peaks ≤ 0.51 %,
 //! histories ≤ 1.5 % relative to the peak, SRS ≤ 0.18 dB).
 
+mod history;
+
 use super::modes::print_floor;
 use super::{FeFile, file_label};
 use crate::error::Result;
@@ -25,6 +27,7 @@ use crate::nastran::deck::{BASE_MASTER_GRID, pulse_knots, response_grid};
 use crate::nastran::results::TransientTable;
 use crate::shock::{ShockResponse, ShockSolution, solve_shock, srs};
 use crate::solve::{Modes, Quantity};
+use history::{argmax_abs, next_peak, resample};
 use serde::Serialize;
 
 /// Where the base input is named in the deltas.
@@ -305,6 +308,13 @@ fn compare_file(
             pair.print
                 .push(print_floor(abs) * abs.abs() + print_floor(b) * b.abs());
         }
+        if pair.times.is_empty() {
+            missing.push(format!(
+                "{label}: {}: no {name} output of grid {grid} ({}) inside the native window",
+                shock.name, r.point
+            ));
+            return None;
+        }
         Some(pair)
     };
     for r in &native.responses {
@@ -351,7 +361,7 @@ fn compare_file(
     // The base input: what the FE applied, against the pulse.
     let Some(base) = table("ACCELERATION")
         .and_then(|t| Some((t, t.point(BASE_MASTER_GRID as u32)?.values.first()?)))
-        .filter(|(_, values)| !values.is_empty())
+        .filter(|(t, values)| !values.is_empty() && !t.times.is_empty())
     else {
         out.missing.push(format!(
             "{label}: {}: no acceleration history of the base grid {BASE_MASTER_GRID}",
@@ -361,12 +371,13 @@ fn compare_file(
     };
     let (t, values) = base;
     // The history may stop short of the table's times (an OP2 point missing at the last
-    // times): the pair ends with it.
-    let times: Vec<f64> = t.times.iter().take(values.len()).copied().collect();
+    // times): the pair ends with the shorter.
+    let n = values.len().min(t.times.len());
+    let (times, values) = (t.times[..n].to_vec(), &values[..n]);
     let pair = Pair {
         native: times.iter().map(|&x| shock.pulse.at(x)).collect(),
         times,
-        fe: values.clone(),
+        fe: values.to_vec(),
         print: values.iter().map(|v| print_floor(*v) * v.abs()).collect(),
     };
     let subject = (BASE_INPUT, "drive");
@@ -528,80 +539,5 @@ impl Judge<'_> {
                 .map(|(n, f)| [n[0], n[1], f[1]])
                 .collect(),
         }
-    }
-}
-
-/// The index and |value| of the largest |value|.
-fn argmax_abs(values: &[f64]) -> (usize, f64) {
-    values.iter().enumerate().fold(
-        (0, 0.0),
-        |best, (i, v)| if v.abs() > best.1 { (i, v.abs()) } else { best },
-    )
-}
-
-/// The second-highest local maximum of |values| (a distinct peak, not the highest's
-/// neighbour), if the history has one.
-fn next_peak(values: &[f64]) -> Option<f64> {
-    let (top, _) = argmax_abs(values);
-    let a = |i: usize| values[i].abs();
-    (1..values.len().saturating_sub(1))
-        .filter(|&i| i != top && a(i) >= a(i - 1) && a(i) >= a(i + 1) && a(i) > 0.0)
-        .filter(|&i| i.abs_diff(top) > 1)
-        .map(a)
-        .reduce(f64::max)
-}
-
-/// The native history at `t`: cubic through the samples around it, never across a jump (two
-/// samples at one time), where its slope may change abruptly.
-fn resample(times: &[f64], values: &[f64], t: f64) -> f64 {
-    let n = times.len();
-    let i = times.partition_point(|&x| x <= t).saturating_sub(1);
-    if times[i] == t || i + 1 >= n {
-        return values[i];
-    }
-    let mut stencil = vec![i, i + 1];
-    if i > 0 && times[i - 1] < times[i] {
-        stencil.insert(0, i - 1);
-    }
-    if i + 2 < n && times[i + 2] > times[i + 1] {
-        stencil.push(i + 2);
-    }
-    stencil
-        .iter()
-        .map(|&j| {
-            let weight: f64 = stencil
-                .iter()
-                .filter(|&&m| m != j)
-                .map(|&m| (t - times[m]) / (times[j] - times[m]))
-                .product();
-            weight * values[j]
-        })
-        .sum()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn resampling_is_cubic_and_stops_at_a_jump() {
-        let times = [0.0, 1.0, 2.0, 3.0, 3.0, 4.0, 5.0];
-        let cubic = |t: f64| t * t * t - 2.0 * t;
-        let values: Vec<f64> = times.iter().map(|&t| cubic(t)).collect();
-        assert!((resample(&times, &values, 1.5) - cubic(1.5)).abs() < 1e-12);
-        assert_eq!(resample(&times, &values, 3.0), cubic(3.0));
-        // Beside the jump only one side's samples are used: a quadratic through 3, 4, 5.
-        let kinked: Vec<f64> = times
-            .iter()
-            .enumerate()
-            .map(|(i, &t)| if i < 4 { 0.0 } else { t - 3.0 })
-            .collect();
-        assert!((resample(&times, &kinked, 3.5) - 0.5).abs() < 1e-12);
-    }
-
-    #[test]
-    fn next_peak_skips_the_highest_and_its_neighbours() {
-        assert_eq!(next_peak(&[0.0, 1.0, 3.0, 1.0, 0.0, -2.0, 0.0]), Some(2.0));
-        assert_eq!(next_peak(&[0.0, 1.0, 2.0, 3.0]), None);
     }
 }
