@@ -192,14 +192,27 @@ pub(super) fn randps(w: &mut CardWriter) -> Result<()> {
 
 /// A TABLED1 of 1.0 over every frequency: the load's shape is flat, the PSD does the rest.
 pub(super) fn unit_load_table(w: &mut CardWriter, top: f64, axes: bool) -> Result<()> {
-    let mut f = vec![Field::Int(LOAD_TABLE)];
+    tabled1(w, LOAD_TABLE, axes, [(0.0, 1.0), (top, 1.0)])
+}
+
+/// TABLED1 `id` through `points` (x, y); `axes` writes MSC's LINEAR LINEAR, blank (linear)
+/// where a dialect reads no axis types.
+pub(super) fn tabled1(
+    w: &mut CardWriter,
+    id: i64,
+    axes: bool,
+    points: impl IntoIterator<Item = (f64, f64)>,
+) -> Result<()> {
+    let mut f = vec![Field::Int(id)];
     if axes {
         f.extend([Field::from("LINEAR"), Field::from("LINEAR")]);
     } else {
         f.extend([Field::Blank, Field::Blank]);
     }
     f.extend(std::iter::repeat_n(Field::Blank, 5));
-    f.extend([0.0, 1.0, top, 1.0].map(Field::Real));
+    for (x, y) in points {
+        f.extend([Field::Real(x), Field::Real(y)]);
+    }
     f.push("ENDT".into());
     w.card(&Card::new("TABLED1", f))
 }

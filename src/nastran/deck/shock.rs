@@ -70,18 +70,7 @@ pub(super) fn shock_drive(
         "  {} knots in length/s^2 (a half-sine in chords), zero to {end:e} s: TABLED1 extrapolates beyond its ends",
         knots.len()
     ));
-    let mut f = vec![Field::Int(PULSE_TABLE)];
-    if table_axes {
-        f.extend([Field::from("LINEAR"), Field::from("LINEAR")]);
-    } else {
-        f.extend([Field::Blank, Field::Blank]);
-    }
-    f.extend(std::iter::repeat_n(Field::Blank, 5));
-    for (t, a) in knots {
-        f.extend([Field::Real(t), Field::Real(a)]);
-    }
-    f.push("ENDT".into());
-    w.card(&Card::new("TABLED1", f))?;
+    tabled1(w, PULSE_TABLE, table_axes, knots)?;
     let highest = deck.modes.frequencies_hz().into_iter().fold(0.0, f64::max);
     w.comment(&format!(
         "time steps: {} of {:e} s over the window {:e} s, output at every step",

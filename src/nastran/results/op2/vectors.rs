@@ -9,7 +9,7 @@
 //! complex rows).
 
 use super::table3::{Table3, node, point_type};
-use super::words::{Word, Words, per_layout};
+use super::words::{Row, Word, Words, per_layout};
 use crate::nastran::results::complex::Form;
 use crate::nastran::results::transient::{self, Cursor};
 use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointTable, TransientTable};
@@ -105,12 +105,8 @@ fn transient_rows<W: Word>(
     let mut cursor: Option<Cursor> = None;
     let mut off_time = false;
     for r in data.rows_as::<W>(REAL_ROW) {
-        let (grid, time) = match sort2_grid {
-            Some(g) => (g, r.real(0)),
-            None => match node(r.int(0)) {
-                Some(g) => (g, t3.word5_real),
-                None => continue,
-            },
+        let Some((grid, time)) = row_point(&r, t3, sort2_grid) else {
+            continue;
         };
         let Some(point_type) = point_type(r.int(1)) else {
             continue;
@@ -162,12 +158,8 @@ fn complex_rows<W: Word>(
 ) {
     let complex_mode = t3.analysis == 9;
     for r in data.rows_as::<W>(COMPLEX_ROW) {
-        let (grid, frequency) = match sort2_grid {
-            Some(g) => (g, r.real(0)),
-            None => match node(r.int(0)) {
-                Some(g) => (g, t3.word5_real),
-                None => continue,
-            },
+        let Some((grid, frequency)) = row_point(&r, t3, sort2_grid) else {
+            continue;
         };
         let (re, im) = form.re_im(r.reals(2), r.reals(8));
         out.push(ComplexVector {
@@ -198,5 +190,14 @@ pub fn set_frequencies(out: &mut FeResults) {
                     .filter(|&l| l >= 0.0)
                     .map(|l| l.sqrt() / std::f64::consts::TAU)
             });
+    }
+}
+
+/// A row's grid and its time or frequency: SORT2 rows start with the time or frequency of the
+/// block's one grid, SORT1 rows with the grid of the block's one time or frequency (table 3).
+fn row_point<W: Word>(r: &Row<'_, W>, t3: &Table3, sort2_grid: Option<u32>) -> Option<(u32, f64)> {
+    match sort2_grid {
+        Some(g) => Some((g, r.real(0))),
+        None => Some((node(r.int(0))?, t3.word5_real)),
     }
 }
