@@ -29,6 +29,8 @@ use crate::shock::{ShockResponse, ShockSolution, solve_shock, srs};
 use crate::solve::{Modes, Quantity};
 use history::{argmax_abs, next_peak, resample};
 use serde::Serialize;
+use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
 
 /// Where the base input is named in the deltas.
 pub const BASE_INPUT: &str = "base";
@@ -108,6 +110,7 @@ pub fn compare_shock(
     warnings: &mut Vec<String>,
 ) -> Result<ShockComparison> {
     let mut out = ShockComparison::default();
+    let mut solved: BTreeMap<&str, ShockSolution> = BTreeMap::new();
     for file in files.iter().filter(|f| is_transient(f)) {
         let label = file_label(&file.path.display().to_string());
         let shock = match &file.shock {
@@ -131,8 +134,12 @@ pub fn compare_shock(
             ));
             continue;
         };
-        let native = solve_shock(model, modes, shock)?;
-        compare_file(model, modes, shock, &native, file, &mut out);
+        // Solved once per pulse, however many FE runs of it are compared.
+        let native = match solved.entry(shock.name.as_str()) {
+            Entry::Occupied(e) => e.into_mut(),
+            Entry::Vacant(e) => e.insert(solve_shock(model, modes, shock)?),
+        };
+        compare_file(model, modes, shock, native, file, &mut out);
     }
     Ok(out)
 }
