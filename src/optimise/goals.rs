@@ -55,6 +55,9 @@ pub struct Margin {
     pub item: String,
     pub value: f64,
     pub limit: String,
+    /// The limit itself, for a report that prints it in other units.
+    #[serde(skip)]
+    pub bounds: Limit,
     /// In the value's units; negative when violated.
     pub margin: f64,
     pub relative_margin: f64,
@@ -458,6 +461,7 @@ pub fn worst(items: &[Item]) -> Margin {
             item: i.label.clone(),
             value: i.value,
             limit: limit_text(&i.limit),
+            bounds: i.limit,
             margin,
             relative_margin,
         },
@@ -465,6 +469,7 @@ pub fn worst(items: &[Item]) -> Margin {
             item: String::new(),
             value: 0.0,
             limit: limit_text(&Limit::None),
+            bounds: Limit::None,
             margin: 0.0,
             relative_margin: 0.0,
         },

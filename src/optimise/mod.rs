@@ -22,7 +22,10 @@ pub use crate::model::schema::optimise::OptimiseFile;
 pub use goals::{
     Evaluation, Evaluator, Item, Margin, Measured, limit_text, objective_value, worst,
 };
-pub use output::{describe as describe_variable, history_csv, optimised_model_toml};
+pub use output::{
+    describe as describe_variable, history_csv, optimised_model_toml,
+    value_text as variable_value_text,
+};
 pub use pareto::non_dominated;
 pub use problem::{
     Goal, Limit, Measure, Problem, Samples, Sense, Statistic, Variable, VariableKind,

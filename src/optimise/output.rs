@@ -1,13 +1,14 @@
 //! What `optimise` leaves on disk besides the report: the optimised model (the input model's
 //! text with the isolators replaced, loadable by `Model::load` from anywhere) and the history.
 
-use super::problem::{Problem, VariableKind};
+use super::problem::{Problem, Variable, VariableKind};
 use super::search::Record;
 use super::variables::Design;
 use crate::error::{Error, Result};
 use crate::files::csv_text;
 use crate::model::Model;
 use crate::model::file::{isolator, number};
+use crate::report::number::figures;
 use std::fmt::Write as _;
 use toml_edit::{DocumentMut, Item};
 
@@ -93,13 +94,34 @@ fn written(text: &str) -> Result<DocumentMut> {
     })
 }
 
+/// A variable's value as the report prints it: `× 1.25000` for a stiffness scale, `35.6000°`
+/// for a tilt, `2.50000 mm` for a shift, the part's name for a catalogue choice.
+pub fn value_text(v: &Variable, u: f64, model: &Model) -> String {
+    match &v.kind {
+        VariableKind::Stiffness { .. } => format!("× {}", figures(v.value(u), 6)),
+        VariableKind::Tilt { .. } => format!("{}°", figures(u, 6)),
+        VariableKind::Position { .. } => {
+            format!("{} {}", figures(u, 6), model.units.length_symbol())
+        }
+        VariableKind::Catalogue { .. } => v.part(u).map_or("?", |p| p.name.as_str()).into(),
+    }
+}
+
 /// One line per variable: what it did to which isolators.
-pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
+pub fn describe(v: &Variable, u: f64, model: &Model) -> String {
     let names = |list: &[usize]| -> String {
         list.iter()
             .map(|&i| model.isolators[i].name.as_str())
             .collect::<Vec<_>>()
             .join(", ")
+    };
+    let value = value_text(v, u, model);
+    let mirrored = |mirror: &[usize]| {
+        if mirror.is_empty() {
+            String::new()
+        } else {
+            format!(", {} by {}", names(mirror), value_text(v, -u, model))
+        }
     };
     match &v.kind {
         VariableKind::Stiffness {
@@ -112,11 +134,10 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
                 .map(|(a, _)| *a)
                 .collect();
             format!(
-                "{}: stiffness {} of {} × {}",
+                "{}: stiffness {} of {} {value}",
                 v.name,
                 axes.join(", "),
                 names(isolators),
-                v.value(u)
             )
         }
         VariableKind::Tilt {
@@ -125,18 +146,13 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
             axis,
             ..
         } => format!(
-            "{}: {} tilted by {}° about [{}, {}, {}] through their elastic centres{}",
+            "{}: {} tilted by {value} about [{}, {}, {}] through their elastic centres{}",
             v.name,
             names(isolators),
-            u,
             axis.x,
             axis.y,
             axis.z,
-            if mirror.is_empty() {
-                String::new()
-            } else {
-                format!(", {} by {}°", names(mirror), -u)
-            }
+            mirrored(mirror)
         ),
         VariableKind::Position {
             isolators,
@@ -144,22 +160,16 @@ pub fn describe(v: &super::problem::Variable, u: f64, model: &Model) -> String {
             coordinate,
             ..
         } => format!(
-            "{}: {} of {} moved by {}{}",
+            "{}: {} of {} moved by {value}{}",
             v.name,
             ["x", "y", "z"][*coordinate],
             names(isolators),
-            u,
-            if mirror.is_empty() {
-                String::new()
-            } else {
-                format!(", {} by {}", names(mirror), -u)
-            }
+            mirrored(mirror)
         ),
         VariableKind::Catalogue { isolators, .. } => format!(
-            "{}: {} are catalogue part {}",
+            "{}: {} are catalogue part {value}",
             v.name,
             names(isolators),
-            v.part(u).map_or("?", |p| p.name.as_str())
         ),
     }
 }

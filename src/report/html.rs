@@ -24,7 +24,7 @@ div.title-block table{width:100%;margin:0;font-size:.9em}div.title-block td{heig
 figure{margin:1em 0}figcaption{font-size:.85em;font-style:italic;color:#334}figure.table figcaption{margin-bottom:.2em}\
 img{max-width:100%;border:1px solid #ddd}code{font-size:.85em;word-break:break-all}\
 @page{size:A4;margin:16mm 12mm 14mm 12mm;@bottom-right{content:\"Page \" counter(page) \" of \" counter(pages);font:8pt 'DejaVu Sans',sans-serif}}\
-@media print{body{max-width:none;margin:0;font-size:9pt}h1,h2,h3{break-after:avoid}\
+@media print{body{max-width:none;margin:0;font-size:9pt}h1,h2,h3,figure.table figcaption{break-after:avoid}\
 figure:not(.table),tr,img{break-inside:avoid}thead{display:table-header-group}table{font-size:7pt}td,th{padding:2px 4px}\
 table{width:100%}img{max-height:72mm;width:auto}section.summary figure:not(.table){display:inline-block;width:49.5%;margin:0}\
 section.summary img{max-height:none;width:100%}a{color:inherit;text-decoration:none}}";

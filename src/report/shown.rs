@@ -3,7 +3,8 @@
 //! show it; anything else in the model's own units.
 
 use crate::model::{AsdUnit, Model};
-use crate::solve::random::Quantity;
+use crate::solve::NamedResult;
+use crate::solve::random::{Quantity, outputs};
 
 /// How a response is shown: multiply the model-unit value by `scale` to get it in `unit`.
 pub struct Shown {
@@ -16,7 +17,8 @@ pub struct Shown {
 
 /// The amplitude (RMS) of `quantity` under `excitation`, whose model units are `model_unit`.
 pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
-    if in_g(model, excitation, quantity) {
+    // A rotational acceleration (rad/s²) stays in its own unit: g measures linear ones only.
+    if model_unit == model.units.acceleration_symbol() && in_g(model, excitation, quantity) {
         Shown {
             scale: 1.0 / model.units.gravity,
             unit: "g".into(),
@@ -37,8 +39,14 @@ pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit
 
 /// The PSD of `quantity` under `excitation`, whose model units are `model_unit`.
 pub fn psd(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
-    let a = amplitude(model, excitation, quantity, "");
-    if a.unit == "g" {
+    let linear = format!("({})^2/Hz", model.units.acceleration_symbol());
+    let a = amplitude(
+        model,
+        excitation,
+        quantity,
+        &model.units.acceleration_symbol(),
+    );
+    if model_unit == linear && a.unit == "g" {
         Shown {
             scale: a.scale * a.scale,
             unit: "g^2/Hz".into(),
@@ -59,4 +67,27 @@ fn in_g(model: &Model, excitation: &str, quantity: Quantity) -> bool {
             .excitations
             .iter()
             .any(|e| e.name == excitation && e.asd.unit == AsdUnit::GSquaredPerHz)
+}
+
+/// How a named result is shown: a frequency in Hz, a deflection in the model's length, an RMS
+/// as [`amplitude`] shows it.
+pub fn named(model: &Model, result: &NamedResult) -> Shown {
+    let plain = |unit: &str| Shown {
+        scale: 1.0,
+        unit: unit.into(),
+        gravity: None,
+    };
+    match *result {
+        NamedResult::Frequency { .. } => plain("Hz"),
+        NamedResult::Deflection { .. } => plain(model.units.length_symbol()),
+        NamedResult::Rms { excitation, output } => match outputs(model).get(output) {
+            Some(o) => amplitude(
+                model,
+                &model.excitations[excitation].name,
+                o.quantity,
+                &o.units,
+            ),
+            None => plain(""),
+        },
+    }
 }

@@ -369,3 +369,49 @@ fn optimise_verify_refuses_a_missing_solver_before_writing() {
     );
     assert!(!dir.exists(), "optimise wrote {}", dir.display());
 }
+
+#[test]
+fn the_readme_example_says_its_start_broke_the_band_and_prints_margins_in_the_users_units() {
+    // The paper's box starts with mode 1 at 14.99768 Hz (SPEC §9), below the 15–60 Hz band:
+    // (15 − 14.99768)/15 = 0.01548 % short, so the optimum's higher RMS is no regression.
+    let out_dir = temp_dir("optimise-readme-example");
+    let model = common::fixture("vane1958-optimise/model.toml");
+    let out = isoverify(&[
+        "optimise",
+        model.to_str().unwrap(),
+        "-o",
+        out_dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let json: Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let notes = json["notes"].to_string();
+    assert!(
+        notes.contains("mode 1 is 14.9977 Hz against 15 to 60 Hz, 0.01548 % short"),
+        "{notes}"
+    );
+    assert!(notes.contains("worse after") && notes.contains("the start was infeasible"));
+    assert_eq!(json["constraints"][0]["unit"], "Hz");
+    assert_eq!(json["constraints"][2]["unit"], "mm");
+    assert_eq!(json["constraints"][3]["unit"], "N");
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    // The decoupling constraint ends on its limit: −2.2e-16 is round-off, not a violation.
+    assert_eq!(json["constraints"][1]["met"], true);
+    assert!(report.contains("| 0 (at the limit) |"), "{report}");
+    assert!(
+        !report.contains("-0.0000") && !report.contains("-0 "),
+        "{report}"
+    );
+    // The RMS objective in g (the ASD is in g²/Hz): the JSON's mm/s² over 9806.65.
+    let before_g = json["objectives"][0]["before"].as_f64().unwrap() / 9806.65;
+    assert!(
+        report.contains(&format!("| — | {before_g:.5} |")),
+        "{before_g} {report}"
+    );
+    // A tilt in degrees to six figures, not seventeen.
+    let tilt = json["variables"][1]["value"].as_f64().unwrap();
+    assert!(
+        report.contains(&format!("| tilt | tilt | 0° | {tilt:.4}° |")),
+        "{report}"
+    );
+}

@@ -31,36 +31,29 @@ fn key_outputs(study: &Study, results: &Results) -> Vec<usize> {
     keys
 }
 
-/// How an output is shown: its model-unit values times `scale` in `unit` (ASCII) — Hz for a
-/// frequency, the model's length for a deflection, an RMS in the user's units (g when the ASD
-/// is in g²/Hz).
+/// How an output is shown: its model-unit values times `scale` in `unit` (ASCII), as
+/// [`crate::report::shown::named`] says.
 pub(super) struct OutputUnit {
     scale: f64,
     unit: String,
 }
 
 fn output_unit(model: &Model, name: &str) -> OutputUnit {
-    use crate::solve::random::Quantity;
-    let u = &model.units;
-    let parts: Vec<&str> = name.split('.').collect();
-    let plain = |unit: String| OutputUnit { scale: 1.0, unit };
-    match parts.as_slice() {
-        ["frequency", ..] => plain("Hz".into()),
-        ["deflection", ..] => plain(u.length_symbol().into()),
-        ["rms", excitation, _point, quantity, _component] => {
-            let (q, model_unit) = match *quantity {
-                "displacement" => (Quantity::Displacement, u.length_symbol().to_string()),
-                "velocity" => (Quantity::Velocity, u.velocity_symbol()),
-                "acceleration" => (Quantity::Acceleration, u.acceleration_symbol()),
-                _ => return plain(String::new()),
-            };
-            let shown = crate::report::shown::amplitude(model, excitation, q, &model_unit);
+    let plain = |unit: &str| OutputUnit {
+        scale: 1.0,
+        unit: unit.into(),
+    };
+    match crate::solve::NamedResult::resolve(model, name) {
+        Ok(result) => {
+            let shown = crate::report::shown::named(model, &result);
             OutputUnit {
                 scale: shown.scale,
                 unit: shown.unit,
             }
         }
-        _ => plain(String::new()),
+        // `frequency.tracked.N`: the nominal mode N followed by MAC, a frequency all the same.
+        Err(_) if name.starts_with("frequency.") => plain("Hz"),
+        Err(_) => plain(""),
     }
 }
 
