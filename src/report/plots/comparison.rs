@@ -25,6 +25,7 @@ pub(super) fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8
             .configure_mesh()
             .x_desc("pair (native mode order)")
             .y_desc("frequency [Hz]")
+            .max_light_lines(1)
             .x_labels(set.pairs.len() + 1)
             .x_label_formatter(&|v| ticks::integer(*v))
             .y_label_formatter(&|v| ticks::linear(*v, f_max))
@@ -96,6 +97,7 @@ pub(super) fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8
             .configure_mesh()
             .x_desc("pair")
             .y_desc("difference [%]")
+            .max_light_lines(1)
             .x_labels(set.pairs.len() + 1)
             .x_label_formatter(&|v| ticks::integer(*v))
             .y_label_formatter(&|v| ticks::linear(*v, 2.0 * worst))
@@ -122,14 +124,18 @@ pub(super) fn frequencies(c: &Comparison, set: &ModeComparison) -> Result<Vec<u8
                     .map_err(render_error)?;
             }
         } else {
-            for (arrow, y) in [("▲", worst * 0.97), ("▼", -worst * 0.75)] {
-                chart
-                    .draw_series([Text::new(
-                        format!("{arrow} ±{limit} % off scale"),
-                        (0.52, y),
-                        (FONT, 13).into_font().color(&amber),
-                    )])
-                    .map_err(render_error)?;
+            // Arrows alone at the panel's corners, clear of the bars' labels: the caption
+            // says how far past the scale the band reaches.
+            for (arrow, y) in [("▲", worst * 0.97), ("▼", -worst * 0.8)] {
+                for x in [0.52, n + 0.38] {
+                    chart
+                        .draw_series([Text::new(
+                            arrow,
+                            (x, y),
+                            (FONT, 14).into_font().color(&amber),
+                        )])
+                        .map_err(render_error)?;
+                }
             }
         }
         chart
