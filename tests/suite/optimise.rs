@@ -39,6 +39,12 @@ fn four_mounts(ax: f64, ay: f64, az: f64, kp: f64, r: f64, extra: &str) -> Strin
 fn optimised(name: &str, text: &str, code: i32) -> (PathBuf, PathBuf, Value) {
     let model = temp_model(name, text);
     let out_dir = temp_dir(&format!("{name}-out"));
+    let json = optimise_json(&model, &out_dir, code);
+    (model, out_dir, json)
+}
+
+/// `optimise MODEL -o OUT --json`, its exit code asserted.
+fn optimise_json(model: &std::path::Path, out_dir: &std::path::Path, code: i32) -> Value {
     let out = isoverify(&[
         "optimise",
         model.to_str().unwrap(),
@@ -47,8 +53,7 @@ fn optimised(name: &str, text: &str, code: i32) -> (PathBuf, PathBuf, Value) {
         "--json",
     ]);
     assert_exit(&out, code);
-    let json = serde_json::from_str(&stdout(&out)).unwrap();
-    (model, out_dir, json)
+    serde_json::from_str(&stdout(&out)).unwrap()
 }
 
 fn run_json(name: &str, text: &str, code: i32) -> Value {
@@ -375,16 +380,11 @@ fn the_readme_example_says_its_start_broke_the_band_and_prints_margins_in_the_us
     // The paper's box starts with mode 1 at 14.99768 Hz (SPEC §9), below the 15–60 Hz band:
     // (15 − 14.99768)/15 = 0.01548 % short, so the optimum's higher RMS is no regression.
     let out_dir = temp_dir("optimise-readme-example");
-    let model = common::fixture("vane1958-optimise/model.toml");
-    let out = isoverify(&[
-        "optimise",
-        model.to_str().unwrap(),
-        "-o",
-        out_dir.to_str().unwrap(),
-        "--json",
-    ]);
-    assert_exit(&out, 0);
-    let json: Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let json = optimise_json(
+        &common::fixture("vane1958-optimise/model.toml"),
+        &out_dir,
+        0,
+    );
     let notes = json["notes"].to_string();
     assert!(
         notes.contains("mode 1 is 14.9977 Hz against 15 to 60 Hz, 0.01548 % short"),
