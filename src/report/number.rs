@@ -48,10 +48,11 @@ pub fn signed(v: f64, n: usize) -> String {
 /// A value that is round-off beside `floor` (what the data can resolve), said as such instead
 /// of printed as data: `round-off (< 0.001774 mm)`.
 pub fn round_off(floor: f64, unit: &str) -> String {
+    // Four figures however small: `sig` would print a floor below 1e-12 as 0.
     if unit.is_empty() {
-        format!("round-off (< {})", sig(floor))
+        format!("round-off (< {})", figures(floor, 4))
     } else {
-        format!("round-off (< {} {unit})", sig(floor))
+        format!("round-off (< {} {unit})", figures(floor, 4))
     }
 }
 

@@ -142,3 +142,52 @@ fn report_renders_in_chromium() {
         "the screenshot shows the plots ({blue} blue pixels)"
     );
 }
+
+/// The paper's box is symmetric about its CG plane, so under z an isolator's r force is zero
+/// whatever the mounts' scatter: the solver's 1e-12 N beside a 6668 N p force is round-off and
+/// said so. A rotation keeps its own unit (rad/s², not g: the ASD's g²/Hz is linear).
+#[test]
+fn round_off_outputs_are_said_to_be_and_rotations_keep_their_units() {
+    let dir = temp_dir("uncertainty-round-off");
+    let model = dir.join("model.toml");
+    std::fs::write(
+        &model,
+        format!(
+            "{}\n[uncertainty]\nsamples = 64\nseed = 3\noutputs = [\"rms.flat-z.isolator:I.force.p\", \
+             \"rms.flat-z.isolator:I.force.r\", \"rms.flat-z.cg.acceleration.R1\"]\n\
+             [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\n\
+             tolerance = 0.15\n",
+            vane_text()
+        ),
+    )
+    .unwrap();
+    let out = isoverify(&[
+        "uncertainty",
+        model.to_str().unwrap(),
+        "-o",
+        dir.join("report").to_str().unwrap(),
+    ]);
+    assert_exit(&out, 0);
+    let md = std::fs::read_to_string(dir.join("report/report.md")).unwrap();
+    let row = |name: &str| {
+        md.lines()
+            .find(|l| l.starts_with(&format!("| `{name}` |")))
+            .unwrap_or_else(|| panic!("no row {name}:\n{md}"))
+            .to_string()
+    };
+    assert!(
+        row("rms.flat-z.isolator:I.force.r")
+            .starts_with("| `rms.flat-z.isolator:I.force.r` | N | round-off (< "),
+        "{md}"
+    );
+    let p = row("rms.flat-z.isolator:I.force.p");
+    assert!(
+        p.starts_with("| `rms.flat-z.isolator:I.force.p` | N | 6668 |"),
+        "{p}"
+    );
+    assert!(
+        row("rms.flat-z.cg.acceleration.R1")
+            .starts_with("| `rms.flat-z.cg.acceleration.R1` | rad/s² |"),
+        "{md}"
+    );
+}

@@ -40,18 +40,59 @@ fn parameters(study: &Study) -> Section {
     Section::new("Parameters", vec![Block::Table(table)])
 }
 
+/// An output's largest magnitude over the nominal and the samples.
+fn largest(nominal: f64, m: &crate::uncertainty::statistics::Summary) -> f64 {
+    [nominal, m.min, m.max]
+        .into_iter()
+        .fold(0.0, |a: f64, v| a.max(v.abs()))
+}
+
+/// Per output, the level below which it is round-off: a billionth of the largest value of the
+/// outputs that differ from it only in component and share its unit (an isolator's r force
+/// beside its p force, a rigid-body frequency beside the elastic ones).
+fn round_off_floors(r: &Results, units: &[super::OutputUnit]) -> Vec<f64> {
+    let group = |i: usize| {
+        let name = &r.outputs[i].name;
+        (
+            name.rsplit_once('.').map_or(name.as_str(), |(g, _)| g),
+            &units[i].unit,
+        )
+    };
+    (0..r.outputs.len())
+        .map(|i| {
+            let peak = (0..r.outputs.len())
+                .filter(|&j| group(j) == group(i))
+                .map(|j| largest(r.outputs[j].nominal, &r.summaries[j]))
+                .fold(0.0, f64::max);
+            1e-9 * peak
+        })
+        .collect()
+}
+
 fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
+    let floors = round_off_floors(r, units);
     let rows = r
         .outputs
         .iter()
         .zip(&r.summaries)
-        .zip(units)
-        .map(|((o, m), u)| {
+        .zip(units.iter().zip(floors))
+        .map(|((o, m), (u, floor))| {
+            let unit = crate::report::number::pretty_unit(&u.unit);
+            let size = largest(o.nominal, m);
+            if size > 0.0 && size < floor {
+                let mut row = vec![
+                    format!("`{}`", o.name),
+                    unit,
+                    crate::report::number::round_off(floor * u.scale, ""),
+                ];
+                row.resize(14, "—".into());
+                return row;
+            }
             let sig = |v: f64| sig(v * u.scale);
             let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
             vec![
                 format!("`{}`", o.name),
-                crate::report::number::pretty_unit(&u.unit),
+                unit,
                 sig(o.nominal),
                 sig(m.mean),
                 sig(m.std),
