@@ -1,7 +1,8 @@
 //! Line-by-line reading with a bounded buffer: CR/LF and LF line ends, invalid UTF-8 replaced,
 //! over-long lines cut (a multi-GB file without newlines must not become one String). A line
 //! that lies whole in the reader's buffer is handed out from it, found with memchr and not
-//! copied; only a line across the buffer's end is gathered into a line buffer.
+//! copied; only a line across the buffer's end is gathered into a line buffer. Printed output
+//! is ASCII, which is checked faster than UTF-8 is validated.
 
 use std::io::{self, BufRead};
 
@@ -41,6 +42,10 @@ impl<R: BufRead> Lines<R> {
             let line = available[..end]
                 .strip_suffix(b"\r")
                 .unwrap_or(&available[..end]);
+            if line.is_ascii() {
+                // SAFETY: ASCII is UTF-8.
+                return Ok(Some(unsafe { std::str::from_utf8_unchecked(line) }));
+            }
             if let Ok(text) = std::str::from_utf8(line) {
                 return Ok(Some(text));
             }
