@@ -552,3 +552,44 @@ fn a_malformed_row_is_refused_with_its_line_and_column() {
     // Nothing readable at all is an error, not empty results.
     assert!(parse_bytes(b"not a solver's output\nat all\n", "text.f06").is_err());
 }
+
+/// The punch record grammar refuses a malformed point record and a malformed `-CONT-` record,
+/// naming each one's line and column and what it expected there, and reads on.
+#[test]
+fn a_malformed_punch_record_is_refused_with_its_line_and_column() {
+    let pch = [
+        "$TITLE   = GRAMMAR TEST                                                        1",
+        "$EIGENVECTOR                                                                   2",
+        "$REAL OUTPUT                                                                   3",
+        "$SUBCASE ID =           1                                                      4",
+        "$EIGENVALUE =  3.947842E+03  MODE =     1                                      5",
+        "         1       G      1.000000E+00      0.000000E+00      0.000000E+00       6",
+        "-CONT-                  0.000000E+00      0.000000E+00      0.000000E+00       7",
+        // Line 8: T2 (from column 43) is not a number.
+        "         2       G      2.000000E+00      X.000000E+00      0.000000E+00       8",
+        "-CONT-                  0.000000E+00      0.000000E+00      0.000000E+00       9",
+        "         3       G      3.000000E+00      0.000000E+00      0.000000E+00      10",
+        "-CONT-                  0.000000E+00      0.000000E+00      0.000000E+00      11",
+        "         4       G      4.000000E+00      0.000000E+00      0.000000E+00      12",
+        // Line 13: R3 stops at its letter O (column 67).
+        "-CONT-                  0.000000E+00      0.000000E+00      0.0000O0E+00      13",
+    ]
+    .join("\n");
+    let r = match parse_bytes(pch.as_bytes(), "grammar.pch") {
+        Ok(r) => r,
+        Err(e) => panic!("{e}"),
+    };
+    let grids: Vec<(u32, f64)> = r.eigenvectors[0]
+        .points
+        .iter()
+        .map(|p| (p.grid, p.values[0]))
+        .collect();
+    assert_eq!(grids, [(1, 1.0), (3, 3.0), (4, 4.0)]);
+    assert!(
+        r.warnings.iter().any(|w| w.contains("2 punch record(s)")
+            && w.contains("line 8, column 43: expected a number")
+            && w.contains("line 13, column 67: expected a number")),
+        "{:?}",
+        r.warnings
+    );
+}

@@ -11,23 +11,30 @@
 //! A real point takes two lines (T1–T3, R1–R3), a complex one four (real then imaginary parts,
 //! or magnitudes then phases). XYPUNCH from NASTRAN-95 writes bare `n  x  y` rows, one block per
 //! curve with `n` restarting at 1; the f06 of the same run names them (`--curves-from`).
+//! `records.rs` is the grammar of each record; this file keeps what they say in results.
+
+mod records;
 
 use super::complex::Form;
 use super::lines::Lines;
-use super::number::{all_numbers, fields, integer_after, number, numbers, value_after};
+use super::number::{Refusal, Row};
 use super::{
     ComplexVector, Curve, CurvePoints, Eigenvector, FeResults, FileKind, PointTable, PointValues,
     Solver,
 };
+use records::Header;
 use std::collections::BTreeSet;
 use std::io::{self, BufRead};
 
 /// Columns 73–80 hold the sequence number.
 const DATA_COLUMNS: usize = 72;
 
+/// The start of a continuation record.
+const CONTINUATION: &[u8] = b"-CONT-";
+
 /// True when the first line with text is a punch record.
 pub fn looks_like_punch(first: &str) -> bool {
-    first.starts_with('$') || xy_row(data_part(first)).is_some()
+    first.starts_with('$') || xy_row(data_part(first).as_bytes()).is_some()
 }
 
 fn data_part(line: &str) -> &str {
@@ -35,10 +42,12 @@ fn data_part(line: &str) -> &str {
 }
 
 /// `n  x  y` (NASTRAN-95) or `x  y` → (n, x, y).
-fn xy_row(data: &str) -> Option<(Option<f64>, f64, f64)> {
-    match all_numbers(data)?[..] {
-        [n, x, y] if n.fract() == 0.0 => Some((Some(n), x, y)),
-        [x, y] => Some((None, x, y)),
+fn xy_row(data: &[u8]) -> Option<(Option<f64>, f64, f64)> {
+    let mut row = Row::default();
+    row.read(data, 0).ok()?;
+    match *row.items() {
+        [(_, n), (_, x), (_, y)] if n.fract() == 0.0 => Some((Some(n), x, y)),
+        [(_, x), (_, y)] => Some((None, x, y)),
         _ => None,
     }
 }
@@ -52,11 +61,10 @@ enum Block {
     Skipped,
 }
 
-/// A point's first line and its `-CONT-` lines, until the next point.
+/// A point's first line, until the next point; its values are the reader's `values`.
 struct Point {
     id: f64,
-    point_type: Option<char>,
-    values: Vec<f64>,
+    point_type: char,
 }
 
 struct Reader<'a> {
@@ -72,7 +80,12 @@ struct Reader<'a> {
     /// SORT2: the point whose frequencies follow.
     sort2_point: Option<u32>,
     point: Option<Point>,
+    /// The values of `point`'s first line and its `-CONT-` lines (one buffer for all points).
+    values: Vec<f64>,
     short_points: u64,
+    /// Records the grammar refuses: how many, and the first few named by line and column.
+    refused: u64,
+    refused_first: Vec<String>,
     /// The index of the last XY pair, to see a new curve start.
     last_xy_index: Option<f64>,
     start_new_curve: bool,
@@ -95,21 +108,31 @@ pub fn parse<R: BufRead>(
         frequency_hz: None,
         sort2_point: None,
         point: None,
+        values: Vec::with_capacity(12),
         short_points: 0,
+        refused: 0,
+        refused_first: Vec::new(),
         last_xy_index: None,
         start_new_curve: true,
         bulk_cards: BTreeSet::new(),
     };
     let mut headers = 0u64;
+    let mut line_no = 0u64;
     while let Some(line) = lines.next_line()? {
-        let data = data_part(line);
-        if data.starts_with('$') {
+        line_no += 1;
+        let data = data_part(line).as_bytes();
+        let read = if data.starts_with(b"$") {
             headers += 1;
-            reader.header(data);
-        } else if let Some(rest) = data.strip_prefix("-CONT-") {
-            reader.continuation(rest);
-        } else if !data.trim().is_empty() {
-            reader.record(data);
+            reader.header(data)
+        } else if data.starts_with(CONTINUATION) {
+            reader.continuation(data)
+        } else if !data.trim_ascii().is_empty() {
+            reader.record(data)
+        } else {
+            Ok(())
+        };
+        if let Err(refusal) = read {
+            reader.refused(line_no, refusal);
         }
     }
     reader.flush_point();
@@ -117,68 +140,47 @@ pub fn parse<R: BufRead>(
 }
 
 impl Reader<'_> {
-    fn header(&mut self, data: &str) {
+    fn header(&mut self, data: &[u8]) -> Result<(), Refusal> {
         self.flush_point();
         self.start_new_curve = true;
-        let text = data[1..].trim_end();
-        if text.starts_with("TITLE") || text.starts_with("SUBTITLE") || text.starts_with("LABEL") {
-            return;
+        // A value the grammar refuses is not kept: the header's field is cleared.
+        let mut refused = None;
+        match records::header(data) {
+            Header::Title => {}
+            Header::Form(form) => self.form = form,
+            Header::Subcase(subcase) => self.subcase = kept(subcase, &mut refused),
+            Header::Eigenvalue(read) => {
+                let read = kept(read, &mut refused);
+                self.eigenvalue = read.map(|(eigenvalue, _)| eigenvalue);
+                self.mode = read.map(|(_, mode)| mode);
+            }
+            Header::Frequency(frequency) => self.frequency_hz = kept(frequency, &mut refused),
+            Header::Point(point) => self.sort2_point = kept(point, &mut refused),
+            Header::Table(name) => {
+                self.block = match name {
+                    b"EIGENVECTOR" => Block::Vectors("EIGENVECTOR"),
+                    b"DISPLACEMENTS" => Block::Vectors("DISPLACEMENT"),
+                    b"VELOCITY" => Block::Vectors("VELOCITY"),
+                    b"ACCELERATION" => Block::Vectors("ACCELERATION"),
+                    _ => Block::Skipped,
+                };
+                self.form = None;
+                self.mode = None;
+                self.eigenvalue = None;
+                self.frequency_hz = None;
+                self.sort2_point = None;
+            }
         }
-        if text.starts_with("REAL OUTPUT") {
-            self.form = None;
-        } else if text.starts_with("REAL-IMAGINARY OUTPUT") {
-            self.form = Some(Form::RealImaginary);
-        } else if text.starts_with("MAGNITUDE-PHASE OUTPUT") {
-            self.form = Some(Form::MagnitudePhase);
-        } else if text.starts_with("SUBCASE ID") {
-            self.subcase = integer_after(text, "SUBCASE ID =");
-        } else if text.starts_with("EIGENVALUE") {
-            self.mode = integer_after(text, "MODE =");
-            self.eigenvalue = eigenvalue(text);
-        } else if text.starts_with("FREQUENCY") {
-            self.frequency_hz = value_after(text, "FREQUENCY =");
-        } else if text.starts_with("POINT ID") {
-            self.sort2_point = integer_after(text, "POINT ID =");
-        } else {
-            self.block = match text {
-                "EIGENVECTOR" => Block::Vectors("EIGENVECTOR"),
-                "DISPLACEMENTS" => Block::Vectors("DISPLACEMENT"),
-                "VELOCITY" => Block::Vectors("VELOCITY"),
-                "ACCELERATION" => Block::Vectors("ACCELERATION"),
-                _ => Block::Skipped,
-            };
-            self.form = None;
-            self.mode = None;
-            self.eigenvalue = None;
-            self.frequency_hz = None;
-            self.sort2_point = None;
-        }
+        refused.map_or(Ok(()), Err)
     }
 
-    fn record(&mut self, data: &str) {
+    fn record(&mut self, data: &[u8]) -> Result<(), Refusal> {
         match self.block {
             Block::Vectors(_) => {
                 self.flush_point();
-                let mut parts = fields(data);
-                let id = parts.next().and_then(|f| number(f.text));
-                let point_type = parts.next().and_then(|f| f.text.chars().next());
-                let (Some(id), Some(point_type)) = (id, point_type) else {
-                    self.short_points += 1;
-                    return;
-                };
-                let mut values = Vec::with_capacity(12);
-                let rest = data
-                    .get(parts.next().map_or(data.len(), |f| f.start)..)
-                    .unwrap_or("");
-                if Self::numbers(rest, &mut values) {
-                    self.point = Some(Point {
-                        id,
-                        point_type: Some(point_type),
-                        values,
-                    });
-                } else {
-                    self.short_points += 1;
-                }
+                self.values.clear();
+                let (id, point_type) = records::point(data, &mut self.values)?;
+                self.point = Some(Point { id, point_type });
             }
             _ if bulk_card(data).is_some() => {
                 self.bulk_cards.extend(bulk_card(data));
@@ -186,26 +188,27 @@ impl Reader<'_> {
             Block::None => self.xy_pair(data),
             Block::Skipped => {}
         }
+        Ok(())
     }
 
-    fn continuation(&mut self, rest: &str) {
-        if let Some(point) = &mut self.point {
-            Self::numbers(rest, &mut point.values);
+    fn continuation(&mut self, data: &[u8]) -> Result<(), Refusal> {
+        match self.point {
+            Some(_) => records::continuation_values(data, CONTINUATION.len(), &mut self.values),
+            None => Ok(()),
         }
     }
 
-    /// Every field of `text` read as numbers onto `out`; false, leaving `out` as it was, when
-    /// one is not a number.
-    fn numbers(text: &str, out: &mut Vec<f64>) -> bool {
-        let before = out.len();
-        let read = numbers(text.as_bytes(), 0, |_, value| {
-            out.push(value);
-            Ok(())
-        });
-        if read.is_err() {
-            out.truncate(before);
+    /// Counts a refused record and names the first few.
+    fn refused(&mut self, line_no: u64, refusal: Refusal) {
+        const NAMED: usize = 5;
+        self.refused += 1;
+        if self.refused_first.len() < NAMED {
+            self.refused_first.push(format!(
+                "line {line_no}, column {}: expected {}",
+                refusal.offset + 1,
+                refusal.expected
+            ));
         }
-        read.is_ok()
     }
 
     /// Stores the point read so far, now that its last `-CONT-` line has passed.
@@ -216,9 +219,10 @@ impl Reader<'_> {
         let Block::Vectors(quantity) = self.block else {
             return;
         };
+        let values = &self.values;
         let expected = if self.form.is_some() { 12 } else { 6 };
-        let scalar = point.point_type == Some('S');
-        if point.values.len() > expected || (point.values.len() < expected && !scalar) {
+        let scalar = point.point_type == 'S';
+        if values.len() > expected || (values.len() < expected && !scalar) {
             self.short_points += 1;
         }
         let grid = if point.id >= 0.0 && point.id.fract() == 0.0 && point.id <= f64::from(u32::MAX)
@@ -229,11 +233,11 @@ impl Reader<'_> {
         };
         match self.form {
             None => {
-                let values = six(&point.values);
+                let values = six(values);
                 if quantity == "EIGENVECTOR" {
                     self.eigenvector_point(PointValues {
                         grid,
-                        point_type: point.point_type,
+                        point_type: Some(point.point_type),
                         coordinate_system: None,
                         values,
                     });
@@ -241,15 +245,15 @@ impl Reader<'_> {
                     let index = self.results.real_vectors_index(quantity, self.subcase);
                     self.results.real_vectors[index].points.push(PointValues {
                         grid,
-                        point_type: point.point_type,
+                        point_type: Some(point.point_type),
                         coordinate_system: None,
                         values,
                     });
                 }
             }
             Some(form) => {
-                let half = point.values.len().div_ceil(2);
-                let (first, second) = point.values.split_at(half);
+                let half = values.len().div_ceil(2);
+                let (first, second) = values.split_at(half);
                 let (re, im) = form.re_im(six(first), six(second));
                 // SORT2 records start with the frequency, SORT1 with the point.
                 let (grid, frequency_hz) = match self.sort2_point {
@@ -266,7 +270,7 @@ impl Reader<'_> {
                     mode: self.mode,
                     eigenvalue,
                     grid,
-                    point_type: point.point_type,
+                    point_type: Some(point.point_type),
                     re,
                     im,
                 });
@@ -300,7 +304,7 @@ impl Reader<'_> {
         }
     }
 
-    fn xy_pair(&mut self, data: &str) {
+    fn xy_pair(&mut self, data: &[u8]) {
         let Some((index, x, y)) = xy_row(data) else {
             return;
         };
@@ -346,6 +350,19 @@ impl Reader<'_> {
                 )
             });
         }
+        if self.refused > 0 {
+            let more = self.refused - self.refused_first.len() as u64;
+            r.warnings.push(format!(
+                "{} punch record(s) the record grammar refuses were skipped: {}{}",
+                self.refused,
+                self.refused_first.join("; "),
+                if more > 0 {
+                    format!("; and {more} more")
+                } else {
+                    String::new()
+                }
+            ));
+        }
         if self.short_points > 0 {
             r.warnings.push(format!(
                 "{} punch record(s) had fewer or more values than their output type needs \
@@ -376,31 +393,22 @@ impl Reader<'_> {
     }
 }
 
-/// The name of a bulk data entry starting the record (`PBAR*`, `DESVAR,…`, `GRID`); None for a
-/// result row, which starts with a number (or is a `-CONT-` line).
-fn bulk_card(data: &str) -> Option<String> {
-    let name: String = data
-        .chars()
-        .take(8)
-        .take_while(|c| c.is_ascii_alphanumeric())
-        .collect();
-    let starts_with_letter = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic());
-    starts_with_letter.then_some(name)
+/// The value read, or None with its refusal kept in `refused`.
+fn kept<T>(read: Result<T, Refusal>, refused: &mut Option<Refusal>) -> Option<T> {
+    read.map_err(|r| *refused = Some(r)).ok()
 }
 
-/// `EIGENVALUE =  8.879894E+03  MODE = 1` or `EIGENVALUE = ( re, im) MODE = 1`.
-fn eigenvalue(text: &str) -> Option<[f64; 2]> {
-    let (_, rest) = text.split_once('=')?;
-    let rest = rest.split("MODE").next()?;
-    let parts: Vec<&str> = rest
-        .split(|c: char| c == '(' || c == ')' || c == ',' || c.is_ascii_whitespace())
-        .filter(|p| !p.is_empty())
+/// The name of a bulk data entry starting the record (`PBAR*`, `DESVAR,…`, `GRID`); None for a
+/// result row, which starts with a number (or is a `-CONT-` line).
+fn bulk_card(data: &[u8]) -> Option<String> {
+    let name: Vec<u8> = data
+        .iter()
+        .take(8)
+        .take_while(|c| c.is_ascii_alphanumeric())
+        .copied()
         .collect();
-    match parts[..] {
-        [re] => Some([number(re)?, 0.0]),
-        [re, im] => Some([number(re)?, number(im)?]),
-        _ => None,
-    }
+    let starts_with_letter = name.first().is_some_and(u8::is_ascii_alphabetic);
+    starts_with_letter.then(|| String::from_utf8_lossy(&name).into_owned())
 }
 
 fn six(values: &[f64]) -> [f64; 6] {
@@ -433,18 +441,6 @@ fn name_curves(results: &mut FeResults, names: &FeResults) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn eigenvalue_headers() {
-        assert_eq!(
-            eigenvalue("EIGENVALUE = (  0.0000000E+00,  2.4578596E+02) MODE =     2"),
-            Some([0.0, 2.4578596E+02])
-        );
-        assert_eq!(
-            eigenvalue("EIGENVALUE =  8.879894E+03  MODE =     1"),
-            Some([8.879894E+03, 0.0])
-        );
-    }
 
     #[test]
     fn punch_is_told_by_its_first_line() {
