@@ -321,6 +321,10 @@ impl Reader {
 /// The word after `key` (`SUBCASE 3`, `COMPONENT DHUB`) at the right of the title line under a
 /// page header — not in the case control echo, where the line starts with its command count.
 fn title_right<'a>(body: &'a str, key: &Needle) -> Option<&'a str> {
+    // The forward search is vectorised, the backward one is not: most lines hold no key at all.
+    if !key.is_in(body) {
+        return None;
+    }
     let (before, after) = key.rsplit_once(body.trim_end())?;
     let word = after.trim();
     let one_word = !word.is_empty() && !word.contains(' ');
