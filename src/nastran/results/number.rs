@@ -151,6 +151,7 @@ fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
 }
 
 /// `digits × 10^power`, rounded once: exact when `digits` < 2^53 and |power| ≤ 22.
+#[inline]
 fn exact_decimal(digits: u64, power: i32) -> Option<f64> {
     const POWERS: [f64; 23] = [
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
@@ -172,39 +173,44 @@ fn exact_decimal(digits: u64, power: i32) -> Option<f64> {
 /// read from fixed positions without a loop. `None` for any other form, which the general
 /// reader takes.
 fn printed_e_format(bytes: &[u8]) -> Option<(f64, usize)> {
-    let &[
-        whole,
-        b'.',
-        f1,
-        f2,
-        f3,
-        f4,
-        f5,
-        f6,
-        b'E',
-        sign,
-        e1,
-        e2,
-        ref after @ ..,
-    ] = bytes
-    else {
+    let (head, after) = bytes.split_first_chunk::<12>()?;
+    let &[whole, b'.', _, _, _, _, _, _, b'E', sign, e1, e2] = head else {
         return None;
     };
-    let digit = |d: u8| d.is_ascii_digit().then(|| u64::from(d - b'0'));
     if after.first().is_some_and(u8::is_ascii_digit) {
         return None;
     }
-    let mut digits = digit(whole)?;
-    for d in [f1, f2, f3, f4, f5, f6] {
-        digits = digits * 10 + digit(d)?;
-    }
-    let exponent = (digit(e1)? * 10 + digit(e2)?) as i32;
+    // `d.dddddd` as the eight digits `0ddddddd`: the point's byte takes the whole digit and
+    // the first byte a leading zero.
+    let word = u64::from_le_bytes([
+        b'0', whole, head[2], head[3], head[4], head[5], head[6], head[7],
+    ]);
+    let digits = eight_digits(word)?;
+    let digit = |d: u8| d.is_ascii_digit().then(|| i32::from(d - b'0'));
+    let exponent = digit(e1)? * 10 + digit(e2)?;
     let exponent = match sign {
         b'+' => exponent,
         b'-' => -exponent,
         _ => return None,
     };
     Some((exact_decimal(digits, exponent - 6)?, 12))
+}
+
+/// The value of eight ASCII digits in a little-endian word (the first byte the most significant
+/// digit), or `None` when a byte is not a digit: the bytes are combined in pairs, then fours,
+/// then the two halves, a few multiplications instead of eight steps.
+fn eight_digits(word: u64) -> Option<u64> {
+    const HIGH: u64 = 0xF0F0_F0F0_F0F0_F0F0;
+    const ZEROS: u64 = 0x3030_3030_3030_3030;
+    const SIXES: u64 = 0x0606_0606_0606_0606;
+    // Each byte is 0x30 + n with n ≤ 9 (n + 6 carries into the high nibble for n > 9).
+    let value = word ^ ZEROS;
+    if word & HIGH != ZEROS || (value + SIXES) & HIGH != 0 {
+        return None;
+    }
+    let pairs = (value * 10 + (value >> 8)) & 0x00FF_00FF_00FF_00FF;
+    let fours = (pairs * 100 + (pairs >> 16)) & 0x0000_FFFF_0000_FFFF;
+    Some((fours * 10_000 + (fours >> 32)) & 0xFFFF_FFFF)
 }
 
 /// The value of a [`fortran_number`] text, without allocating for any printed number.
@@ -477,6 +483,29 @@ mod tests {
         ] {
             let fast = table_decimal(text.as_bytes());
             assert!(fast.is_none() || fast == text.parse::<f64>().ok(), "{text}");
+        }
+    }
+
+    #[test]
+    fn eight_digits_at_once_as_one_by_one() {
+        for text in [
+            "00000000",
+            "12345678",
+            "99999999",
+            "01000000",
+            "00000009",
+            "1234567/",
+            "1234567:",
+            "a2345678",
+            " 2345678",
+            "9999999\u{7f}",
+        ] {
+            let bytes: [u8; 8] = text.as_bytes().try_into().unwrap_or([0; 8]);
+            let slow = text
+                .parse::<u64>()
+                .ok()
+                .filter(|_| text.bytes().all(|b| b.is_ascii_digit()));
+            assert_eq!(eight_digits(u64::from_le_bytes(bytes)), slow, "{text:?}");
         }
     }
 
