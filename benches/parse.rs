@@ -9,15 +9,31 @@
 //! `isoverify parse FILE > /dev/null` beside `wc -l FILE` in the same run, with the ratio printed.
 //! Issue 21, measured with `/usr/bin/time` on 2 cores at load 7 (wall time is about twice the CPU
 //! time there, so CPU is quoted): the f06 took 0.28 s user + 0.04 s system, 57 MB peak RSS before
-//! this issue's second round (hyperfine at load 1: 321 ms wall, 19.6x `wc -l`); now 0.17 s +
+//! this issue's second round (hyperfine at load 1: 321 ms wall, 19.6x `wc -l`); after it 0.17 s +
 //! 0.04 s (about 500 MB/s), 44 MB; this bench at load 7: 322 ms wall, 13.5x `wc -l`. The punch
-//! now 0.17 s + 0.04 s, 64 MB; this bench at load 7: 306 ms, 12.9x `wc -l`. The
-//! issue's goals (1 GB/s, 5x `wc -l`, 20 MB) are not met: the time is in reading the numbers
-//! (each of about 4 M values is read exactly into an `f64`) and the memory is the results'
-//! (160 000 complex points of twelve `f64` each in the f06 alone).
+//! then 0.17 s + 0.04 s, 64 MB; this bench at load 7: 306 ms, 12.9x `wc -l`.
+//! Third round (f06 and punch grammars), CPU time (user + system, `perf stat` task-clock, mean of
+//! 9 runs) of `isoverify parse FILE > /dev/null` beside `wc -l FILE` in the same run, 2 shared
+//! cores at load 3.0 to 3.2; old = main before the round, new = after:
+//! - f06 (106 MB): old 0.244 s (435 MB/s, 18.4x `wc -l` at 0.013 s), new 0.212 s (501 MB/s,
+//!   16.0x), 43 MB peak RSS both;
+//! - punch (105 MB): old 0.228 s (462 MB/s, 13.4x `wc -l` at 0.017 s), new 0.168 s (627 MB/s,
+//!   9.9x), 62 MB both.
+//!
+//! This bench's own wall times of the new reader at load 4 to 5: 308 ms, 20.5x `wc -l` and
+//! 243 ms, 16.5x (wall is inflated by the other builders there; `wc -l` is too short to be).
+//! The issue's goals (1 GB/s, 5x `wc -l`, 20 MB) are not met. The f06's time (perf, new): reading
+//! numbers about 30% (each of about 3.5 M values read exactly into an `f64`), the per-line dispatch
+//! to the open table 14%, finding and handing out lines 12%, the kernel's copy from the page cache
+//! 6%, page faults of the growing results 5%, heading searches 5%; the punch's is in numbers and
+//! lines most. The memory is the results': a complex point is about 190 bytes (twelve `f64` and
+//! its names, subcase, frequency, mode and eigenvalue), 160 000 of them in the f06 (31 MB) and
+//! 309 600 in the punch (59 MB); the read buffer is 64 KB.
+//!
 //! The synthetic mode shapes: a row's grid was found by a search of the whole shape (about 53 s
-//! per parse); by a grid map now 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
-//! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS).
+//! per parse); by a grid map 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
+//! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS); after the third round
+//! 0.99 s and 1.03 s (121 / 116 MiB/s, load 4 to 5).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
