@@ -132,7 +132,7 @@ pub fn parse<R: BufRead>(
             Ok(())
         };
         if let Err(refusal) = read {
-            reader.refused(line_no, refusal);
+            reader.note_refusal(line_no, refusal);
         }
     }
     reader.flush_point();
@@ -199,7 +199,7 @@ impl Reader<'_> {
     }
 
     /// Counts a refused record and names the first few.
-    fn refused(&mut self, line_no: u64, refusal: Refusal) {
+    fn note_refusal(&mut self, line_no: u64, refusal: Refusal) {
         const NAMED: usize = 5;
         self.refused += 1;
         if self.refused_first.len() < NAMED {
