@@ -97,12 +97,16 @@ impl<R: Read> Records<R> {
         self.buf.copy_within(self.start..self.end, 0);
         self.end -= self.start;
         self.start = 0;
+        // A chunk at a time, but no further than a longer record: what is read past the
+        // record is moved to the front by the next fill.
+        let want = n.max(CHUNK);
         while self.end < n && !self.eof {
             if self.end == self.buf.len() {
-                let grown = (self.buf.len() * 2).min(n.max(CHUNK));
+                let grown = (self.buf.len() * 2).min(want);
                 self.buf.resize(grown, 0);
             }
-            match self.source.read(&mut self.buf[self.end..]) {
+            let to = self.buf.len().min(want);
+            match self.source.read(&mut self.buf[self.end..to]) {
                 Ok(0) => self.eof = true,
                 Ok(k) => self.end += k,
                 Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}

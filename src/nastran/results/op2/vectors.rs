@@ -73,15 +73,16 @@ fn real_points(data: Words, previous: Option<&PointTable>) -> PointTable {
 /// The rows as columns, the values in the file's precision.
 fn real_points_as<W: Word>(data: Words, previous: Option<&PointTable>) -> PointTable {
     let rows = data.rows_as::<W>(REAL_ROW);
-    let points = rows
-        .clone()
-        .filter_map(|r| Some((node(r.int(0))?, point_type(r.int(1)))));
-    let mut values = Vec::with_capacity(6 * rows.len());
-    for r in rows {
-        if node(r.int(0)).is_some() {
-            values.extend((2..8).map(|i| r.real_word(i)));
-        }
-    }
+    let point = |r: &Row<'_, W>| Some((node(r.int(0))?, point_type(r.int(1))));
+    // Each point's six values written once, straight from its words.
+    let mut values: Vec<[W::Real; 6]> = Vec::with_capacity(rows.len());
+    values.extend(
+        rows.clone()
+            .filter(|r| point(r).is_some())
+            .map(|r| r.real_words(2)),
+    );
+    let values = values.into_flattened();
+    let points = rows.filter_map(|r| point(&r));
     match previous.filter(|p| p.lists(points.clone())) {
         Some(same) => same.with_values(values),
         None => {

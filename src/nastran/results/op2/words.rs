@@ -270,9 +270,19 @@ impl<W: Word> Row<'_, W> {
         W::real_word(self.bytes.get(i * W::SIZE..).unwrap_or_default())
     }
 
+    /// `N` reals from word `from` (0-based) in the file's precision; zeros past the end.
+    #[inline(always)]
+    pub fn real_words<const N: usize>(&self, from: usize) -> [W::Real; N] {
+        // One bounds check for the N words, so the compiler can load them at once.
+        match self.bytes.get(from * W::SIZE..(from + N) * W::SIZE) {
+            Some(b) => std::array::from_fn(|i| W::real_word(&b[i * W::SIZE..])),
+            None => std::array::from_fn(|i| self.real_word(from + i)),
+        }
+    }
+
     /// `N` reals from word `from` (0-based).
     #[inline(always)]
     pub fn reals<const N: usize>(&self, from: usize) -> [f64; N] {
-        std::array::from_fn(|i| self.real(from + i))
+        self.real_words::<N>(from).map(Into::into)
     }
 }
