@@ -549,6 +549,15 @@ fn a_malformed_row_is_refused_with_its_line_and_column() {
         "{:?}",
         r.warnings
     );
+    // Blank lines before the first text count, as an editor numbers the file.
+    let r = parse_bytes(format!("\n  \n{f06}").as_bytes(), "grammar.f06").unwrap();
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("line 11, column 58: expected a number")),
+        "{:?}",
+        r.warnings
+    );
     // Nothing readable at all is an error, not empty results.
     assert!(parse_bytes(b"not a solver's output\nat all\n", "text.f06").is_err());
 }

@@ -17,6 +17,8 @@ pub struct Lines<R> {
     /// Bytes of the reader's buffer handed out as the last line, consumed at the next read.
     handed_out: usize,
     pub clipped_lines: u64,
+    /// Blank lines `peek_first_text` passed over: the first line handed out is this many + 1.
+    pub leading_blank_lines: u64,
 }
 
 impl<R: BufRead> Lines<R> {
@@ -27,6 +29,7 @@ impl<R: BufRead> Lines<R> {
             pending: None,
             handed_out: 0,
             clipped_lines: 0,
+            leading_blank_lines: 0,
         }
     }
 
@@ -75,6 +78,7 @@ impl<R: BufRead> Lines<R> {
                 self.pending = Some(self.buf.clone());
                 return Ok(std::str::from_utf8(&self.buf).ok());
             }
+            self.leading_blank_lines += 1;
         }
     }
 

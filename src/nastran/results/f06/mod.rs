@@ -135,7 +135,8 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         gpwg_count: 0,
         mystran_forces_above: false,
     };
-    let mut line_no = 0u64;
+    // Warnings name lines as an editor numbers them, blank lines before the first text too.
+    let mut line_no = lines.leading_blank_lines;
     while let Some(line) = lines.next_line()? {
         line_no += 1;
         reader.line(line_no, line);

@@ -117,7 +117,8 @@ pub fn parse<R: BufRead>(
         bulk_cards: BTreeSet::new(),
     };
     let mut headers = 0u64;
-    let mut line_no = 0u64;
+    // Warnings name lines as an editor numbers them, blank lines before the first text too.
+    let mut line_no = lines.leading_blank_lines;
     while let Some(line) = lines.next_line()? {
         line_no += 1;
         let data = data_part(line).as_bytes();
