@@ -30,50 +30,50 @@ pub enum Header<'a> {
 
 type Values<'a, T> = IResult<&'a [u8], T>;
 
-/// Reads a whole `$` record whose key is known.
-type ReadHeader = fn(&[u8]) -> Header<'_>;
+/// Reads a whole `$` record whose key, this many bytes after the `$`, is known.
+type ReadHeader = fn(&[u8], usize) -> Header<'_>;
 
 /// The headers read by their key, in the order tried: the first whose key starts the text
 /// after the `$` reads the record. Any other header names a table.
 const HEADERS: [(&str, ReadHeader); 10] = [
-    ("TITLE", |_| Header::Title),
-    ("SUBTITLE", |_| Header::Title),
-    ("LABEL", |_| Header::Title),
-    ("REAL OUTPUT", |_| Header::Form(None)),
-    ("REAL-IMAGINARY OUTPUT", |_| {
+    ("TITLE", |_, _| Header::Title),
+    ("SUBTITLE", |_, _| Header::Title),
+    ("LABEL", |_, _| Header::Title),
+    ("REAL OUTPUT", |_, _| Header::Form(None)),
+    ("REAL-IMAGINARY OUTPUT", |_, _| {
         Header::Form(Some(Form::RealImaginary))
     }),
-    ("MAGNITUDE-PHASE OUTPUT", |_| {
+    ("MAGNITUDE-PHASE OUTPUT", |_, _| {
         Header::Form(Some(Form::MagnitudePhase))
     }),
-    ("SUBCASE ID", |data| {
+    ("SUBCASE ID", |data, key| {
         Header::Subcase(keyed(
             data,
-            "SUBCASE ID",
+            key,
             after_equals(integer),
             "`= n`, the subcase number",
         ))
     }),
-    ("EIGENVALUE", |data| {
+    ("EIGENVALUE", |data, key| {
         Header::Eigenvalue(keyed(
             data,
-            "EIGENVALUE",
+            key,
             eigenvalue,
             "`= λ` or `= ( re, im)`, then `MODE = n`",
         ))
     }),
-    ("FREQUENCY", |data| {
+    ("FREQUENCY", |data, key| {
         Header::Frequency(keyed(
             data,
-            "FREQUENCY",
+            key,
             after_equals(value),
             "`= f`, the frequency",
         ))
     }),
-    ("POINT ID", |data| {
+    ("POINT ID", |data, key| {
         Header::Point(keyed(
             data,
-            "POINT ID",
+            key,
             after_equals(integer),
             "`= n`, the point's id",
         ))
@@ -87,19 +87,20 @@ pub fn header(data: &[u8]) -> Header<'_> {
         .iter()
         .find(|(key, _)| text.starts_with(key.as_bytes()))
     {
-        Some((_, read)) => read(data),
+        Some((key, read)) => read(data, key.len()),
         None => Header::Table(text.trim_ascii_end()),
     }
 }
 
-/// What `read` makes of the text after `$key`, or where it stopped and what was `expected`.
+/// What `read` makes of the text after the `key`-byte key, or where it stopped and what was
+/// `expected`.
 fn keyed<'a, T>(
     data: &'a [u8],
-    key: &str,
+    key: usize,
     mut read: impl Parser<&'a [u8], Output = T, Error = nom::error::Error<&'a [u8]>>,
     expected: &'static str,
 ) -> Result<T, Refusal> {
-    let after = data.get(1 + key.len()..).unwrap_or_default();
+    let after = data.get(1 + key..).unwrap_or_default();
     read.parse(after)
         .map(|(_, value)| value)
         .map_err(|e| refusal(data, stopped_at(e, after), expected))
