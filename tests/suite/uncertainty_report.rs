@@ -25,9 +25,11 @@ output = "frequency.mode.1"
 below = 14.0
 "#;
 
-fn report(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+/// Writes the paper's model with `section` appended into `dir` and runs `uncertainty` on it
+/// into `dir/report`.
+fn run_study(dir: &Path, section: &str) {
     let model = dir.join("model.toml");
-    std::fs::write(&model, format!("{}\n{SOBOL}", vane_text())).unwrap();
+    std::fs::write(&model, format!("{}\n{section}", vane_text())).unwrap();
     let out = isoverify(&[
         "uncertainty",
         model.to_str().unwrap(),
@@ -35,6 +37,10 @@ fn report(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
         dir.join("report").to_str().unwrap(),
     ]);
     assert_exit(&out, 0);
+}
+
+fn report(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    run_study(dir, SOBOL);
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir.join("report"))
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -149,25 +155,13 @@ fn report_renders_in_chromium() {
 #[test]
 fn round_off_outputs_are_said_to_be_and_rotations_keep_their_units() {
     let dir = temp_dir("uncertainty-round-off");
-    let model = dir.join("model.toml");
-    std::fs::write(
-        &model,
-        format!(
-            "{}\n[uncertainty]\nsamples = 64\nseed = 3\noutputs = [\"rms.flat-z.isolator:I.force.p\", \
-             \"rms.flat-z.isolator:I.force.r\", \"rms.flat-z.cg.acceleration.R1\"]\n\
-             [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\n\
-             tolerance = 0.15\n",
-            vane_text()
-        ),
-    )
-    .unwrap();
-    let out = isoverify(&[
-        "uncertainty",
-        model.to_str().unwrap(),
-        "-o",
-        dir.join("report").to_str().unwrap(),
-    ]);
-    assert_exit(&out, 0);
+    run_study(
+        &dir,
+        "[uncertainty]\nsamples = 64\nseed = 3\noutputs = [\"rms.flat-z.isolator:I.force.p\", \
+         \"rms.flat-z.isolator:I.force.r\", \"rms.flat-z.cg.acceleration.R1\"]\n\
+         [[uncertainty.parameter]]\ntarget = \"isolator.*.stiffness\"\ndistribution = \"uniform\"\n\
+         tolerance = 0.15\n",
+    );
     let md = std::fs::read_to_string(dir.join("report/report.md")).unwrap();
     let row = |name: &str| {
         md.lines()
