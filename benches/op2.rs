@@ -12,11 +12,12 @@
 //! 6.6 GB before, 18.4 s and 415 MB after (streamed); pyNastran 1.4.1 `read_op2` 2.85 s, 468 MB.
 //! The corpus file: 1.01 GiB/s before, 0.94 GiB/s after.
 //!
-//! Issue #21, same machine, load 3.6–9.5 (two other builders), this bench's run beside main's:
+//! Issue #21's third round (one bounds check per row, a long record read no further than its
+//! end), same machine, load 3.6–9.5 (two other builders), before and after beside each other:
 //! the library read 148.7 ms (3.23 GiB/s) once at load 3.6, and 212–221 ms (2.17–2.26 GiB/s)
-//! for main and for each step of the branch at load 5–9.5: the spread is the load's, no change
-//! was measurable. `isoverify parse FILE > /dev/null`, 7 runs each, alternating: 0.28 s CPU
-//! (user + sys), 0.43 s wall, 415 MB peak, main and branch alike; `--json` 415 MB peak.
+//! before and after at load 5–9.5: the spread is the load's, no change was measurable.
+//! `isoverify parse FILE > /dev/null`, 7 runs each, alternating: 0.28 s CPU (user + sys),
+//! 0.43 s wall, 415 MB peak, before and after alike; `--json` 415 MB peak.
 //! pyNastran 1.4.1 in the same minute: `read_op2` 2.85–2.99 s wall, 1.9 s CPU (after a 0.8 s
 //! import); the whole process 3.8–4.1 s wall, 2.5–2.6 s CPU, 468 MB. The command is 6.8× faster
 //! than `read_op2` (CPU or wall) and 9× than the process. perf of the command: 35 % the kernel
