@@ -69,64 +69,80 @@ fn round_off_floors(r: &Results, units: &[super::OutputUnit]) -> Vec<f64> {
         .collect()
 }
 
+/// The statistics in two tables, so each fits an A4 page's width without breaking the outputs'
+/// names: the central values and range, then the percentiles and Wilks' tolerance bounds.
 fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
     let floors = round_off_floors(r, units);
-    let rows = r
-        .outputs
-        .iter()
-        .zip(&r.summaries)
-        .zip(units.iter().zip(floors))
-        .map(|((o, m), (u, floor))| {
-            let unit = crate::report::number::pretty_unit(&u.unit);
-            let size = largest(o.nominal, m);
-            if size > 0.0 && size < floor {
+    let rows = |figures: &dyn Fn(&crate::uncertainty::statistics::Summary, f64) -> Vec<f64>| {
+        r.outputs
+            .iter()
+            .zip(&r.summaries)
+            .zip(units.iter().zip(&floors))
+            .map(|((o, m), (u, &floor))| {
                 let mut row = vec![
                     format!("`{}`", o.name),
-                    unit,
-                    crate::report::number::round_off(floor * u.scale, ""),
+                    crate::report::number::pretty_unit(&u.unit),
                 ];
-                row.resize(14, "—".into());
-                return row;
-            }
-            let sig = |v: f64| sig(v * u.scale);
-            let wilks = |b: Option<Bounds>| b.map(|b| sig(b.upper)).unwrap_or_else(|| "—".into());
-            vec![
-                format!("`{}`", o.name),
-                unit,
-                sig(o.nominal),
-                sig(m.mean),
-                sig(m.std),
-                sig(m.min),
-                sig(m.p01),
-                sig(m.p05),
-                sig(m.p50),
-                sig(m.p95),
-                sig(m.p99),
-                sig(m.max),
-                wilks(m.wilks_95_50),
-                wilks(m.wilks_99_90),
-            ]
-        });
-    let table = Table::new(
-        columns(&[
-            "output",
-            "unit",
-            "nominal",
-            "mean",
-            "std",
-            "min",
+                let values = figures(m, o.nominal);
+                let size = largest(o.nominal, m);
+                if size > 0.0 && size < floor {
+                    row.push(crate::report::number::round_off(floor * u.scale, ""));
+                    row.resize(2 + values.len(), "—".into());
+                } else {
+                    row.extend(values.iter().map(|&v| {
+                        if v.is_nan() {
+                            "—".into()
+                        } else {
+                            sig(v * u.scale)
+                        }
+                    }));
+                }
+                row
+            })
+            .collect::<Vec<_>>()
+    };
+    let heading = |numbers: &[&str]| {
+        let mut c = columns(&["output", "unit"]);
+        c.extend(numbers.iter().map(|n| Column::number(n)));
+        c
+    };
+    let central = Table::new(
+        heading(&["nominal", "mean", "std", "min", "max"]),
+        rows(&|m, nominal| vec![nominal, m.mean, m.std, m.min, m.max]),
+    )
+    .captioned("Central values and range over the samples".into());
+    let upper = |b: Option<Bounds>| b.map_or(f64::NAN, |b| b.upper);
+    let percentiles = Table::new(
+        heading(&[
             "p01",
             "p05",
             "p50",
             "p95",
             "p99",
-            "max",
             "95/50 upper",
             "99/90 upper",
         ]),
-        rows.collect(),
+        rows(&|m, _| {
+            vec![
+                m.p01,
+                m.p05,
+                m.p50,
+                m.p95,
+                m.p99,
+                upper(m.wilks_95_50),
+                upper(m.wilks_99_90),
+            ]
+        }),
+    )
+    .captioned(
+        "Percentiles, and Wilks' one-sided upper tolerance bounds (95 % of the population at 50 % \
+         confidence, 99 % at 90 %)"
+            .into(),
     );
-    Section::new("Statistics", vec![Block::Table(table)])
+    Section::new(
+        "Statistics",
+        vec![Block::Table(central), Block::Table(percentiles)],
+    )
 }
 
 fn exceedance(study: &Study, r: &Results, n: usize) -> Section {
