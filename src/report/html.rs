@@ -12,7 +12,8 @@ use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag};
 pub struct Html;
 
 /// Screen: readable tables (header band, zebra rows, tabular figures; the figures, which the
-/// Markdown right-aligns, never wrap, the text does). Print: A4 with page numbers; a page
+/// Markdown right-aligns, never wrap, the text does; a table wider than the window scrolls in its
+/// own box, and a name in code cells is never broken). Print: A4 with page numbers; a page
 /// never breaks after a heading or inside a figure or a table row, and is never forced to
 /// break, so short sections share a page; a long table continues with its header repeated.
 const STYLE: &str = "body{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#111;line-height:1.35}\
@@ -23,6 +24,7 @@ td{font-variant-numeric:tabular-nums}td[style*=right]{white-space:nowrap}\
 div.title-block table{width:100%;margin:0;font-size:.9em}div.title-block td{height:1.6em}\
 figure{margin:1em 0}figcaption{font-size:.85em;font-style:italic;color:#334}figure.table figcaption{margin-bottom:.2em}\
 img{max-width:100%;border:1px solid #ddd}code{font-size:.85em;word-break:break-all}\
+@media screen{figure.table{overflow-x:auto}td code{word-break:normal;white-space:nowrap}}\
 @page{size:A4;margin:16mm 12mm 14mm 12mm;@bottom-right{content:\"Page \" counter(page) \" of \" counter(pages);font:8pt 'DejaVu Sans',sans-serif}}\
 @media print{body{max-width:none;margin:0;font-size:9pt}h1,h2,h3,figure.table figcaption{break-after:avoid}\
 figure:not(.table),tr,img{break-inside:avoid}thead{display:table-header-group}table{font-size:7pt}td,th{padding:2px 4px}\
