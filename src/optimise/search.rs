@@ -143,11 +143,40 @@ impl Search<'_, '_> {
                 "the local polish used the rest of the budget before reaching its tolerance".into(),
             );
         }
+        // Frequencies put on their targets to round-off are the answer, whatever the population
+        // or the simplex still spread: no further evaluation can improve them.
+        let on_target = self.on_target(&best);
+        if let Some(distance) = on_target {
+            notes = vec![format!(
+                "every objective is a frequency on its target (largest distance {distance:.1e} \
+                 of the target) in a feasible design"
+            )];
+        }
         Ok(Outcome {
+            converged: (global_converged && polished) || on_target.is_some(),
             best,
-            converged: global_converged && polished,
             notes,
         })
+    }
+
+    /// The largest relative distance of a frequency to its target when every objective is one
+    /// within [`FEASIBILITY_TOLERANCE`] of it and the design is feasible.
+    fn on_target(&self, best: &Record) -> Option<f64> {
+        let objectives = &self.evaluator.problem.objectives;
+        let all_targets = objectives.iter().all(|g| {
+            matches!(g.measure, super::problem::Measure::Frequency { .. }) && g.target.is_some()
+        });
+        let distance = best
+            .evaluation
+            .objectives
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
+        (!objectives.is_empty()
+            && all_targets
+            && best.feasible()
+            && distance <= FEASIBILITY_TOLERANCE)
+            .then_some(distance)
     }
 
     fn evolve(

@@ -142,6 +142,31 @@ async fn workflows(client: &Client, server: &Server, dir: &Path) {
         .map(|v| json!([v["name"], shown(&v["value"])]))
         .collect();
     assert_eq!(page, Value::Array(expected), "{cli}");
+    // The RMS objective as the report shows it: in g, the ASD being in g²/Hz.
+    let objectives = js(client, "return [...document.querySelectorAll('#optimise-objectives tr')].slice(1).map(r => [r.cells[1].textContent, r.cells[2].textContent, r.cells[3].textContent])").await;
+    let objective = &cli["objectives"][0];
+    assert_eq!(objective["shown_unit"], "g");
+    assert_eq!(
+        objectives,
+        json!([[
+            shown(&objective["shown_before"]),
+            shown(&objective["shown_value"]),
+            "g"
+        ]]),
+        "{cli}"
+    );
+    // Each constraint with its unit; the decoupling one ends on its limit (−2.2e-16 relative).
+    let constraints = js(client, "return [...document.querySelectorAll('#optimise-constraints tr')].slice(1).map(r => [r.cells[4].textContent, r.cells[5].textContent])").await;
+    assert_eq!(
+        constraints,
+        json!([
+            [shown(&cli["constraints"][0]["margin"]), "Hz"],
+            ["0 (at the limit)", ""],
+            [shown(&cli["constraints"][2]["margin"]), "mm"],
+            [shown(&cli["constraints"][3]["margin"]), "N"]
+        ]),
+        "{cli}"
+    );
     let before = js(client, "return [...document.querySelectorAll('[data-testid=frequencies] tbody tr')].map(r => r.cells[1].textContent).join(' ')").await;
     click(client, "[data-testid=optimise-apply]").await;
     let applied = solved(client, before.as_str().unwrap()).await;

@@ -30,6 +30,14 @@ pub struct ObjectiveJson {
     pub label: String,
     pub before: f64,
     pub value: f64,
+    /// ASCII, of `before` and `value` as the search scores them: the model's own for an RMS,
+    /// `Hz` for a frequency without target, `""` for a normalised distance, margin or ratio.
+    pub unit: String,
+    /// As the report shows them: a frequency itself (not its distance to the target), an RMS
+    /// in the user's units (g when the ASD is in g²/Hz), a band's margin in %.
+    pub shown_before: f64,
+    pub shown_value: f64,
+    pub shown_unit: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -44,6 +52,8 @@ pub struct ConstraintJson {
     pub bounds: Limit,
     pub margin: f64,
     pub relative_margin: f64,
+    /// Within the search's feasibility tolerance of zero: the limit reached, not passed.
+    pub at_limit: bool,
     /// ASCII, the model's own (`Hz`, `mm`, `N`, `mm/s^2`; `""` for a ratio or fraction).
     pub unit: String,
     pub met: bool,
@@ -148,11 +158,18 @@ pub fn optimise(
         .objectives
         .iter()
         .zip(before.objectives.iter().zip(&after.objectives))
-        .map(|(g, (b, a))| ObjectiveJson {
-            key: g.key.clone(),
-            label: g.label.clone(),
-            before: objective_value(g, b),
-            value: objective_value(g, a),
+        .map(|(g, (b, a))| {
+            let (shown_before, shown_unit) = report::objective_shown(model, g, b);
+            ObjectiveJson {
+                key: g.key.clone(),
+                label: g.label.clone(),
+                before: objective_value(g, b),
+                value: objective_value(g, a),
+                unit: report::objective_json_unit(model, g),
+                shown_before,
+                shown_value: report::objective_shown(model, g, a).0,
+                shown_unit,
+            }
         })
         .collect();
     let pareto = optimum
@@ -221,6 +238,7 @@ fn constraint_rows(model: &Model, problem: &Problem, after: &Measured) -> Vec<Co
                 bounds: m.bounds,
                 margin: m.margin,
                 relative_margin: m.relative_margin,
+                at_limit: report::at_limit(m.relative_margin),
                 unit: report::json_unit(model, g),
             }
         })

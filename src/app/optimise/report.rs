@@ -46,16 +46,25 @@ pub(super) fn json_unit(model: &Model, goal: &Goal) -> String {
     }
 }
 
+/// The ASCII unit of an objective's `before` and `value` in `optimise --json`.
+pub(super) fn objective_json_unit(model: &Model, goal: &Goal) -> String {
+    match (&goal.measure, goal.target) {
+        (Measure::Frequency { .. }, None) => "Hz".into(),
+        (Measure::Rms { .. }, _) => json_unit(model, goal),
+        _ => String::new(),
+    }
+}
+
 /// An objective's value as the report shows it: a frequency itself (not its normalised distance
 /// to the target the search minimises), a band's worst margin in %, a sway or load as the
 /// utilisation of its limit, anything else in its items' unit.
-fn objective_shown(model: &Model, goal: &Goal, items: &[Item]) -> (f64, String) {
+pub(super) fn objective_shown(model: &Model, goal: &Goal, items: &[Item]) -> (f64, String) {
     let unit = item_unit(model, goal);
     match goal.measure {
         Measure::Frequency { .. } => (items[0].value, unit.unit),
         Measure::Band { .. } => (100.0 * objective_value(goal, items), "%".into()),
         Measure::Sway { .. } | Measure::StaticLoad { .. } => {
-            (objective_value(goal, items), "utilisation".into())
+            (objective_value(goal, items), String::new())
         }
         _ => (objective_value(goal, items) * unit.scale, unit.unit),
     }
@@ -99,7 +108,7 @@ fn bound_size(limit: &Limit) -> f64 {
 
 /// Within the search's tolerance of zero a margin is the limit reached: the solver's round-off
 /// (−2.2e-16) printed as data would read as a violation marked met.
-fn at_limit(relative_margin: f64) -> bool {
+pub(super) fn at_limit(relative_margin: f64) -> bool {
     relative_margin.abs() <= FEASIBILITY_TOLERANCE
 }
 

@@ -30,10 +30,15 @@ const Optimisation = (() => {
   function show(answer) {
     const r = answer.result;
     resultRows("optimise-variables", ["variable", "kind", "value"], r.variables.map((v) => [v.name, v.kind, g(v.value)]));
-    resultRows("optimise-objectives", ["objective", "before", "optimised"],
-      r.objectives.map((o) => [o.label, g(o.before), g(o.value)]));
-    resultRows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "met"],
-      r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit, g(c.margin), c.met ? "yes" : "no"]),
+    // Units as the JSON gives them (the model's own), written as a reader does: mm/s².
+    const unit = (u) => u.replace("^2", "²");
+    // As the report shows them: a frequency objective by its frequency, an RMS in g when the
+    // ASD is in g²/Hz (the search's own score is `before`/`value` in the JSON).
+    resultRows("optimise-objectives", ["objective", "before", "optimised", "unit"],
+      r.objectives.map((o) => [o.label, g(o.shown_before), g(o.shown_value), unit(o.shown_unit)]));
+    resultRows("optimise-constraints", ["constraint", "item", "value", "limit", "margin", "unit", "met"],
+      r.constraints.map((c) => [c.label, c.item, g(c.value), c.limit,
+        c.at_limit ? "0 (at the limit)" : g(c.margin), unit(c.unit), c.met ? "yes" : "no"]),
       r.constraints.map((c) => (c.met ? "pass" : "fail")));
     $("optimise-summary").textContent =
       `${r.evaluations} evaluations, ${r.converged ? "converged" : "not converged"}` +
