@@ -120,13 +120,7 @@ fn stiffness_scale_puts_a_mode_on_its_target() {
 fn a_frequency_put_on_its_target_is_converged_even_on_a_small_budget() {
     // The GUI's first example: 100 evaluations leave the population spread, but mode 1 sits on
     // 20 Hz to round-off (s = (20/14.99768)²), which no further evaluation can improve.
-    let text = format!(
-        "{}\n[optimise]\nmax_evaluations = 100\nseed = 1\n\
-         [[optimise.variable]]\nname = \"scale\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
-         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 20.0\n\
-         [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 10.0\n",
-        vane_text()
-    );
+    let text = format!("{}\n{}", vane_text(), common::GUI_EXAMPLE_OPTIMISE);
     let json = run_json("on-target-small-budget", &text, 0);
     let f = json["frequencies_hz"][0].as_f64().unwrap();
     assert!(rel(f, 20.0) < 1e-9, "mode 1 at {f} Hz");

@@ -389,13 +389,7 @@ async fn optimisation(client: &Client) {
     )
     .await;
     let page = js(client, "return [...document.querySelectorAll('#optimise-variables tr')].slice(1).map(r => [r.cells[0].textContent, Number(r.cells[2].textContent)])").await;
-    let problem = format!(
-        "{}\n[optimise]\nmax_evaluations = 100\nseed = 1\n\
-         [[optimise.variable]]\nname = \"scale\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
-         [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 20.0\n\
-         [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 10.0\n",
-        vane_text()
-    );
+    let problem = format!("{}\n{}", vane_text(), common::GUI_EXAMPLE_OPTIMISE);
     let path = temp_model("web-optimise", &problem);
     let out_dir = path.with_file_name("optimised");
     let out = isoverify(&[

@@ -160,3 +160,10 @@ pub const CHROMIUM_FLAGS: [&str; 8] = [
     "--no-first-run",
     "--hide-scrollbars",
 ];
+
+/// The GUI's first optimisation problem (`optimisation.js`'s example) as TOML: one stiffness
+/// scale on the paper's four isolators for a 20 Hz first mode, every mode above 10 Hz.
+pub const GUI_EXAMPLE_OPTIMISE: &str = "[optimise]\nmax_evaluations = 100\nseed = 1\n\
+     [[optimise.variable]]\nname = \"scale\"\nkind = \"stiffness\"\nisolators = [\"I\", \"II\", \"III\", \"IV\"]\nrange = [0.5, 2.0]\n\
+     [[optimise.objective]]\nkind = \"frequency\"\nmode = 1\ntarget_hz = 20.0\n\
+     [[optimise.constraint]]\nkind = \"band\"\nmodes = \"all\"\nat_least_hz = 10.0\n";
