@@ -2,6 +2,7 @@
 //! its limit; a constraint's margin is its worst item's, an objective's value folds the items.
 
 use super::problem::{Goal, Limit, Measure, Problem, Sense};
+use super::search::FEASIBILITY_TOLERANCE;
 use super::variables::Design;
 use crate::error::{Error, Result};
 use crate::model::{Model, frequency_grid};
@@ -50,17 +51,27 @@ impl Item {
 }
 
 /// A constraint's state: its worst item.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Margin {
     pub item: String,
     pub value: f64,
-    pub limit: String,
-    /// The limit itself, for a report that prints it in other units.
-    #[serde(skip)]
-    pub bounds: Limit,
+    pub limit: Limit,
     /// In the value's units; negative when violated.
     pub margin: f64,
     pub relative_margin: f64,
+}
+
+impl Margin {
+    /// Met, to the search's feasibility tolerance.
+    pub fn met(&self) -> bool {
+        self.relative_margin >= -FEASIBILITY_TOLERANCE
+    }
+
+    /// On the limit to that tolerance: round-off either side of zero (−2.2e-16) is neither a
+    /// margin nor a violation.
+    pub fn at_limit(&self) -> bool {
+        self.relative_margin.abs() <= FEASIBILITY_TOLERANCE
+    }
 }
 
 /// Everything one design evaluation yields.
@@ -460,16 +471,14 @@ pub fn worst(items: &[Item]) -> Margin {
         Some((i, (margin, relative_margin))) => Margin {
             item: i.label.clone(),
             value: i.value,
-            limit: limit_text(&i.limit),
-            bounds: i.limit,
+            limit: i.limit,
             margin,
             relative_margin,
         },
         None => Margin {
             item: String::new(),
             value: 0.0,
-            limit: limit_text(&Limit::None),
-            bounds: Limit::None,
+            limit: Limit::None,
             margin: 0.0,
             relative_margin: 0.0,
         },

@@ -5,8 +5,8 @@ use crate::error::{Error, Result};
 use crate::files::write_atomic;
 use crate::model::{Model, sha256_hex};
 use crate::optimise::{
-    Design, Limit, Measured, Problem, VariableKind, apply_all, history_csv, objective_value,
-    optimise as search, optimised_model_toml, worst,
+    Design, Limit, Measured, Problem, Variable, VariableKind, apply_all, history_csv, limit_text,
+    objective_value, optimise as search, optimised_model_toml, worst,
 };
 use crate::progress::Progress;
 use crate::report::optimise::write_optimise_report;
@@ -46,10 +46,9 @@ pub struct ConstraintJson {
     pub label: String,
     pub item: String,
     pub value: f64,
-    pub limit: String,
-    /// The limit itself, for the report, which prints it in the user's units.
-    #[serde(skip)]
-    pub bounds: Limit,
+    /// Written as the user typed it: `15 to 60`, `≥ 0.95`.
+    #[serde(serialize_with = "limit_as_text")]
+    pub limit: Limit,
     pub margin: f64,
     pub relative_margin: f64,
     /// Within the search's feasibility tolerance of zero: the limit reached, not passed.
@@ -57,6 +56,13 @@ pub struct ConstraintJson {
     /// ASCII, the model's own (`Hz`, `mm`, `N`, `mm/s^2`; `""` for a ratio or fraction).
     pub unit: String,
     pub met: bool,
+}
+
+fn limit_as_text<S: serde::Serializer>(
+    limit: &Limit,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_str(&limit_text(limit))
 }
 
 #[derive(Debug, Serialize)]
@@ -202,23 +208,27 @@ fn variables_json(problem: &Problem, u: &[f64]) -> Vec<VariableJson> {
         .variables
         .iter()
         .zip(u)
-        .map(|(v, &x)| {
-            let (kind, value) = match &v.kind {
-                VariableKind::Stiffness { .. } => ("stiffness", v.value(x).into()),
-                VariableKind::Tilt { .. } => ("tilt", v.value(x).into()),
-                VariableKind::Position { .. } => ("position", v.value(x).into()),
-                VariableKind::Catalogue { .. } => (
-                    "catalogue",
-                    v.part(x).map_or(String::new(), |p| p.name.clone()).into(),
-                ),
-            };
-            VariableJson {
-                name: v.name.clone(),
-                kind,
-                value,
-            }
+        .map(|(v, &x)| VariableJson {
+            name: v.name.clone(),
+            kind: kind_name(v),
+            value: match &v.kind {
+                VariableKind::Catalogue { .. } => {
+                    v.part(x).map_or(String::new(), |p| p.name.clone()).into()
+                }
+                _ => v.value(x).into(),
+            },
         })
         .collect()
+}
+
+/// The variable's kind as the `[optimise]` section names it.
+fn kind_name(v: &Variable) -> &'static str {
+    match v.kind {
+        VariableKind::Stiffness { .. } => "stiffness",
+        VariableKind::Tilt { .. } => "tilt",
+        VariableKind::Position { .. } => "position",
+        VariableKind::Catalogue { .. } => "catalogue",
+    }
 }
 
 fn constraint_rows(model: &Model, problem: &Problem, after: &Measured) -> Vec<ConstraintJson> {
@@ -231,14 +241,13 @@ fn constraint_rows(model: &Model, problem: &Problem, after: &Measured) -> Vec<Co
             ConstraintJson {
                 key: g.key.clone(),
                 label: g.label.clone(),
-                met: m.relative_margin >= -crate::optimise::FEASIBILITY_TOLERANCE,
+                met: m.met(),
+                at_limit: m.at_limit(),
                 item: m.item,
                 value: m.value,
                 limit: m.limit,
-                bounds: m.bounds,
                 margin: m.margin,
                 relative_margin: m.relative_margin,
-                at_limit: report::at_limit(m.relative_margin),
                 unit: report::json_unit(model, g),
             }
         })

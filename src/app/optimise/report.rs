@@ -2,7 +2,7 @@
 //! in g when the ASD is in g²/Hz), a margin within the search's feasibility tolerance said to
 //! be at the limit, and a start that broke a constraint said so beside the objectives it beat.
 
-use super::{ConstraintJson, variables_json};
+use super::{ConstraintJson, kind_name};
 use crate::error::Result;
 use crate::model::Model;
 use crate::optimise::{
@@ -16,33 +16,34 @@ use crate::report::shown::{Shown, named};
 use crate::solve::modal::DOF_NAMES;
 use crate::solve::{NamedResult, outputs};
 
-/// How a goal's items are shown: model-unit values times `scale` in `unit`.
-fn item_unit(model: &Model, goal: &Goal) -> Shown {
-    let plain = |unit: String| Shown {
-        scale: 1.0,
-        unit,
-        gravity: None,
-    };
-    match &goal.measure {
-        Measure::Frequency { .. } | Measure::Band { .. } => plain("Hz".into()),
-        Measure::Separation { .. } | Measure::Decoupling { .. } => plain(String::new()),
-        Measure::Rms { result, .. } => named(model, result),
-        Measure::Sway { .. } => plain(model.units.length_symbol().into()),
-        Measure::StaticLoad { .. } => plain(model.units.force_symbol()),
-    }
-}
-
-/// The ASCII unit of a constraint's value, limit and margin in `optimise --json`: the model's
-/// own, as the values there are.
+/// The model's own unit (ASCII) of a goal's items, values, limits and margins: what
+/// `optimise --json` gives them in.
 pub(super) fn json_unit(model: &Model, goal: &Goal) -> String {
     match &goal.measure {
+        Measure::Frequency { .. } | Measure::Band { .. } => "Hz".into(),
+        Measure::Separation { .. } | Measure::Decoupling { .. } => String::new(),
         Measure::Rms {
             result: NamedResult::Rms { output, .. },
             ..
         } => outputs(model)
             .get(*output)
             .map_or(String::new(), |o| o.units.clone()),
-        _ => item_unit(model, goal).unit,
+        Measure::Rms { .. } => String::new(),
+        Measure::Sway { .. } => model.units.length_symbol().into(),
+        Measure::StaticLoad { .. } => model.units.force_symbol(),
+    }
+}
+
+/// How the report shows a goal's items: an RMS in the user's units (g when the ASD is in
+/// g²/Hz), everything else in the model's.
+fn item_unit(model: &Model, goal: &Goal) -> Shown {
+    match &goal.measure {
+        Measure::Rms { result, .. } => named(model, result),
+        _ => Shown {
+            scale: 1.0,
+            unit: json_unit(model, goal),
+            gravity: None,
+        },
     }
 }
 
@@ -106,24 +107,20 @@ fn bound_size(limit: &Limit) -> f64 {
     }
 }
 
-/// Within the search's tolerance of zero a margin is the limit reached: the solver's round-off
-/// (−2.2e-16) printed as data would read as a violation marked met.
-pub(super) fn at_limit(relative_margin: f64) -> bool {
-    relative_margin.abs() <= FEASIBILITY_TOLERANCE
-}
-
-fn margin_shown(margin: f64, relative_margin: f64, scale: f64) -> String {
-    if at_limit(relative_margin) {
+/// A margin in the shown unit; on the limit to the search's tolerance it is said to be, since
+/// the solver's round-off (−2.2e-16) printed as data would read as a violation marked met.
+fn margin_shown(margin: f64, at_limit: bool, scale: f64) -> String {
+    if at_limit {
         "0 (at the limit)".into()
     } else {
         value(margin * scale)
     }
 }
 
-fn relative_shown(relative_margin: f64) -> String {
+fn relative_shown(relative_margin: f64, at_limit: bool) -> String {
     if !relative_margin.is_finite() {
         "—".into()
-    } else if at_limit(relative_margin) {
+    } else if at_limit {
         "0 % (at the limit)".into()
     } else {
         format!("{} %", figures(100.0 * relative_margin, 4))
@@ -149,9 +146,9 @@ pub(super) fn unmet_notes(
                 c.label,
                 c.item,
                 with_unit(&value(c.value * unit.scale), &unit.unit),
-                with_unit(&limit_shown(&c.bounds, unit.scale), &unit.unit),
+                with_unit(&limit_shown(&c.limit, unit.scale), &unit.unit),
                 with_unit(&value(-c.margin * unit.scale), &unit.unit),
-                relative_shown(-c.relative_margin)
+                relative_shown(-c.relative_margin, c.at_limit)
             )
         })
         .collect()
@@ -168,7 +165,7 @@ pub(super) fn infeasible_start_notes(
     let mut notes = Vec::new();
     for (g, items) in problem.constraints.iter().zip(&before.constraints) {
         let m = worst(items);
-        if m.relative_margin >= -FEASIBILITY_TOLERANCE {
+        if m.met() {
             continue;
         }
         let unit = item_unit(model, g);
@@ -178,8 +175,8 @@ pub(super) fn infeasible_start_notes(
             g.key,
             m.item,
             with_unit(&value(m.value * unit.scale), &unit.unit),
-            with_unit(&limit_shown(&m.bounds, unit.scale), &unit.unit),
-            relative_shown(-m.relative_margin)
+            with_unit(&limit_shown(&m.limit, unit.scale), &unit.unit),
+            relative_shown(-m.relative_margin, m.at_limit())
         ));
     }
     if notes.is_empty() {
@@ -242,12 +239,11 @@ pub(super) fn build_report(
         rows: problem
             .variables
             .iter()
-            .zip(variables_json(problem, &optimum.u))
             .zip(baseline.iter().zip(&optimum.u))
-            .map(|((v, json), (&start, &end))| {
+            .map(|(v, (&start, &end))| {
                 vec![
                     v.name.clone(),
-                    json.kind.into(),
+                    kind_name(v).into(),
                     variable_value_text(v, start, model),
                     variable_value_text(v, end, model),
                 ]
@@ -291,19 +287,20 @@ pub(super) fn build_report(
             .zip(&before.constraints)
             .map(|((g, c), b)| {
                 let unit = item_unit(model, g);
-                let start = worst(b).relative_margin;
+                let start = worst(b);
+                let start_shown = relative_shown(start.relative_margin, start.at_limit());
                 vec![
                     format!("{} ({})", c.label, c.key),
                     c.item.clone(),
                     value(c.value * unit.scale),
-                    limit_shown(&c.bounds, unit.scale),
-                    margin_shown(c.margin, c.relative_margin, unit.scale),
+                    limit_shown(&c.limit, unit.scale),
+                    margin_shown(c.margin, c.at_limit, unit.scale),
                     pretty_unit(&unit.unit),
-                    relative_shown(c.relative_margin),
-                    if start < -FEASIBILITY_TOLERANCE {
-                        format!("{} (not met)", relative_shown(start))
+                    relative_shown(c.relative_margin, c.at_limit),
+                    if start.met() {
+                        start_shown
                     } else {
-                        relative_shown(start)
+                        format!("{start_shown} (not met)")
                     },
                     if c.met { "yes" } else { "**NO**" }.into(),
                 ]
