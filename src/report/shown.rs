@@ -17,8 +17,7 @@ pub struct Shown {
 
 /// The amplitude (RMS) of `quantity` under `excitation`, whose model units are `model_unit`.
 pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
-    // A rotational acceleration (rad/s²) stays in its own unit: g measures linear ones only.
-    if model_unit == model.units.acceleration_symbol() && in_g(model, excitation, quantity) {
+    if in_g(model, excitation, quantity, model_unit) {
         Shown {
             scale: 1.0 / model.units.gravity,
             unit: "g".into(),
@@ -37,16 +36,15 @@ pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit
     }
 }
 
-/// The PSD of `quantity` under `excitation`, whose model units are `model_unit`.
+/// The PSD of `quantity` under `excitation`, whose model units are `model_unit`, written
+/// `(amplitude unit)^2/Hz` as the comparison writes them.
 pub fn psd(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
-    let linear = format!("({})^2/Hz", model.units.acceleration_symbol());
-    let a = amplitude(
-        model,
-        excitation,
-        quantity,
-        &model.units.acceleration_symbol(),
-    );
-    if model_unit == linear && a.unit == "g" {
+    let amplitude_unit = model_unit
+        .strip_prefix('(')
+        .and_then(|u| u.strip_suffix(")^2/Hz"))
+        .unwrap_or(model_unit);
+    let a = amplitude(model, excitation, quantity, amplitude_unit);
+    if a.unit == "g" {
         Shown {
             scale: a.scale * a.scale,
             unit: "g^2/Hz".into(),
@@ -61,8 +59,11 @@ pub fn psd(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str
     }
 }
 
-fn in_g(model: &Model, excitation: &str, quantity: Quantity) -> bool {
+/// In g: a linear acceleration (its unit the model's length per time², not rad/s²: g measures
+/// linear ones only) under an excitation whose ASD was given in g²/Hz.
+fn in_g(model: &Model, excitation: &str, quantity: Quantity, amplitude_unit: &str) -> bool {
     quantity == Quantity::Acceleration
+        && amplitude_unit == model.units.acceleration_symbol()
         && model
             .excitations
             .iter()
