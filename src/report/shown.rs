@@ -15,6 +15,17 @@ pub struct Shown {
     pub gravity: Option<String>,
 }
 
+impl Shown {
+    /// In `unit` as the model gives it, unconverted.
+    pub fn plain(unit: &str) -> Shown {
+        Shown {
+            scale: 1.0,
+            unit: unit.into(),
+            gravity: None,
+        }
+    }
+}
+
 /// The amplitude (RMS) of `quantity` under `excitation`, whose model units are `model_unit`.
 pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str) -> Shown {
     if in_g(model, excitation, quantity, model_unit) {
@@ -28,11 +39,7 @@ pub fn amplitude(model: &Model, excitation: &str, quantity: Quantity, model_unit
             )),
         }
     } else {
-        Shown {
-            scale: 1.0,
-            unit: model_unit.into(),
-            gravity: None,
-        }
+        Shown::plain(model_unit)
     }
 }
 
@@ -51,11 +58,7 @@ pub fn psd(model: &Model, excitation: &str, quantity: Quantity, model_unit: &str
             gravity: a.gravity,
         }
     } else {
-        Shown {
-            scale: 1.0,
-            unit: model_unit.into(),
-            gravity: None,
-        }
+        Shown::plain(model_unit)
     }
 }
 
@@ -73,14 +76,9 @@ fn in_g(model: &Model, excitation: &str, quantity: Quantity, amplitude_unit: &st
 /// How a named result is shown: a frequency in Hz, a deflection in the model's length, an RMS
 /// as [`amplitude`] shows it.
 pub fn named(model: &Model, result: &NamedResult) -> Shown {
-    let plain = |unit: &str| Shown {
-        scale: 1.0,
-        unit: unit.into(),
-        gravity: None,
-    };
     match *result {
-        NamedResult::Frequency { .. } => plain("Hz"),
-        NamedResult::Deflection { .. } => plain(model.units.length_symbol()),
+        NamedResult::Frequency { .. } => Shown::plain("Hz"),
+        NamedResult::Deflection { .. } => Shown::plain(model.units.length_symbol()),
         NamedResult::Rms { excitation, output } => match outputs(model).get(output) {
             Some(o) => amplitude(
                 model,
@@ -88,7 +86,7 @@ pub fn named(model: &Model, result: &NamedResult) -> Shown {
                 o.quantity,
                 &o.units,
             ),
-            None => plain(""),
+            None => Shown::plain(""),
         },
     }
 }

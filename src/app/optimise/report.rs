@@ -39,11 +39,7 @@ pub(super) fn json_unit(model: &Model, goal: &Goal) -> String {
 fn item_unit(model: &Model, goal: &Goal) -> Shown {
     match &goal.measure {
         Measure::Rms { result, .. } => named(model, result),
-        _ => Shown {
-            scale: 1.0,
-            unit: json_unit(model, goal),
-            gravity: None,
-        },
+        _ => Shown::plain(&json_unit(model, goal)),
     }
 }
 

@@ -5,11 +5,13 @@ use crate::model::Model;
 use crate::report::document::{Block, Column, Document, Section, Table, plots_section};
 use crate::report::number::sig;
 use crate::report::plots::Plot;
+use crate::report::shown::Shown;
 use crate::report::title_block::TitleBlock;
 use crate::uncertainty::distribution::Shape;
 use crate::uncertainty::distribution::truncation_note;
 use crate::uncertainty::statistics::Bounds;
 use crate::uncertainty::{Method, Results, Study};
+use std::collections::BTreeMap;
 
 fn columns(names: &[&str]) -> Vec<Column> {
     names.iter().map(|n| Column::text(n)).collect()
@@ -50,28 +52,27 @@ fn largest(nominal: f64, m: &crate::uncertainty::statistics::Summary) -> f64 {
 /// Per output, the level below which it is round-off: a billionth of the largest value of the
 /// outputs that differ from it only in component and share its unit (an isolator's r force
 /// beside its p force, a rigid-body frequency beside the elastic ones).
-fn round_off_floors(r: &Results, units: &[super::OutputUnit]) -> Vec<f64> {
+fn round_off_floors(r: &Results, units: &[Shown]) -> Vec<f64> {
     let group = |i: usize| {
-        let name = &r.outputs[i].name;
+        let name = r.outputs[i].name.as_str();
         (
-            name.rsplit_once('.').map_or(name.as_str(), |(g, _)| g),
-            &units[i].unit,
+            name.rsplit_once('.').map_or(name, |(g, _)| g),
+            units[i].unit.as_str(),
         )
     };
+    let mut peaks: BTreeMap<(&str, &str), f64> = BTreeMap::new();
+    for (i, (o, m)) in r.outputs.iter().zip(&r.summaries).enumerate() {
+        let peak = peaks.entry(group(i)).or_insert(0.0);
+        *peak = peak.max(largest(o.nominal, m));
+    }
     (0..r.outputs.len())
-        .map(|i| {
-            let peak = (0..r.outputs.len())
-                .filter(|&j| group(j) == group(i))
-                .map(|j| largest(r.outputs[j].nominal, &r.summaries[j]))
-                .fold(0.0, f64::max);
-            1e-9 * peak
-        })
+        .map(|i| 1e-9 * peaks[&group(i)])
         .collect()
 }
 
 /// The statistics in two tables, so each fits an A4 page's width without breaking the outputs'
 /// names: the central values and range, then the percentiles and Wilks' tolerance bounds.
-fn statistics(r: &Results, units: &[super::OutputUnit]) -> Section {
+fn statistics(r: &Results, units: &[Shown]) -> Section {
     let floors = round_off_floors(r, units);
     let rows = |figures: &dyn Fn(&crate::uncertainty::statistics::Summary, f64) -> Vec<f64>| {
         r.outputs
@@ -221,7 +222,7 @@ pub fn document(
     study: &Study,
     r: &Results,
     key_outputs: &[usize],
-    units: &[super::OutputUnit],
+    units: &[Shown],
     plots: Vec<Plot>,
     title_block: TitleBlock,
 ) -> Document {

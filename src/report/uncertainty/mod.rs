@@ -7,6 +7,7 @@ mod plots;
 
 use crate::error::Result;
 use crate::model::Model;
+use crate::report::shown::Shown;
 use crate::report::title_block::TitleBlock;
 use crate::uncertainty::{Results, Study};
 use std::path::{Path, PathBuf};
@@ -31,36 +32,20 @@ fn key_outputs(study: &Study, results: &Results) -> Vec<usize> {
     keys
 }
 
-/// How an output is shown: its model-unit values times `scale` in `unit` (ASCII), as
-/// [`crate::report::shown::named`] says.
-pub(super) struct OutputUnit {
-    scale: f64,
-    unit: String,
-}
-
-fn output_unit(model: &Model, name: &str) -> OutputUnit {
-    let plain = |unit: &str| OutputUnit {
-        scale: 1.0,
-        unit: unit.into(),
-    };
+/// How an output is shown, as [`crate::report::shown::named`] says.
+fn output_unit(model: &Model, name: &str) -> Shown {
     match crate::solve::NamedResult::resolve(model, name) {
-        Ok(result) => {
-            let shown = crate::report::shown::named(model, &result);
-            OutputUnit {
-                scale: shown.scale,
-                unit: shown.unit,
-            }
-        }
+        Ok(result) => crate::report::shown::named(model, &result),
         // `frequency.tracked.N`: the nominal mode N followed by MAC, a frequency all the same.
-        Err(_) if name.starts_with("frequency.") => plain("Hz"),
-        Err(_) => plain(""),
+        Err(_) if name.starts_with("frequency.") => Shown::plain("Hz"),
+        Err(_) => Shown::plain(""),
     }
 }
 
 /// Renders everything in memory, then writes it into `dir`; returns the files written.
 pub fn write(dir: &Path, model: &Model, study: &Study, results: &Results) -> Result<Vec<PathBuf>> {
     let key_outputs = key_outputs(study, results);
-    let units: Vec<OutputUnit> = results
+    let units: Vec<Shown> = results
         .outputs
         .iter()
         .map(|o| output_unit(model, &o.name))

@@ -3,6 +3,7 @@
 
 use crate::error::Result;
 use crate::report::plots::{FONT, Plot, png_sized, render_error};
+use crate::report::shown::Shown;
 use crate::uncertainty::{Results, Study};
 use plotters::prelude::*;
 
@@ -34,7 +35,7 @@ pub(super) fn plots(
     study: &Study,
     r: &Results,
     keys: &[usize],
-    units: &[super::OutputUnit],
+    units: &[Shown],
 ) -> Result<Vec<Plot>> {
     let mut plots = Vec::new();
     let outputs = r.outputs.len();
