@@ -315,6 +315,45 @@ pub struct Refusal {
     pub expected: &'static str,
 }
 
+/// The records a grammar refused while its reader read on: how many, and the first few named
+/// by line and column, for one warning at the end.
+#[derive(Debug, Default)]
+pub struct Refusals {
+    count: u64,
+    first: Vec<String>,
+}
+
+impl Refusals {
+    const NAMED: usize = 5;
+
+    /// Notes a refusal at 1-based `line` and `column`.
+    pub fn note(&mut self, line: u64, column: usize, expected: &str) {
+        self.count += 1;
+        if self.first.len() < Self::NAMED {
+            self.first
+                .push(format!("line {line}, column {column}: expected {expected}"));
+        }
+    }
+
+    /// `{count} {what} were skipped: line …, column …: expected …; and N more`, if any.
+    pub fn warning(&self, what: &str) -> Option<String> {
+        if self.count == 0 {
+            return None;
+        }
+        let more = self.count - self.first.len() as u64;
+        Some(format!(
+            "{} {what} were skipped: {}{}",
+            self.count,
+            self.first.join("; "),
+            if more > 0 {
+                format!("; and {more} more")
+            } else {
+                String::new()
+            }
+        ))
+    }
+}
+
 /// The grammar of printed numbers from byte `from` of `line`: fields separated by blanks, and
 /// touching numbers split after the exponent. Each number goes to `take` with the offset of its
 /// middle (to place it under a column heading); reading stops at the first text that is not a

@@ -13,7 +13,7 @@ use super::complex::Form;
 use super::detect::Banner;
 use super::eigen::eigenvalue_row;
 use super::lines::Lines;
-use super::number::{Row, trim_end_blanks};
+use super::number::{Refusals, Row, trim_end_blanks};
 use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
 use super::transient;
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
@@ -71,8 +71,8 @@ struct Reader {
     cc_width: usize,
     /// Rows that start as grid rows but that the grammar refuses: how many, and the first
     /// few named by line and column.
-    malformed_rows: u64,
-    malformed_first: Vec<String>,
+    /// Grid rows the table grammar refused.
+    malformed: Refusals,
     subcase: Option<u32>,
     /// `SUPERELEMENT n` at the right of the page header's subtitle line.
     superelement: Option<u32>,
@@ -114,8 +114,7 @@ pub fn parse<R: BufRead>(lines: &mut Lines<R>) -> io::Result<Option<FeResults>> 
         row: Row::default(),
         line_no: 0,
         cc_width: 0,
-        malformed_rows: 0,
-        malformed_first: Vec::new(),
+        malformed: Refusals::default(),
         subcase: None,
         superelement: None,
         part: None,
@@ -372,16 +371,11 @@ impl Reader {
         let NotARow::Malformed(refusal) = not_a_row else {
             return false;
         };
-        const NAMED: usize = 5;
-        self.malformed_rows += 1;
-        if self.malformed_first.len() < NAMED {
-            self.malformed_first.push(format!(
-                "line {}, column {}: expected {}",
-                self.line_no,
-                refusal.offset + self.cc_width + 1,
-                refusal.expected
-            ));
-        }
+        self.malformed.note(
+            self.line_no,
+            refusal.offset + self.cc_width + 1,
+            refusal.expected,
+        );
         true
     }
 
@@ -456,19 +450,10 @@ impl Reader {
                 blocks.join(", ")
             ));
         }
-        if self.malformed_rows > 0 {
-            let more = self.malformed_rows - self.malformed_first.len() as u64;
-            r.warnings.push(format!(
-                "{} grid row(s) the table grammar refuses were skipped: {}{}",
-                self.malformed_rows,
-                self.malformed_first.join("; "),
-                if more > 0 {
-                    format!("; and {more} more")
-                } else {
-                    String::new()
-                }
-            ));
-        }
+        r.warnings.extend(
+            self.malformed
+                .warning("grid row(s) the table grammar refuses"),
+        );
         if self.repeated_grid_rows > 0 {
             r.warnings.push(format!(
                 "{} eigenvector row(s) of a grid already printed in the same vector, with \

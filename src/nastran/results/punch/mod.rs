@@ -17,7 +17,7 @@ mod records;
 
 use super::complex::Form;
 use super::lines::Lines;
-use super::number::{Refusal, Row};
+use super::number::{Refusal, Refusals, Row};
 use super::{
     ComplexVector, Curve, CurvePoints, Eigenvector, FeResults, FileKind, PointTable, PointValues,
     Solver,
@@ -83,9 +83,8 @@ struct Reader<'a> {
     /// The values of `point`'s first line and its `-CONT-` lines (one buffer for all points).
     values: Vec<f64>,
     short_points: u64,
-    /// Records the grammar refuses: how many, and the first few named by line and column.
-    refused: u64,
-    refused_first: Vec<String>,
+    /// Records the grammar refuses.
+    refused: Refusals,
     /// The index of the last XY pair, to see a new curve start.
     last_xy_index: Option<f64>,
     start_new_curve: bool,
@@ -110,8 +109,7 @@ pub fn parse<R: BufRead>(
         point: None,
         values: Vec::with_capacity(12),
         short_points: 0,
-        refused: 0,
-        refused_first: Vec::new(),
+        refused: Refusals::default(),
         last_xy_index: None,
         start_new_curve: true,
         bulk_cards: BTreeSet::new(),
@@ -133,7 +131,9 @@ pub fn parse<R: BufRead>(
             Ok(())
         };
         if let Err(refusal) = read {
-            reader.note_refusal(line_no, refusal);
+            reader
+                .refused
+                .note(line_no, refusal.offset + 1, refusal.expected);
         }
     }
     reader.flush_point();
@@ -183,11 +183,13 @@ impl Reader<'_> {
                 let (id, point_type) = records::point(data, &mut self.values)?;
                 self.point = Some(Point { id, point_type });
             }
-            _ if bulk_card(data).is_some() => {
-                self.bulk_cards.extend(bulk_card(data));
-            }
-            Block::None => self.xy_pair(data),
-            Block::Skipped => {}
+            _ => match bulk_card(data) {
+                Some(card) => {
+                    self.bulk_cards.insert(card);
+                }
+                None if self.block == Block::None => self.xy_pair(data),
+                None => {}
+            },
         }
         Ok(())
     }
@@ -196,19 +198,6 @@ impl Reader<'_> {
         match self.point {
             Some(_) => records::continuation_values(data, CONTINUATION.len(), &mut self.values),
             None => Ok(()),
-        }
-    }
-
-    /// Counts a refused record and names the first few.
-    fn note_refusal(&mut self, line_no: u64, refusal: Refusal) {
-        const NAMED: usize = 5;
-        self.refused += 1;
-        if self.refused_first.len() < NAMED {
-            self.refused_first.push(format!(
-                "line {line_no}, column {}: expected {}",
-                refusal.offset + 1,
-                refusal.expected
-            ));
         }
     }
 
@@ -234,22 +223,17 @@ impl Reader<'_> {
         };
         match self.form {
             None => {
-                let values = six(values);
+                let values = PointValues {
+                    grid,
+                    point_type: Some(point.point_type),
+                    coordinate_system: None,
+                    values: six(values),
+                };
                 if quantity == "EIGENVECTOR" {
-                    self.eigenvector_point(PointValues {
-                        grid,
-                        point_type: Some(point.point_type),
-                        coordinate_system: None,
-                        values,
-                    });
+                    self.eigenvector_point(values);
                 } else {
                     let index = self.results.real_vectors_index(quantity, self.subcase);
-                    self.results.real_vectors[index].points.push(PointValues {
-                        grid,
-                        point_type: Some(point.point_type),
-                        coordinate_system: None,
-                        values,
-                    });
+                    self.results.real_vectors[index].points.push(values);
                 }
             }
             Some(form) => {
@@ -351,19 +335,10 @@ impl Reader<'_> {
                 )
             });
         }
-        if self.refused > 0 {
-            let more = self.refused - self.refused_first.len() as u64;
-            r.warnings.push(format!(
-                "{} punch record(s) the record grammar refuses were skipped: {}{}",
-                self.refused,
-                self.refused_first.join("; "),
-                if more > 0 {
-                    format!("; and {more} more")
-                } else {
-                    String::new()
-                }
-            ));
-        }
+        r.warnings.extend(
+            self.refused
+                .warning("punch record(s) the record grammar refuses"),
+        );
         if self.short_points > 0 {
             r.warnings.push(format!(
                 "{} punch record(s) had fewer or more values than their output type needs \
