@@ -340,7 +340,7 @@ fn every_layout_reads_the_same() {
     let psd = curve(&reference, "PSDF", "ACCELERATION", 1, 3);
     assert_eq!(psd.points, [[10.0, 0.5], [20.0, 1.0], [40.0, 0.25]]);
     assert_eq!(psd.rms, Some(4.5));
-    let fr = &reference.complex_vectors[0];
+    let fr = reference.complex_vectors.get(0).expect("complex row 0");
     assert_eq!(
         (fr.quantity, fr.frequency_hz, fr.printed_as),
         ("ACCELERATION", Some(5.0), "MAGNITUDE/PHASE")

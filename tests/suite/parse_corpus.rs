@@ -207,14 +207,14 @@ fn msc_actuator_complex_modes() {
     assert_close(r.eigenvalues[1].generalized_mass, 2.444444E+00);
     // 7 complex modes × 3 grids and a scalar point.
     assert_eq!(r.complex_vectors.len(), 28);
-    let first = &r.complex_vectors[0];
+    let first = r.complex_vectors.get(0).expect("complex row 0");
     assert_eq!(
         (first.quantity, first.mode, first.grid),
         ("EIGENVECTOR", Some(1), 1)
     );
     assert_eq!(first.eigenvalue, Some([0.0, -4.633926E-01]));
     assert_close(first.re[0], 6.558146E-01);
-    let scalar = &r.complex_vectors[3];
+    let scalar = r.complex_vectors.get(3).expect("complex row 3");
     assert_eq!((scalar.grid, scalar.point_type), (1001, Some('S')));
     assert_eq!(scalar.re, [8.589310E-04, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let mode3 = r
@@ -264,7 +264,7 @@ fn msc_fsi_complex_eigenvector_punch() {
     };
     // 10 modes × 36 points (G and S), four records each.
     assert_eq!(r.complex_vectors.len(), 360);
-    let grid2 = &r.complex_vectors[1];
+    let grid2 = r.complex_vectors.get(1).expect("complex row 1");
     assert_eq!(
         (grid2.mode, grid2.grid, grid2.point_type),
         (Some(1), 2, Some('G'))
@@ -560,7 +560,7 @@ fn nastran95_vane1958_random_matches_spec() {
     assert_eq!(r.curves[0].points.get(1999).unwrap()[0], 2000.0);
     // Complex acceleration at the CG, SORT2, real/imaginary.
     assert_eq!(r.complex_vectors.len(), 2000);
-    let first = &r.complex_vectors[0];
+    let first = r.complex_vectors.get(0).expect("complex row 0");
     assert_eq!(
         (first.grid, first.frequency_hz, first.printed_as),
         (1, Some(1.0), "REAL/IMAGINARY")

@@ -87,7 +87,8 @@ fn msc_sort1_complex_tables_one_frequency_each() {
         ]
     );
     // 2 at 180° and 1 at 90°, as real and imaginary parts.
-    let [at_cg, at_11, at_30hz] = &r.complex_vectors[..] else {
+    let rows: Vec<_> = r.complex_vectors.iter().collect();
+    let [at_cg, at_11, at_30hz] = &rows[..] else {
         panic!("three rows expected")
     };
     assert!((at_cg.re[2] + 2.0).abs() < 1e-15 && at_cg.im[2].abs() < 1e-15);

@@ -5,8 +5,12 @@
 //! (`COMPLEX EIGENVALUE = re, im`) per table; SORT2 tables (`FREQUENCY` column) hold one point
 //! (`POINT-ID = …`) per table.
 
+use super::ComplexVector;
+use super::decimal::Number;
 use super::needle::Needle;
 use super::number::{fields, number};
+use super::values::{Reals, Rows, RowsOf};
+use serde::{Serialize, Serializer};
 
 /// How a complex table is printed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,16 +40,16 @@ impl Form {
     }
 
     /// The two printed lines as (real parts, imaginary parts).
-    pub fn re_im(self, first: [f64; 6], second: [f64; 6]) -> ([f64; 6], [f64; 6]) {
+    pub fn re_im(self, first: [Number; 6], second: [Number; 6]) -> ([Number; 6], [Number; 6]) {
         match self {
             Form::RealImaginary => (first, second),
             Form::MagnitudePhase => {
-                let mut re = [0.0; 6];
-                let mut im = [0.0; 6];
+                let mut re = [Number::ZERO; 6];
+                let mut im = [Number::ZERO; 6];
                 for i in 0..6 {
-                    let phase = second[i].to_radians();
-                    re[i] = first[i] * phase.cos();
-                    im[i] = first[i] * phase.sin();
+                    let phase = second[i].value.to_radians();
+                    re[i] = Number::computed(first[i].value * phase.cos());
+                    im[i] = Number::computed(first[i].value * phase.sin());
                 }
                 (re, im)
             }
@@ -63,6 +67,156 @@ pub fn complex_eigenvalue(body: &str) -> Option<[f64; 2]> {
     Some([re, im])
 }
 
+/// What the points of one complex table share.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComplexHeading {
+    /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION` or `EIGENVECTOR`.
+    pub quantity: &'static str,
+    pub form: Form,
+    pub subcase: Option<u32>,
+    pub mode: Option<u32>,
+    /// Complex eigenvalue (real, imaginary) of a complex mode.
+    pub eigenvalue: Option<[f64; 2]>,
+}
+
+/// One point of a complex table, as a reader hands it over.
+#[derive(Debug, Clone, Copy)]
+pub struct ComplexPoint {
+    pub grid: u32,
+    pub point_type: Option<char>,
+    pub frequency_hz: Option<Number>,
+    pub re: [Number; 6],
+    pub im: [Number; 6],
+}
+
+/// The complex results of a file, as columns: each point's grid, type, frequency and twelve
+/// values in arrays (printed decimals kept as such, see [`Reals`]), and the heading a run of
+/// points shares once per run. Read and serialised point by point as [`ComplexVector`]s, so
+/// the JSON is what a list of them gave; 160 000 points take 10 MB instead of 31.
+#[derive(Debug, Clone, Default)]
+pub struct ComplexVectors {
+    runs: Vec<Run>,
+    grids: Vec<u32>,
+    point_types: Vec<Option<char>>,
+    /// 0 for the points of a run without a frequency.
+    frequencies: Reals,
+    /// T1..R3 of point `i` at `6 i .. 6 i + 6`.
+    re: Reals,
+    im: Reals,
+}
+
+/// The points from `start` to the next run's start share `heading`.
+#[derive(Debug, Clone, PartialEq)]
+struct Run {
+    start: usize,
+    heading: ComplexHeading,
+    has_frequency: bool,
+}
+
+impl ComplexVectors {
+    pub fn len(&self) -> usize {
+        self.grids.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.grids.is_empty()
+    }
+
+    pub fn push(&mut self, heading: &ComplexHeading, point: ComplexPoint) {
+        let has_frequency = point.frequency_hz.is_some();
+        let same = self
+            .runs
+            .last()
+            .is_some_and(|r| r.has_frequency == has_frequency && r.heading == *heading);
+        if !same {
+            self.runs.push(Run {
+                start: self.grids.len(),
+                heading: heading.clone(),
+                has_frequency,
+            });
+        }
+        self.grids.push(point.grid);
+        self.point_types.push(point.point_type);
+        self.frequencies
+            .push_number(point.frequency_hz.unwrap_or(Number::ZERO));
+        for (re, im) in point.re.into_iter().zip(point.im) {
+            self.re.push_number(re);
+            self.im.push_number(im);
+        }
+    }
+
+    pub fn get(&self, i: usize) -> Option<ComplexVector> {
+        (i < self.len()).then(|| self.row(i))
+    }
+
+    /// Point `i` (within `len`).
+    fn row(&self, i: usize) -> ComplexVector {
+        let run = self
+            .runs
+            .partition_point(|r| r.start <= i)
+            .saturating_sub(1);
+        let (heading, has_frequency) = match self.runs.get(run) {
+            Some(r) => (r.heading.clone(), r.has_frequency),
+            None => (
+                ComplexHeading {
+                    quantity: "",
+                    form: Form::RealImaginary,
+                    subcase: None,
+                    mode: None,
+                    eigenvalue: None,
+                },
+                false,
+            ),
+        };
+        ComplexVector {
+            quantity: heading.quantity,
+            printed_as: heading.form.name(),
+            subcase: heading.subcase,
+            frequency_hz: has_frequency.then(|| self.frequencies.get(i)),
+            mode: heading.mode,
+            eigenvalue: heading.eigenvalue,
+            grid: self.grids.get(i).copied().unwrap_or(0),
+            point_type: self.point_types.get(i).copied().flatten(),
+            re: std::array::from_fn(|c| self.re.get(6 * i + c)),
+            im: std::array::from_fn(|c| self.im.get(6 * i + c)),
+        }
+    }
+
+    pub fn iter(&self) -> Rows<'_, ComplexVectors> {
+        Rows::of(self)
+    }
+}
+
+impl RowsOf for ComplexVectors {
+    type Row = ComplexVector;
+    fn rows(&self) -> usize {
+        self.len()
+    }
+    fn row_at(&self, i: usize) -> ComplexVector {
+        self.row(i)
+    }
+}
+
+impl PartialEq for ComplexVectors {
+    fn eq(&self, other: &Self) -> bool {
+        self.len() == other.len() && self.iter().eq(other.iter())
+    }
+}
+
+impl<'a> IntoIterator for &'a ComplexVectors {
+    type Item = ComplexVector;
+    type IntoIter = Rows<'a, ComplexVectors>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl Serialize for ComplexVectors {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.iter())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -70,9 +224,10 @@ mod tests {
     #[test]
     fn magnitude_phase_becomes_real_imaginary() {
         let (re, im) = Form::MagnitudePhase.re_im(
-            [2.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-            [90.0, 0.0, 180.0, 0.0, 0.0, 0.0],
+            [2.0, 0.0, 1.0, 0.0, 0.0, 0.0].map(Number::computed),
+            [90.0, 0.0, 180.0, 0.0, 0.0, 0.0].map(Number::computed),
         );
+        let (re, im) = (re.map(|n| n.value), im.map(|n| n.value));
         assert!(re[0].abs() < 1e-15 && (im[0] - 2.0).abs() < 1e-15);
         assert!((re[2] + 1.0).abs() < 1e-15 && im[2].abs() < 1e-15);
         assert_eq!(

@@ -6,6 +6,7 @@
 //! grid point weight, messages); the f06 and punch modules route lines to them.
 
 mod complex;
+mod decimal;
 mod detect;
 mod eigen;
 mod f06;
@@ -28,6 +29,8 @@ use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
 pub use super::solver::Solver;
+pub use complex::{ComplexHeading, ComplexPoint, ComplexVectors};
+pub use decimal::Number;
 pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
 pub use transient::{TransientPoint, TransientTable};
@@ -107,7 +110,8 @@ pub struct RealVectors {
 
 /// One complex result at one grid point: a frequency-response row, or a complex mode shape.
 /// Magnitude/phase output is converted, so `re`/`im` always hold real and imaginary parts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// A file's are held as columns ([`ComplexVectors`]) and handed out as these.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ComplexVector {
     /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION` or `EIGENVECTOR`.
     pub quantity: &'static str,
@@ -230,7 +234,7 @@ pub struct FeResults {
     pub eigenvectors: Vec<Eigenvector>,
     pub real_vectors: Vec<RealVectors>,
     pub curves: Vec<Curve>,
-    pub complex_vectors: Vec<ComplexVector>,
+    pub complex_vectors: ComplexVectors,
     /// Spring forces (CELAS2, CBUSH) of a static run.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub element_forces: Vec<ElementForces>,
@@ -264,7 +268,7 @@ impl FeResults {
             eigenvectors: Vec::new(),
             real_vectors: Vec::new(),
             curves: Vec::new(),
-            complex_vectors: Vec::new(),
+            complex_vectors: ComplexVectors::default(),
             element_forces: Vec::new(),
             transient: Vec::new(),
             grid_point_weight: None,

@@ -10,6 +10,8 @@ use nom::character::complete::{char, digit0, digit1, satisfy};
 use nom::combinator::{opt, value};
 use nom::{IResult, Parser};
 
+use super::decimal::{Number, table_decimal, table_decimal_prefix};
+
 /// One number: `[sign] mantissa [exponent]`, where the exponent is `E|D [sign] digits` or a bare
 /// `sign digits`. Returns the bytes it covers; `to_f64` turns them into a value.
 pub fn fortran_number(input: &[u8]) -> IResult<&[u8], &[u8]> {
@@ -79,140 +81,6 @@ pub fn trim_end_blanks(line: &str) -> &str {
     line.get(..trailing_blanks(line.as_bytes())).unwrap_or(line)
 }
 
-/// `[-]d.ddddddE±dd` as printed in tables, read exactly: when the digits form an integer
-/// below 2^53 and the power of ten is at most 22, both are exact doubles and one
-/// multiplication or division rounds once, which gives the same double as the standard
-/// library's parser. Anything else returns `None` for that parser to read.
-fn table_decimal(bytes: &[u8]) -> Option<f64> {
-    table_decimal_prefix(bytes)
-        .filter(|&(_, len)| len == bytes.len())
-        .map(|(value, _)| value)
-}
-
-/// A table decimal at the start of `bytes`, read in one pass: its value and length. `None`
-/// where [`fortran_number`] would read further (a Fortran exponent follows) or the value is
-/// not exact this way, so the grammar and the standard library read it.
-fn table_decimal_prefix(bytes: &[u8]) -> Option<(f64, usize)> {
-    let (negative, mut i) = match bytes.first()? {
-        b'-' => (true, 1),
-        b'+' => (false, 1),
-        _ => (false, 0),
-    };
-    if let Some((magnitude, len)) = bytes.get(i..).and_then(printed_e_format) {
-        return Some((if negative { -magnitude } else { magnitude }, i + len));
-    }
-    // Digits before and after the point; more than 15 are not read this way (the wrapping
-    // arithmetic only keeps a long run of digits from overflowing before that is seen).
-    let mut digits: u64 = 0;
-    let mut digit_run = |i: &mut usize| {
-        let start = *i;
-        while let Some(d) = bytes.get(*i).filter(|d| d.is_ascii_digit()) {
-            digits = digits.wrapping_mul(10).wrapping_add(u64::from(d - b'0'));
-            *i += 1;
-        }
-        *i - start
-    };
-    let whole_digits = digit_run(&mut i);
-    let mut fraction_digits = 0;
-    if bytes.get(i) == Some(&b'.') {
-        i += 1;
-        fraction_digits = digit_run(&mut i);
-    }
-    let count = whole_digits + fraction_digits;
-    if count == 0 || count > 15 {
-        return None;
-    }
-    let fraction_digits = fraction_digits as i32;
-    let mut exponent: i32 = 0;
-    match bytes.get(i) {
-        Some(b'E' | b'e') => {
-            let sign = match bytes.get(i + 1)? {
-                b'-' => -1,
-                b'+' => 1,
-                _ => return None,
-            };
-            i += 2;
-            let start = i;
-            while let Some(d) = bytes.get(i).filter(|d| d.is_ascii_digit()) {
-                exponent = exponent * 10 + i32::from(d - b'0');
-                i += 1;
-            }
-            if i == start || i - start > 3 {
-                return None;
-            }
-            exponent *= sign;
-        }
-        // A D exponent or a bare exponent sign: the Fortran forms.
-        Some(b'D' | b'd' | b'+' | b'-') => return None,
-        _ => {}
-    }
-    let value = exact_decimal(digits, exponent - fraction_digits)?;
-    Some((if negative { -value } else { value }, i))
-}
-
-/// `digits × 10^power`, rounded once: exact when `digits` < 2^53 and |power| ≤ 22.
-#[inline]
-fn exact_decimal(digits: u64, power: i32) -> Option<f64> {
-    const POWERS: [f64; 23] = [
-        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
-        1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
-    ];
-    let magnitude = digits as f64;
-    // Tables are full of zeros: no division for them.
-    if digits == 0 {
-        return Some(0.0);
-    }
-    Some(if power >= 0 {
-        magnitude * *POWERS.get(power as usize)?
-    } else {
-        magnitude / *POWERS.get(power.unsigned_abs() as usize)?
-    })
-}
-
-/// The unsigned `d.ddddddE±dd` every Nastran table prints (1P,E15.6): its magnitude and length,
-/// read from fixed positions without a loop. `None` for any other form, which the general
-/// reader takes.
-fn printed_e_format(bytes: &[u8]) -> Option<(f64, usize)> {
-    let (head, after) = bytes.split_first_chunk::<12>()?;
-    let &[whole, b'.', _, _, _, _, _, _, b'E', sign, e1, e2] = head else {
-        return None;
-    };
-    if after.first().is_some_and(u8::is_ascii_digit) {
-        return None;
-    }
-    // `d.dddddd` as the eight digits `0ddddddd`: the point's byte takes the whole digit and
-    // the first byte a leading zero.
-    let word = u64::from_le_bytes([
-        b'0', whole, head[2], head[3], head[4], head[5], head[6], head[7],
-    ]);
-    let digits = eight_digits(word)?;
-    let digit = |d: u8| d.is_ascii_digit().then(|| i32::from(d - b'0'));
-    let exponent = digit(e1)? * 10 + digit(e2)?;
-    let exponent = match sign {
-        b'+' => exponent,
-        b'-' => -exponent,
-        _ => return None,
-    };
-    Some((exact_decimal(digits, exponent - 6)?, 12))
-}
-
-/// The value of eight ASCII digits in a little-endian word (the first byte the most significant
-/// digit), or `None` when a byte is not a digit: the bytes are combined in pairs, then fours,
-/// then the two halves, a few multiplications instead of eight steps.
-fn eight_digits(word: u64) -> Option<u64> {
-    const HIGH: u64 = 0xF0F0_F0F0_F0F0_F0F0;
-    const ZEROS: u64 = 0x3030_3030_3030_3030;
-    const SIXES: u64 = 0x0606_0606_0606_0606;
-    // Each byte is 0x30 + n with n ≤ 9 (n + 6 carries into the high nibble for n > 9).
-    let value = word ^ ZEROS;
-    if word & HIGH != ZEROS || (value + SIXES) & HIGH != 0 {
-        return None;
-    }
-    let pairs = (value * 10 + (value >> 8)) & 0x00FF_00FF_00FF_00FF;
-    let fours = (pairs * 100 + (pairs >> 16)) & 0x0000_FFFF_0000_FFFF;
-    Some((fours * 10_000 + (fours >> 32)) & 0xFFFF_FFFF)
-}
-
 /// The value of a [`fortran_number`] text, without allocating for any printed number.
 pub fn to_f64(text: &[u8]) -> Option<f64> {
     // Common case first: table decimals, then what the standard library reads directly.
@@ -244,15 +112,16 @@ pub fn to_f64(text: &[u8]) -> Option<f64> {
         .ok()
 }
 
-/// One number and its value at the start of `input` (the grammar of a printed value).
-pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
+/// One number and its value at the start of `input` (the grammar of a printed value), with the
+/// decimal it was printed as where that packs.
+pub fn fortran_value(input: &[u8]) -> IResult<&[u8], Number> {
     // Most printed values are table decimals, read in one pass; the grammar reads the rest.
-    if let Some((value, len)) = table_decimal_prefix(input) {
-        return Ok((&input[len..], value));
+    if let Some((n, len)) = table_decimal_prefix(input) {
+        return Ok((&input[len..], n));
     }
     let (rest, text) = fortran_number(input)?;
     match to_f64(text) {
-        Some(v) => Ok((rest, v)),
+        Some(v) => Ok((rest, Number::computed(v))),
         None => Err(nom::Err::Error(nom::error::Error::new(
             input,
             nom::error::ErrorKind::Float,
@@ -263,7 +132,7 @@ pub fn fortran_value(input: &[u8]) -> IResult<&[u8], f64> {
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
     match fortran_value(field.as_bytes()) {
-        Ok((b"", v)) => Some(v),
+        Ok((b"", n)) => Some(n.value),
         _ => None,
     }
 }
@@ -361,7 +230,7 @@ impl Refusals {
 pub fn numbers(
     line: &[u8],
     from: usize,
-    mut take: impl FnMut(usize, f64) -> Result<(), &'static str>,
+    mut take: impl FnMut(usize, Number) -> Result<(), &'static str>,
 ) -> Result<(), Refusal> {
     let mut offset = from;
     loop {
@@ -381,7 +250,7 @@ pub fn numbers(
 /// The numbers of one printed row with the offsets of their middles, held without allocating.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Row {
-    items: [(usize, f64); Row::CAPACITY],
+    items: [(usize, Number); Row::CAPACITY],
     len: usize,
 }
 
@@ -403,8 +272,8 @@ impl Row {
         })
     }
 
-    /// (offset of the middle, value) of each number.
-    pub fn items(&self) -> &[(usize, f64)] {
+    /// (offset of the middle, number) of each number.
+    pub fn items(&self) -> &[(usize, Number)] {
         &self.items[..self.len]
     }
 
@@ -414,15 +283,15 @@ impl Row {
 
     /// The values when the row holds exactly `N` numbers.
     pub fn exactly<const N: usize>(&self) -> Option<[f64; N]> {
-        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1))
+        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1.value))
     }
 }
 
 /// Every field of `line` read as numbers; `None` if any field is not numeric.
 pub fn all_numbers(line: &str) -> Option<Vec<f64>> {
     let mut out = Vec::new();
-    numbers(line.as_bytes(), 0, |_, value| {
-        out.push(value);
+    numbers(line.as_bytes(), 0, |_, n| {
+        out.push(n.value);
         Ok(())
     })
     .ok()?;
@@ -472,7 +341,8 @@ mod tests {
             let grammar = fortran_number(input)
                 .ok()
                 .and_then(|(rest, text)| Some((rest, to_f64(text)?)));
-            assert_eq!(fortran_value(input).ok(), grammar, "{text}");
+            let fast = fortran_value(input).ok().map(|(rest, n)| (rest, n.value));
+            assert_eq!(fast, grammar, "{text}");
         }
     }
 
@@ -526,29 +396,6 @@ mod tests {
     }
 
     #[test]
-    fn eight_digits_at_once_as_one_by_one() {
-        for text in [
-            "00000000",
-            "12345678",
-            "99999999",
-            "01000000",
-            "00000009",
-            "1234567/",
-            "1234567:",
-            "a2345678",
-            " 2345678",
-            "9999999\u{7f}",
-        ] {
-            let bytes: [u8; 8] = text.as_bytes().try_into().unwrap_or([0; 8]);
-            let slow = text
-                .parse::<u64>()
-                .ok()
-                .filter(|_| text.bytes().all(|b| b.is_ascii_digit()));
-            assert_eq!(eight_digits(u64::from_le_bytes(bytes)), slow, "{text:?}");
-        }
-    }
-
-    #[test]
     fn blanks_skipped_and_cut_word_by_word_as_byte_by_byte() {
         for text in [
             "",
@@ -578,7 +425,7 @@ mod tests {
     fn touching_fields_split_after_the_exponent() {
         let mut row = Row::default();
         assert!(row.read(b"          1.000000E+00-2.500000E-01", 0).is_ok());
-        let values: Vec<f64> = row.items().iter().map(|(_, v)| *v).collect();
+        let values: Vec<f64> = row.items().iter().map(|(_, n)| n.value).collect();
         assert_eq!(values, vec![1.0, -0.25]);
         assert_eq!(row.items()[1].0, 28);
         assert_eq!(all_numbers("1.0-3-2.0-4"), Some(vec![1.0e-3, -2.0e-4]));

@@ -6,6 +6,7 @@
 //! gaps). When a row has fewer than six values, each value goes to the column whose heading
 //! (`T1` … `R3`) is nearest to it; without a heading the values fill T1, T2, … in order.
 
+use super::decimal::Number;
 use super::needle::Needle;
 use super::number::{Refusal, Row, fields, fortran_value, skip_blanks};
 
@@ -28,8 +29,8 @@ impl Columns {
     }
 
     /// Puts up to six (centre, value) pairs into their columns; blank columns are 0.
-    fn place(&self, values: &[(usize, f64)]) -> Option<[f64; 6]> {
-        let mut out = [0.0; 6];
+    fn place(&self, values: &[(usize, Number)]) -> Option<[Number; 6]> {
+        let mut out = [Number::ZERO; 6];
         if values.len() == 6 || (self.0.is_none() && values.len() <= 6) {
             for (slot, (_, v)) in out.iter_mut().zip(values) {
                 *slot = *v;
@@ -67,7 +68,7 @@ pub struct GridRow {
     /// Grid number, or the frequency in SORT2 tables.
     pub id: f64,
     pub kind: PointKind,
-    pub values: [f64; 6],
+    pub values: [Number; 6],
     /// How many values the row printed (blank columns are not counted).
     pub printed: usize,
 }
@@ -111,11 +112,11 @@ impl GridRow {
 }
 
 /// The six values of one point of a row: all of them, or a scalar point's one value as T1.
-pub fn values_of_point(values: &[f64; 6], column: Option<usize>) -> [f64; 6] {
+pub fn values_of_point(values: &[Number; 6], column: Option<usize>) -> [Number; 6] {
     match column {
         None => *values,
         Some(i) => {
-            let mut one = [0.0; 6];
+            let mut one = [Number::ZERO; 6];
             one[0] = values[i.min(5)];
             one
         }
@@ -148,7 +149,7 @@ pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow,
     let (second_start, from) = field(id_end).ok_or(NotARow::Other)?;
     let (id, second) = (&line[id_start..id_end], &line[second_start..from]);
     let id = match fortran_value(id) {
-        Ok((b"", id)) => id,
+        Ok((b"", id)) => id.value,
         _ => return Err(NotARow::Other),
     };
     let kind = match second {
@@ -169,7 +170,7 @@ pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow,
 }
 
 /// A line of values only (the imaginary or phase line of complex output).
-pub fn values_row(body: &str, columns: &Columns, row: &mut Row) -> Option<[f64; 6]> {
+pub fn values_row(body: &str, columns: &Columns, row: &mut Row) -> Option<[Number; 6]> {
     values_of(body.as_bytes(), 0, columns, row).ok()
 }
 
@@ -179,7 +180,7 @@ fn values_of(
     from: usize,
     columns: &Columns,
     row: &mut Row,
-) -> Result<[f64; 6], NotARow> {
+) -> Result<[Number; 6], NotARow> {
     let malformed = |offset, expected| NotARow::Malformed(Refusal { offset, expected });
     row.read(line, from).map_err(NotARow::Malformed)?;
     match row.len() {
@@ -238,12 +239,12 @@ mod tests {
             &mut scratch,
         );
         assert_eq!(row.as_ref().ok().and_then(GridRow::grid), Some(2));
-        assert_eq!(row.ok().map(|r| r.values[4]), Some(-3.055872E-02));
+        assert_eq!(row.ok().map(|r| r.values[4].value), Some(-3.055872E-02));
         // T2 and R1 blank (issue #143 style).
         let gappy = "            7      G      1.0E+00                       3.0E+00                       5.0E+00        6.0E+00";
         let row = grid_row(gappy, &columns, &mut scratch);
         assert_eq!(
-            row.ok().map(|r| r.values),
+            row.ok().map(|r| r.values.map(|n| n.value)),
             Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0])
         );
         // A scalar point prints T1 only.
@@ -251,7 +252,7 @@ mod tests {
         assert_eq!(
             grid_row(scalar, &columns, &mut scratch)
                 .ok()
-                .map(|r| r.values[0]),
+                .map(|r| r.values[0].value),
             Some(8.589310E-04)
         );
     }
@@ -268,7 +269,7 @@ mod tests {
             row.as_ref().ok().and_then(GridRow::coordinate_system),
             Some(0)
         );
-        assert_eq!(row.ok().map(|r| r.values[1]), Some(9.964090E-01));
+        assert_eq!(row.ok().map(|r| r.values[1].value), Some(9.964090E-01));
         assert!(
             grid_row(
                 "               MAX* :    7.423923E-01  0.0",

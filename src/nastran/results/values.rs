@@ -6,14 +6,18 @@
 //! what the per-point structs gave.
 
 use super::PointValues;
+use super::decimal::{Decimals, Number};
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
-/// Reals as the file holds them: `f32` while every value is exactly an `f32`, `f64` from the
-/// first that is not (text results, a 64-bit OP2). Widening is exact, so no value changes.
+/// Reals as the file holds them: `f32` while every value is exactly an `f32` (a 32-bit OP2),
+/// printed decimals while values come as text ([`Decimals`], four bytes a value), `f64` from
+/// the first value neither holds (a 64-bit OP2, computed values). Every change of store is
+/// exact, so no value changes.
 #[derive(Debug, Clone)]
 pub enum Reals {
     F32(Vec<f32>),
+    Printed(Decimals),
     F64(Vec<f64>),
 }
 
@@ -33,6 +37,7 @@ impl Reals {
     pub fn len(&self) -> usize {
         match self {
             Reals::F32(v) => v.len(),
+            Reals::Printed(v) => v.len(),
             Reals::F64(v) => v.len(),
         }
     }
@@ -46,6 +51,7 @@ impl Reals {
     pub fn get(&self, i: usize) -> f64 {
         match self {
             Reals::F32(v) => v.get(i).copied().map_or(0.0, f64::from),
+            Reals::Printed(v) => v.get(i).unwrap_or(0.0),
             Reals::F64(v) => v.get(i).copied().unwrap_or(0.0),
         }
     }
@@ -54,47 +60,98 @@ impl Reals {
         (0..self.len()).map(|i| self.get(i))
     }
 
-    /// The values as `f64`, widening an `f32` store first.
+    /// The values as `f64`, widening another store first.
     fn f64s(&mut self) -> &mut Vec<f64> {
-        if let Reals::F32(v) = self {
-            *self = Reals::F64(v.iter().copied().map(f64::from).collect());
+        if !matches!(self, Reals::F64(_)) {
+            *self = Reals::F64(self.iter().collect());
         }
         match self {
             Reals::F64(v) => v,
-            Reals::F32(_) => unreachable!("widened above"),
+            _ => unreachable!("widened above"),
         }
     }
 
     #[inline]
     pub fn push(&mut self, x: f64) {
-        match self {
-            Reals::F32(v) if f64::from(x as f32) == x => v.push(x as f32),
-            _ => self.f64s().push(x),
+        self.push_number(Number::computed(x));
+    }
+
+    /// Appends a value read from a file: an empty store of reals takes printed decimals.
+    #[inline]
+    pub fn push_number(&mut self, n: Number) {
+        let stored = match self {
+            Reals::Printed(v) => v.push(n),
+            Reals::F64(v) => {
+                v.push(n.value);
+                true
+            }
+            Reals::F32(v) if !(v.is_empty() && n.printed.is_some()) => {
+                let exact = f64::from(n.value as f32) == n.value;
+                if exact {
+                    v.push(n.value as f32);
+                }
+                exact
+            }
+            Reals::F32(_) => false,
+        };
+        if !stored {
+            self.push_into_another_store(n);
         }
+    }
+
+    /// The first value, or one the store cannot hold: the store changes (exactly).
+    #[cold]
+    #[inline(never)]
+    fn push_into_another_store(&mut self, n: Number) {
+        match self {
+            Reals::F32(v) if v.is_empty() && n.printed.is_some() => {
+                let mut decimals = Decimals::default();
+                if decimals.push(n) {
+                    *self = Reals::Printed(decimals);
+                    return;
+                }
+            }
+            _ => {}
+        }
+        self.f64s().push(n.value);
     }
 
     /// Sets value `i` (within `len`).
     pub fn set(&mut self, i: usize, x: f64) {
-        match self {
+        let done = match self {
             Reals::F32(v) if f64::from(x as f32) == x => {
                 if let Some(slot) = v.get_mut(i) {
                     *slot = x as f32;
                 }
+                true
             }
-            _ => {
-                if let Some(slot) = self.f64s().get_mut(i) {
-                    *slot = x;
-                }
-            }
+            Reals::Printed(v) => v.set(i, x),
+            _ => false,
+        };
+        if !done && let Some(slot) = self.f64s().get_mut(i) {
+            *slot = x;
         }
     }
 
     pub fn extend_from(&mut self, other: &Reals) {
-        match (&mut *self, other) {
-            (Reals::F32(a), Reals::F32(b)) => a.extend_from_slice(b),
-            (Reals::F64(a), Reals::F64(b)) => a.extend_from_slice(b),
-            (Reals::F64(a), Reals::F32(b)) => a.extend(b.iter().copied().map(f64::from)),
-            (Reals::F32(_), Reals::F64(b)) => self.f64s().extend_from_slice(b),
+        let done = match (&mut *self, other) {
+            (Reals::F32(a), Reals::F32(b)) => {
+                a.extend_from_slice(b);
+                true
+            }
+            (Reals::F64(a), Reals::F64(b)) => {
+                a.extend_from_slice(b);
+                true
+            }
+            (Reals::Printed(a), Reals::Printed(b)) => a.extend_from(b),
+            (Reals::F32(a), Reals::Printed(b)) if a.is_empty() => {
+                *self = Reals::Printed(b.clone());
+                true
+            }
+            _ => false,
+        };
+        if !done {
+            self.f64s().extend(other.iter());
         }
     }
 }
@@ -170,7 +227,7 @@ impl PointTable {
     }
 
     pub fn iter(&self) -> Rows<'_, PointTable> {
-        Rows { of: self, next: 0 }
+        Rows::of(self)
     }
 
     /// The grid numbers in row order.
@@ -290,7 +347,7 @@ impl CurvePoints {
     }
 
     pub fn iter(&self) -> Rows<'_, CurvePoints> {
-        Rows { of: self, next: 0 }
+        Rows::of(self)
     }
 
     pub fn to_vec(&self) -> Vec<[f64; 2]> {
@@ -298,8 +355,22 @@ impl CurvePoints {
     }
 
     pub fn push(&mut self, [x, y]: [f64; 2]) {
-        Arc::make_mut(&mut self.frequencies).push(x);
-        self.values.push(y);
+        self.push_numbers([x, y].map(Number::computed));
+    }
+
+    /// Appends a point read from a file (printed decimals are kept as such).
+    pub fn push_numbers(&mut self, [x, y]: [Number; 2]) {
+        Arc::make_mut(&mut self.frequencies).push_number(x);
+        self.values.push_number(y);
+    }
+
+    /// Holds the frequencies of `other` instead of its own when they are the same.
+    pub fn share_frequencies_of(&mut self, other: &CurvePoints) {
+        if !Arc::ptr_eq(&self.frequencies, &other.frequencies)
+            && self.frequencies == other.frequencies
+        {
+            self.frequencies = Arc::clone(&other.frequencies);
+        }
     }
 
     /// Appends the points at `frequencies` (shared with other curves while this one held
@@ -391,6 +462,13 @@ impl RowsOf for CurvePoints {
 pub struct Rows<'a, T> {
     of: &'a T,
     next: usize,
+}
+
+impl<'a, T: RowsOf> Rows<'a, T> {
+    /// The rows of `table` from the first.
+    pub fn of(table: &'a T) -> Rows<'a, T> {
+        Rows { of: table, next: 0 }
+    }
 }
 
 impl<T> Clone for Rows<'_, T> {

@@ -11,6 +11,7 @@
 //!                                   1             1.000000E+00         6.225740E+02
 //! ```
 
+use super::decimal::Number;
 use super::needle::Needle;
 use super::number::{Row, integer_after, value_after};
 use super::{Curve, CurvePoints};
@@ -77,11 +78,23 @@ pub fn data_heading(body: &str) -> Option<(String, u32, u32)> {
     Some((quantity.trim().to_string(), grid, component))
 }
 
+/// Adds `curve` to `curves`. The curve before it is complete now: when its frequencies are those
+/// of the curve before that (the PSDs of one run are printed at the same frequencies), it holds
+/// them once, so their memory is given back as the file is read.
+pub fn push_curve(curves: &mut Vec<Curve>, curve: Curve) {
+    if let [.., earlier, last] = &mut curves[..] {
+        last.points.share_frequencies_of(&earlier.points);
+    }
+    curves.push(curve);
+}
+
 /// `print-number  x  y  [card-number]` → (x, y).
-pub fn data_row(body: &str, row: &mut Row) -> Option<[f64; 2]> {
+pub fn data_row(body: &str, row: &mut Row) -> Option<[Number; 2]> {
     row.read(body.as_bytes(), 0).ok()?;
     match *row.items() {
-        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.fract() == 0.0 => Some([x, y]),
+        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.value.fract() == 0.0 => {
+            Some([x, y])
+        }
         _ => None,
     }
 }
@@ -142,7 +155,8 @@ mod tests {
             data_row(
                 "                                  2             2.000000E+00         3.997454E+01",
                 &mut Row::default()
-            ),
+            )
+            .map(|pair| pair.map(|n| n.value)),
             Some([2.0, 39.97454])
         );
         assert_eq!(

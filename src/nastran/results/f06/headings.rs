@@ -13,7 +13,7 @@ use super::super::needle::Needle;
 use super::super::number::{integer_after, value_after};
 use super::super::table::vector_heading;
 use super::super::transient;
-use super::super::xy::{SUMMARY_HEADING, Summary, data_heading};
+use super::super::xy::{SUMMARY_HEADING, Summary, data_heading, push_curve};
 use super::super::{Curve, CurvePoints, Eigenvector, PointTable};
 use super::{ComplexTable, Reader, Table};
 
@@ -253,7 +253,7 @@ impl Reader {
                 c.quantity == quantity && c.grid == grid && c.component == component
             });
         if !same {
-            self.results.curves.push(Curve {
+            let curve = Curve {
                 kind: "XY".into(),
                 quantity,
                 grid,
@@ -261,7 +261,8 @@ impl Reader {
                 rms: None,
                 zero_crossings_hz: None,
                 points: CurvePoints::default(),
-            });
+            };
+            push_curve(&mut self.results.curves, curve);
         }
         let index = self.results.curves.len() - 1;
         self.start_table(Table::XyData(index));

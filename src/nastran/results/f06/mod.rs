@@ -16,10 +16,10 @@ use super::lines::Lines;
 use super::number::{Refusals, Row, trim_end_blanks};
 use super::table::{Columns, GridRow, NotARow, grid_row, values_of_point, values_row};
 use super::transient;
-use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row};
+use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row, push_curve};
 use super::{
-    ComplexVector, Eigenvalue, Eigenvector, FeResults, FileKind, PointTable, PointValues, Severity,
-    Solver, forces, gpwg, messages,
+    ComplexHeading, ComplexPoint, ComplexVectors, Eigenvalue, Eigenvector, FeResults, FileKind,
+    Number, PointTable, PointValues, Severity, Solver, forces, gpwg, messages,
 };
 use headings::is_end_of_job;
 use std::collections::{BTreeMap, HashMap};
@@ -297,7 +297,7 @@ impl Reader {
                     self.results.curves.get_mut(index),
                 ) {
                     (Some(pair), Some(curve)) => {
-                        curve.points.push(pair);
+                        curve.points.push_numbers(pair);
                         true
                     }
                     _ => false,
@@ -311,7 +311,7 @@ impl Reader {
                     return false;
                 }
                 if let Some(curve) = summary.line(body) {
-                    self.results.curves.push(curve);
+                    push_curve(&mut self.results.curves, curve);
                     self.end_table();
                 }
                 // Summary lines that are not read (plot limits, titles) belong to it too.
@@ -491,7 +491,7 @@ fn push_points(row: &GridRow, out: &mut PointTable) {
             grid,
             point_type: row.point_type(),
             coordinate_system: row.coordinate_system(),
-            values: values_of_point(&row.values, column),
+            values: values_of_point(&row.values, column).map(|n| n.value),
         });
     }
 }
@@ -502,7 +502,7 @@ fn push_points(row: &GridRow, out: &mut PointTable) {
 fn push_shape_points(row: &GridRow, out: &mut PointTable, grids: &mut HashMap<u32, usize>) -> u64 {
     let mut rejected = 0;
     for (grid, column) in row.points() {
-        let values = values_of_point(&row.values, column);
+        let values = values_of_point(&row.values, column).map(|n| n.value);
         match grids
             .get(&grid)
             .and_then(|&i| Some((i, out.get(i)?.values)))
@@ -532,29 +532,33 @@ fn push_shape_points(row: &GridRow, out: &mut PointTable, grids: &mut HashMap<u3
 fn push_complex(
     table: &ComplexTable,
     first: &GridRow,
-    second: [f64; 6],
+    second: [Number; 6],
     subcase: Option<u32>,
-    out: &mut Vec<ComplexVector>,
+    out: &mut ComplexVectors,
 ) {
-    let eigenvalue = table.eigenvalue;
+    let heading = ComplexHeading {
+        quantity: table.quantity,
+        form: table.form,
+        subcase,
+        mode: table.mode,
+        eigenvalue: table.eigenvalue,
+    };
+    let eigenvalue_frequency = table
+        .eigenvalue
+        .map(|[_, im]| Number::computed(im.abs() / std::f64::consts::TAU));
     let mut record = |grid: u32, column: Option<usize>, frequency_hz: Option<f64>| {
         let (re, im) = table.form.re_im(
             values_of_point(&first.values, column),
             values_of_point(&second, column),
         );
-        out.push(ComplexVector {
-            quantity: table.quantity,
-            printed_as: table.form.name(),
-            subcase,
-            frequency_hz: frequency_hz
-                .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
-            mode: table.mode,
-            eigenvalue,
+        let point = ComplexPoint {
             grid,
             point_type: first.point_type(),
+            frequency_hz: frequency_hz.map(Number::computed).or(eigenvalue_frequency),
             re,
             im,
-        });
+        };
+        out.push(&heading, point);
     };
     match table.point {
         // SORT2 rows start with the frequency of the table's point.

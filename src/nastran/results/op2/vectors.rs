@@ -12,7 +12,10 @@ use super::table3::{Table3, node, point_type};
 use super::words::{Row, Word, Words, per_layout};
 use crate::nastran::results::complex::Form;
 use crate::nastran::results::transient::{self, Cursor};
-use crate::nastran::results::{ComplexVector, Eigenvector, FeResults, PointTable, TransientTable};
+use crate::nastran::results::{
+    ComplexHeading, ComplexPoint, ComplexVectors, Eigenvector, FeResults, Number, PointTable,
+    TransientTable,
+};
 
 pub const REAL_ROW: usize = 8;
 pub const COMPLEX_ROW: usize = 14;
@@ -134,7 +137,7 @@ fn complex(
     quantity: &'static str,
     data: Words,
     sort2: bool,
-    out: &mut Vec<ComplexVector>,
+    out: &mut ComplexVectors,
 ) {
     let form = if t3.format_code == 3 {
         Form::MagnitudePhase
@@ -155,26 +158,32 @@ fn complex_rows<W: Word>(
     form: Form,
     sort2_grid: Option<u32>,
     data: Words,
-    out: &mut Vec<ComplexVector>,
+    out: &mut ComplexVectors,
 ) {
     let complex_mode = t3.analysis == 9;
+    let heading = ComplexHeading {
+        quantity,
+        form,
+        subcase: t3.subcase_id(),
+        mode: complex_mode.then(|| u32::try_from(t3.word5).unwrap_or(0)),
+        eigenvalue: complex_mode.then_some([t3.word6_real, t3.word7_real]),
+    };
     for r in data.rows_as::<W>(COMPLEX_ROW) {
         let Some((grid, frequency)) = row_point(&r, t3, sort2_grid) else {
             continue;
         };
-        let (re, im) = form.re_im(r.reals(2), r.reals(8));
-        out.push(ComplexVector {
-            quantity,
-            printed_as: form.name(),
-            subcase: t3.subcase_id(),
-            frequency_hz: (!complex_mode).then_some(frequency),
-            mode: complex_mode.then(|| u32::try_from(t3.word5).unwrap_or(0)),
-            eigenvalue: complex_mode.then_some([t3.word6_real, t3.word7_real]),
+        let (re, im) = form.re_im(
+            r.reals(2).map(Number::computed),
+            r.reals(8).map(Number::computed),
+        );
+        let point = ComplexPoint {
             grid,
             point_type: point_type(r.int(1)),
+            frequency_hz: (!complex_mode).then_some(Number::computed(frequency)),
             re,
             im,
-        });
+        };
+        out.push(&heading, point);
     }
 }
 

@@ -18,9 +18,10 @@ mod records;
 use super::complex::Form;
 use super::lines::Lines;
 use super::number::{Refusal, Refusals, Row};
+use super::xy::push_curve;
 use super::{
-    ComplexVector, Curve, CurvePoints, Eigenvector, FeResults, FileKind, PointTable, PointValues,
-    Solver,
+    ComplexHeading, ComplexPoint, Curve, CurvePoints, Eigenvector, FeResults, FileKind, Number,
+    PointTable, PointValues, Solver,
 };
 use records::Header;
 use std::collections::BTreeSet;
@@ -42,11 +43,11 @@ fn data_part(line: &str) -> &str {
 }
 
 /// `n  x  y` (NASTRAN-95) or `x  y` → (n, x, y).
-fn xy_row(data: &[u8]) -> Option<(Option<f64>, f64, f64)> {
+fn xy_row(data: &[u8]) -> Option<(Option<f64>, Number, Number)> {
     let mut row = Row::default();
     row.read(data, 0).ok()?;
     match *row.items() {
-        [(_, n), (_, x), (_, y)] if n.fract() == 0.0 => Some((Some(n), x, y)),
+        [(_, n), (_, x), (_, y)] if n.value.fract() == 0.0 => Some((Some(n.value), x, y)),
         [(_, x), (_, y)] => Some((None, x, y)),
         _ => None,
     }
@@ -81,7 +82,7 @@ struct Reader<'a> {
     sort2_point: Option<u32>,
     point: Option<Point>,
     /// The values of `point`'s first line and its `-CONT-` lines (one buffer for all points).
-    values: Vec<f64>,
+    values: Vec<Number>,
     short_points: u64,
     /// Records the grammar refuses.
     refused: Refusals,
@@ -227,7 +228,7 @@ impl Reader<'_> {
                     grid,
                     point_type: Some(point.point_type),
                     coordinate_system: None,
-                    values: six(values),
+                    values: six(values).map(|n| n.value),
                 };
                 if quantity == "EIGENVECTOR" {
                     self.eigenvector_point(values);
@@ -246,19 +247,23 @@ impl Reader<'_> {
                     None => (grid, self.frequency_hz),
                 };
                 let eigenvalue = self.eigenvalue;
-                self.results.complex_vectors.push(ComplexVector {
+                let heading = ComplexHeading {
                     quantity,
-                    printed_as: form.name(),
+                    form,
                     subcase: self.subcase,
-                    frequency_hz: frequency_hz
-                        .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)),
                     mode: self.mode,
                     eigenvalue,
+                };
+                let frequency_hz = frequency_hz
+                    .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU));
+                let point = ComplexPoint {
                     grid,
                     point_type: Some(point.point_type),
+                    frequency_hz: frequency_hz.map(Number::computed),
                     re,
                     im,
-                });
+                };
+                self.results.complex_vectors.push(&heading, point);
             }
         }
     }
@@ -298,7 +303,7 @@ impl Reader<'_> {
         self.last_xy_index = index;
         if self.start_new_curve || restarted || self.results.curves.is_empty() {
             self.start_new_curve = false;
-            self.results.curves.push(Curve {
+            let curve = Curve {
                 kind: "XY".into(),
                 quantity: String::new(),
                 grid: 0,
@@ -306,10 +311,11 @@ impl Reader<'_> {
                 rms: None,
                 zero_crossings_hz: None,
                 points: CurvePoints::default(),
-            });
+            };
+            push_curve(&mut self.results.curves, curve);
         }
         if let Some(curve) = self.results.curves.last_mut() {
-            curve.points.push([x, y]);
+            curve.points.push_numbers([x, y]);
         }
     }
 
@@ -387,8 +393,8 @@ fn bulk_card(data: &[u8]) -> Option<String> {
     starts_with_letter.then(|| String::from_utf8_lossy(&name).into_owned())
 }
 
-fn six(values: &[f64]) -> [f64; 6] {
-    let mut out = [0.0; 6];
+fn six(values: &[Number]) -> [Number; 6] {
+    let mut out = [Number::ZERO; 6];
     for (slot, v) in out.iter_mut().zip(values) {
         *slot = *v;
     }

@@ -4,6 +4,7 @@
 //! back as a [`Refusal`] naming the byte where reading stopped and what was expected there.
 
 use super::super::complex::Form;
+use super::super::decimal::Number;
 use super::super::number::{Refusal, fortran_value, numbers};
 use nom::branch::alt;
 use nom::bytes::complete::{tag, take_till1};
@@ -131,12 +132,12 @@ fn after_equals<'a, T>(
 
 /// A number that fills its field: a blank, `,`, `)` or the end follows it.
 fn value(input: &[u8]) -> Values<'_, f64> {
-    let (left, value) = fortran_value(input)?;
+    let (left, n) = fortran_value(input)?;
     match left.first() {
         Some(c) if !(c.is_ascii_whitespace() || matches!(c, b',' | b')')) => Err(nom::Err::Error(
             nom::error::Error::new(left, nom::error::ErrorKind::Verify),
         )),
-        _ => Ok((left, value)),
+        _ => Ok((left, n.value)),
     }
 }
 
@@ -170,7 +171,7 @@ fn eigenvalue(input: &[u8]) -> Values<'_, ([f64; 2], u32)> {
 
 /// The first record of a point: `id type values…`. Returns the id, the type's letter and the
 /// values read onto `values`.
-pub fn point(data: &[u8], values: &mut Vec<f64>) -> Result<(f64, char), Refusal> {
+pub fn point(data: &[u8], values: &mut Vec<Number>) -> Result<(f64, char), Refusal> {
     let refusal = |left, expected| refusal(data, left, expected);
     let (left, (_, id, _)) = (space0, value, space1)
         .parse(data)
@@ -189,10 +190,14 @@ pub fn point(data: &[u8], values: &mut Vec<f64>) -> Result<(f64, char), Refusal>
 
 /// The values of a record from byte `from` onto `values`, all or none: a `-CONT-` record's
 /// after its six columns, a point's after its type.
-pub fn continuation_values(data: &[u8], from: usize, values: &mut Vec<f64>) -> Result<(), Refusal> {
+pub fn continuation_values(
+    data: &[u8],
+    from: usize,
+    values: &mut Vec<Number>,
+) -> Result<(), Refusal> {
     let before = values.len();
-    numbers(data, from, |_, value| {
-        values.push(value);
+    numbers(data, from, |_, n| {
+        values.push(n);
         Ok(())
     })
     .inspect_err(|_| values.truncate(before))
@@ -248,6 +253,7 @@ mod tests {
     #[test]
     fn points_and_continuations() {
         let mut values = Vec::new();
+        let read = |values: &[Number]| values.iter().map(|n| n.value).collect::<Vec<_>>();
         assert_eq!(
             point(
                 b"         1       G      0.000000E+00      1.000000E+00      2.000000E+00",
@@ -255,12 +261,12 @@ mod tests {
             ),
             Ok((1.0, 'G'))
         );
-        assert_eq!(values, [0.0, 1.0, 2.0]);
+        assert_eq!(read(&values), [0.0, 1.0, 2.0]);
         assert_eq!(
             continuation_values(b"-CONT-   3.0   4.0", 6, &mut values),
             Ok(())
         );
-        assert_eq!(values, [0.0, 1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(read(&values), [0.0, 1.0, 2.0, 3.0, 4.0]);
         assert_eq!(
             continuation_values(b"-CONT-   5.0   X", 6, &mut values).map_err(|r| r.offset),
             Err(15)
