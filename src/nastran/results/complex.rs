@@ -47,9 +47,9 @@ impl Form {
                 let mut re = [Number::ZERO; 6];
                 let mut im = [Number::ZERO; 6];
                 for i in 0..6 {
-                    let phase = second[i].value.to_radians();
-                    re[i] = Number::computed(first[i].value * phase.cos());
-                    im[i] = Number::computed(first[i].value * phase.sin());
+                    let phase = second[i].value().to_radians();
+                    re[i] = Number::Double(first[i].value() * phase.cos());
+                    im[i] = Number::Double(first[i].value() * phase.sin());
                 }
                 (re, im)
             }
@@ -77,6 +77,22 @@ pub struct ComplexHeading {
     pub mode: Option<u32>,
     /// Complex eigenvalue (real, imaginary) of a complex mode.
     pub eigenvalue: Option<[f64; 2]>,
+}
+
+impl ComplexHeading {
+    /// The same heading, its eigenvalue bit for bit (a point prints the eigenvalue of its run:
+    /// `-0.0` must not join a run of `0.0`).
+    fn same_as(&self, other: &ComplexHeading) -> bool {
+        let bits = |e: Option<[f64; 2]>| e.map(|pair| pair.map(f64::to_bits));
+        // The quantities are static names: one name is nearly always one pointer.
+        let quantity =
+            std::ptr::eq(self.quantity, other.quantity) || self.quantity == other.quantity;
+        quantity
+            && self.form == other.form
+            && self.subcase == other.subcase
+            && self.mode == other.mode
+            && bits(self.eigenvalue) == bits(other.eigenvalue)
+    }
 }
 
 /// One point of a complex table, as a reader hands it over.
@@ -127,7 +143,7 @@ impl ComplexVectors {
         let same = self
             .runs
             .last()
-            .is_some_and(|r| r.has_frequency == has_frequency && r.heading == *heading);
+            .is_some_and(|r| r.has_frequency == has_frequency && r.heading.same_as(heading));
         if !same {
             self.runs.push(Run {
                 start: self.grids.len(),
@@ -139,10 +155,8 @@ impl ComplexVectors {
         self.point_types.push(point.point_type);
         self.frequencies
             .push_number(point.frequency_hz.unwrap_or(Number::ZERO));
-        for (re, im) in point.re.into_iter().zip(point.im) {
-            self.re.push_number(re);
-            self.im.push_number(im);
-        }
+        self.re.extend_numbers(&point.re);
+        self.im.extend_numbers(&point.im);
     }
 
     pub fn get(&self, i: usize) -> Option<ComplexVector> {
@@ -224,10 +238,10 @@ mod tests {
     #[test]
     fn magnitude_phase_becomes_real_imaginary() {
         let (re, im) = Form::MagnitudePhase.re_im(
-            [2.0, 0.0, 1.0, 0.0, 0.0, 0.0].map(Number::computed),
-            [90.0, 0.0, 180.0, 0.0, 0.0, 0.0].map(Number::computed),
+            [2.0, 0.0, 1.0, 0.0, 0.0, 0.0].map(Number::Double),
+            [90.0, 0.0, 180.0, 0.0, 0.0, 0.0].map(Number::Double),
         );
-        let (re, im) = (re.map(|n| n.value), im.map(|n| n.value));
+        let (re, im) = (re.map(|n| n.value()), im.map(|n| n.value()));
         assert!(re[0].abs() < 1e-15 && (im[0] - 2.0).abs() < 1e-15);
         assert!((re[2] + 1.0).abs() < 1e-15 && im[2].abs() < 1e-15);
         assert_eq!(

@@ -40,26 +40,25 @@ impl Digits {
     }
 }
 
-/// A value read from a file, with the decimal it was printed as when that packs into a
-/// [`Decimal`] (computed values, such as real parts from magnitude and phase, have none).
+/// A value read from a file: the decimal it was printed as when that packs into a
+/// [`Decimal`], turned into a double only when asked (most are stored, not looked at), or a
+/// double (a computed value, a longer decimal, a Fortran form the standard library reads).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Number {
-    pub value: f64,
-    pub printed: Option<Decimal>,
+pub enum Number {
+    Printed(Decimal),
+    Double(f64),
 }
 
 impl Number {
     /// A blank column: 0, which packs.
-    pub const ZERO: Number = Number {
-        value: 0.0,
-        printed: Some(Decimal::ZERO),
-    };
+    pub const ZERO: Number = Number::Printed(Decimal::ZERO);
 
-    /// A value not read from text.
-    pub fn computed(value: f64) -> Number {
-        Number {
-            value,
-            printed: None,
+    /// The value, exactly as the text reads.
+    #[inline]
+    pub fn value(self) -> f64 {
+        match self {
+            Number::Printed(d) => d.value(),
+            Number::Double(x) => x,
         }
     }
 }
@@ -140,17 +139,32 @@ impl Decimals {
     }
 
     /// Appends `n`; `false` (nothing appended) when the column can hold no more wide values.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn push(&mut self, n: Number) -> bool {
-        match n.printed {
-            Some(d) => self.slots.push(d.0.get()),
-            None => match self.wide_slot(n.value) {
+        match n {
+            Number::Printed(d) => self.slots.push(d.0.get()),
+            Number::Double(x) => match self.wide_slot(x) {
                 Some(slot) => self.slots.push(slot),
                 None => return false,
             },
         }
         true
+    }
+
+    /// Appends `numbers` when every one is a printed decimal (the common row); `false`, with
+    /// nothing appended, otherwise.
+    #[inline]
+    #[must_use]
+    pub fn extend_printed(&mut self, numbers: &[Number]) -> bool {
+        let all_printed = numbers.iter().all(|n| matches!(n, Number::Printed(_)));
+        if all_printed {
+            self.slots.extend(numbers.iter().filter_map(|n| match n {
+                Number::Printed(d) => Some(d.0.get()),
+                Number::Double(_) => None,
+            }));
+        }
+        all_printed
     }
 
     /// Sets value `i` (within `len`) to `x`; `false` when the column can hold no more wide values.
@@ -185,6 +199,17 @@ impl Decimals {
         true
     }
 
+    /// Whether the two hold the same values bit for bit, stored alike (a cheap test).
+    pub fn stored_alike(&self, other: &Decimals) -> bool {
+        self.slots == other.slots
+            && self.wide.len() == other.wide.len()
+            && self
+                .wide
+                .iter()
+                .zip(&other.wide)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
     fn wide_slot(&mut self, x: f64) -> Option<u32> {
         let index = u32::try_from(self.wide.len())
             .ok()
@@ -199,24 +224,21 @@ impl Decimals {
 pub fn table_decimal(bytes: &[u8]) -> Option<f64> {
     table_decimal_prefix(bytes)
         .filter(|&(_, len)| len == bytes.len())
-        .map(|(n, _)| n.value)
+        .map(|(n, _)| n.value())
 }
 
-/// A table decimal at the start of `bytes`, read in one pass: its value (exact, see
-/// [`Digits::value`]), its packed decimal, and its length. `None` where
+/// A table decimal at the start of `bytes`, read in one pass: the number (a packed decimal, or
+/// the double it reads as exactly, see [`Digits::value`]) and its length. `None` where
 /// [`fortran_number`](super::number::fortran_number) would read further (a Fortran exponent
 /// follows) or the value is not exact this way, so the grammar and the standard library read it.
 #[inline]
 pub fn table_decimal_prefix(bytes: &[u8]) -> Option<(Number, usize)> {
     let (digits, len) = digits_prefix(bytes)?;
-    let value = digits.value()?;
-    Some((
-        Number {
-            value,
-            printed: Decimal::new(digits),
-        },
-        len,
-    ))
+    let n = match Decimal::new(digits) {
+        Some(d) => Number::Printed(d),
+        None => Number::Double(digits.value()?),
+    };
+    Some((n, len))
 }
 
 #[inline]
@@ -369,15 +391,14 @@ mod tests {
                 .split_once('E')
                 .and_then(|(_, e)| e.parse::<i32>().ok());
             if power.is_some_and(|e| e.abs() <= 16) {
-                assert!(n.printed.is_some(), "{text}");
+                assert!(matches!(n, Number::Printed(_)), "{text}");
             }
-            if let Some(d) = n.printed {
-                assert_eq!(d.value().to_bits(), n.value.to_bits(), "{text}");
-            }
+            let standard = text.parse::<f64>().unwrap_or(f64::NAN);
+            assert_eq!(n.value().to_bits(), standard.to_bits(), "{text}");
             assert!(column.push(n));
-            read.push(n.value);
+            read.push(n.value());
         }
-        assert!(column.push(Number::computed(std::f64::consts::PI)));
+        assert!(column.push(Number::Double(std::f64::consts::PI)));
         read.push(std::f64::consts::PI);
         let mut twice = column.clone();
         assert!(twice.extend_from(&column));

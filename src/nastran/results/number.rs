@@ -121,7 +121,7 @@ pub fn fortran_value(input: &[u8]) -> IResult<&[u8], Number> {
     }
     let (rest, text) = fortran_number(input)?;
     match to_f64(text) {
-        Some(v) => Ok((rest, Number::computed(v))),
+        Some(v) => Ok((rest, Number::Double(v))),
         None => Err(nom::Err::Error(nom::error::Error::new(
             input,
             nom::error::ErrorKind::Float,
@@ -132,7 +132,7 @@ pub fn fortran_value(input: &[u8]) -> IResult<&[u8], Number> {
 /// Reads one whole field as a number; `None` unless the field is exactly one number.
 pub fn number(field: &str) -> Option<f64> {
     match fortran_value(field.as_bytes()) {
-        Ok((b"", n)) => Some(n.value),
+        Ok((b"", n)) => Some(n.value()),
         _ => None,
     }
 }
@@ -283,7 +283,7 @@ impl Row {
 
     /// The values when the row holds exactly `N` numbers.
     pub fn exactly<const N: usize>(&self) -> Option<[f64; N]> {
-        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1.value))
+        (self.len == N).then(|| std::array::from_fn(|i| self.items[i].1.value()))
     }
 }
 
@@ -291,7 +291,7 @@ impl Row {
 pub fn all_numbers(line: &str) -> Option<Vec<f64>> {
     let mut out = Vec::new();
     numbers(line.as_bytes(), 0, |_, n| {
-        out.push(n.value);
+        out.push(n.value());
         Ok(())
     })
     .ok()?;
@@ -341,7 +341,7 @@ mod tests {
             let grammar = fortran_number(input)
                 .ok()
                 .and_then(|(rest, text)| Some((rest, to_f64(text)?)));
-            let fast = fortran_value(input).ok().map(|(rest, n)| (rest, n.value));
+            let fast = fortran_value(input).ok().map(|(rest, n)| (rest, n.value()));
             assert_eq!(fast, grammar, "{text}");
         }
     }
@@ -425,7 +425,7 @@ mod tests {
     fn touching_fields_split_after_the_exponent() {
         let mut row = Row::default();
         assert!(row.read(b"          1.000000E+00-2.500000E-01", 0).is_ok());
-        let values: Vec<f64> = row.items().iter().map(|(_, n)| n.value).collect();
+        let values: Vec<f64> = row.items().iter().map(|(_, n)| n.value()).collect();
         assert_eq!(values, vec![1.0, -0.25]);
         assert_eq!(row.items()[1].0, 28);
         assert_eq!(all_numbers("1.0-3-2.0-4"), Some(vec![1.0e-3, -2.0e-4]));

@@ -149,7 +149,7 @@ pub fn grid_row(body: &str, columns: &Columns, row: &mut Row) -> Result<GridRow,
     let (second_start, from) = field(id_end).ok_or(NotARow::Other)?;
     let (id, second) = (&line[id_start..id_end], &line[second_start..from]);
     let id = match fortran_value(id) {
-        Ok((b"", id)) => id.value,
+        Ok((b"", id)) => id.value(),
         _ => return Err(NotARow::Other),
     };
     let kind = match second {
@@ -239,12 +239,12 @@ mod tests {
             &mut scratch,
         );
         assert_eq!(row.as_ref().ok().and_then(GridRow::grid), Some(2));
-        assert_eq!(row.ok().map(|r| r.values[4].value), Some(-3.055872E-02));
+        assert_eq!(row.ok().map(|r| r.values[4].value()), Some(-3.055872E-02));
         // T2 and R1 blank (issue #143 style).
         let gappy = "            7      G      1.0E+00                       3.0E+00                       5.0E+00        6.0E+00";
         let row = grid_row(gappy, &columns, &mut scratch);
         assert_eq!(
-            row.ok().map(|r| r.values.map(|n| n.value)),
+            row.ok().map(|r| r.values.map(|n| n.value())),
             Some([1.0, 0.0, 3.0, 0.0, 5.0, 6.0])
         );
         // A scalar point prints T1 only.
@@ -252,7 +252,7 @@ mod tests {
         assert_eq!(
             grid_row(scalar, &columns, &mut scratch)
                 .ok()
-                .map(|r| r.values[0].value),
+                .map(|r| r.values[0].value()),
             Some(8.589310E-04)
         );
     }
@@ -269,7 +269,7 @@ mod tests {
             row.as_ref().ok().and_then(GridRow::coordinate_system),
             Some(0)
         );
-        assert_eq!(row.ok().map(|r| r.values[1].value), Some(9.964090E-01));
+        assert_eq!(row.ok().map(|r| r.values[1].value()), Some(9.964090E-01));
         assert!(
             grid_row(
                 "               MAX* :    7.423923E-01  0.0",

@@ -60,6 +60,23 @@ impl Reals {
         (0..self.len()).map(|i| self.get(i))
     }
 
+    /// Whether the two hold the same values bit for bit in the same store (so `-0.0` and `0.0`
+    /// differ, as they print); a cheap test, not equality.
+    pub fn stored_alike(&self, other: &Reals) -> bool {
+        match (self, other) {
+            (Reals::F32(a), Reals::F32(b)) => a
+                .iter()
+                .map(|x| x.to_bits())
+                .eq(b.iter().map(|x| x.to_bits())),
+            (Reals::Printed(a), Reals::Printed(b)) => a.stored_alike(b),
+            (Reals::F64(a), Reals::F64(b)) => a
+                .iter()
+                .map(|x| x.to_bits())
+                .eq(b.iter().map(|x| x.to_bits())),
+            _ => false,
+        }
+    }
+
     /// The values as `f64`, widening another store first.
     fn f64s(&mut self) -> &mut Vec<f64> {
         if !matches!(self, Reals::F64(_)) {
@@ -73,29 +90,45 @@ impl Reals {
 
     #[inline]
     pub fn push(&mut self, x: f64) {
-        self.push_number(Number::computed(x));
+        self.push_number(Number::Double(x));
     }
 
     /// Appends a value read from a file: an empty store of reals takes printed decimals.
-    #[inline]
+    // Always inlined: it is the store of every value a text reader reads.
+    #[inline(always)]
     pub fn push_number(&mut self, n: Number) {
-        let stored = match self {
-            Reals::Printed(v) => v.push(n),
-            Reals::F64(v) => {
-                v.push(n.value);
+        let stored = match (&mut *self, n) {
+            (Reals::Printed(v), n) => v.push(n),
+            (Reals::F64(v), n) => {
+                v.push(n.value());
                 true
             }
-            Reals::F32(v) if !(v.is_empty() && n.printed.is_some()) => {
-                let exact = f64::from(n.value as f32) == n.value;
+            // An empty store takes printed decimals as such (below).
+            (Reals::F32(v), Number::Printed(_)) if v.is_empty() => false,
+            (Reals::F32(v), n) => {
+                let x = n.value();
+                let exact = f64::from(x as f32) == x;
                 if exact {
-                    v.push(n.value as f32);
+                    v.push(x as f32);
                 }
                 exact
             }
-            Reals::F32(_) => false,
         };
         if !stored {
             self.push_into_another_store(n);
+        }
+    }
+
+    /// Appends values read from a file (see [`push_number`](Reals::push_number)).
+    #[inline]
+    pub fn extend_numbers(&mut self, numbers: &[Number]) {
+        if let Reals::Printed(v) = self
+            && v.extend_printed(numbers)
+        {
+            return;
+        }
+        for &n in numbers {
+            self.push_number(n);
         }
     }
 
@@ -103,8 +136,8 @@ impl Reals {
     #[cold]
     #[inline(never)]
     fn push_into_another_store(&mut self, n: Number) {
-        match self {
-            Reals::F32(v) if v.is_empty() && n.printed.is_some() => {
+        match (&*self, n) {
+            (Reals::F32(v), Number::Printed(_)) if v.is_empty() => {
                 let mut decimals = Decimals::default();
                 if decimals.push(n) {
                     *self = Reals::Printed(decimals);
@@ -113,7 +146,7 @@ impl Reals {
             }
             _ => {}
         }
-        self.f64s().push(n.value);
+        self.f64s().push(n.value());
     }
 
     /// Sets value `i` (within `len`).
@@ -355,7 +388,7 @@ impl CurvePoints {
     }
 
     pub fn push(&mut self, [x, y]: [f64; 2]) {
-        self.push_numbers([x, y].map(Number::computed));
+        self.push_numbers([x, y].map(Number::Double));
     }
 
     /// Appends a point read from a file (printed decimals are kept as such).
@@ -364,10 +397,10 @@ impl CurvePoints {
         self.values.push_number(y);
     }
 
-    /// Holds the frequencies of `other` instead of its own when they are the same.
+    /// Holds the frequencies of `other` instead of its own when they are the same, bit for bit.
     pub fn share_frequencies_of(&mut self, other: &CurvePoints) {
         if !Arc::ptr_eq(&self.frequencies, &other.frequencies)
-            && self.frequencies == other.frequencies
+            && self.frequencies.stored_alike(&other.frequencies)
         {
             self.frequencies = Arc::clone(&other.frequencies);
         }
@@ -552,5 +585,33 @@ mod tests {
         a.push([30.0, 0.1]);
         assert_eq!(a, [[10.0, 1.0], [20.0, 2.0], [30.0, 0.1]]);
         assert_eq!(b, [[10.0, 3.0], [20.0, 4.0]]);
+    }
+
+    #[test]
+    fn a_curve_takes_the_frequencies_before_it_only_when_they_are_the_same_bits() {
+        let printed = |text: &str| {
+            crate::nastran::results::decimal::table_decimal_prefix(text.as_bytes())
+                .map_or(Number::ZERO, |(n, _)| n)
+        };
+        let curve = |f: [&str; 2]| {
+            let mut c = CurvePoints::default();
+            for x in f {
+                c.push_numbers([printed(x), printed("1.0")]);
+            }
+            c
+        };
+        let first = curve(["0.0", "2.000000E+00"]);
+        let mut same = curve(["0.0", "2.000000E+00"]);
+        let mut signed_zero = curve(["-0.0", "2.000000E+00"]);
+        assert!(matches!(*first.frequencies, Reals::Printed(_)));
+        same.share_frequencies_of(&first);
+        assert!(Arc::ptr_eq(&same.frequencies, &first.frequencies));
+        // -0.0 == 0.0, but it prints as -0.0: not shared.
+        signed_zero.share_frequencies_of(&first);
+        assert!(!Arc::ptr_eq(&signed_zero.frequencies, &first.frequencies));
+        assert_eq!(
+            signed_zero.get(0).map(|[f, _]| f.to_bits()),
+            Some((-0.0f64).to_bits())
+        );
     }
 }

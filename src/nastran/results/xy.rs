@@ -92,7 +92,7 @@ pub fn push_curve(curves: &mut Vec<Curve>, curve: Curve) {
 pub fn data_row(body: &str, row: &mut Row) -> Option<[Number; 2]> {
     row.read(body.as_bytes(), 0).ok()?;
     match *row.items() {
-        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.value.fract() == 0.0 => {
+        [(_, n), (_, x), (_, y)] | [(_, n), (_, x), (_, y), _] if n.value().fract() == 0.0 => {
             Some([x, y])
         }
         _ => None,
@@ -156,7 +156,7 @@ mod tests {
                 "                                  2             2.000000E+00         3.997454E+01",
                 &mut Row::default()
             )
-            .map(|pair| pair.map(|n| n.value)),
+            .map(|pair| pair.map(|n| n.value())),
             Some([2.0, 39.97454])
         );
         assert_eq!(

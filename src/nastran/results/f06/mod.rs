@@ -491,7 +491,7 @@ fn push_points(row: &GridRow, out: &mut PointTable) {
             grid,
             point_type: row.point_type(),
             coordinate_system: row.coordinate_system(),
-            values: values_of_point(&row.values, column).map(|n| n.value),
+            values: values_of_point(&row.values, column).map(|n| n.value()),
         });
     }
 }
@@ -502,7 +502,7 @@ fn push_points(row: &GridRow, out: &mut PointTable) {
 fn push_shape_points(row: &GridRow, out: &mut PointTable, grids: &mut HashMap<u32, usize>) -> u64 {
     let mut rejected = 0;
     for (grid, column) in row.points() {
-        let values = values_of_point(&row.values, column).map(|n| n.value);
+        let values = values_of_point(&row.values, column).map(|n| n.value());
         match grids
             .get(&grid)
             .and_then(|&i| Some((i, out.get(i)?.values)))
@@ -545,7 +545,7 @@ fn push_complex(
     };
     let eigenvalue_frequency = table
         .eigenvalue
-        .map(|[_, im]| Number::computed(im.abs() / std::f64::consts::TAU));
+        .map(|[_, im]| Number::Double(im.abs() / std::f64::consts::TAU));
     let mut record = |grid: u32, column: Option<usize>, frequency_hz: Option<f64>| {
         let (re, im) = table.form.re_im(
             values_of_point(&first.values, column),
@@ -554,7 +554,7 @@ fn push_complex(
         let point = ComplexPoint {
             grid,
             point_type: first.point_type(),
-            frequency_hz: frequency_hz.map(Number::computed).or(eigenvalue_frequency),
+            frequency_hz: frequency_hz.map(Number::Double).or(eigenvalue_frequency),
             re,
             im,
         };

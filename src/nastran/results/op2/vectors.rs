@@ -173,13 +173,13 @@ fn complex_rows<W: Word>(
             continue;
         };
         let (re, im) = form.re_im(
-            r.reals(2).map(Number::computed),
-            r.reals(8).map(Number::computed),
+            r.reals(2).map(Number::Double),
+            r.reals(8).map(Number::Double),
         );
         let point = ComplexPoint {
             grid,
             point_type: point_type(r.int(1)),
-            frequency_hz: (!complex_mode).then_some(Number::computed(frequency)),
+            frequency_hz: (!complex_mode).then_some(Number::Double(frequency)),
             re,
             im,
         };

@@ -47,7 +47,7 @@ fn xy_row(data: &[u8]) -> Option<(Option<f64>, Number, Number)> {
     let mut row = Row::default();
     row.read(data, 0).ok()?;
     match *row.items() {
-        [(_, n), (_, x), (_, y)] if n.value.fract() == 0.0 => Some((Some(n.value), x, y)),
+        [(_, n), (_, x), (_, y)] if n.value().fract() == 0.0 => Some((Some(n.value()), x, y)),
         [(_, x), (_, y)] => Some((None, x, y)),
         _ => None,
     }
@@ -228,7 +228,7 @@ impl Reader<'_> {
                     grid,
                     point_type: Some(point.point_type),
                     coordinate_system: None,
-                    values: six(values).map(|n| n.value),
+                    values: six(values).map(|n| n.value()),
                 };
                 if quantity == "EIGENVECTOR" {
                     self.eigenvector_point(values);
@@ -259,7 +259,7 @@ impl Reader<'_> {
                 let point = ComplexPoint {
                     grid,
                     point_type: Some(point.point_type),
-                    frequency_hz: frequency_hz.map(Number::computed),
+                    frequency_hz: frequency_hz.map(Number::Double),
                     re,
                     im,
                 };

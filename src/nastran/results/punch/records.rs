@@ -137,7 +137,7 @@ fn value(input: &[u8]) -> Values<'_, f64> {
         Some(c) if !(c.is_ascii_whitespace() || matches!(c, b',' | b')')) => Err(nom::Err::Error(
             nom::error::Error::new(left, nom::error::ErrorKind::Verify),
         )),
-        _ => Ok((left, n.value)),
+        _ => Ok((left, n.value())),
     }
 }
 
@@ -253,7 +253,7 @@ mod tests {
     #[test]
     fn points_and_continuations() {
         let mut values = Vec::new();
-        let read = |values: &[Number]| values.iter().map(|n| n.value).collect::<Vec<_>>();
+        let read = |values: &[Number]| values.iter().map(|n| n.value()).collect::<Vec<_>>();
         assert_eq!(
             point(
                 b"         1       G      0.000000E+00      1.000000E+00      2.000000E+00",
