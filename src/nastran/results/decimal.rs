@@ -138,7 +138,7 @@ impl Decimals {
         }
     }
 
-    /// Appends `n`; `false` (nothing appended) when the column can hold no more wide values.
+    /// Appends `n`; `false` (nothing appended) when the column takes no more wide values.
     #[inline(always)]
     #[must_use]
     pub fn push(&mut self, n: Number) -> bool {
@@ -210,10 +210,13 @@ impl Decimals {
                 .all(|(a, b)| a.to_bits() == b.to_bits())
     }
 
+    /// A slot for a wide value; `None` once more than half the values would be wide (a slot
+    /// and a double, 12 bytes, where a column of doubles takes 8) or the index would not fit.
     fn wide_slot(&mut self, x: f64) -> Option<u32> {
+        let mostly_wide = self.wide.len() >= 64 && 2 * self.wide.len() >= self.slots.len();
         let index = u32::try_from(self.wide.len())
             .ok()
-            .filter(|&i| i <= Decimal::DIGIT_MASK)?;
+            .filter(|&i| i <= Decimal::DIGIT_MASK && !mostly_wide)?;
         self.wide.push(x);
         Some(Decimals::WIDE | index)
     }
@@ -281,12 +284,14 @@ fn digits_prefix(bytes: &[u8]) -> Option<(Digits, usize)> {
     let mut exponent: i32 = 0;
     match bytes.get(i) {
         Some(b'E' | b'e') => {
-            let sign = match bytes.get(i + 1)? {
-                b'-' => -1,
-                b'+' => 1,
+            // `E-3`, `E+03`, or `E3` as Rust and C print it.
+            let (sign, letters) = match bytes.get(i + 1)? {
+                b'-' => (-1, 2),
+                b'+' => (1, 2),
+                d if d.is_ascii_digit() => (1, 1),
                 _ => return None,
             };
-            i += 2;
+            i += letters;
             let start = i;
             while let Some(d) = bytes.get(i).filter(|d| d.is_ascii_digit()) {
                 exponent = exponent * 10 + i32::from(d - b'0');

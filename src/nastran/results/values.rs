@@ -269,15 +269,30 @@ impl PointTable {
     }
 
     pub fn push(&mut self, point: PointValues) {
-        if point.coordinate_system.is_some() || !self.coordinate_systems.is_empty() {
+        let values = point.values.map(Number::Double);
+        self.push_numbers(
+            point.grid,
+            point.point_type,
+            point.coordinate_system,
+            values,
+        );
+    }
+
+    /// Appends a point read from a file, its values as printed (see [`Reals::push_number`]).
+    pub fn push_numbers(
+        &mut self,
+        grid: u32,
+        point_type: Option<char>,
+        coordinate_system: Option<u32>,
+        values: [Number; 6],
+    ) {
+        if coordinate_system.is_some() || !self.coordinate_systems.is_empty() {
             self.coordinate_systems.resize(self.grids.len(), None);
-            self.coordinate_systems.push(point.coordinate_system);
+            self.coordinate_systems.push(coordinate_system);
         }
-        Arc::make_mut(&mut self.grids).push(point.grid);
-        Arc::make_mut(&mut self.point_types).push(point.point_type);
-        for v in point.values {
-            self.values.push(v);
-        }
+        Arc::make_mut(&mut self.grids).push(grid);
+        Arc::make_mut(&mut self.point_types).push(point_type);
+        self.values.extend_numbers(&values);
     }
 
     /// Replaces the six values of point `i` (within `len`).

@@ -19,7 +19,7 @@ use super::transient;
 use super::xy::{SUMMARY_HEADING, Summary, data_heading, data_row, push_curve};
 use super::{
     ComplexHeading, ComplexPoint, ComplexVectors, Eigenvalue, Eigenvector, FeResults, FileKind,
-    Number, PointTable, PointValues, Severity, Solver, forces, gpwg, messages,
+    Number, PointTable, Severity, Solver, forces, gpwg, messages,
 };
 use headings::is_end_of_job;
 use std::collections::{BTreeMap, HashMap};
@@ -487,12 +487,8 @@ impl Reader {
 
 fn push_points(row: &GridRow, out: &mut PointTable) {
     for (grid, column) in row.points() {
-        out.push(PointValues {
-            grid,
-            point_type: row.point_type(),
-            coordinate_system: row.coordinate_system(),
-            values: values_of_point(&row.values, column).map(|n| n.value()),
-        });
+        let values = values_of_point(&row.values, column);
+        out.push_numbers(grid, row.point_type(), row.coordinate_system(), values);
     }
 }
 
@@ -502,21 +498,17 @@ fn push_points(row: &GridRow, out: &mut PointTable) {
 fn push_shape_points(row: &GridRow, out: &mut PointTable, grids: &mut HashMap<u32, usize>) -> u64 {
     let mut rejected = 0;
     for (grid, column) in row.points() {
-        let values = values_of_point(&row.values, column).map(|n| n.value());
+        let numbers = values_of_point(&row.values, column);
         match grids
             .get(&grid)
             .and_then(|&i| Some((i, out.get(i)?.values)))
         {
             None => {
                 grids.insert(grid, out.len());
-                out.push(PointValues {
-                    grid,
-                    point_type: row.point_type(),
-                    coordinate_system: row.coordinate_system(),
-                    values,
-                });
+                out.push_numbers(grid, row.point_type(), row.coordinate_system(), numbers);
             }
             Some((i, first)) => {
+                let values = numbers.map(Number::value);
                 let overlap = (0..6).any(|c| first[c] != 0.0 && values[c] != 0.0);
                 if overlap {
                     rejected += 1;

@@ -21,7 +21,7 @@ use super::number::{Refusal, Refusals, Row};
 use super::xy::push_curve;
 use super::{
     ComplexHeading, ComplexPoint, Curve, CurvePoints, Eigenvector, FeResults, FileKind, Number,
-    PointTable, PointValues, Solver,
+    PointTable, Solver,
 };
 use records::Header;
 use std::collections::BTreeSet;
@@ -224,18 +224,14 @@ impl Reader<'_> {
         };
         match self.form {
             None => {
-                let values = PointValues {
-                    grid,
-                    point_type: Some(point.point_type),
-                    coordinate_system: None,
-                    values: six(values).map(|n| n.value()),
-                };
-                if quantity == "EIGENVECTOR" {
-                    self.eigenvector_point(values);
+                let (point_type, values) = (Some(point.point_type), six(values));
+                let points = if quantity == "EIGENVECTOR" {
+                    self.eigenvector_points()
                 } else {
                     let index = self.results.real_vectors_index(quantity, self.subcase);
-                    self.results.real_vectors[index].points.push(values);
-                }
+                    &mut self.results.real_vectors[index].points
+                };
+                points.push_numbers(grid, point_type, None, values);
             }
             Some(form) => {
                 let half = values.len().div_ceil(2);
@@ -268,7 +264,8 @@ impl Reader<'_> {
         }
     }
 
-    fn eigenvector_point(&mut self, point: PointValues) {
+    /// The mode shape a point of the current mode goes to: the last, or a new one.
+    fn eigenvector_points(&mut self) -> &mut PointTable {
         let mode = self.mode.unwrap_or(0);
         let same = self
             .results
@@ -289,9 +286,8 @@ impl Reader<'_> {
                 points: PointTable::default(),
             });
         }
-        if let Some(vector) = self.results.eigenvectors.last_mut() {
-            vector.points.push(point);
-        }
+        let last = self.results.eigenvectors.len() - 1;
+        &mut self.results.eigenvectors[last].points
     }
 
     fn xy_pair(&mut self, data: &[u8]) {
