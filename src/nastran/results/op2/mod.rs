@@ -276,17 +276,10 @@ fn blocks<R: Read>(
             continue;
         }
         if position % 2 == 1 {
-            let t3 = Table3::read(&words);
-            if heading.is_none()
-                && !(t3.title.is_empty() && t3.subtitle.is_empty() && t3.label.is_empty())
-            {
-                heading = Some(Heading {
-                    title: t3.title.clone(),
-                    subtitle: t3.subtitle.clone(),
-                    label: t3.label.clone(),
-                });
+            if heading.is_none() {
+                heading = Table3::heading(&words);
             }
-            header = Some(t3);
+            header = Some(Table3::read(&words));
         } else if let Some(t3) = &header {
             f(t3, words);
         }

@@ -1,6 +1,7 @@
 //! Table 3: the 146-word header in front of every block of results (SPEC §15).
 
 use super::words::Words;
+use crate::nastran::results::Heading;
 
 /// What a results block is, from its table-3 header.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,10 +34,6 @@ pub struct Table3 {
     pub format_code: i64,
     /// Words per row.
     pub num_wide: usize,
-    /// Words 51–82, 83–114 and the first half of 115–146 (MSC and NX write 128 characters each).
-    pub title: String,
-    pub subtitle: String,
-    pub label: String,
 }
 
 impl Table3 {
@@ -56,11 +53,22 @@ impl Table3 {
             random_code: w.int(7),
             format_code: w.int(8),
             num_wide: usize::try_from(w.int(9)).unwrap_or(0),
+        }
+    }
+
+    /// The title, subtitle and label of the table 3 `w`: words 51–82, 83–114 and the first
+    /// half of 115–146 (MSC and NX write 128 characters each); `None` when all are blank. Read
+    /// only until a table has one: a large table has thousands of blocks.
+    pub fn heading(w: &Words) -> Option<Heading> {
+        let heading = Heading {
             title: w.text(50, 82),
             subtitle: w.text(82, 114),
             // The label's second half holds the subcase name again (or a p-value step).
             label: w.text(114, 130),
-        }
+        };
+        let blank =
+            heading.title.is_empty() && heading.subtitle.is_empty() && heading.label.is_empty();
+        (!blank).then_some(heading)
     }
 
     /// The subcase as the result model holds it.
