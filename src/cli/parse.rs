@@ -45,7 +45,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
             ..Outcome::ok(String::new(), warnings)
         });
     }
-    Ok(Outcome::ok(summary(&results), warnings))
+    let summary = summary(&results);
+    // The process ends after printing: freeing a large OP2's results (hundreds of megabytes
+    // in many blocks) would only delay the exit, which returns the memory at once.
+    std::mem::forget(results);
+    Ok(Outcome::ok(summary, warnings))
 }
 
 /// What a structural engineer checks first: who ran it, the frequencies, the RMS values.
