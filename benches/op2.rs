@@ -23,6 +23,27 @@
 //! than `read_op2` (CPU or wall) and 9× than the process. perf of the command: 35 % the kernel
 //! zeroing and faulting in the 408 MB of results, 13 % its copy of the file into the read
 //! buffer, 25 % decoding (bound by the stores to fresh pages), 3 % freeing at exit.
+//!
+//! Issue #21's fourth round (a long mode shape's values written in two halves on rayon's
+//! threads, table 3's text read only until a table has its heading, `parse` not freeing its
+//! results at exit), same machine, the other core busy with another build most of the time
+//! (load 1.5–4), before and after alternating, `perf stat -r 7`: at load 1.5, 313–335 ms CPU and
+//! 0.33–0.36 s wall before, 281–300 ms CPU and 0.29–0.31 s wall after, 103 200 minor faults
+//! and 416–418 MB peak both; pyNastran 1.4.1 `read_op2` in the same minute 2.11 s wall, so the
+//! command is 7× faster (not yet the 10× the issue asks). At load 3.2: 346–352 ms CPU and
+//! 0.40 s before, 285–297 ms and 0.34–0.35 s after, `read_op2` 2.24 s (6.5×). At load 3.5–4
+//! the gain shrinks to nothing (medians of 21 alternating runs: 0.45 s before, 0.47 s after):
+//! the second half waits for a core. The exit free alone, at load 4: 325 ms CPU without it,
+//! 342 ms with it. The library (this bench), after, at load 3–3.7: 210–239 ms (2.0–2.3 GiB/s);
+//! no quiet minute came to measure it against the 3.28 GiB/s it read quiet before.
+//! Tried and dropped: reading on a second thread in batches of whole records while decoding
+//! (either way round) cost 45 % more CPU, likely because the batches in flight (5 × up to
+//! 4 MB) fall out of the caches between the core that copies them in and the one that reads
+//! them, where one reused buffer stays warm; decoding on the spawned thread also puts the
+//! results in a glibc thread arena, which grows by one `mprotect` per page (35 000 calls), and
+//! reading on it needs `Send` readers (`parse_reader`'s bound). Huge pages on a mode shape's
+//! values (2.4 MB, mapped at any alignment) would rarely hold an aligned 2 MB page. A 256 KB
+//! read buffer: no change.
 
 #[path = "../tests/suite/common/op2_writer.rs"]
 mod op2_writer;
