@@ -73,93 +73,26 @@ fn real_points(data: Words, previous: Option<&PointTable>) -> PointTable {
     per_layout!(data.layout, W => real_points_as::<W>(data, previous))
 }
 
-/// The rows as columns, the values in the file's precision. The values are written while the
-/// points are compared with `previous`'s, on rayon's threads: a mode shape of a large model is
-/// megabytes of fresh pages, and storing into them is most of the time.
+/// The rows as columns, the values in the file's precision.
 fn real_points_as<W: Word>(data: Words, previous: Option<&PointTable>) -> PointTable {
     let rows = data.rows_as::<W>(REAL_ROW);
-    let parallel = rows.len() >= PARALLEL_ROWS;
-    let points = rows.filter_map(|r| Some((node(r.int(0))?, point_type(r.int(1)))));
-    let (values, same) = both(
-        parallel,
-        || point_values::<W>(data),
-        || previous.filter(|p| p.lists(points.clone())),
+    let point = |r: &Row<'_, W>| Some((node(r.int(0))?, point_type(r.int(1))));
+    // Each point's six values written once, straight from its words.
+    let mut values: Vec<[W::Real; 6]> = Vec::with_capacity(rows.len());
+    values.extend(
+        rows.clone()
+            .filter(|r| point(r).is_some())
+            .map(|r| r.real_words(2)),
     );
-    match same {
+    let values = values.into_flattened();
+    let points = rows.filter_map(|r| point(&r));
+    match previous.filter(|p| p.lists(points.clone())) {
         Some(same) => same.with_values(values),
         None => {
             let (grids, point_types) = points.unzip();
             PointTable::from_columns(grids, point_types, values)
         }
     }
-}
-
-/// Rows below which a block's values are written on one thread: handing half to another
-/// thread costs tens of microseconds.
-const PARALLEL_ROWS: usize = 1 << 14;
-
-/// The six values of each row that names a point, in row order; a long block's two halves are
-/// written at once.
-fn point_values<W: Word>(data: Words) -> Vec<W::Real> {
-    let rows = data.len() / REAL_ROW;
-    // Zeroed by the allocator (fresh pages are zero), so each half can be written in place.
-    let mut values = vec![W::ZERO; 6 * rows];
-    let half = if rows >= PARALLEL_ROWS {
-        rows / 2
-    } else {
-        rows
-    };
-    let (head, tail) = data.bytes.split_at(half * REAL_ROW * W::SIZE);
-    let (head_out, tail_out) = values.split_at_mut(6 * half);
-    let written = |bytes, out| {
-        write_values::<W>(
-            Words {
-                bytes,
-                layout: data.layout,
-            },
-            out,
-        )
-    };
-    let (a, b) = both(
-        !tail.is_empty(),
-        || written(head, head_out),
-        || written(tail, tail_out),
-    );
-    // Rows of the head that name no point leave a gap before the tail's values.
-    if a < half {
-        values.copy_within(6 * half..6 * (half + b), 6 * a);
-    }
-    values.truncate(6 * (a + b));
-    values
-}
-
-/// `a` and `b`, on two of rayon's threads when `parallel`.
-fn both<A: Send, B: Send>(
-    parallel: bool,
-    a: impl FnOnce() -> A + Send,
-    b: impl FnOnce() -> B + Send,
-) -> (A, B) {
-    if parallel {
-        rayon::join(a, b)
-    } else {
-        (a(), b())
-    }
-}
-
-/// Writes the six values of each row that names a point to `out` (six per row), in order;
-/// returns the number of rows written.
-fn write_values<W: Word>(data: Words, out: &mut [W::Real]) -> usize {
-    let mut slots = out.chunks_exact_mut(6);
-    let mut written = 0;
-    for r in data.rows_as::<W>(REAL_ROW) {
-        if node(r.int(0)).is_some()
-            && let Some(slot) = slots.next()
-        {
-            slot.copy_from_slice(&r.real_words::<6>(2));
-            written += 1;
-        }
-    }
-    written
 }
 
 /// One block of a transient table: SORT1 holds one time (table 3's word 5) and a row per point,
@@ -276,39 +209,5 @@ fn row_point<W: Word>(r: &Row<'_, W>, t3: &Table3, sort2_grid: Option<u32>) -> O
     match sort2_grid {
         Some(g) => Some((g, r.real(0))),
         None => Some((node(r.int(0))?, t3.word5_real)),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::nastran::results::op2::words::{Layout, Le32};
-
-    #[test]
-    fn a_long_blocks_values_skip_the_rows_that_name_no_point() {
-        // Long enough to be written in two halves; node 0 names no point.
-        let rows = 2 * PARALLEL_ROWS + 1;
-        let named = |i: usize| !i.is_multiple_of(3);
-        let mut bytes = Vec::new();
-        for i in 0..rows {
-            let grid = if named(i) { 10 * i as i32 } else { 0 };
-            bytes.extend(grid.to_le_bytes());
-            bytes.extend(1i32.to_le_bytes());
-            for c in 0..6 {
-                bytes.extend(((6 * i + c) as f32).to_le_bytes());
-            }
-        }
-        let data = Words {
-            bytes: &bytes,
-            layout: Layout {
-                big_endian: false,
-                word: 4,
-            },
-        };
-        let expected: Vec<f32> = (0..rows)
-            .filter(|&i| named(i))
-            .flat_map(|i| (0..6).map(move |c| (6 * i + c) as f32))
-            .collect();
-        assert_eq!(point_values::<Le32>(data), expected);
     }
 }

@@ -181,9 +181,7 @@ impl<'a> Words<'a> {
 pub trait Word {
     const SIZE: usize;
     /// The real type of the file's words (`f32` in 32-bit files), kept as it is.
-    type Real: Real + Send + Sync;
-    /// 0 as [`Word::Real`] (a zeroed vector of it comes from the allocator already zero).
-    const ZERO: Self::Real;
+    type Real: Real;
     /// The integer in the first word of `b`; 0 when `b` is shorter.
     fn int(b: &[u8]) -> i64;
     /// The real in the first word of `b`; 0 when `b` is shorter.
@@ -198,7 +196,6 @@ macro_rules! word {
         impl Word for $name {
             const SIZE: usize = $size;
             type Real = $real;
-            const ZERO: $real = 0.0;
             #[inline(always)]
             fn int(b: &[u8]) -> i64 {
                 b.first_chunk::<$size>()
