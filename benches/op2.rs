@@ -44,6 +44,14 @@
 //! reading on it needs `Send` readers (`parse_reader`'s bound). Huge pages on a mode shape's
 //! values (2.4 MB, mapped at any alignment) would rarely hold an aligned 2 MB page. A 256 KB
 //! read buffer: no change.
+//! Then on a quiet minute (load 0.6–1.5, after the other build ended): the two halves gained
+//! nothing through the command (0.29–0.31 s wall with and without them, alternating) and cost
+//! the library read 38 % (this bench: 203 ms, 2.37 GiB/s, with them; 149 ms, 3.22 GiB/s,
+//! without; in its steady state calloc must clear reused memory before the halves write it), so
+//! they were taken out again; the lazy table-3 text and the exit without freeing stay. The
+//! command then: 0.28–0.34 s wall, 0.30 s CPU, 416 MB peak, against `read_op2` 2.0–2.18 s in
+//! the same minutes: 6.4–7.3× (the issue asks 10×). The library before this round, quiet:
+//! 146 ms (3.28 GiB/s).
 
 #[path = "../tests/suite/common/op2_writer.rs"]
 mod op2_writer;

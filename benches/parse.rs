@@ -34,6 +34,18 @@
 //! per parse); by a grid map 1.30 s from memory, 1.46 s from the file (92 / 82 MiB/s, load 7
 //! on 2 cores; `isoverify parse` of the file 0.62 s CPU, 71 MB peak RSS); after the third round
 //! 0.99 s and 1.03 s (121 / 116 MiB/s, load 4 to 5).
+//!
+//! Fourth round (printed decimals kept packed, complex results as columns, a curve's frequencies
+//! shared with the curve before when the same), `perf stat` task-clock of `isoverify parse FILE >
+//! /dev/null`, minimum of 11 alternating runs at load 0.8 (old = main before the round), peak
+//! RSS by `/usr/bin/time` (KiB):
+//! - f06 (106 MB): old 237 ms, new 239 ms (440 MB/s; `wc -l` 17.6 ms, 13.6x); 44 952 -> 19 856 KiB;
+//! - punch (105 MB): old 188 ms, new 191 ms (550 MB/s; `wc -l` 19.3 ms, 9.9x); 63 300 -> 26 388 KiB;
+//! - the synthetic mode shapes (126 MB): old 641 ms, new 456 ms; 63 980 -> 41 056 KiB.
+//!
+//! The f06's memory now: 160 000 complex points of 60 bytes (grid, type, frequency, twelve
+//! packed values) 9.6 MB, 480 000 curve points 2.6 MB (two of three frequency columns shared),
+//! and 5.6 MB that `parse` of a one-line file takes.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
