@@ -9,8 +9,7 @@ use super::ComplexVector;
 use super::decimal::Number;
 use super::needle::Needle;
 use super::number::{fields, number};
-use super::values::{Reals, Rows, RowsOf};
-use serde::{Serialize, Serializer};
+use super::values::{Reals, Rows, row_table};
 
 /// How a complex table is printed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -201,35 +200,7 @@ impl ComplexVectors {
     }
 }
 
-impl RowsOf for ComplexVectors {
-    type Row = ComplexVector;
-    fn rows(&self) -> usize {
-        self.len()
-    }
-    fn row_at(&self, i: usize) -> ComplexVector {
-        self.row(i)
-    }
-}
-
-impl PartialEq for ComplexVectors {
-    fn eq(&self, other: &Self) -> bool {
-        self.len() == other.len() && self.iter().eq(other.iter())
-    }
-}
-
-impl<'a> IntoIterator for &'a ComplexVectors {
-    type Item = ComplexVector;
-    type IntoIter = Rows<'a, ComplexVectors>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.iter()
-    }
-}
-
-impl Serialize for ComplexVectors {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(self.iter())
-    }
-}
+row_table!(ComplexVectors, ComplexVector);
 
 #[cfg(test)]
 mod tests {

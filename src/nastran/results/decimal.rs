@@ -126,6 +126,10 @@ impl Decimals {
         self.slots.len()
     }
 
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+
     #[inline]
     pub fn get(&self, i: usize) -> Option<f64> {
         let slot = *self.slots.get(i)?;

@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 
 pub use super::solver::Solver;
 pub use complex::{ComplexHeading, ComplexPoint, ComplexVectors};
-pub use decimal::Number;
+pub use decimal::{Decimal, Decimals, Number};
 pub use forces::{ElementForce, ElementForces};
 pub use number::{fortran_number, number as parse_fortran_number};
 pub use transient::{TransientPoint, TransientTable};

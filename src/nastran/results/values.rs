@@ -7,7 +7,6 @@
 
 use super::PointValues;
 use super::decimal::{Decimals, Number};
-use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
 /// Reals as the file holds them: `f32` while every value is exactly an `f32` (a 32-bit OP2),
@@ -338,20 +337,6 @@ impl PointTable {
     }
 }
 
-impl PartialEq for PointTable {
-    fn eq(&self, other: &Self) -> bool {
-        self.len() == other.len() && self.iter().eq(other.iter())
-    }
-}
-
-impl<'a> IntoIterator for &'a PointTable {
-    type Item = PointValues;
-    type IntoIter = Rows<'a, PointTable>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.iter()
-    }
-}
-
 impl FromIterator<PointValues> for PointTable {
     fn from_iter<I: IntoIterator<Item = PointValues>>(points: I) -> Self {
         let mut table = PointTable::default();
@@ -359,12 +344,6 @@ impl FromIterator<PointValues> for PointTable {
             table.push(p);
         }
         table
-    }
-}
-
-impl Serialize for PointTable {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(self.iter())
     }
 }
 
@@ -437,23 +416,9 @@ impl CurvePoints {
     }
 }
 
-impl PartialEq for CurvePoints {
-    fn eq(&self, other: &Self) -> bool {
-        self.len() == other.len() && self.iter().eq(other.iter())
-    }
-}
-
 impl<const N: usize> PartialEq<[[f64; 2]; N]> for CurvePoints {
     fn eq(&self, other: &[[f64; 2]; N]) -> bool {
         self.len() == N && self.iter().eq(other.iter().copied())
-    }
-}
-
-impl<'a> IntoIterator for &'a CurvePoints {
-    type Item = [f64; 2];
-    type IntoIter = Rows<'a, CurvePoints>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.iter()
     }
 }
 
@@ -473,37 +438,52 @@ impl From<Vec<[f64; 2]>> for CurvePoints {
     }
 }
 
-impl Serialize for CurvePoints {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(self.iter())
-    }
+/// What every table read row by row has, from its `len` and `row`: rows by index ([`RowsOf`]),
+/// iteration by reference, equality row by row, and JSON as the list of its rows (so the JSON is
+/// what a list of per-row structs gave).
+macro_rules! row_table {
+    ($table:ty, $row:ty) => {
+        impl $crate::nastran::results::values::RowsOf for $table {
+            type Row = $row;
+            fn rows(&self) -> usize {
+                self.len()
+            }
+            fn row_at(&self, i: usize) -> $row {
+                self.row(i)
+            }
+        }
+
+        impl<'a> IntoIterator for &'a $table {
+            type Item = $row;
+            type IntoIter = $crate::nastran::results::values::Rows<'a, $table>;
+            fn into_iter(self) -> Self::IntoIter {
+                $crate::nastran::results::values::Rows::of(self)
+            }
+        }
+
+        impl PartialEq for $table {
+            fn eq(&self, other: &Self) -> bool {
+                self.len() == other.len() && self.into_iter().eq(other)
+            }
+        }
+
+        impl serde::Serialize for $table {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.collect_seq(self)
+            }
+        }
+    };
 }
+pub(crate) use row_table;
+
+row_table!(PointTable, PointValues);
+row_table!(CurvePoints, [f64; 2]);
 
 /// A table whose rows are read one by one by index.
 pub trait RowsOf {
     type Row;
     fn rows(&self) -> usize;
     fn row_at(&self, i: usize) -> Self::Row;
-}
-
-impl RowsOf for PointTable {
-    type Row = PointValues;
-    fn rows(&self) -> usize {
-        self.len()
-    }
-    fn row_at(&self, i: usize) -> PointValues {
-        self.row(i)
-    }
-}
-
-impl RowsOf for CurvePoints {
-    type Row = [f64; 2];
-    fn rows(&self) -> usize {
-        self.len()
-    }
-    fn row_at(&self, i: usize) -> [f64; 2] {
-        self.row(i)
-    }
 }
 
 /// The rows of a [`PointTable`] or [`CurvePoints`], by value.
