@@ -52,6 +52,12 @@
 //! command then: 0.28–0.34 s wall, 0.30 s CPU, 416 MB peak, against `read_op2` 2.0–2.18 s in
 //! the same minutes: 6.4–7.3× (the issue asks 10×). The library before this round, quiet:
 //! 146 ms (3.28 GiB/s).
+//! Tried and dropped after that: a global allocator mapping blocks of 2 MiB and more at 2 MiB
+//! boundaries with `MADV_HUGEPAGE` (THP is in `madvise` mode here). Run after run it cut the
+//! faults from 103 000 to 38 500 and the command from 0.29 to 0.25 s wall (median of 11, 416 MB
+//! peak either way), but a run after a pause of a few seconds took 0.39–0.50 s against 0.32–0.36 s
+//! for the system allocator: on this virtual machine fresh huge pages are slow to come by. A
+//! growing vector on huge pages also holds its unused capacity (the mode-shape f06: 43 -> 60 MB).
 
 #[path = "../tests/suite/common/op2_writer.rs"]
 mod op2_writer;
