@@ -45,7 +45,9 @@
 //!
 //! The f06's memory now: 160 000 complex points of 60 bytes (grid, type, frequency, twelve
 //! packed values) 9.6 MB, 480 000 curve points 2.6 MB (two of three frequency columns shared),
-//! and 5.6 MB that `parse` of a one-line file takes.
+//! and what `parse` of a one-line file takes, 5.5–7.9 MiB from run to run (the binary's pages
+//! the kernel maps around each fault vary): the f06's peak was 19.4–21.2 MiB over the session,
+//! so the 20 MB is met only on some runs; what the results add is 15.5 MiB (was 39).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use isoverify::nastran::results::{ParseOptions, parse_file, parse_reader};
