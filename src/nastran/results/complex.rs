@@ -66,8 +66,9 @@ pub fn complex_eigenvalue(body: &str) -> Option<[f64; 2]> {
     Some([re, im])
 }
 
-/// What the points of one complex table share.
-#[derive(Debug, Clone, PartialEq)]
+/// What the points of one complex table share. Two are equal when their eigenvalues are equal
+/// bit for bit: a point prints the eigenvalue of its run, and `-0.0` must not join a run of `0.0`.
+#[derive(Debug, Clone, Copy)]
 pub struct ComplexHeading {
     /// `DISPLACEMENT`, `VELOCITY`, `ACCELERATION` or `EIGENVECTOR`.
     pub quantity: &'static str,
@@ -79,9 +80,17 @@ pub struct ComplexHeading {
 }
 
 impl ComplexHeading {
-    /// The same heading, its eigenvalue bit for bit (a point prints the eigenvalue of its run:
-    /// `-0.0` must not join a run of `0.0`).
-    fn same_as(&self, other: &ComplexHeading) -> bool {
+    const NONE: ComplexHeading = ComplexHeading {
+        quantity: "",
+        form: Form::RealImaginary,
+        subcase: None,
+        mode: None,
+        eigenvalue: None,
+    };
+}
+
+impl PartialEq for ComplexHeading {
+    fn eq(&self, other: &ComplexHeading) -> bool {
         let bits = |e: Option<[f64; 2]>| e.map(|pair| pair.map(f64::to_bits));
         // The quantities are static names: one name is nearly always one pointer.
         let quantity =
@@ -92,6 +101,12 @@ impl ComplexHeading {
             && self.mode == other.mode
             && bits(self.eigenvalue) == bits(other.eigenvalue)
     }
+}
+
+/// The frequency of a complex mode, |Im λ| / 2π, where a table prints its eigenvalue and no
+/// frequency.
+pub fn eigenvalue_frequency(eigenvalue: Option<[f64; 2]>) -> Option<f64> {
+    eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU)
 }
 
 /// One point of a complex table, as a reader hands it over.
@@ -121,7 +136,7 @@ pub struct ComplexVectors {
 }
 
 /// The points from `start` to the next run's start share `heading`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 struct Run {
     start: usize,
     heading: ComplexHeading,
@@ -142,11 +157,11 @@ impl ComplexVectors {
         let same = self
             .runs
             .last()
-            .is_some_and(|r| r.has_frequency == has_frequency && r.heading.same_as(heading));
+            .is_some_and(|r| r.has_frequency == has_frequency && r.heading == *heading);
         if !same {
             self.runs.push(Run {
                 start: self.grids.len(),
-                heading: heading.clone(),
+                heading: *heading,
                 has_frequency,
             });
         }
@@ -168,19 +183,13 @@ impl ComplexVectors {
             .runs
             .partition_point(|r| r.start <= i)
             .saturating_sub(1);
-        let (heading, has_frequency) = match self.runs.get(run) {
-            Some(r) => (r.heading.clone(), r.has_frequency),
-            None => (
-                ComplexHeading {
-                    quantity: "",
-                    form: Form::RealImaginary,
-                    subcase: None,
-                    mode: None,
-                    eigenvalue: None,
-                },
-                false,
-            ),
-        };
+        // Every point is in a run; a point past the end reads as one without a heading.
+        let (heading, has_frequency) = self
+            .runs
+            .get(run)
+            .map_or((ComplexHeading::NONE, false), |r| {
+                (r.heading, r.has_frequency)
+            });
         ComplexVector {
             quantity: heading.quantity,
             printed_as: heading.form.name(),

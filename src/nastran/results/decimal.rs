@@ -5,6 +5,10 @@
 
 use std::num::NonZeroU32;
 
+/// The largest power of ten that is an exact double (10^22 = 2^22 × 5^22, and 5^22 < 2^53): the
+/// reach of the one-rounding read.
+const MAX_POWER: i32 = 22;
+
 /// `± digits × 10^power`, as a number's text spells it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Digits {
@@ -19,7 +23,7 @@ impl Digits {
     /// which is the standard library's (correctly rounded) parse.
     #[inline]
     fn value(self) -> Option<f64> {
-        const POWERS: [f64; 23] = [
+        const POWERS: [f64; MAX_POWER as usize + 1] = [
             1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
             1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
         ];
@@ -79,13 +83,14 @@ impl Decimal {
     const DIGIT_BITS: u32 = 24;
     const DIGIT_MASK: u32 = (1 << Decimal::DIGIT_BITS) - 1;
     const POWER_BIAS: i32 = 23;
-    const ZERO: Decimal = match NonZeroU32::new((Decimal::POWER_BIAS as u32) << 24) {
+    const ZERO: Decimal = match NonZeroU32::new((Decimal::POWER_BIAS as u32) << Decimal::DIGIT_BITS)
+    {
         Some(bits) => Decimal(bits),
         None => panic!("the biased power is never 0"),
     };
 
     fn new(d: Digits) -> Option<Decimal> {
-        if d.digits > u64::from(Decimal::DIGIT_MASK) || d.power.abs() > 22 {
+        if d.digits > u64::from(Decimal::DIGIT_MASK) || d.power.abs() > MAX_POWER {
             return None;
         }
         let power = (d.power + Decimal::POWER_BIAS) as u32;
@@ -122,6 +127,11 @@ pub struct Decimals {
 impl Decimals {
     const WIDE: u32 = 0x7F << Decimal::DIGIT_BITS;
 
+    /// Where in `wide` the value of a slot marked wide is.
+    fn wide_index(slot: u32) -> Option<usize> {
+        (slot & Decimals::WIDE == Decimals::WIDE).then_some((slot & Decimal::DIGIT_MASK) as usize)
+    }
+
     pub fn len(&self) -> usize {
         self.slots.len()
     }
@@ -133,12 +143,9 @@ impl Decimals {
     #[inline]
     pub fn get(&self, i: usize) -> Option<f64> {
         let slot = *self.slots.get(i)?;
-        if slot & Decimals::WIDE == Decimals::WIDE {
-            self.wide
-                .get((slot & Decimal::DIGIT_MASK) as usize)
-                .copied()
-        } else {
-            NonZeroU32::new(slot).map(|bits| Decimal(bits).value())
+        match Decimals::wide_index(slot) {
+            Some(index) => self.wide.get(index).copied(),
+            None => NonZeroU32::new(slot).map(|bits| Decimal(bits).value()),
         }
     }
 
@@ -192,26 +199,22 @@ impl Decimals {
         if base + other.wide.len() > Decimal::DIGIT_MASK as usize {
             return false;
         }
-        self.slots.extend(other.slots.iter().map(|&slot| {
-            if slot & Decimals::WIDE == Decimals::WIDE {
-                Decimals::WIDE | ((slot & Decimal::DIGIT_MASK) + base as u32)
-            } else {
-                slot
-            }
-        }));
+        self.slots.extend(
+            other
+                .slots
+                .iter()
+                .map(|&slot| match Decimals::wide_index(slot) {
+                    Some(index) => Decimals::WIDE | (index + base) as u32,
+                    None => slot,
+                }),
+        );
         self.wide.extend_from_slice(&other.wide);
         true
     }
 
     /// Whether the two hold the same values bit for bit, stored alike (a cheap test).
     pub fn stored_alike(&self, other: &Decimals) -> bool {
-        self.slots == other.slots
-            && self.wide.len() == other.wide.len()
-            && self
-                .wide
-                .iter()
-                .zip(&other.wide)
-                .all(|(a, b)| a.to_bits() == b.to_bits())
+        self.slots == other.slots && same_bits(&self.wide, &other.wide)
     }
 
     /// A slot for a wide value; `None` once more than half the values would be wide (a slot
@@ -224,6 +227,12 @@ impl Decimals {
         self.wide.push(x);
         Some(Decimals::WIDE | index)
     }
+}
+
+/// Whether two columns hold the same values bit for bit (`-0.0` is not `0.0`: they print apart).
+pub fn same_bits<T: Copy + Into<f64>>(a: &[T], b: &[T]) -> bool {
+    let bits = |x: T| x.into().to_bits();
+    a.len() == b.len() && a.iter().zip(b).all(|(&x, &y)| bits(x) == bits(y))
 }
 
 /// `[-]d.ddddddE±dd` as printed in tables, read exactly (see [`table_decimal_prefix`]);

@@ -6,7 +6,7 @@
 //! what the per-point structs gave.
 
 use super::PointValues;
-use super::decimal::{Decimals, Number};
+use super::decimal::{Decimals, Number, same_bits};
 use std::sync::Arc;
 
 /// Reals as the file holds them: `f32` while every value is exactly an `f32` (a 32-bit OP2),
@@ -63,15 +63,9 @@ impl Reals {
     /// differ, as they print); a cheap test, not equality.
     pub fn stored_alike(&self, other: &Reals) -> bool {
         match (self, other) {
-            (Reals::F32(a), Reals::F32(b)) => a
-                .iter()
-                .map(|x| x.to_bits())
-                .eq(b.iter().map(|x| x.to_bits())),
+            (Reals::F32(a), Reals::F32(b)) => same_bits(a, b),
             (Reals::Printed(a), Reals::Printed(b)) => a.stored_alike(b),
-            (Reals::F64(a), Reals::F64(b)) => a
-                .iter()
-                .map(|x| x.to_bits())
-                .eq(b.iter().map(|x| x.to_bits())),
+            (Reals::F64(a), Reals::F64(b)) => same_bits(a, b),
             _ => false,
         }
     }

@@ -9,7 +9,7 @@
 
 mod headings;
 
-use super::complex::Form;
+use super::complex::{Form, eigenvalue_frequency};
 use super::detect::Banner;
 use super::eigen::eigenvalue_row;
 use super::lines::Lines;
@@ -535,9 +535,7 @@ fn push_complex(
         mode: table.mode,
         eigenvalue: table.eigenvalue,
     };
-    let eigenvalue_frequency = table
-        .eigenvalue
-        .map(|[_, im]| Number::Double(im.abs() / std::f64::consts::TAU));
+    let eigenvalue_frequency = eigenvalue_frequency(table.eigenvalue).map(Number::Double);
     let mut record = |grid: u32, column: Option<usize>, frequency_hz: Option<f64>| {
         let (re, im) = table.form.re_im(
             values_of_point(&first.values, column),

@@ -15,7 +15,7 @@
 
 mod records;
 
-use super::complex::Form;
+use super::complex::{Form, eigenvalue_frequency};
 use super::lines::Lines;
 use super::number::{Refusal, Refusals, Row};
 use super::xy::push_curve;
@@ -229,9 +229,14 @@ impl Reader<'_> {
                     self.eigenvector_points()
                 } else {
                     let index = self.results.real_vectors_index(quantity, self.subcase);
-                    &mut self.results.real_vectors[index].points
+                    self.results
+                        .real_vectors
+                        .get_mut(index)
+                        .map(|v| &mut v.points)
                 };
-                points.push_numbers(grid, point_type, None, values);
+                if let Some(points) = points {
+                    points.push_numbers(grid, point_type, None, values);
+                }
             }
             Some(form) => {
                 let half = values.len().div_ceil(2);
@@ -250,8 +255,7 @@ impl Reader<'_> {
                     mode: self.mode,
                     eigenvalue,
                 };
-                let frequency_hz = frequency_hz
-                    .or_else(|| eigenvalue.map(|[_, im]| im.abs() / std::f64::consts::TAU));
+                let frequency_hz = frequency_hz.or_else(|| eigenvalue_frequency(eigenvalue));
                 let point = ComplexPoint {
                     grid,
                     point_type: Some(point.point_type),
@@ -265,7 +269,7 @@ impl Reader<'_> {
     }
 
     /// The mode shape a point of the current mode goes to: the last, or a new one.
-    fn eigenvector_points(&mut self) -> &mut PointTable {
+    fn eigenvector_points(&mut self) -> Option<&mut PointTable> {
         let mode = self.mode.unwrap_or(0);
         let same = self
             .results
@@ -286,8 +290,7 @@ impl Reader<'_> {
                 points: PointTable::default(),
             });
         }
-        let last = self.results.eigenvectors.len() - 1;
-        &mut self.results.eigenvectors[last].points
+        self.results.eigenvectors.last_mut().map(|v| &mut v.points)
     }
 
     fn xy_pair(&mut self, data: &[u8]) {
